@@ -1,0 +1,19 @@
+# The two executables: bathassist (GUI) and bathassist-cli (headless subcommands).
+# CLI subcommands register themselves: each app/cli/cmd_*.cpp adds one.
+file(GLOB BATH_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+add_executable(bathassist-cli ${BATH_CLI_SOURCES})
+target_link_libraries(bathassist-cli PRIVATE bath::engine bath::devices bath::options ${BATH_PCL_TARGETS}
+                      opencv_core opencv_imgcodecs)
+target_include_directories(bathassist-cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(bathassist-cli PRIVATE BATH_VERSION="${PROJECT_VERSION}")
+
+if(BATH_BUILD_GUI)
+file(GLOB BATH_GUI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gui/*.cpp)
+qt_add_executable(bathassist ${BATH_GUI_SOURCES} ${PROJECT_SOURCE_DIR}/resources/bathassist.qrc)
+set_target_properties(bathassist PROPERTIES AUTOMOC ON AUTORCC ON)
+target_link_libraries(bathassist PRIVATE bath::widgets bath::options)
+bath_attach_translations(bathassist)
+install(TARGETS bathassist RUNTIME DESTINATION bin)
+endif()
+
+install(TARGETS bathassist-cli RUNTIME DESTINATION bin)

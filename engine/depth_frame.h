@@ -1,0 +1,71 @@
+// The depth frame that every camera produces and the engine consumes: immutable once built,
+// shared between threads as std::shared_ptr<const DepthFrame>.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace bath {
+
+// Pinhole intrinsics of a depth image, in pixels.
+struct Intrinsics {
+  int width = 0;
+  int height = 0;
+  double fx = 0.0;
+  double fy = 0.0;
+  double cx = 0.0;
+  double cy = 0.0;
+
+  // Kinect v2 defaults used by the simulated camera (method.md).
+  static Intrinsics kinectV2() { return {512, 424, 365.0, 365.0, 256.0, 212.0}; }
+  // Kinect v1 / PrimeSense class (the PCL grabber test data).
+  static Intrinsics kinectV1() { return {640, 480, 525.0, 525.0, 320.0, 240.0}; }
+
+  bool plausible() const {
+    return width > 0 && height > 0 && fx > 0.0 && fy > 0.0 && std::isfinite(fx) && std::isfinite(fy) &&
+           std::isfinite(cx) && std::isfinite(cy);
+  }
+  // Back-projects pixel (u, v) at depth z (metres) to the camera frame.
+  Eigen::Vector3d backProject(double u, double v, double z_m) const {
+    return {(u - cx) * z_m / fx, (v - cy) * z_m / fy, z_m};
+  }
+};
+
+// What a simulated source knows to be true about a frame, for evaluation.
+struct FrameTruth {
+  // Per-pixel unit surface normal in the camera frame, pointing towards the camera;
+  // NaN where the pixel sees nothing. Empty when not known.
+  std::vector<Eigen::Vector3f> normals;
+  // Pose of the scene's rigid object (camera frame), when there is one (the box scenes).
+  std::optional<Eigen::Isometry3d> object_pose;
+  std::string description;
+};
+
+using Clock = std::chrono::steady_clock;
+
+struct DepthFrame {
+  Intrinsics intrinsics;
+  // Row-major depth in metres; NaN where the sensor gave no return.
+  std::vector<float> depth_m;
+  Clock::time_point stamp{};   // monotonic time of capture
+  std::uint64_t sequence = 0;  // increases by one per produced frame of a source
+  std::shared_ptr<const FrameTruth> truth;  // null when the source has no ground truth
+
+  int width() const { return intrinsics.width; }
+  int height() const { return intrinsics.height; }
+  float at(int u, int v) const { return depth_m[static_cast<std::size_t>(v) * intrinsics.width + u]; }
+  static constexpr float kNoReturn = std::numeric_limits<float>::quiet_NaN();
+};
+
+using DepthFramePtr = std::shared_ptr<const DepthFrame>;
+
+}  // namespace bath

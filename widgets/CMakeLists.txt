@@ -1,0 +1,9 @@
+# bath_widgets: Qt6 Widgets + VTK views and panels of the main window.
+file(GLOB BATH_WIDGETS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
+add_library(bath_widgets STATIC ${BATH_WIDGETS_SOURCES})
+add_library(bath::widgets ALIAS bath_widgets)
+set_target_properties(bath_widgets PROPERTIES AUTOMOC ON)
+target_include_directories(bath_widgets PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
+target_link_libraries(bath_widgets
+  PUBLIC bath::engine bath::devices Qt6::Core Qt6::Gui Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets Qt6::Charts
+  PRIVATE bath::options ${BATH_VTK_TARGETS})
