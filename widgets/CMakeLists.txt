@@ -6,6 +6,7 @@ set_target_properties(bath_widgets PROPERTIES AUTOMOC ON)
 target_include_directories(bath_widgets PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(bath_widgets
   PUBLIC bath::engine bath::devices Qt6::Core Qt6::Gui Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets Qt6::Charts
-  PRIVATE bath::options ${BATH_VTK_TARGETS})
+  ${BATH_VTK_TARGETS}
+  PRIVATE bath::options)
 # Register VTK's object-factory overrides (OpenGL2 renderer, interaction styles, fonts).
 vtk_module_autoinit(TARGETS bath_widgets MODULES ${BATH_VTK_TARGETS})

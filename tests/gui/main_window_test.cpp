@@ -1,0 +1,88 @@
+// The main window as a carer meets it, on Qt's offscreen platform (no OpenGL there).
+#include "devices/simulated_camera.h"
+#include "engine/engine.h"
+#include "widgets/cloud_view.h"
+#include "widgets/depth_image_view.h"
+#include "widgets/main_window.h"
+
+#include <QLabel>
+#include <QPushButton>
+#include <QtTest>
+
+class MainWindowTest : public QObject {
+  Q_OBJECT
+ private slots:
+  void init() {
+    engine_ = std::make_unique<bath::Engine>();
+    window_ = std::make_unique<bath::MainWindow>(*engine_, std::make_unique<bath::SimulatedBoxCamera>());
+    window_->show();
+    QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+  }
+  void cleanup() {
+    window_.reset();
+    engine_.reset();
+  }
+
+  void stop_button_is_visible_enabled_and_the_largest_button() {
+    QPushButton* stop = window_->stopButton();
+    QVERIFY(stop->isVisible());
+    QVERIFY(stop->isEnabled());
+    QVERIFY(stop->height() >= 44);
+    const QRect inside(QPoint(0, 0), window_->size());
+    QVERIFY(inside.contains(QRect(stop->mapTo(window_.get(), QPoint(0, 0)), stop->size())));
+    for (QPushButton* other : window_->findChildren<QPushButton*>()) {
+      if (other == stop || !other->isVisible()) continue;
+      QVERIFY2(other->width() * other->height() < stop->width() * stop->height(), qPrintable(other->text()));
+    }
+  }
+
+  void stop_is_reachable_with_tab_and_space() {
+    window_->activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(window_.get()));
+    bool reached = false;
+    for (int i = 0; i < 20 && !reached; ++i) {
+      QTest::keyClick(QApplication::focusWidget() ? QApplication::focusWidget() : window_.get(), Qt::Key_Tab);
+      reached = QApplication::focusWidget() == window_->stopButton();
+    }
+    QVERIFY2(reached, "Tab never reaches the Stop button");
+    QTest::keyClick(window_->stopButton(), Qt::Key_Space);
+    QVERIFY(engine_->stopCount() >= 1);
+    QCOMPARE(engine_->state(), bath::EngineState::Stopped);
+    auto* state = window_->findChild<QLabel*>(QStringLiteral("stateLabel"));
+    QVERIFY(state->text().contains(QStringLiteral("Stopped by you")));
+  }
+
+  void escape_stops_from_anywhere_in_the_window() {
+    window_->activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(window_.get()));
+    const auto before = engine_->stopCount();
+    QTest::keyClick(window_->depthView(), Qt::Key_Escape);
+    QCOMPARE(engine_->stopCount(), before + 1);
+  }
+
+  void depth_view_receives_frames_from_the_camera() {
+    QTRY_VERIFY_WITH_TIMEOUT(window_->depthView()->framesShown() >= 3, 5000);
+    const QImage& image = window_->depthView()->image();
+    QCOMPARE(image.size(), QSize(512, 424));
+    // The box (near) and the wall (far) get different colours.
+    QVERIFY(image.pixelColor(256, 212) != image.pixelColor(20, 20));
+    QTRY_VERIFY_WITH_TIMEOUT(window_->framesPerSecond() > 5.0, 5000);
+    auto* camera_label = window_->findChild<QLabel*>(QStringLiteral("cameraLabel"));
+    QVERIFY(camera_label->text().contains(QStringLiteral("frames/s")));
+  }
+
+  void cloud_view_explains_itself_without_opengl() {
+    bath::CloudView* view = window_->cloudView();
+    QVERIFY(!view->showsCloud());
+    QVERIFY(view->messageText().contains(QStringLiteral("not available")));
+    view->resetView();  // must be harmless without OpenGL
+    view->setFrame(nullptr);
+  }
+
+ private:
+  std::unique_ptr<bath::Engine> engine_;
+  std::unique_ptr<bath::MainWindow> window_;
+};
+
+QTEST_MAIN(MainWindowTest)
+#include "main_window_test.moc"
