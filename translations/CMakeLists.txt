@@ -7,9 +7,11 @@ set(BATH_TS_FILES
   CACHE INTERNAL "Translation sources")
 
 function(bath_attach_translations target)
+  file(GLOB _tr_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/widgets/*.cpp ${PROJECT_SOURCE_DIR}/widgets/*.h
+       ${PROJECT_SOURCE_DIR}/app/gui/*.cpp)
   qt_add_translations(${target}
     TS_FILES ${BATH_TS_FILES}
     RESOURCE_PREFIX /i18n
     LUPDATE_OPTIONS -no-obsolete -locations none
-    SOURCES ${PROJECT_SOURCE_DIR}/widgets ${PROJECT_SOURCE_DIR}/app/gui)
+    SOURCES ${_tr_sources})
 endfunction()
