@@ -174,6 +174,10 @@ void CloudView::resetView() {
   camera->SetPosition(0.0, 0.0, 0.0);
   camera->SetFocalPoint(0.0, 0.0, 1.0);
   camera->SetViewUp(0.0, -1.0, 0.0);
+  // A little from the side and above, so depth reads as depth and not as a flat picture.
+  camera->Azimuth(25.0);
+  camera->Elevation(-15.0);
+  camera->OrthogonalizeViewUp();
   renderer->ResetCamera();
   renderer->ResetCameraClippingRange();
   gl_->update();
