@@ -1,0 +1,159 @@
+#include "widgets/routine.h"
+
+#include <QCoreApplication>
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QSaveFile>
+
+#include <cmath>
+
+namespace bath {
+namespace {
+
+QString tr(const char* text) { return QCoreApplication::translate("bath::Routine", text); }
+
+QJsonArray pointsToJson(const QVector<QPointF>& points) {
+  QJsonArray array;
+  for (const QPointF& p : points) array.append(QJsonArray{p.x(), p.y()});
+  return array;
+}
+
+bool inUnitSquare(const QPointF& p) {
+  return std::isfinite(p.x()) && std::isfinite(p.y()) && p.x() >= 0.0 && p.x() <= 1.0 && p.y() >= 0.0 &&
+         p.y() <= 1.0;
+}
+
+}  // namespace
+
+QJsonObject routineToJson(const Routine& routine) {
+  QJsonObject json;
+  json[QStringLiteral("format")] = QStringLiteral("bathassist-routine");
+  json[QStringLiteral("schema_version")] = Routine::kSchemaVersion;
+  QJsonObject region;
+  region[QStringLiteral("preset")] = routine.region_preset;
+  if (!routine.region_rect.isEmpty()) {
+    const QRect& r = routine.region_rect;
+    region[QStringLiteral("rect")] = QJsonArray{r.left(), r.top(), r.right(), r.bottom()};
+  }
+  json[QStringLiteral("region")] = region;
+  QJsonObject path;
+  path[QStringLiteral("name")] = routine.path_name;
+  if (!routine.drawn_points.isEmpty()) {
+    path[QStringLiteral("drawn_points")] = pointsToJson(routine.drawn_points);
+    QJsonArray times;
+    for (double t : routine.drawn_times_s) times.append(t);
+    path[QStringLiteral("drawn_times_s")] = times;
+  }
+  json[QStringLiteral("path")] = path;
+  QJsonArray areas;
+  for (const SensitiveArea& a : routine.sensitive_areas) {
+    areas.append(QJsonObject{{QStringLiteral("centre"), QJsonArray{a.centre.x(), a.centre.y()}},
+                             {QStringLiteral("radius_x"), a.radius_x},
+                             {QStringLiteral("radius_y"), a.radius_y},
+                             {QStringLiteral("angle_rad"), a.angle_rad}});
+  }
+  json[QStringLiteral("sensitive_areas")] = areas;
+  json[QStringLiteral("speed_cm_s")] = routine.speed_cm_s;
+  json[QStringLiteral("repetitions")] = routine.repetitions;
+  return json;
+}
+
+std::optional<Routine> routineFromJson(const QJsonObject& json, QString* error) {
+  auto fail = [error](const QString& why) -> std::optional<Routine> {
+    if (error) *error = why;
+    return std::nullopt;
+  };
+  const int version = json.value(QStringLiteral("schema_version")).toInt(-1);
+  if (version < 1) return fail(tr("This is not a washing routine file (no schema version)."));
+  if (version > Routine::kSchemaVersion)
+    return fail(tr("This routine was saved by a newer version of Bath assistant (format %1; this version reads "
+                   "up to %2). Please update the program to open it.")
+                    .arg(version)
+                    .arg(Routine::kSchemaVersion));
+  Routine r;
+  if (version == 1) {
+    // Version 1 kept a flat layout with the speed in metres per second and no sensitive areas.
+    r.path_name = json.value(QStringLiteral("path")).toString(r.path_name);
+    r.region_preset = json.value(QStringLiteral("region")).toString(r.region_preset);
+    if (json.contains(QStringLiteral("speed_m_s"))) r.speed_cm_s = json.value(QStringLiteral("speed_m_s")).toDouble() * 100.0;
+    r.repetitions = json.value(QStringLiteral("repetitions")).toInt(r.repetitions);
+  } else {
+    const QJsonObject region = json.value(QStringLiteral("region")).toObject();
+    r.region_preset = region.value(QStringLiteral("preset")).toString(r.region_preset);
+    const QJsonArray rect = region.value(QStringLiteral("rect")).toArray();
+    if (rect.size() == 4)
+      r.region_rect = QRect(QPoint(rect[0].toInt(), rect[1].toInt()), QPoint(rect[2].toInt(), rect[3].toInt()));
+    const QJsonObject path = json.value(QStringLiteral("path")).toObject();
+    r.path_name = path.value(QStringLiteral("name")).toString(r.path_name);
+    for (const QJsonValue& v : path.value(QStringLiteral("drawn_points")).toArray()) {
+      const QJsonArray p = v.toArray();
+      const QPointF point(p.at(0).toDouble(NAN), p.at(1).toDouble(NAN));
+      if (p.size() != 2 || !inUnitSquare(point)) return fail(tr("The drawn path has a point outside the square."));
+      r.drawn_points.append(point);
+    }
+    for (const QJsonValue& v : path.value(QStringLiteral("drawn_times_s")).toArray()) r.drawn_times_s.append(v.toDouble());
+    if (r.drawn_times_s.size() != r.drawn_points.size()) return fail(tr("The drawn path's timing is incomplete."));
+    for (const QJsonValue& v : json.value(QStringLiteral("sensitive_areas")).toArray()) {
+      const QJsonObject o = v.toObject();
+      const QJsonArray c = o.value(QStringLiteral("centre")).toArray();
+      SensitiveArea a;
+      a.centre = QPointF(c.at(0).toDouble(NAN), c.at(1).toDouble(NAN));
+      a.radius_x = o.value(QStringLiteral("radius_x")).toDouble(NAN);
+      a.radius_y = o.value(QStringLiteral("radius_y")).toDouble(a.radius_x);
+      a.angle_rad = o.value(QStringLiteral("angle_rad")).toDouble(0.0);
+      if (!inUnitSquare(a.centre) || !(a.radius_x > 0.0 && a.radius_x < 1.0) || !(a.radius_y > 0.0 && a.radius_y < 1.0) ||
+          !std::isfinite(a.angle_rad))
+        return fail(tr("A sensitive area in the file is not inside the square."));
+      r.sensitive_areas.append(a);
+    }
+    r.speed_cm_s = json.value(QStringLiteral("speed_cm_s")).toDouble(r.speed_cm_s);
+    r.repetitions = json.value(QStringLiteral("repetitions")).toInt(r.repetitions);
+  }
+  if (!(r.speed_cm_s >= Routine::kMinSpeed_cm_s && r.speed_cm_s <= Routine::kMaxSpeed_cm_s))
+    return fail(tr("The speed in the file (%1 cm/s) is outside the safe range of %2 to %3 cm/s.")
+                    .arg(r.speed_cm_s)
+                    .arg(Routine::kMinSpeed_cm_s)
+                    .arg(Routine::kMaxSpeed_cm_s));
+  if (r.repetitions < 1 || r.repetitions > Routine::kMaxRepetitions)
+    return fail(tr("The number of repetitions in the file (%1) must be between 1 and %2.")
+                    .arg(r.repetitions)
+                    .arg(Routine::kMaxRepetitions));
+  if (r.path_name.isEmpty()) return fail(tr("The file names no washing path."));
+  return r;
+}
+
+bool saveRoutineFile(const Routine& routine, const QString& path, QString* error) {
+  QSaveFile file(path);
+  if (!file.open(QIODevice::WriteOnly)) {
+    if (error) *error = tr("Could not save to %1: %2").arg(path, file.errorString());
+    return false;
+  }
+  const QByteArray bytes = QJsonDocument(routineToJson(routine)).toJson(QJsonDocument::Indented);
+  if (file.write(bytes) != bytes.size() || !file.commit()) {
+    if (error) *error = tr("Could not save to %1: %2").arg(path, file.errorString());
+    file.cancelWriting();
+    return false;
+  }
+  return true;
+}
+
+std::optional<Routine> loadRoutineFile(const QString& path, QString* error) {
+  QFile file(path);
+  if (!file.open(QIODevice::ReadOnly)) {
+    if (error) *error = tr("Could not open %1: %2").arg(path, file.errorString());
+    return std::nullopt;
+  }
+  QJsonParseError parse{};
+  const QJsonDocument doc = QJsonDocument::fromJson(file.readAll(), &parse);
+  if (parse.error != QJsonParseError::NoError || !doc.isObject()) {
+    if (error) *error = tr("%1 is not a readable routine file (%2).").arg(path, parse.errorString());
+    return std::nullopt;
+  }
+  QString why;
+  auto routine = routineFromJson(doc.object(), &why);
+  if (!routine && error) *error = tr("%1: %2").arg(path, why);
+  return routine;
+}
+
+}  // namespace bath

@@ -1,0 +1,52 @@
+// A carer's washing routine as the GUI edits it: region, path, sensitive areas, speed, repetitions.
+// Saved as JSON with a schema version; older versions are migrated, newer ones refused.
+#pragma once
+
+#include <QJsonObject>
+#include <QPointF>
+#include <QRect>
+#include <QString>
+#include <QVector>
+
+#include <optional>
+
+namespace bath {
+
+// An injured or sensitive area in canonical space [0,1]^2, to be kept away from.
+struct SensitiveArea {
+  QPointF centre;
+  double radius_x = 0.1;  // a disk has radius_x == radius_y
+  double radius_y = 0.1;
+  double angle_rad = 0.0;  // rotation of an ellipse's x radius from the canonical x axis
+
+  bool isDisk() const { return radius_x == radius_y; }
+  bool operator==(const SensitiveArea&) const = default;
+};
+
+struct Routine {
+  static constexpr int kSchemaVersion = 2;
+  static constexpr double kMinSpeed_cm_s = 1.0;
+  static constexpr double kMaxSpeed_cm_s = 10.0;  // the engine's surface-speed cap is 10 cm/s
+  static constexpr int kMaxRepetitions = 20;
+
+  QString region_preset = QStringLiteral("back");  // back, left-upper-arm, …, custom
+  QRect region_rect;                               // image rectangle chosen by the carer; empty = automatic
+  QString path_name = QStringLiteral("sinusoid");  // a library path, or "custom" for a drawing
+  QVector<QPointF> drawn_points;                   // canonical points of a carer's drawing
+  QVector<double> drawn_times_s;                   // when each drawn point was made
+  QVector<SensitiveArea> sensitive_areas;
+  double speed_cm_s = 5.0;
+  int repetitions = 1;
+
+  bool operator==(const Routine&) const = default;
+};
+
+QJsonObject routineToJson(const Routine& routine);
+// Reads any schema version up to kSchemaVersion; *error says why not, for a person.
+std::optional<Routine> routineFromJson(const QJsonObject& json, QString* error);
+
+// Writes atomically (QSaveFile): a failed save leaves the previous file untouched.
+bool saveRoutineFile(const Routine& routine, const QString& path, QString* error);
+std::optional<Routine> loadRoutineFile(const QString& path, QString* error);
+
+}  // namespace bath

@@ -1,0 +1,288 @@
+#include "widgets/routine_panel.h"
+
+#include "engine/path_library.h"
+#include "widgets/path_canvas.h"
+
+#include <QButtonGroup>
+#include <QCoreApplication>
+#include <QGridLayout>
+#include <QGroupBox>
+#include <QLabel>
+#include <QPushButton>
+#include <QSlider>
+#include <QSpinBox>
+#include <QToolButton>
+#include <QVBoxLayout>
+
+#include <cmath>
+
+namespace bath {
+namespace {
+
+constexpr int kSpeedStepsPerCm = 2;  // the slider moves in 0.5 cm/s steps
+const QSize kThumbSize(72, 72);
+
+QString pathLabel(const QString& name) {
+  static const QHash<QString, const char*> labels = {
+      {QStringLiteral("sinusoid"), QT_TRANSLATE_NOOP("bath::RoutinePanel", "Waves")},
+      {QStringLiteral("raster"), QT_TRANSLATE_NOOP("bath::RoutinePanel", "Rows")},
+      {QStringLiteral("zigzag"), QT_TRANSLATE_NOOP("bath::RoutinePanel", "Zig-zag")},
+      {QStringLiteral("spiral"), QT_TRANSLATE_NOOP("bath::RoutinePanel", "Spiral")},
+      {QStringLiteral("circles"), QT_TRANSLATE_NOOP("bath::RoutinePanel", "Circles")},
+      {QStringLiteral("scrub-circles"), QT_TRANSLATE_NOOP("bath::RoutinePanel", "Circles")},
+      {QStringLiteral("vertical"), QT_TRANSLATE_NOOP("bath::RoutinePanel", "Up and down")},
+      {QStringLiteral("strokes-vertical"), QT_TRANSLATE_NOOP("bath::RoutinePanel", "Up and down")},
+      {QStringLiteral("horizontal"), QT_TRANSLATE_NOOP("bath::RoutinePanel", "Side to side")},
+      {QStringLiteral("strokes-horizontal"), QT_TRANSLATE_NOOP("bath::RoutinePanel", "Side to side")},
+  };
+  const auto it = labels.find(name);
+  return it == labels.end() ? name : QCoreApplication::translate("bath::RoutinePanel", it.value());
+}
+
+QVector<QPointF> toQt(const std::vector<Eigen::Vector2d>& points) {
+  QVector<QPointF> out;
+  out.reserve(static_cast<int>(points.size()));
+  for (const auto& p : points) out.append(QPointF(p.x(), p.y()));
+  return out;
+}
+
+QGroupBox* stepBox(const QString& title, QWidget* parent) {
+  auto* box = new QGroupBox(title, parent);
+  box->setStyleSheet(QStringLiteral("QGroupBox { font-size: 14pt; font-weight: bold; }"));
+  return box;
+}
+
+}  // namespace
+
+QVector<QPair<QString, QString>> RoutinePanel::regionPresets() {
+  return {{QStringLiteral("back"), tr("Back")},
+          {QStringLiteral("left-upper-arm"), tr("Left upper arm")},
+          {QStringLiteral("right-upper-arm"), tr("Right upper arm")},
+          {QStringLiteral("left-lower-leg"), tr("Left lower leg")},
+          {QStringLiteral("right-lower-leg"), tr("Right lower leg")},
+          {QStringLiteral("custom"), tr("Own area")}};
+}
+
+RoutinePanel::RoutinePanel(QWidget* parent) : QWidget(parent) {
+  setObjectName(QStringLiteral("routinePanel"));
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+
+  // 1 Body region
+  auto* region_box = stepBox(tr("1  Body region"), this);
+  auto* region_layout = new QVBoxLayout(region_box);
+  auto* region_grid = new QGridLayout();
+  region_group_ = new QButtonGroup(this);
+  region_group_->setExclusive(true);
+  const auto presets = regionPresets();
+  for (int i = 0; i < presets.size(); ++i) {
+    auto* b = new QPushButton(presets[i].second, region_box);
+    b->setObjectName(QStringLiteral("region_") + presets[i].first);
+    b->setCheckable(true);
+    b->setMinimumHeight(44);
+    b->setProperty("preset", presets[i].first);
+    region_group_->addButton(b, i);
+    region_grid->addWidget(b, i / 2, i % 2);
+  }
+  region_layout->addLayout(region_grid);
+  auto* region_hint = new QLabel(tr("To adjust, drag a box around the area on the depth image."), region_box);
+  region_hint->setWordWrap(true);
+  region_layout->addWidget(region_hint);
+  region_summary_ = new QLabel(region_box);
+  region_summary_->setObjectName(QStringLiteral("regionSummary"));
+  region_summary_->setWordWrap(true);
+  region_layout->addWidget(region_summary_);
+  layout->addWidget(region_box);
+  connect(region_group_, &QButtonGroup::idClicked, this, [this](int id) {
+    Routine r = routine_;
+    r.region_preset = regionPresets().value(id).first;
+    r.region_rect = QRect();
+    emitEdit(r, tr("choose body region"));
+  });
+
+  // 2 Washing path
+  auto* path_box = stepBox(tr("2  Washing path"), this);
+  auto* path_layout = new QVBoxLayout(path_box);
+  auto* gallery = new QGridLayout();
+  path_group_ = new QButtonGroup(this);
+  path_group_->setExclusive(true);
+  int column = 0;
+  int row = 0;
+  for (const PathInfo& info : libraryPaths()) {
+    std::string error;
+    const auto path = makeLibraryPath(info.name, &error);
+    if (!path) continue;
+    const QString name = QString::fromStdString(info.name);
+    auto* b = new QToolButton(path_box);
+    b->setObjectName(QStringLiteral("path_") + name);
+    b->setCheckable(true);
+    b->setToolButtonStyle(Qt::ToolButtonTextUnderIcon);
+    b->setIcon(QIcon(pathThumbnail(toQt(path->points()), kThumbSize)));
+    b->setIconSize(kThumbSize);
+    b->setText(pathLabel(name));
+    b->setToolTip(QString::fromStdString(info.summary));
+    b->setProperty("path", name);
+    path_group_->addButton(b);
+    gallery->addWidget(b, row, column);
+    if (++column == 4) {
+      column = 0;
+      ++row;
+    }
+  }
+  own_path_button_ = new QToolButton(path_box);
+  own_path_button_->setObjectName(QStringLiteral("path_custom"));
+  own_path_button_->setCheckable(true);
+  own_path_button_->setToolButtonStyle(Qt::ToolButtonTextUnderIcon);
+  own_path_button_->setIconSize(kThumbSize);
+  own_path_button_->setText(tr("My own"));
+  own_path_button_->setProperty("path", QStringLiteral("custom"));
+  own_path_button_->setEnabled(false);
+  path_group_->addButton(own_path_button_);
+  gallery->addWidget(own_path_button_, row, column);
+  path_layout->addLayout(gallery);
+  connect(path_group_, &QButtonGroup::buttonClicked, this, [this](QAbstractButton* b) {
+    Routine r = routine_;
+    r.path_name = b->property("path").toString();
+    emitEdit(r, tr("choose washing path"));
+  });
+
+  canvas_ = new PathCanvas(path_box);
+  path_layout->addWidget(canvas_, 1);
+  auto* canvas_buttons = new QHBoxLayout();
+  draw_button_ = new QPushButton(tr("Draw my own…"), path_box);
+  draw_button_->setObjectName(QStringLiteral("drawButton"));
+  draw_button_->setCheckable(true);
+  area_button_ = new QPushButton(tr("Add sensitive area"), path_box);
+  area_button_->setObjectName(QStringLiteral("addAreaButton"));
+  area_button_->setCheckable(true);
+  clear_areas_button_ = new QPushButton(tr("Remove areas"), path_box);
+  clear_areas_button_->setObjectName(QStringLiteral("clearAreasButton"));
+  for (QPushButton* b : {draw_button_, area_button_, clear_areas_button_}) {
+    b->setMinimumHeight(44);
+    canvas_buttons->addWidget(b);
+  }
+  path_layout->addLayout(canvas_buttons);
+  layout->addWidget(path_box, 1);
+  connect(draw_button_, &QPushButton::toggled, this, [this](bool on) {
+    if (on) area_button_->setChecked(false);
+    canvas_->setMode(on ? PathCanvas::Mode::Draw : PathCanvas::Mode::View);
+  });
+  connect(area_button_, &QPushButton::toggled, this, [this](bool on) {
+    if (on) draw_button_->setChecked(false);
+    canvas_->setMode(on ? PathCanvas::Mode::AddArea : PathCanvas::Mode::View);
+  });
+  connect(clear_areas_button_, &QPushButton::clicked, this, [this] {
+    Routine r = routine_;
+    r.sensitive_areas.clear();
+    emitEdit(r, tr("remove sensitive areas"));
+  });
+  connect(canvas_, &PathCanvas::areaAdded, this, [this](const SensitiveArea& area) {
+    Routine r = routine_;
+    r.sensitive_areas.append(area);
+    area_button_->setChecked(false);
+    emitEdit(r, tr("add sensitive area"));
+  });
+  connect(canvas_, &PathCanvas::drawingFinished, this, [this](const QVector<QPointF>& points, const QVector<double>& times) {
+    draw_button_->setChecked(false);
+    emit drawingFinished(points, times);
+  });
+
+  // 3 Speed
+  auto* speed_box = stepBox(tr("3  Speed"), this);
+  auto* speed_layout = new QGridLayout(speed_box);
+  speed_slider_ = new QSlider(Qt::Horizontal, speed_box);
+  speed_slider_->setObjectName(QStringLiteral("speedSlider"));
+  speed_slider_->setAccessibleName(tr("Speed on the body"));
+  speed_slider_->setRange(static_cast<int>(Routine::kMinSpeed_cm_s * kSpeedStepsPerCm),
+                          static_cast<int>(Routine::kMaxSpeed_cm_s * kSpeedStepsPerCm));
+  speed_slider_->setPageStep(kSpeedStepsPerCm);
+  speed_slider_->setMinimumHeight(44);
+  speed_label_ = new QLabel(speed_box);
+  speed_label_->setObjectName(QStringLiteral("speedLabel"));
+  speed_label_->setMinimumWidth(90);
+  speed_layout->addWidget(speed_slider_, 0, 0, 1, 2);
+  speed_layout->addWidget(speed_label_, 0, 2);
+  speed_layout->addWidget(new QLabel(tr("Repeat"), speed_box), 1, 0);
+  repetitions_ = new QSpinBox(speed_box);
+  repetitions_->setObjectName(QStringLiteral("repetitions"));
+  repetitions_->setAccessibleName(tr("Number of times"));
+  repetitions_->setRange(1, Routine::kMaxRepetitions);
+  repetitions_->setSuffix(tr(" times"));
+  repetitions_->setMinimumHeight(44);
+  speed_layout->addWidget(repetitions_, 1, 1);
+  duration_label_ = new QLabel(speed_box);
+  duration_label_->setObjectName(QStringLiteral("durationLabel"));
+  speed_layout->addWidget(duration_label_, 1, 2);
+  layout->addWidget(speed_box);
+  connect(speed_slider_, &QSlider::valueChanged, this, [this](int v) {
+    if (updating_) return;
+    Routine r = routine_;
+    r.speed_cm_s = static_cast<double>(v) / kSpeedStepsPerCm;
+    emitEdit(r, tr("change speed"));
+  });
+  connect(repetitions_, &QSpinBox::valueChanged, this, [this](int v) {
+    if (updating_) return;
+    Routine r = routine_;
+    r.repetitions = v;
+    emitEdit(r, tr("change repetitions"));
+  });
+
+  setExpectedDuration(-1.0);
+  refresh();
+}
+
+void RoutinePanel::emitEdit(const Routine& changed, const QString& what) {
+  if (changed == routine_) return;
+  routine_ = changed;
+  refresh();
+  emit routineEdited(routine_, what);
+}
+
+void RoutinePanel::setRoutine(const Routine& routine) {
+  routine_ = routine;
+  refresh();
+}
+
+void RoutinePanel::refresh() {
+  updating_ = true;
+  const auto presets = regionPresets();
+  for (int i = 0; i < presets.size(); ++i)
+    region_group_->button(i)->setChecked(presets[i].first == routine_.region_preset);
+  own_path_button_->setEnabled(!routine_.drawn_points.isEmpty());
+  if (!routine_.drawn_points.isEmpty())
+    own_path_button_->setIcon(QIcon(pathThumbnail(routine_.drawn_points, kThumbSize)));
+  for (QAbstractButton* b : path_group_->buttons()) b->setChecked(b->property("path").toString() == routine_.path_name);
+  speed_slider_->setValue(static_cast<int>(std::lround(routine_.speed_cm_s * kSpeedStepsPerCm)));
+  speed_label_->setText(tr("%1 cm/s").arg(routine_.speed_cm_s, 0, 'f', 1));
+  repetitions_->setValue(routine_.repetitions);
+  canvas_->setSensitiveAreas(routine_.sensitive_areas);
+  clear_areas_button_->setEnabled(!routine_.sensitive_areas.isEmpty());
+  updating_ = false;
+}
+
+void RoutinePanel::setPathPoints(const QVector<QPointF>& points) { canvas_->setPath(points); }
+void RoutinePanel::setPlannedPoints(const QVector<QPointF>& points) { canvas_->setPlanned(points); }
+
+void RoutinePanel::setRegionSummary(const QString& text, bool ok) {
+  region_summary_->setText(text);
+  region_summary_->setStyleSheet(ok ? QString() : QStringLiteral("color: #b71c1c; font-weight: bold;"));
+}
+
+void RoutinePanel::setExpectedDuration(double seconds) {
+  if (seconds < 0.0 || !std::isfinite(seconds)) {
+    duration_label_->setText(tr("takes: —"));
+    return;
+  }
+  const int total = static_cast<int>(std::lround(seconds));
+  duration_label_->setText(tr("takes about %1:%2").arg(total / 60).arg(total % 60, 2, 10, QLatin1Char('0')));
+}
+
+void RoutinePanel::setEditable(bool editable) {
+  for (QWidget* w : findChildren<QWidget*>()) {
+    if (qobject_cast<QAbstractButton*>(w) || qobject_cast<QSlider*>(w) || qobject_cast<QSpinBox*>(w)) w->setEnabled(editable);
+  }
+  if (editable) refresh();
+  canvas_->setEnabled(editable);
+}
+
+}  // namespace bath

@@ -1,0 +1,67 @@
+// The carer's three steps, top to bottom: body region, washing path, speed. Edits a Routine; every
+// change is reported as a whole new routine so the window can put it on the undo stack.
+#pragma once
+
+#include "widgets/routine.h"
+
+#include <QWidget>
+
+class QButtonGroup;
+class QLabel;
+class QPushButton;
+class QSlider;
+class QSpinBox;
+class QToolButton;
+
+namespace bath {
+
+class PathCanvas;
+
+class RoutinePanel : public QWidget {
+  Q_OBJECT
+ public:
+  explicit RoutinePanel(QWidget* parent = nullptr);
+
+  // Shows a routine (after open, undo or redo) without emitting routineEdited.
+  void setRoutine(const Routine& routine);
+  const Routine& routine() const { return routine_; }
+  PathCanvas* canvas() const { return canvas_; }
+
+  // The canonical points of the path currently chosen, for the canvas and the preview.
+  void setPathPoints(const QVector<QPointF>& points);
+  void setPlannedPoints(const QVector<QPointF>& points);
+  // What the segmentation found, in plain words (or why it found nothing).
+  void setRegionSummary(const QString& text, bool ok);
+  // Expected duration of the whole routine, or a negative value when not known yet.
+  void setExpectedDuration(double seconds);
+  // While the arm moves the routine cannot be edited.
+  void setEditable(bool editable);
+
+  // Region preset identifiers and their labels, in the order shown.
+  static QVector<QPair<QString, QString>> regionPresets();
+
+ signals:
+  void routineEdited(const Routine& routine, const QString& what);
+  void drawingFinished(const QVector<QPointF>& points, const QVector<double>& times_s);
+
+ private:
+  void emitEdit(const Routine& changed, const QString& what);
+  void refresh();
+
+  Routine routine_;
+  QButtonGroup* region_group_ = nullptr;
+  QLabel* region_summary_ = nullptr;
+  QButtonGroup* path_group_ = nullptr;
+  QToolButton* own_path_button_ = nullptr;
+  PathCanvas* canvas_ = nullptr;
+  QPushButton* draw_button_ = nullptr;
+  QPushButton* area_button_ = nullptr;
+  QPushButton* clear_areas_button_ = nullptr;
+  QSlider* speed_slider_ = nullptr;
+  QLabel* speed_label_ = nullptr;
+  QSpinBox* repetitions_ = nullptr;
+  QLabel* duration_label_ = nullptr;
+  bool updating_ = false;
+};
+
+}  // namespace bath
