@@ -2,7 +2,7 @@
 // around sensitive areas, and lets the carer draw their own path or add sensitive areas.
 #pragma once
 
-#include "widgets/routine.h"
+#include "widgets/routine_document.h"
 
 #include <QElapsedTimer>
 #include <QWidget>

@@ -94,7 +94,7 @@ RoutinePanel::RoutinePanel(QWidget* parent) : QWidget(parent) {
   region_layout->addWidget(region_summary_);
   layout->addWidget(region_box);
   connect(region_group_, &QButtonGroup::idClicked, this, [this](int id) {
-    Routine r = routine_;
+    RoutineDocument r = routine_;
     r.region_preset = regionPresets().value(id).first;
     r.region_rect = QRect();
     emitEdit(r, tr("choose body region"));
@@ -141,7 +141,7 @@ RoutinePanel::RoutinePanel(QWidget* parent) : QWidget(parent) {
   gallery->addWidget(own_path_button_, row, column);
   path_layout->addLayout(gallery);
   connect(path_group_, &QButtonGroup::buttonClicked, this, [this](QAbstractButton* b) {
-    Routine r = routine_;
+    RoutineDocument r = routine_;
     r.path_name = b->property("path").toString();
     emitEdit(r, tr("choose washing path"));
   });
@@ -172,12 +172,12 @@ RoutinePanel::RoutinePanel(QWidget* parent) : QWidget(parent) {
     canvas_->setMode(on ? PathCanvas::Mode::AddArea : PathCanvas::Mode::View);
   });
   connect(clear_areas_button_, &QPushButton::clicked, this, [this] {
-    Routine r = routine_;
+    RoutineDocument r = routine_;
     r.sensitive_areas.clear();
     emitEdit(r, tr("remove sensitive areas"));
   });
   connect(canvas_, &PathCanvas::areaAdded, this, [this](const SensitiveArea& area) {
-    Routine r = routine_;
+    RoutineDocument r = routine_;
     r.sensitive_areas.append(area);
     area_button_->setChecked(false);
     emitEdit(r, tr("add sensitive area"));
@@ -193,8 +193,8 @@ RoutinePanel::RoutinePanel(QWidget* parent) : QWidget(parent) {
   speed_slider_ = new QSlider(Qt::Horizontal, speed_box);
   speed_slider_->setObjectName(QStringLiteral("speedSlider"));
   speed_slider_->setAccessibleName(tr("Speed on the body"));
-  speed_slider_->setRange(static_cast<int>(Routine::kMinSpeed_cm_s * kSpeedStepsPerCm),
-                          static_cast<int>(Routine::kMaxSpeed_cm_s * kSpeedStepsPerCm));
+  speed_slider_->setRange(static_cast<int>(RoutineDocument::kMinSpeed_cm_s * kSpeedStepsPerCm),
+                          static_cast<int>(RoutineDocument::kMaxSpeed_cm_s * kSpeedStepsPerCm));
   speed_slider_->setPageStep(kSpeedStepsPerCm);
   speed_slider_->setMinimumHeight(44);
   speed_label_ = new QLabel(speed_box);
@@ -206,7 +206,7 @@ RoutinePanel::RoutinePanel(QWidget* parent) : QWidget(parent) {
   repetitions_ = new QSpinBox(speed_box);
   repetitions_->setObjectName(QStringLiteral("repetitions"));
   repetitions_->setAccessibleName(tr("Number of times"));
-  repetitions_->setRange(1, Routine::kMaxRepetitions);
+  repetitions_->setRange(1, RoutineDocument::kMaxRepetitions);
   repetitions_->setSuffix(tr(" times"));
   repetitions_->setMinimumHeight(44);
   speed_layout->addWidget(repetitions_, 1, 1);
@@ -216,13 +216,13 @@ RoutinePanel::RoutinePanel(QWidget* parent) : QWidget(parent) {
   layout->addWidget(speed_box);
   connect(speed_slider_, &QSlider::valueChanged, this, [this](int v) {
     if (updating_) return;
-    Routine r = routine_;
+    RoutineDocument r = routine_;
     r.speed_cm_s = static_cast<double>(v) / kSpeedStepsPerCm;
     emitEdit(r, tr("change speed"));
   });
   connect(repetitions_, &QSpinBox::valueChanged, this, [this](int v) {
     if (updating_) return;
-    Routine r = routine_;
+    RoutineDocument r = routine_;
     r.repetitions = v;
     emitEdit(r, tr("change repetitions"));
   });
@@ -231,14 +231,14 @@ RoutinePanel::RoutinePanel(QWidget* parent) : QWidget(parent) {
   refresh();
 }
 
-void RoutinePanel::emitEdit(const Routine& changed, const QString& what) {
+void RoutinePanel::emitEdit(const RoutineDocument& changed, const QString& what) {
   if (changed == routine_) return;
   routine_ = changed;
   refresh();
   emit routineEdited(routine_, what);
 }
 
-void RoutinePanel::setRoutine(const Routine& routine) {
+void RoutinePanel::setRoutine(const RoutineDocument& routine) {
   routine_ = routine;
   refresh();
 }

@@ -1,8 +1,8 @@
-// The carer's three steps, top to bottom: body region, washing path, speed. Edits a Routine; every
+// The carer's three steps, top to bottom: body region, washing path, speed. Edits a RoutineDocument; every
 // change is reported as a whole new routine so the window can put it on the undo stack.
 #pragma once
 
-#include "widgets/routine.h"
+#include "widgets/routine_document.h"
 
 #include <QWidget>
 
@@ -23,8 +23,8 @@ class RoutinePanel : public QWidget {
   explicit RoutinePanel(QWidget* parent = nullptr);
 
   // Shows a routine (after open, undo or redo) without emitting routineEdited.
-  void setRoutine(const Routine& routine);
-  const Routine& routine() const { return routine_; }
+  void setRoutine(const RoutineDocument& routine);
+  const RoutineDocument& routine() const { return routine_; }
   PathCanvas* canvas() const { return canvas_; }
 
   // The canonical points of the path currently chosen, for the canvas and the preview.
@@ -41,14 +41,14 @@ class RoutinePanel : public QWidget {
   static QVector<QPair<QString, QString>> regionPresets();
 
  signals:
-  void routineEdited(const Routine& routine, const QString& what);
+  void routineEdited(const RoutineDocument& routine, const QString& what);
   void drawingFinished(const QVector<QPointF>& points, const QVector<double>& times_s);
 
  private:
-  void emitEdit(const Routine& changed, const QString& what);
+  void emitEdit(const RoutineDocument& changed, const QString& what);
   void refresh();
 
-  Routine routine_;
+  RoutineDocument routine_;
   QButtonGroup* region_group_ = nullptr;
   QLabel* region_summary_ = nullptr;
   QButtonGroup* path_group_ = nullptr;

@@ -23,7 +23,7 @@ struct SensitiveArea {
   bool operator==(const SensitiveArea&) const = default;
 };
 
-struct Routine {
+struct RoutineDocument {
   static constexpr int kSchemaVersion = 2;
   static constexpr double kMinSpeed_cm_s = 1.0;
   static constexpr double kMaxSpeed_cm_s = 10.0;  // the engine's surface-speed cap is 10 cm/s
@@ -38,15 +38,15 @@ struct Routine {
   double speed_cm_s = 5.0;
   int repetitions = 1;
 
-  bool operator==(const Routine&) const = default;
+  bool operator==(const RoutineDocument&) const = default;
 };
 
-QJsonObject routineToJson(const Routine& routine);
+QJsonObject routineToJson(const RoutineDocument& routine);
 // Reads any schema version up to kSchemaVersion; *error says why not, for a person.
-std::optional<Routine> routineFromJson(const QJsonObject& json, QString* error);
+std::optional<RoutineDocument> routineFromJson(const QJsonObject& json, QString* error);
 
 // Writes atomically (QSaveFile): a failed save leaves the previous file untouched.
-bool saveRoutineFile(const Routine& routine, const QString& path, QString* error);
-std::optional<Routine> loadRoutineFile(const QString& path, QString* error);
+bool saveRoutineFile(const RoutineDocument& routine, const QString& path, QString* error);
+std::optional<RoutineDocument> loadRoutineFile(const QString& path, QString* error);
 
 }  // namespace bath

@@ -1,4 +1,4 @@
-#include "widgets/routine.h"
+#include "widgets/routine_document.h"
 
 #include <QCoreApplication>
 #include <QFile>
@@ -11,7 +11,7 @@
 namespace bath {
 namespace {
 
-QString tr(const char* text) { return QCoreApplication::translate("bath::Routine", text); }
+QString tr(const char* text) { return QCoreApplication::translate("bath::RoutineDocument", text); }
 
 QJsonArray pointsToJson(const QVector<QPointF>& points) {
   QJsonArray array;
@@ -26,10 +26,10 @@ bool inUnitSquare(const QPointF& p) {
 
 }  // namespace
 
-QJsonObject routineToJson(const Routine& routine) {
+QJsonObject routineToJson(const RoutineDocument& routine) {
   QJsonObject json;
   json[QStringLiteral("format")] = QStringLiteral("bathassist-routine");
-  json[QStringLiteral("schema_version")] = Routine::kSchemaVersion;
+  json[QStringLiteral("schema_version")] = RoutineDocument::kSchemaVersion;
   QJsonObject region;
   region[QStringLiteral("preset")] = routine.region_preset;
   if (!routine.region_rect.isEmpty()) {
@@ -59,21 +59,23 @@ QJsonObject routineToJson(const Routine& routine) {
   return json;
 }
 
-std::optional<Routine> routineFromJson(const QJsonObject& json, QString* error) {
-  auto fail = [error](const QString& why) -> std::optional<Routine> {
+std::optional<RoutineDocument> routineFromJson(const QJsonObject& json, QString* error) {
+  auto fail = [error](const QString& why) -> std::optional<RoutineDocument> {
     if (error) *error = why;
     return std::nullopt;
   };
-  const int version = json.value(QStringLiteral("schema_version")).toInt(-1);
+  int version = json.value(QStringLiteral("schema_version")).toInt(-1);
+  // The command line's flat routine file (bathassist-cli run --routine) is version 1.
+  if (version < 0 && json.value(QStringLiteral("path")).isString()) version = 1;
   if (version < 1) return fail(tr("This is not a washing routine file (no schema version)."));
-  if (version > Routine::kSchemaVersion)
+  if (version > RoutineDocument::kSchemaVersion)
     return fail(tr("This routine was saved by a newer version of Bath assistant (format %1; this version reads "
                    "up to %2). Please update the program to open it.")
                     .arg(version)
-                    .arg(Routine::kSchemaVersion));
-  Routine r;
+                    .arg(RoutineDocument::kSchemaVersion));
+  RoutineDocument r;
   if (version == 1) {
-    // Version 1 kept a flat layout with the speed in metres per second and no sensitive areas.
+    // Version 1 is flat, with the speed in metres per second and no sensitive areas.
     r.path_name = json.value(QStringLiteral("path")).toString(r.path_name);
     r.region_preset = json.value(QStringLiteral("region")).toString(r.region_preset);
     if (json.contains(QStringLiteral("speed_m_s"))) r.speed_cm_s = json.value(QStringLiteral("speed_m_s")).toDouble() * 100.0;
@@ -110,20 +112,20 @@ std::optional<Routine> routineFromJson(const QJsonObject& json, QString* error) 
     r.speed_cm_s = json.value(QStringLiteral("speed_cm_s")).toDouble(r.speed_cm_s);
     r.repetitions = json.value(QStringLiteral("repetitions")).toInt(r.repetitions);
   }
-  if (!(r.speed_cm_s >= Routine::kMinSpeed_cm_s && r.speed_cm_s <= Routine::kMaxSpeed_cm_s))
+  if (!(r.speed_cm_s >= RoutineDocument::kMinSpeed_cm_s && r.speed_cm_s <= RoutineDocument::kMaxSpeed_cm_s))
     return fail(tr("The speed in the file (%1 cm/s) is outside the safe range of %2 to %3 cm/s.")
                     .arg(r.speed_cm_s)
-                    .arg(Routine::kMinSpeed_cm_s)
-                    .arg(Routine::kMaxSpeed_cm_s));
-  if (r.repetitions < 1 || r.repetitions > Routine::kMaxRepetitions)
+                    .arg(RoutineDocument::kMinSpeed_cm_s)
+                    .arg(RoutineDocument::kMaxSpeed_cm_s));
+  if (r.repetitions < 1 || r.repetitions > RoutineDocument::kMaxRepetitions)
     return fail(tr("The number of repetitions in the file (%1) must be between 1 and %2.")
                     .arg(r.repetitions)
-                    .arg(Routine::kMaxRepetitions));
+                    .arg(RoutineDocument::kMaxRepetitions));
   if (r.path_name.isEmpty()) return fail(tr("The file names no washing path."));
   return r;
 }
 
-bool saveRoutineFile(const Routine& routine, const QString& path, QString* error) {
+bool saveRoutineFile(const RoutineDocument& routine, const QString& path, QString* error) {
   QSaveFile file(path);
   if (!file.open(QIODevice::WriteOnly)) {
     if (error) *error = tr("Could not save to %1: %2").arg(path, file.errorString());
@@ -138,7 +140,7 @@ bool saveRoutineFile(const Routine& routine, const QString& path, QString* error
   return true;
 }
 
-std::optional<Routine> loadRoutineFile(const QString& path, QString* error) {
+std::optional<RoutineDocument> loadRoutineFile(const QString& path, QString* error) {
   QFile file(path);
   if (!file.open(QIODevice::ReadOnly)) {
     if (error) *error = tr("Could not open %1: %2").arg(path, file.errorString());
