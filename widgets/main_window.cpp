@@ -2,6 +2,7 @@
 
 #include "widgets/cloud_view.h"
 #include "widgets/depth_image_view.h"
+#include "widgets/routine_panel.h"
 
 #include <QAction>
 #include <QApplication>
@@ -10,6 +11,8 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QPushButton>
+#include <QScrollArea>
+#include <QUndoStack>
 #include <QShortcut>
 #include <QSplitter>
 #include <QStatusBar>
@@ -30,15 +33,28 @@ MainWindow::MainWindow(Engine& engine, std::unique_ptr<Camera> camera, QWidget* 
   auto* outer = new QVBoxLayout(central);
   outer->setContentsMargins(8, 8, 8, 8);
 
+  undo_stack_ = new QUndoStack(this);
+  connect(undo_stack_, &QUndoStack::cleanChanged, this, &MainWindow::updateTitle);
+
   auto* splitter = new QSplitter(Qt::Horizontal, central);
+  auto* scroll = new QScrollArea(splitter);
+  scroll->setWidgetResizable(true);
+  scroll->setFrameShape(QFrame::NoFrame);
+  scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  routine_panel_ = new RoutinePanel(scroll);
+  scroll->setWidget(routine_panel_);
+  scroll->setMinimumWidth(routine_panel_->sizeHint().width() + 16);
+  splitter->addWidget(scroll);
+  connect(routine_panel_, &RoutinePanel::routineEdited, this, &MainWindow::onRoutineEdited);
   cloud_view_ = new CloudView(splitter);
   cloud_view_->setAccessibleName(tr("3-D view of the camera"));
   depth_view_ = new DepthImageView(splitter);
   splitter->addWidget(cloud_view_);
   splitter->addWidget(depth_view_);
-  splitter->setStretchFactor(0, 3);
-  splitter->setStretchFactor(1, 2);
-  splitter->setSizes({760, 500});
+  splitter->setStretchFactor(0, 0);
+  splitter->setStretchFactor(1, 3);
+  splitter->setStretchFactor(2, 2);
+  splitter->setSizes({380, 520, 360});
   splitter->setChildrenCollapsible(false);
   outer->addWidget(splitter, 1);
 
@@ -84,6 +100,9 @@ MainWindow::MainWindow(Engine& engine, std::unique_ptr<Camera> camera, QWidget* 
 
   if (camera_) camera_->start();
   updateCameraStatus();
+  applyRoutine(routine_);
+  undo_stack_->setClean();
+  updateTitle();
   resize(1280, 800);
 }
 
@@ -91,11 +110,36 @@ MainWindow::~MainWindow() {
   if (camera_) camera_->stop();
 }
 
+void MainWindow::showProblem(const QString& title, const QString& text) {
+  statusBar()->showMessage(text, 10000);
+  if (qEnvironmentVariableIsSet("BATH_TEST_NO_DIALOGS")) return;  // tests never block on a dialog
+  QMessageBox::warning(this, title, text);
+}
+
 void MainWindow::buildMenus() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
+  QAction* new_action = file->addAction(tr("&New routine"), this, &MainWindow::newRoutine);
+  new_action->setShortcut(QKeySequence::New);
+  QAction* open = file->addAction(tr("&Open routine…"), this, &MainWindow::openRoutineDialog);
+  open->setShortcut(QKeySequence::Open);
+  recent_menu_ = file->addMenu(tr("Open &recent"));
+  rebuildRecentMenu();
+  QAction* save = file->addAction(tr("&Save routine"), this, &MainWindow::saveRoutine);
+  save->setShortcut(QKeySequence::Save);
+  QAction* save_as = file->addAction(tr("Save routine &as…"), this, &MainWindow::saveRoutineAsDialog);
+  save_as->setShortcut(QKeySequence::SaveAs);
+  file->addSeparator();
   QAction* quit = file->addAction(tr("&Quit"));
   quit->setShortcut(QKeySequence::Quit);
   connect(quit, &QAction::triggered, this, &QWidget::close);
+
+  QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+  QAction* undo = undo_stack_->createUndoAction(this, tr("&Undo"));
+  undo->setShortcut(QKeySequence::Undo);
+  QAction* redo = undo_stack_->createRedoAction(this, tr("&Redo"));
+  redo->setShortcut(QKeySequence::Redo);
+  edit->addAction(undo);
+  edit->addAction(redo);
 
   QMenu* view = menuBar()->addMenu(tr("&View"));
   QAction* reset = view->addAction(tr("&Reset 3-D view"));

@@ -4,19 +4,24 @@
 #include "devices/camera.h"
 #include "engine/engine.h"
 
+#include "widgets/routine_document.h"
+
 #include <QMainWindow>
 
 #include <deque>
 #include <memory>
 
 class QLabel;
+class QMenu;
 class QPushButton;
 class QTimer;
+class QUndoStack;
 
 namespace bath {
 
 class CloudView;
 class DepthImageView;
+class RoutinePanel;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -27,17 +32,40 @@ class MainWindow : public QMainWindow {
   CloudView* cloudView() const { return cloud_view_; }
   DepthImageView* depthView() const { return depth_view_; }
   QPushButton* stopButton() const { return stop_button_; }
+  RoutinePanel* routinePanel() const { return routine_panel_; }
+  QUndoStack* undoStack() const { return undo_stack_; }
   double framesPerSecond() const { return fps_; }
+
+  const RoutineDocument& routine() const { return routine_; }
+  // Replaces the routine (open, undo, redo) and refreshes every view of it.
+  void applyRoutine(const RoutineDocument& routine);
+  const QString& routinePath() const { return routine_path_; }
+  bool openRoutine(const QString& path);
+  bool saveRoutineAs(const QString& path);
 
  public slots:
   void stopEverything();
 
+ protected:
+  void closeEvent(QCloseEvent* event) override;
+
  private slots:
   void pollCamera();
+  void onRoutineEdited(const RoutineDocument& routine, const QString& what);
+  void newRoutine();
+  void openRoutineDialog();
+  bool saveRoutine();
+  bool saveRoutineAsDialog();
 
  private:
   void buildMenus();
   void updateCameraStatus();
+  void updateTitle();
+  void rememberRecent(const QString& path);
+  void rebuildRecentMenu();
+  // Asks whether to save unsaved changes; false when the carer cancels.
+  bool maybeSave();
+  void showProblem(const QString& title, const QString& text);
 
   Engine& engine_;
   std::unique_ptr<Camera> camera_;
@@ -46,6 +74,11 @@ class MainWindow : public QMainWindow {
   QPushButton* stop_button_ = nullptr;
   QLabel* state_label_ = nullptr;
   QLabel* camera_label_ = nullptr;
+  RoutinePanel* routine_panel_ = nullptr;
+  QUndoStack* undo_stack_ = nullptr;
+  QMenu* recent_menu_ = nullptr;
+  RoutineDocument routine_;
+  QString routine_path_;
   QTimer* render_timer_ = nullptr;
   std::uint64_t last_sequence_ = 0;
   bool have_frame_ = false;

@@ -25,7 +25,7 @@ class PathCanvas : public QWidget {
   void setSensitiveAreas(const QVector<SensitiveArea>& areas);
   const QVector<QPointF>& path() const { return path_; }
 
-  QSize sizeHint() const override { return {300, 300}; }
+  QSize sizeHint() const override { return {230, 230}; }
   bool hasHeightForWidth() const override { return true; }
   int heightForWidth(int w) const override { return w; }
 

@@ -20,7 +20,7 @@ namespace bath {
 namespace {
 
 constexpr int kSpeedStepsPerCm = 2;  // the slider moves in 0.5 cm/s steps
-const QSize kThumbSize(72, 72);
+const QSize kThumbSize(52, 52);
 
 QString pathLabel(const QString& name) {
   static const QHash<QString, const char*> labels = {
@@ -48,7 +48,7 @@ QVector<QPointF> toQt(const std::vector<Eigen::Vector2d>& points) {
 
 QGroupBox* stepBox(const QString& title, QWidget* parent) {
   auto* box = new QGroupBox(title, parent);
-  box->setStyleSheet(QStringLiteral("QGroupBox { font-size: 14pt; font-weight: bold; }"));
+  box->setStyleSheet(QStringLiteral("QGroupBox { font-size: 13pt; font-weight: bold; }"));
   return box;
 }
 
@@ -82,7 +82,7 @@ RoutinePanel::RoutinePanel(QWidget* parent) : QWidget(parent) {
     b->setMinimumHeight(44);
     b->setProperty("preset", presets[i].first);
     region_group_->addButton(b, i);
-    region_grid->addWidget(b, i / 2, i % 2);
+    region_grid->addWidget(b, i / 3, i % 3);
   }
   region_layout->addLayout(region_grid);
   auto* region_hint = new QLabel(tr("To adjust, drag a box around the area on the depth image."), region_box);
@@ -124,7 +124,7 @@ RoutinePanel::RoutinePanel(QWidget* parent) : QWidget(parent) {
     b->setProperty("path", name);
     path_group_->addButton(b);
     gallery->addWidget(b, row, column);
-    if (++column == 4) {
+    if (++column == 6) {
       column = 0;
       ++row;
     }
@@ -146,22 +146,26 @@ RoutinePanel::RoutinePanel(QWidget* parent) : QWidget(parent) {
     emitEdit(r, tr("choose washing path"));
   });
 
+  auto* canvas_row = new QHBoxLayout();
   canvas_ = new PathCanvas(path_box);
-  path_layout->addWidget(canvas_, 1);
-  auto* canvas_buttons = new QHBoxLayout();
-  draw_button_ = new QPushButton(tr("Draw my own…"), path_box);
+  canvas_row->addWidget(canvas_, 1);
+  auto* canvas_buttons = new QVBoxLayout();
+  draw_button_ = new QPushButton(tr("Draw\nmy own"), path_box);
   draw_button_->setObjectName(QStringLiteral("drawButton"));
   draw_button_->setCheckable(true);
-  area_button_ = new QPushButton(tr("Add sensitive area"), path_box);
+  area_button_ = new QPushButton(tr("Add\nsensitive area"), path_box);
   area_button_->setObjectName(QStringLiteral("addAreaButton"));
   area_button_->setCheckable(true);
-  clear_areas_button_ = new QPushButton(tr("Remove areas"), path_box);
+  clear_areas_button_ = new QPushButton(tr("Remove\nareas"), path_box);
   clear_areas_button_->setObjectName(QStringLiteral("clearAreasButton"));
   for (QPushButton* b : {draw_button_, area_button_, clear_areas_button_}) {
     b->setMinimumHeight(44);
+    b->setMaximumWidth(130);
     canvas_buttons->addWidget(b);
   }
-  path_layout->addLayout(canvas_buttons);
+  canvas_buttons->addStretch(1);
+  canvas_row->addLayout(canvas_buttons);
+  path_layout->addLayout(canvas_row, 1);
   layout->addWidget(path_box, 1);
   connect(draw_button_, &QPushButton::toggled, this, [this](bool on) {
     if (on) area_button_->setChecked(false);

@@ -1,0 +1,167 @@
+// MainWindow: the routine as a document — edits on the undo stack, open/save, recent files, quit prompt.
+#include "engine/path_library.h"
+#include "widgets/main_window.h"
+#include "widgets/routine_panel.h"
+
+#include <QCloseEvent>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QMenu>
+#include <QMessageBox>
+#include <QSettings>
+#include <QStatusBar>
+#include <QUndoCommand>
+
+namespace bath {
+namespace {
+
+constexpr int kMaxRecent = 8;
+const QString kRecentKey = QStringLiteral("routines/recent");
+
+// One edit of the routine: the whole routine before and after, so every kind of edit undoes alike.
+class RoutineEdit final : public QUndoCommand {
+ public:
+  RoutineEdit(MainWindow* window, RoutineDocument before, RoutineDocument after, const QString& text)
+      : QUndoCommand(text), window_(window), before_(std::move(before)), after_(std::move(after)) {}
+  void undo() override { window_->applyRoutine(before_); }
+  void redo() override { window_->applyRoutine(after_); }
+
+ private:
+  MainWindow* window_;
+  RoutineDocument before_;
+  RoutineDocument after_;
+};
+
+QVector<QPointF> libraryPoints(const QString& name) {
+  std::string error;
+  const auto path = makeLibraryPath(name.toStdString(), &error);
+  QVector<QPointF> out;
+  if (!path) return out;
+  for (const auto& p : path->points()) out.append(QPointF(p.x(), p.y()));
+  return out;
+}
+
+}  // namespace
+
+void MainWindow::applyRoutine(const RoutineDocument& routine) {
+  routine_ = routine;
+  routine_panel_->setRoutine(routine_);
+  routine_panel_->setPathPoints(routine_.path_name == QLatin1String("custom") ? routine_.drawn_points
+                                                                               : libraryPoints(routine_.path_name));
+}
+
+void MainWindow::onRoutineEdited(const RoutineDocument& routine, const QString& what) {
+  if (routine == routine_) return;
+  undo_stack_->push(new RoutineEdit(this, routine_, routine, what));
+}
+
+void MainWindow::updateTitle() {
+  const QString name = routine_path_.isEmpty() ? tr("New routine") : QFileInfo(routine_path_).completeBaseName();
+  setWindowTitle(tr("%1[*] — Bath assistant").arg(name));
+  setWindowModified(!undo_stack_->isClean());
+}
+
+void MainWindow::newRoutine() {
+  if (!maybeSave()) return;
+  undo_stack_->clear();
+  routine_path_.clear();
+  applyRoutine(RoutineDocument{});
+  undo_stack_->setClean();
+  updateTitle();
+}
+
+bool MainWindow::openRoutine(const QString& path) {
+  QString error;
+  const auto routine = loadRoutineFile(path, &error);
+  if (!routine) {
+    showProblem(tr("Open routine"), error);
+    return false;
+  }
+  undo_stack_->clear();
+  routine_path_ = path;
+  applyRoutine(*routine);
+  undo_stack_->setClean();
+  rememberRecent(path);
+  updateTitle();
+  statusBar()->showMessage(tr("Opened %1").arg(QFileInfo(path).fileName()), 5000);
+  return true;
+}
+
+void MainWindow::openRoutineDialog() {
+  if (!maybeSave()) return;
+  const QString path = QFileDialog::getOpenFileName(this, tr("Open routine"), QString(),
+                                                    tr("Washing routines (*.bathroutine *.json)"));
+  if (!path.isEmpty()) openRoutine(path);
+}
+
+bool MainWindow::saveRoutineAs(const QString& path) {
+  QString error;
+  if (!saveRoutineFile(routine_, path, &error)) {
+    showProblem(tr("Save routine"), error + QLatin1Char('\n') + tr("Your routine is still open and nothing was lost."));
+    return false;
+  }
+  routine_path_ = path;
+  undo_stack_->setClean();
+  rememberRecent(path);
+  updateTitle();
+  statusBar()->showMessage(tr("Saved %1").arg(QFileInfo(path).fileName()), 5000);
+  return true;
+}
+
+bool MainWindow::saveRoutine() {
+  if (routine_path_.isEmpty()) return saveRoutineAsDialog();
+  return saveRoutineAs(routine_path_);
+}
+
+bool MainWindow::saveRoutineAsDialog() {
+  QString path = QFileDialog::getSaveFileName(this, tr("Save routine"), routine_path_,
+                                              tr("Washing routines (*.bathroutine)"));
+  if (path.isEmpty()) return false;
+  if (QFileInfo(path).suffix().isEmpty()) path += QStringLiteral(".bathroutine");
+  return saveRoutineAs(path);
+}
+
+bool MainWindow::maybeSave() {
+  if (undo_stack_->isClean()) return true;
+  if (qEnvironmentVariableIsSet("BATH_TEST_NO_DIALOGS")) return true;
+  const auto answer = QMessageBox::question(this, tr("Unsaved routine"),
+                                            tr("The routine has changes that are not saved. Save them?"),
+                                            QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel,
+                                            QMessageBox::Save);
+  if (answer == QMessageBox::Cancel) return false;
+  if (answer == QMessageBox::Save) return saveRoutine();
+  return true;
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  if (maybeSave()) {
+    stopEverything();
+    event->accept();
+  } else {
+    event->ignore();
+  }
+}
+
+void MainWindow::rememberRecent(const QString& path) {
+  QSettings settings;
+  QStringList recent = settings.value(kRecentKey).toStringList();
+  const QString absolute = QFileInfo(path).absoluteFilePath();
+  recent.removeAll(absolute);
+  recent.prepend(absolute);
+  while (recent.size() > kMaxRecent) recent.removeLast();
+  settings.setValue(kRecentKey, recent);
+  rebuildRecentMenu();
+}
+
+void MainWindow::rebuildRecentMenu() {
+  recent_menu_->clear();
+  const QStringList recent = QSettings().value(kRecentKey).toStringList();
+  for (const QString& path : recent) {
+    recent_menu_->addAction(QFileInfo(path).fileName(), this, [this, path] {
+      if (maybeSave()) openRoutine(path);
+    })->setToolTip(path);
+  }
+  recent_menu_->setEnabled(!recent.isEmpty());
+}
+
+}  // namespace bath
