@@ -12,6 +12,7 @@
 #include <vtkActor.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
+#include <vtkCellData.h>
 #include <vtkFloatArray.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkIdTypeArray.h>
@@ -99,6 +100,27 @@ CloudView::CloudView(QWidget* parent) : QWidget(parent) {
   cloud_actor_->GetProperty()->SetLighting(false);
   vtkRenderer* renderer = gl_->renderer();
   renderer->AddActor(cloud_actor_);
+
+  auto makeLines = [renderer](vtkSmartPointer<vtkPolyData>& data, vtkSmartPointer<vtkActor>& actor, float width) {
+    data = vtkSmartPointer<vtkPolyData>::New();
+    data->SetPoints(vtkSmartPointer<vtkPoints>::New());
+    data->SetLines(vtkSmartPointer<vtkCellArray>::New());
+    auto cell_colours = vtkSmartPointer<vtkUnsignedCharArray>::New();
+    cell_colours->SetNumberOfComponents(3);
+    data->GetCellData()->SetScalars(cell_colours);
+    auto line_mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+    line_mapper->SetInputData(data);
+    line_mapper->SetColorModeToDirectScalars();
+    line_mapper->SetScalarModeToUseCellData();
+    actor = vtkSmartPointer<vtkActor>::New();
+    actor->SetMapper(line_mapper);
+    actor->GetProperty()->SetLineWidth(width);
+    actor->GetProperty()->SetLighting(false);
+    actor->SetVisibility(false);
+    renderer->AddActor(actor);
+  };
+  makeLines(preview_, preview_actor_, 3.0f);
+  makeLines(target_, target_actor_, 6.0f);
   renderer->SetBackground(0.12, 0.13, 0.15);
   renderer->SetBackground2(0.22, 0.24, 0.28);
   renderer->GradientBackgroundOn();
@@ -135,7 +157,12 @@ void CloudView::setFrame(const DepthFramePtr& frame) {
       p[3 * n + 0] = static_cast<float>((u - k.cx) * z / k.fx);
       p[3 * n + 1] = static_cast<float>((v - k.cy) * z / k.fy);
       p[3 * n + 2] = z;
-      const auto colour = depthColour(z, range);
+      auto colour = depthColour(z, range);
+      if (!region_mask_.empty() && mask_width_ == k.width) {
+        // Outside the region: dimmed towards grey, so the region stands out.
+        if (!region_mask_[static_cast<std::size_t>(v) * k.width + u])
+          for (auto& ch : colour) ch = static_cast<std::uint8_t>(50 + ch / 4);
+      }
       c[3 * n + 0] = colour[0];
       c[3 * n + 1] = colour[1];
       c[3 * n + 2] = colour[2];
@@ -163,6 +190,75 @@ void CloudView::setFrame(const DepthFramePtr& frame) {
     resetView();
     view_initialised_ = true;
   }
+  gl_->update();
+}
+
+void CloudView::setRegionMask(const std::vector<std::uint8_t>& mask, int width, int height) {
+  if (mask.size() != static_cast<std::size_t>(width) * std::max(height, 0)) {
+    region_mask_.clear();
+    mask_width_ = 0;
+    return;
+  }
+  region_mask_ = mask;
+  mask_width_ = width;
+}
+
+void CloudView::setPreviewPath(const std::vector<Eigen::Vector3d>& points, const std::vector<bool>& valid) {
+  if (!gl_) return;
+  vtkPoints* pts = preview_->GetPoints();
+  auto lines = vtkSmartPointer<vtkCellArray>::New();
+  auto* colours = vtkUnsignedCharArray::SafeDownCast(preview_->GetCellData()->GetScalars());
+  colours->SetNumberOfTuples(0);
+  pts->SetNumberOfPoints(static_cast<vtkIdType>(points.size()));
+  for (std::size_t i = 0; i < points.size(); ++i) pts->SetPoint(static_cast<vtkIdType>(i), points[i].data());
+  std::size_t shown = 0;
+  for (std::size_t i = 1; i < points.size(); ++i) {
+    const bool ok = i < valid.size() && valid[i] && valid[i - 1];
+    if (!points[i].allFinite() || !points[i - 1].allFinite()) continue;
+    const vtkIdType ids[2] = {static_cast<vtkIdType>(i - 1), static_cast<vtkIdType>(i)};
+    lines->InsertNextCell(2, ids);
+    const unsigned char white[3] = {255, 255, 255};
+    const unsigned char red[3] = {239, 83, 80};
+    colours->InsertNextTypedTuple(ok ? white : red);
+    ++shown;
+  }
+  preview_->SetLines(lines);
+  pts->Modified();
+  preview_->Modified();
+  preview_actor_->SetVisibility(shown > 0);
+  preview_points_shown_ = shown > 0 ? points.size() : 0;
+  gl_->update();
+}
+
+void CloudView::setTargetPose(const std::optional<Pose>& pose) {
+  if (!gl_) return;
+  if (!pose || !pose->isFinite()) {
+    target_actor_->SetVisibility(false);
+    gl_->update();
+    return;
+  }
+  constexpr double kArrow_m = 0.08;
+  const Eigen::Matrix3d r = pose->rotation();
+  const Eigen::Vector3d o = pose->position;
+  // Tool frame: x = tangent (red), y (green), z = -normal; the normal (towards the camera) is blue.
+  const Eigen::Vector3d ends[3] = {o + kArrow_m * r.col(0), o + kArrow_m * r.col(1), o - kArrow_m * r.col(2)};
+  vtkPoints* pts = target_->GetPoints();
+  pts->SetNumberOfPoints(4);
+  pts->SetPoint(0, o.data());
+  for (int i = 0; i < 3; ++i) pts->SetPoint(i + 1, ends[i].data());
+  auto lines = vtkSmartPointer<vtkCellArray>::New();
+  auto* colours = vtkUnsignedCharArray::SafeDownCast(target_->GetCellData()->GetScalars());
+  colours->SetNumberOfTuples(0);
+  const unsigned char rgb[3][3] = {{229, 57, 53}, {67, 160, 71}, {30, 136, 229}};
+  for (int i = 0; i < 3; ++i) {
+    const vtkIdType ids[2] = {0, i + 1};
+    lines->InsertNextCell(2, ids);
+    colours->InsertNextTypedTuple(rgb[i]);
+  }
+  target_->SetLines(lines);
+  pts->Modified();
+  target_->Modified();
+  target_actor_->SetVisibility(true);
   gl_->update();
 }
 

@@ -3,8 +3,12 @@
 #pragma once
 
 #include "engine/depth_frame.h"
+#include "engine/pose.h"
 
 #include <QWidget>
+
+#include <optional>
+#include <vector>
 
 #include <vtkSmartPointer.h>
 
@@ -34,6 +38,13 @@ class CloudView : public QWidget {
   // Displays a frame, decimated for display only (every `display_stride` pixel in u and v).
   void setFrame(const DepthFramePtr& frame);
   void setDisplayStride(int stride) { stride_ = std::max(1, stride); }
+  // Region pixels of the frame (non-zero = in region) are shown bright, the rest dimmed; empty clears.
+  void setRegionMask(const std::vector<std::uint8_t>& mask, int width, int height);
+  // The fitted path on the body (camera frame, metres); invalid stretches are drawn red.
+  void setPreviewPath(const std::vector<Eigen::Vector3d>& points, const std::vector<bool>& valid);
+  // The current target pose as a frame of arrows: normal blue, tangents red (x) and green (y).
+  void setTargetPose(const std::optional<Pose>& pose);
+  std::size_t previewPointsShown() const { return preview_points_shown_; }
   QSize sizeHint() const override { return {760, 600}; }
   QSize minimumSizeHint() const override { return {320, 240}; }
 
@@ -49,6 +60,13 @@ class CloudView : public QWidget {
   VtkGLWidget* gl_ = nullptr;
   vtkSmartPointer<vtkPolyData> cloud_;
   vtkSmartPointer<vtkActor> cloud_actor_;
+  vtkSmartPointer<vtkPolyData> preview_;
+  vtkSmartPointer<vtkActor> preview_actor_;
+  vtkSmartPointer<vtkPolyData> target_;
+  vtkSmartPointer<vtkActor> target_actor_;
+  std::vector<std::uint8_t> region_mask_;
+  int mask_width_ = 0;
+  std::size_t preview_points_shown_ = 0;
   std::size_t points_shown_ = 0;
   int stride_ = 2;
   bool view_initialised_ = false;

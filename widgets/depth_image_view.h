@@ -1,4 +1,6 @@
-// The 2-D view: the depth image in false colour, kept at its aspect ratio.
+// The 2-D view: the depth image in false colour, kept at its aspect ratio, with the body region,
+// the fitted path (invalid parts marked) and the current target drawn over it. Dragging a box on it
+// chooses the body region.
 #pragma once
 
 #include "engine/depth_frame.h"
@@ -19,11 +21,40 @@ class DepthImageView : public QWidget {
   QSize sizeHint() const override { return {512, 424}; }
   QSize minimumSizeHint() const override { return {256, 212}; }
 
+  // Region pixels (row-major, non-zero = in region) of an image of the frame's size; empty clears.
+  void setRegionMask(const std::vector<std::uint8_t>& mask, int width, int height);
+  // The fitted path in image coordinates; `valid` marks where a trustworthy pose exists.
+  void setPathOverlay(const QVector<QPointF>& uv, const QVector<bool>& valid);
+  // The current target in image coordinates; a negative point hides it.
+  void setTarget(const QPointF& uv);
+  void setRegionBox(const QRect& box) { region_box_ = box; update(); }
+
+  // Widget position <-> image pixel.
+  QPointF toImage(const QPointF& widget_pos) const;
+  QPointF toWidget(const QPointF& image_pos) const;
+
+ signals:
+  // The carer dragged a box: the region is to be looked for inside it (image pixels).
+  void regionBoxDrawn(const QRect& image_rect);
+
  protected:
   void paintEvent(QPaintEvent* event) override;
+  void mousePressEvent(QMouseEvent* event) override;
+  void mouseMoveEvent(QMouseEvent* event) override;
+  void mouseReleaseEvent(QMouseEvent* event) override;
 
  private:
+  QRect imageRect() const;
+
   QImage image_;
+  QImage region_overlay_;
+  QVector<QPointF> path_uv_;
+  QVector<bool> path_valid_;
+  QPointF target_uv_{-1.0, -1.0};
+  QRect region_box_;
+  bool dragging_ = false;
+  QPointF drag_start_;
+  QPointF drag_now_;
   std::uint64_t frames_shown_ = 0;
 };
 
