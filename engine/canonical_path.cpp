@@ -45,4 +45,17 @@ Eigen::Vector2d CanonicalPath::tangentAt(double s) const {
   return d.norm() > 0.0 ? Eigen::Vector2d(d.normalized()) : Eigen::Vector2d::UnitX();
 }
 
+bool CanonicalPath::isClosed(double tolerance) const {
+  return points_.size() >= 2 && (points_.front() - points_.back()).norm() <= tolerance;
+}
+
+std::vector<Eigen::Vector2d> CanonicalPath::thumbnail(int max_points) const {
+  std::vector<Eigen::Vector2d> out;
+  if (points_.size() < 2) return out;
+  const int n = std::clamp(max_points, 2, static_cast<int>(points_.size()));
+  out.reserve(static_cast<std::size_t>(n));
+  for (int k = 0; k < n; ++k) out.push_back(at(static_cast<double>(k) / (n - 1)));
+  return out;
+}
+
 }  // namespace bath

@@ -23,6 +23,11 @@ class CanonicalPath {
   Eigen::Vector2d at(double s) const;
   // Unit tangent at arc-length fraction s (direction of travel).
   Eigen::Vector2d tangentAt(double s) const;
+  // True when the path ends where it starts (within `tolerance`), so a repetition can continue forward.
+  bool isClosed(double tolerance = 1e-3) const;
+  // At most `max_points` points of the path, evenly spaced in arc length, first and last kept:
+  // enough for a thumbnail or a plot without handing the GUI every resampled point.
+  std::vector<Eigen::Vector2d> thumbnail(int max_points = 64) const;
 
  private:
   std::string name_;

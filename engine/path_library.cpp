@@ -1,32 +1,193 @@
 #include "engine/path_library.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <sstream>
 
 namespace bath {
 namespace {
 
-// The paper's washing path: a sinusoid across the region.
-CanonicalPath sinusoid(int periods = 3, double amplitude = 0.35, double margin = 0.1) {
-  std::vector<Eigen::Vector2d> pts;
-  const int n = 400;
-  for (int i = 0; i <= n; ++i) {
-    const double s = static_cast<double>(i) / n;
-    const double y = margin + s * (1.0 - 2.0 * margin);
-    const double x = 0.5 + amplitude * std::sin(2.0 * std::numbers::pi * periods * s);
-    pts.emplace_back(x, y);
-  }
-  return CanonicalPath("sinusoid", pts);
+constexpr double kTwoPi = 2.0 * std::numbers::pi;
+// Dense enough that arc-length resampling of curved shapes stays accurate to ~1e-5.
+constexpr int kCurveSamples = 2000;
+// Resampled points per path: curved multi-period shapes need more than a straight stroke.
+constexpr int kResampledPoints = 1024;
+
+std::vector<PathInfo> catalogue() {
+  return {
+      {"sinusoid",
+       "the paper's sinusoid, top to bottom (periods, amplitude, margin)",
+       {{"periods", 3, 1, 20, true, "full oscillations"},
+        {"amplitude", 0.35, 0.01, 0.5, false, "half width, canonical units"},
+        {"margin", 0.1, 0.0, 0.45, false, "gap to the top and bottom edges"}}},
+      {"raster",
+       "zig-zag rows, left-right then right-left (rows, margin)",
+       {{"rows", 5, 1, 50, true, "number of horizontal rows"},
+        {"margin", 0.1, 0.0, 0.45, false, "gap to every edge"}}},
+      {"spiral",
+       "spiral from the centre outwards (turns, margin)",
+       {{"turns", 4, 0.5, 30, false, "revolutions"}, {"margin", 0.1, 0.0, 0.45, false, "gap to every edge"}}},
+      {"circles",
+       "overlapping scrub circles along the horizontal centre line (circles, radius, margin)",
+       {{"circles", 6, 1, 40, true, "number of loops"},
+        {"radius", 0.12, 0.01, 0.45, false, "loop radius, canonical units"},
+        {"margin", 0.1, 0.0, 0.45, false, "gap to the left and right edges"}}},
+      {"stroke-vertical",
+       "one straight stroke, top to bottom (position, margin)",
+       {{"position", 0.5, 0.0, 1.0, false, "x of the stroke"}, {"margin", 0.1, 0.0, 0.45, false, "gap to the edges"}}},
+      {"stroke-horizontal",
+       "one straight stroke, left to right (position, margin)",
+       {{"position", 0.5, 0.0, 1.0, false, "y of the stroke"}, {"margin", 0.1, 0.0, 0.45, false, "gap to the edges"}}},
+  };
+}
+
+std::string formatNumber(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
 }
 
 }  // namespace
 
-std::vector<PathInfo> libraryPaths() { return {{"sinusoid", "the paper's sinusoid (periods 3, amplitude 0.35, margin 0.1)"}}; }
+CanonicalPath makeSinusoid(const SinusoidParams& p) {
+  std::vector<Eigen::Vector2d> pts;
+  pts.reserve(kCurveSamples + 1);
+  for (int i = 0; i <= kCurveSamples; ++i) {
+    const double s = static_cast<double>(i) / kCurveSamples;
+    const double y = p.margin + s * (1.0 - 2.0 * p.margin);
+    const double x = 0.5 + p.amplitude * std::sin(kTwoPi * p.periods * s);
+    pts.emplace_back(x, y);
+  }
+  return CanonicalPath("sinusoid", pts, kResampledPoints);
+}
+
+CanonicalPath makeRaster(const RasterParams& p) {
+  std::vector<Eigen::Vector2d> pts;
+  const double lo = p.margin;
+  const double hi = 1.0 - p.margin;
+  const int rows = std::max(1, p.rows);
+  for (int r = 0; r < rows; ++r) {
+    const double y = rows == 1 ? 0.5 : lo + (hi - lo) * r / (rows - 1);
+    const bool left_to_right = r % 2 == 0;
+    pts.emplace_back(left_to_right ? lo : hi, y);
+    pts.emplace_back(left_to_right ? hi : lo, y);
+  }
+  return CanonicalPath("raster", pts, kResampledPoints);
+}
+
+CanonicalPath makeSpiral(const SpiralParams& p) {
+  std::vector<Eigen::Vector2d> pts;
+  const double outer = 0.5 - p.margin;
+  const double sweep = kTwoPi * p.turns;
+  for (int i = 0; i <= kCurveSamples; ++i) {
+    const double s = static_cast<double>(i) / kCurveSamples;
+    const double theta = sweep * s;
+    pts.emplace_back(0.5 + outer * s * std::cos(theta), 0.5 + outer * s * std::sin(theta));
+  }
+  return CanonicalPath("spiral", pts, kResampledPoints);
+}
+
+CanonicalPath makeScrubCircles(const ScrubCirclesParams& p) {
+  std::vector<Eigen::Vector2d> pts;
+  // The centre travels so that the first loop touches the left margin and the last the right one.
+  const double x_start = p.margin + p.radius;
+  const double x_end = 1.0 - p.margin - p.radius;
+  const int circles = std::max(1, p.circles);
+  for (int i = 0; i <= kCurveSamples; ++i) {
+    const double s = static_cast<double>(i) / kCurveSamples;
+    const double theta = kTwoPi * circles * s;
+    const double cx = x_start + (x_end - x_start) * s;
+    pts.emplace_back(cx - p.radius * std::cos(theta), 0.5 + p.radius * std::sin(theta));
+  }
+  return CanonicalPath("circles", pts, kResampledPoints);
+}
+
+CanonicalPath makeStroke(const StrokeParams& p) {
+  const double lo = p.margin;
+  const double hi = 1.0 - p.margin;
+  if (p.direction == StrokeDirection::Vertical) {
+    return CanonicalPath("stroke-vertical", {{p.position, lo}, {p.position, hi}}, kResampledPoints);
+  }
+  return CanonicalPath("stroke-horizontal", {{lo, p.position}, {hi, p.position}}, kResampledPoints);
+}
+
+std::optional<CanonicalPath> makeCustomPath(const std::string& name, const std::vector<Eigen::Vector2d>& points,
+                                            std::string* error) {
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const auto& q = points[i];
+    if (!q.allFinite() || q.x() < 0.0 || q.x() > 1.0 || q.y() < 0.0 || q.y() > 1.0) {
+      if (error) {
+        *error = "custom path \"" + name + "\": point " + std::to_string(i) + " (" + formatNumber(q.x()) + ", " +
+                 formatNumber(q.y()) + ") is outside the canonical square [0,1]^2";
+      }
+      return std::nullopt;
+    }
+  }
+  CanonicalPath path(name, points, kResampledPoints);
+  if (path.empty()) {
+    if (error) *error = "custom path \"" + name + "\": needs at least two distinct points";
+    return std::nullopt;
+  }
+  return path;
+}
+
+std::vector<PathInfo> libraryPaths() { return catalogue(); }
 
 std::optional<CanonicalPath> makeLibraryPath(const std::string& name, std::string* error) {
-  if (name == "sinusoid") return sinusoid();
-  if (error) *error = "unknown path \"" + name + "\"";
-  return std::nullopt;
+  return makeLibraryPath(name, {}, error);
+}
+
+std::optional<CanonicalPath> makeLibraryPath(const std::string& name, const std::map<std::string, double>& values,
+                                             std::string* error) {
+  const auto all = catalogue();
+  const auto info = std::find_if(all.begin(), all.end(), [&](const PathInfo& i) { return i.name == name; });
+  if (info == all.end()) {
+    if (error) {
+      std::string names;
+      for (const auto& i : all) names += (names.empty() ? "" : ", ") + i.name;
+      *error = "unknown path \"" + name + "\" (known: " + names + ")";
+    }
+    return std::nullopt;
+  }
+  std::map<std::string, double> v;
+  for (const auto& p : info->parameters) v[p.name] = p.default_value;
+  for (const auto& [key, value] : values) {
+    const auto param = std::find_if(info->parameters.begin(), info->parameters.end(),
+                                    [&](const PathParameter& p) { return p.name == key; });
+    if (param == info->parameters.end()) {
+      if (error) *error = "path \"" + name + "\" has no parameter \"" + key + "\"";
+      return std::nullopt;
+    }
+    if (!std::isfinite(value) || value < param->min_value || value > param->max_value ||
+        (param->whole_number && value != std::round(value))) {
+      if (error) {
+        *error = "path \"" + name + "\": " + key + " = " + formatNumber(value) + " is outside [" +
+                 formatNumber(param->min_value) + ", " + formatNumber(param->max_value) + "]" +
+                 (param->whole_number ? " or not a whole number" : "");
+      }
+      return std::nullopt;
+    }
+    v[key] = value;
+  }
+  const auto fail = [&](const std::string& why) -> std::optional<CanonicalPath> {
+    if (error) *error = "path \"" + name + "\": " + why;
+    return std::nullopt;
+  };
+  if (name == "sinusoid") {
+    if (v["amplitude"] > 0.5) return fail("amplitude must be at most 0.5 to stay inside the square");
+    return makeSinusoid({static_cast<int>(v["periods"]), v["amplitude"], v["margin"]});
+  }
+  if (name == "raster") return makeRaster({static_cast<int>(v["rows"]), v["margin"]});
+  if (name == "spiral") return makeSpiral({v["turns"], v["margin"]});
+  if (name == "circles") {
+    if (v["margin"] + v["radius"] > 0.5 + 1e-12) {
+      return fail("radius and margin leave no room: margin + radius must be at most 0.5");
+    }
+    return makeScrubCircles({static_cast<int>(v["circles"]), v["radius"], v["margin"]});
+  }
+  if (name == "stroke-vertical") return makeStroke({StrokeDirection::Vertical, v["position"], v["margin"]});
+  return makeStroke({StrokeDirection::Horizontal, v["position"], v["margin"]});
 }
 
 }  // namespace bath
