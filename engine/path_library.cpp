@@ -90,14 +90,16 @@ CanonicalPath makeSpiral(const SpiralParams& p) {
 
 CanonicalPath makeScrubCircles(const ScrubCirclesParams& p) {
   std::vector<Eigen::Vector2d> pts;
-  // The centre travels so that the first loop touches the left margin and the last the right one.
+  // The path starts on the left margin (theta = 0) and the last loop's right-most point (theta = pi, at
+  // s = 1 - 1/(2n)) meets the right margin, so the centre covers its span in that fraction of the path.
   const double x_start = p.margin + p.radius;
   const double x_end = 1.0 - p.margin - p.radius;
   const int circles = std::max(1, p.circles);
+  const double span_fraction = 1.0 - 0.5 / circles;
   for (int i = 0; i <= kCurveSamples; ++i) {
     const double s = static_cast<double>(i) / kCurveSamples;
     const double theta = kTwoPi * circles * s;
-    const double cx = x_start + (x_end - x_start) * s;
+    const double cx = x_start + (x_end - x_start) * s / span_fraction;
     pts.emplace_back(cx - p.radius * std::cos(theta), 0.5 + p.radius * std::sin(theta));
   }
   return CanonicalPath("circles", pts, kResampledPoints);
