@@ -115,6 +115,19 @@ bool NavigationController::isFree(const Eigen::Vector2d& q) const {
   return std::none_of(obstacles_.begin(), obstacles_.end(), [&](const Obstacle& o) { return o.contains(q); });
 }
 
+double NavigationController::clearance(const Eigen::Vector2d& q) const {
+  const double lo = params_.workspace_margin;
+  const double hi = 1.0 - params_.workspace_margin;
+  double c = std::min({q.x() - lo, hi - q.x(), q.y() - lo, hi - q.y()});
+  for (const auto& o : obstacles_) {
+    Eigen::Vector2d g;
+    const double v = o.value(q, &g);
+    // beta_i / |grad beta_i|: exact distance to first order, and (d^2 - rho^2)/(2d) <= d - rho for a disk.
+    c = std::min(c, g.norm() > 1e-12 ? v / g.norm() : v);
+  }
+  return c;
+}
+
 NavigationField NavigationController::evaluate(const Eigen::Vector2d& q, const Eigen::Vector2d& target,
                                                const Eigen::Vector2d& target_velocity_per_s) const {
   NavigationField out;
@@ -153,15 +166,33 @@ NavigationStep NavigationController::step(const Eigen::Vector2d& target, const E
                                           double dt_s) {
   NavigationStep out;
   out.q_from = q_;
+  out.phi = evaluate(q_, target, target_velocity_per_s).phi;
+  if (!(dt_s > 0.0) || !std::isfinite(dt_s)) {
+    out.q = q_;
+    return out;
+  }
+  const int n = std::max(1, params_.substeps);
+  const double h = dt_s / n;
+  for (int k = 0; k < n; ++k) {
+    double phi_dot = 0.0;
+    substep(target + target_velocity_per_s * (k * h), target_velocity_per_s, h, &out, &phi_dot);
+    if (k == 0) out.phi_dot_bound = phi_dot;
+  }
+  out.q = q_;
+  out.u = (out.q - out.q_from) / dt_s;
+  return out;
+}
+
+Eigen::Vector2d NavigationController::substep(const Eigen::Vector2d& target, const Eigen::Vector2d& target_velocity_per_s,
+                                              double h_s, NavigationStep* out, double* phi_dot_bound) {
   const NavigationField field = evaluate(q_, target, target_velocity_per_s);
-  out.phi = field.phi;
   Eigen::Vector2d u = controlLaw(field);
 
   // Near-saddle set R of the paper: indefinite Hessian and a gradient almost orthogonal to the direction of
   // negative curvature. There the flow can crawl along the saddle's stable manifold, so we add a small push
   // along that direction, signed to go downhill (v.a <= 0): phi then decreases to first and second order.
   // Skipped inside the goal ball, where phi has its minimum and no saddle.
-  if (dt_s > 0.0 && std::sqrt(field.gamma) >= params_.goal_radius && field.beta > 0.0) {
+  if (std::sqrt(field.gamma) >= params_.goal_radius && field.beta > 0.0 && params_.saddle_push_speed_per_s > 0.0) {
     constexpr double h = 1e-5;
     Eigen::Matrix2d hessian;
     for (int k = 0; k < 2; ++k) {
@@ -183,7 +214,7 @@ NavigationStep NavigationController::step(const Eigen::Vector2d& target, const E
                                                          : v.dot(Eigen::Vector2d(-to_target.y(), to_target.x()));
         if (side < 0.0) v = -v;
         u += params_.saddle_push_speed_per_s * v;
-        out.saddle_push = true;
+        out->saddle_push = true;
       }
     }
   }
@@ -191,24 +222,26 @@ NavigationStep NavigationController::step(const Eigen::Vector2d& target, const E
   const double speed = u.norm();
   if (speed > params_.max_speed_per_s) {
     u *= params_.max_speed_per_s / speed;
-    out.speed_capped = true;
+    out->speed_capped = true;
   }
   if (!u.allFinite()) u.setZero();
-  out.u = u;
-  out.phi_dot_bound = field.time_derivative + u.dot(field.gradient);
+  *phi_dot_bound = field.time_derivative + u.dot(field.gradient);
 
-  if (dt_s > 0.0) {
-    double fraction = 1.0;
-    Eigen::Vector2d next = q_ + u * dt_s;
-    for (int halvings = 0; halvings < 30 && !isFree(next); ++halvings) {
-      fraction *= 0.5;
-      next = q_ + fraction * u * dt_s;
-      out.step_shortened = true;
-    }
-    if (isFree(next)) q_ = next;
+  double fraction = 1.0;
+  const double room = params_.clearance_step_fraction * clearance(q_);
+  const double travel = u.norm() * h_s;
+  if (params_.clearance_step_fraction > 0.0 && travel > room && room > 0.0) {
+    fraction = room / travel;
+    out->step_shortened = true;
   }
-  out.q = q_;
-  return out;
+  Eigen::Vector2d next = q_ + fraction * u * h_s;
+  for (int halvings = 0; halvings < 30 && !isFree(next); ++halvings) {
+    fraction *= 0.5;
+    next = q_ + fraction * u * h_s;
+    out->step_shortened = true;
+  }
+  if (isFree(next)) q_ = next;
+  return u;
 }
 
 }  // namespace bath

@@ -25,6 +25,13 @@ struct NavigationParams {
   double saddle_gradient_threshold = 1e-2;
   // Speed of the push along the negative-curvature direction inside R (see NavigationController::step).
   double saddle_push_speed_per_s = 0.01;
+  // Fixed Euler sub-steps per step(dt). Close to the target the feed-forward term b*a/f(.) has an effective
+  // gain of about |q_d'| / |q - q_d| (hundreds per second at 1 mm lag): one Euler step per 10 ms cycle would
+  // chatter; ten 1 ms sub-steps keep the gain-step product well below one.
+  int substeps = 10;
+  // No sub-step moves q by more than this fraction of its clearance to the nearest inflated obstacle or
+  // workspace edge: phi is stiff there (beta -> 0) and a longer explicit step would overshoot.
+  double clearance_step_fraction = 0.25;
 };
 
 // phi and its derivatives at one point, for one target state.
@@ -39,12 +46,12 @@ struct NavigationField {
 struct NavigationStep {
   Eigen::Vector2d q_from = Eigen::Vector2d::Zero();  // q at the start of the step (where phi and u were taken)
   Eigen::Vector2d q = Eigen::Vector2d::Zero();       // q after the step
-  Eigen::Vector2d u = Eigen::Vector2d::Zero();       // the velocity applied (after the cap and any push)
+  Eigen::Vector2d u = Eigen::Vector2d::Zero();       // mean velocity over the step, (q - q_from) / dt
   double phi = 1.0;                                  // phi(q_from, t)
-  double phi_dot_bound = 0.0;  // b + u.a: the Lyapunov derivative the applied u gives at q_from
+  double phi_dot_bound = 0.0;  // b + u.a with the first sub-step's u: the Lyapunov derivative at q_from
   bool speed_capped = false;   // |-grad phi_tau| exceeded the cap and was scaled down
   bool saddle_push = false;    // q was in the near-saddle set and got the documented push
-  bool step_shortened = false;  // the full step would have left free space, so it was shortened
+  bool step_shortened = false;  // a sub-step was shortened near an obstacle or edge (clearance limit or exit)
 };
 
 class NavigationController {
@@ -62,9 +69,10 @@ class NavigationController {
   Eigen::Vector2d reset(const Eigen::Vector2d& q0);
   const Eigen::Vector2d& q() const { return q_; }
 
-  // One fixed step of q' = u towards `target` moving at `target_velocity_per_s`. phi and u are evaluated at
-  // the current q; q is then advanced by u*dt, with |u| capped. A step that would end outside free space
-  // is halved until it does not (q never enters an inflated obstacle nor leaves the workspace).
+  // One step of q' = u towards `target` moving at `target_velocity_per_s`, integrated with `substeps` fixed
+  // Euler sub-steps (the target moves on linearly in between); |u| is capped in each. phi is reported at the
+  // starting q. A sub-step that would end outside free space is halved until it does not (q never enters an
+  // inflated obstacle nor leaves the workspace). The flags are set when any sub-step needed them.
   NavigationStep step(const Eigen::Vector2d& target, const Eigen::Vector2d& target_velocity_per_s, double dt_s);
 
   // phi, grad phi and d phi/dt at q (analytic).
@@ -76,10 +84,16 @@ class NavigationController {
   bool isFree(const Eigen::Vector2d& q) const;
   // beta = boundary * product of obstacle functions, with its gradient.
   double beta(const Eigen::Vector2d& q, Eigen::Vector2d* gradient) const;
+  // Distance from q to the nearest inflated obstacle border or workspace edge (first order for ellipses).
+  double clearance(const Eigen::Vector2d& q) const;
   // The workspace boundary function: 16 x'(1-x') y'(1-y') in the margin-shrunk square, 1 at its centre.
   double boundary(const Eigen::Vector2d& q, Eigen::Vector2d* gradient) const;
 
  private:
+  // One Euler sub-step of length h from q_; returns the velocity used and sets out's flags.
+  Eigen::Vector2d substep(const Eigen::Vector2d& target, const Eigen::Vector2d& target_velocity_per_s, double h_s,
+                          NavigationStep* out, double* phi_dot_bound);
+
   NavigationParams params_;
   std::vector<Obstacle> obstacles_;
   Eigen::Vector2d q_ = Eigen::Vector2d::Constant(0.5);
