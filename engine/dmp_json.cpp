@@ -70,6 +70,11 @@ class Parser {
     if (error_.empty()) error_ = what + " at offset " + std::to_string(pos_);
     return false;
   }
+  bool consume(char c) {
+    if (pos_ >= s_.size() || s_[pos_] != c) return false;
+    ++pos_;
+    return true;
+  }
   bool literal(const char* word) {
     const std::string w(word);
     if (s_.compare(pos_, w.size(), w) != 0) return false;
@@ -109,7 +114,7 @@ class Parser {
       out->type = Value::Type::Object;
       ++pos_;
       skip();
-      if (pos_ < s_.size() && s_[pos_] == '}') return ++pos_, true;
+      if (consume('}')) return true;
       for (;;) {
         skip();
         std::string key;
@@ -119,8 +124,8 @@ class Parser {
         ++pos_;
         if (!value(&out->fields[key], depth + 1)) return false;
         skip();
-        if (pos_ < s_.size() && s_[pos_] == ',') { ++pos_; continue; }
-        if (pos_ < s_.size() && s_[pos_] == '}') return ++pos_, true;
+        if (consume(',')) continue;
+        if (consume('}')) return true;
         return failAt("expected ',' or '}'");
       }
     }
@@ -128,13 +133,13 @@ class Parser {
       out->type = Value::Type::Array;
       ++pos_;
       skip();
-      if (pos_ < s_.size() && s_[pos_] == ']') return ++pos_, true;
+      if (consume(']')) return true;
       for (;;) {
         out->items.emplace_back();
         if (!value(&out->items.back(), depth + 1)) return false;
         skip();
-        if (pos_ < s_.size() && s_[pos_] == ',') { ++pos_; continue; }
-        if (pos_ < s_.size() && s_[pos_] == ']') return ++pos_, true;
+        if (consume(',')) continue;
+        if (consume(']')) return true;
         return failAt("expected ',' or ']'");
       }
     }

@@ -52,6 +52,7 @@ class RoutinePlanner {
   PlanSample step(double dt_s);
   const PlanSample& current() const { return current_; }
   PlanState state() const { return current_.state; }
+  bool finished() const { return current_.state == PlanState::Finished; }
   const PathTiming& timing() const { return timing_; }
   const NavigationController& controller() const { return controller_; }
 
