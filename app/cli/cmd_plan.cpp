@@ -10,6 +10,7 @@
 #include <iostream>
 #include <map>
 #include <numbers>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -19,6 +20,7 @@ constexpr const char* kName = "plan";
 
 void printHelp(std::ostream& out) {
   out << "usage: bathassist-cli plan --path NAME [--param KEY=VALUE]... [--duration S | --speed V]\n"
+         "       bathassist-cli plan --path custom --points FILE ...   (a drawing: one x,y line per point)\n"
          "         [--repetitions N] [--ramp S] [--rate HZ] [--obstacle CX,CY,R[,MARGIN]]...\n"
          "         [--ellipse CX,CY,A,B,ANGLE_DEG[,MARGIN]]... [--max-speed V] [--kappa K]\n"
          "         [--goal-radius R] [--out FILE]\n\n"
@@ -32,7 +34,8 @@ void printHelp(std::ostream& out) {
          "  --obstacle        disk centre and radius in canonical units, optional safety margin\n"
          "  --ellipse         ellipse centre, semi-axes, rotation in degrees, optional safety margin\n"
          "  --max-speed V     speed cap on q (default 0.25 canonical units/s)\n\n"
-         "paths and their parameters (--param KEY=VALUE):\n";
+         "paths and their parameters (--param KEY=VALUE):\n"
+         "  custom: a carer's drawing from --points FILE (x,y per line in [0,1], '#' comments)\n";
   for (const auto& p : bath::libraryPaths()) {
     out << "  " << p.name << ": " << p.summary << "\n";
     for (const auto& k : p.parameters) {
@@ -54,6 +57,32 @@ bool parseList(const std::string& text, const std::string& what, std::vector<dou
   return true;
 }
 
+// Reads "x,y" lines (blank lines and '#' comments skipped) of a drawing in canonical units.
+bool readPoints(const std::string& file, std::vector<Eigen::Vector2d>* points, std::string* error) {
+  std::ifstream in(file);
+  if (!in) {
+    *error = "cannot read --points " + file;
+    return false;
+  }
+  std::string line;
+  int number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    const auto first = line.find_first_not_of(" \t\r");
+    if (first == std::string::npos || line[first] == '#') continue;
+    std::istringstream fields(line);
+    double x = 0.0;
+    double y = 0.0;
+    char comma = 0;
+    if (!(fields >> x >> comma >> y) || comma != ',') {
+      *error = file + ":" + std::to_string(number) + ": expected x,y";
+      return false;
+    }
+    points->emplace_back(x, y);
+  }
+  return true;
+}
+
 bool inSquare(double x, double y) { return x >= 0.0 && x <= 1.0 && y >= 0.0 && y <= 1.0; }
 
 int runPlan(const bath::cli::Args& args) {
@@ -64,7 +93,7 @@ int runPlan(const bath::cli::Args& args) {
   }
   static const std::set<std::string> kValued = {"path",  "param",     "duration",  "speed",       "repetitions",
                                                 "ramp",  "rate",      "obstacle",  "ellipse",     "max-speed",
-                                                "kappa", "goal-radius", "out"};
+                                                "kappa", "goal-radius", "out", "points"};
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     const std::string key = a.rfind("--", 0) == 0 ? a.substr(2, a.find('=') == std::string::npos ? std::string::npos
@@ -88,7 +117,18 @@ int runPlan(const bath::cli::Args& args) {
     params[kv.substr(0, eq)] = v;
   }
   std::string error;
-  const auto path = bath::makeLibraryPath(path_name, params, &error);
+  std::string points_file;
+  const bool has_points = bath::cli::optionValue(args, "points", &points_file);
+  if (has_points != (path_name == "custom")) return fail(kName, "--points FILE goes with --path custom, and only with it");
+  std::optional<bath::CanonicalPath> path;
+  if (has_points) {
+    if (!params.empty()) return fail(kName, "path \"custom\" takes no --param");
+    std::vector<Eigen::Vector2d> points;
+    if (!readPoints(points_file, &points, &error)) return fail(kName, error);
+    path = bath::makeCustomPath("custom", points, &error);
+  } else {
+    path = bath::makeLibraryPath(path_name, params, &error);
+  }
   if (!path) return fail(kName, error);
 
   bath::TimingSpec spec;

@@ -42,6 +42,15 @@ out="$("$BATH_CLI" plan --path spiral --duration 5 --repetitions 2 --rate 50 --p
 "$BATH_CLI" plan --path raster --speed 0.1 --ellipse 0.5,0.5,0.2,0.05,30,0.02 --out "$work/raster.csv" \
   || fail "raster with an ellipse exited non-zero"
 
+# A carer's drawing as a points file.
+printf '# a drawn L\n0.2,0.2\n0.2,0.8\n\n0.8,0.8\n' >"$work/drawing.csv"
+"$BATH_CLI" plan --path custom --points "$work/drawing.csv" --duration 6 --out "$work/custom.csv" \
+  || fail "custom path from a points file exited non-zero"
+tail -1 "$work/custom.csv" | awk -F, '{ if (($4 - 0.8)^2 + ($5 - 0.8)^2 > 0.02^2) exit 1 }' \
+  || fail "custom path did not end at the drawing's last point"
+printf '0.2,0.2\n1.4,0.3\n' >"$work/bad_drawing.csv"
+printf '0.2;0.2\n' >"$work/garbled.csv"
+
 # Bad arguments: non-zero exit and exactly one line on stderr.
 expect_refusal() {
   local what="$1"; shift
@@ -65,6 +74,10 @@ expect_refusal "missing path" --duration 10
 expect_refusal "unknown option" --path sinusoid --colour blue
 expect_refusal "unknown parameter" --path sinusoid --param wobble=2
 expect_refusal "overlapping obstacles" --path sinusoid --obstacle 0.4,0.5,0.1 --obstacle 0.5,0.5,0.1
+expect_refusal "drawing outside the square" --path custom --points "$work/bad_drawing.csv"
+expect_refusal "garbled drawing" --path custom --points "$work/garbled.csv"
+expect_refusal "missing drawing" --path custom --points "$work/none.csv"
+expect_refusal "custom without points" --path custom
 expect_refusal "unwritable output" --path sinusoid --out /nonexistent-dir/plan.csv
 
 if [ "$failures" -ne 0 ]; then

@@ -194,18 +194,20 @@ TEST(NavigationController, without_an_obstacle_q_falls_within_the_goal_radius_an
     c.reset(timing->at(0.0).position + Eigen::Vector2d(0.15, -0.05));  // start well off the path
     double entered_s = -1.0;
     double worst_after = 0.0;
+    double worst_settled = 0.0;  // from one second after entering: the steady tracking error
     for (double t = 0.0; t < timing->totalDuration_s(); t += kDt) {
       const TimedTarget now = timing->at(t);
       const double err = (c.q() - now.position).norm();
       if (entered_s < 0.0 && err < c.params().goal_radius) entered_s = t;
       if (entered_s >= 0.0) worst_after = std::max(worst_after, err);
+      if (entered_s >= 0.0 && t > entered_s + 1.0) worst_settled = std::max(worst_settled, err);
       c.step(now.position, now.velocity_per_s, kDt);
     }
     ASSERT_GE(entered_s, 0.0) << name;
     EXPECT_LT(entered_s, 3.0) << name;
     EXPECT_LT(worst_after, c.params().goal_radius) << name;
-    std::printf("[ measured ] %s: inside r=%.3f after %.2f s, worst error afterwards %.4f\n", name.c_str(),
-                c.params().goal_radius, entered_s, worst_after);
+    std::printf("[ measured ] %s: inside r=%.3f after %.2f s, worst error afterwards %.4f (%.4f from 1 s later)\n",
+                name.c_str(), c.params().goal_radius, entered_s, worst_after, worst_settled);
   }
 }
 
