@@ -46,6 +46,7 @@ MainWindow::MainWindow(Engine& engine, std::unique_ptr<Camera> camera, QWidget* 
   scroll->setMinimumWidth(routine_panel_->sizeHint().width() + 16);
   splitter->addWidget(scroll);
   connect(routine_panel_, &RoutinePanel::routineEdited, this, &MainWindow::onRoutineEdited);
+  connect(routine_panel_, &RoutinePanel::drawingFinished, this, &MainWindow::onDrawingFinished);
   cloud_view_ = new CloudView(splitter);
   cloud_view_->setAccessibleName(tr("3-D view of the camera"));
   depth_view_ = new DepthImageView(splitter);

@@ -52,6 +52,7 @@ class MainWindow : public QMainWindow {
  private slots:
   void pollCamera();
   void onRoutineEdited(const RoutineDocument& routine, const QString& what);
+  void onDrawingFinished(const QVector<QPointF>& points, const QVector<double>& times_s);
   void newRoutine();
   void openRoutineDialog();
   bool saveRoutine();

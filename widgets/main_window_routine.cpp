@@ -2,6 +2,7 @@
 #include "engine/path_library.h"
 #include "widgets/main_window.h"
 #include "widgets/routine_panel.h"
+#include "widgets/routine_preview.h"
 
 #include <QCloseEvent>
 #include <QFileDialog>
@@ -32,22 +33,31 @@ class RoutineEdit final : public QUndoCommand {
   RoutineDocument after_;
 };
 
-QVector<QPointF> libraryPoints(const QString& name) {
-  std::string error;
-  const auto path = makeLibraryPath(name.toStdString(), &error);
-  QVector<QPointF> out;
-  if (!path) return out;
-  for (const auto& p : path->points()) out.append(QPointF(p.x(), p.y()));
-  return out;
-}
-
 }  // namespace
 
 void MainWindow::applyRoutine(const RoutineDocument& routine) {
   routine_ = routine;
   routine_panel_->setRoutine(routine_);
-  routine_panel_->setPathPoints(routine_.path_name == QLatin1String("custom") ? routine_.drawn_points
-                                                                               : libraryPoints(routine_.path_name));
+  QString error;
+  const auto path = bath::routinePath(routine_, &error);
+  routine_panel_->setPathPoints(path ? toQPoints(path->points()) : QVector<QPointF>{});
+  QVector<QPointF> planned;
+  if (path && !routine_.sensitive_areas.isEmpty()) planned = plannedMotion(routine_, *path, &error);
+  routine_panel_->setPlannedPoints(planned);
+  if (!error.isEmpty()) statusBar()->showMessage(error, 10000);
+}
+
+void MainWindow::onDrawingFinished(const QVector<QPointF>& points, const QVector<double>& times_s) {
+  QString error;
+  if (!learnDrawnPath(points, times_s, &error)) {
+    showProblem(tr("Draw my own"), error);
+    return;
+  }
+  RoutineDocument r = routine_;
+  r.path_name = QStringLiteral("custom");
+  r.drawn_points = points;
+  r.drawn_times_s = times_s;
+  onRoutineEdited(r, tr("draw own path"));
 }
 
 void MainWindow::onRoutineEdited(const RoutineDocument& routine, const QString& what) {

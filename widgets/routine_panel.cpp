@@ -8,6 +8,7 @@
 #include <QGridLayout>
 #include <QGroupBox>
 #include <QLabel>
+#include <QPainter>
 #include <QPushButton>
 #include <QSlider>
 #include <QSpinBox>
@@ -20,20 +21,17 @@ namespace bath {
 namespace {
 
 constexpr int kSpeedStepsPerCm = 2;  // the slider moves in 0.5 cm/s steps
-const QSize kThumbSize(52, 52);
+const QSize kThumbSize(46, 46);
+constexpr int kGalleryColumns = 2;
 
 QString pathLabel(const QString& name) {
   static const QHash<QString, const char*> labels = {
       {QStringLiteral("sinusoid"), QT_TRANSLATE_NOOP("bath::RoutinePanel", "Waves")},
       {QStringLiteral("raster"), QT_TRANSLATE_NOOP("bath::RoutinePanel", "Rows")},
-      {QStringLiteral("zigzag"), QT_TRANSLATE_NOOP("bath::RoutinePanel", "Zig-zag")},
       {QStringLiteral("spiral"), QT_TRANSLATE_NOOP("bath::RoutinePanel", "Spiral")},
       {QStringLiteral("circles"), QT_TRANSLATE_NOOP("bath::RoutinePanel", "Circles")},
-      {QStringLiteral("scrub-circles"), QT_TRANSLATE_NOOP("bath::RoutinePanel", "Circles")},
-      {QStringLiteral("vertical"), QT_TRANSLATE_NOOP("bath::RoutinePanel", "Up and down")},
-      {QStringLiteral("strokes-vertical"), QT_TRANSLATE_NOOP("bath::RoutinePanel", "Up and down")},
-      {QStringLiteral("horizontal"), QT_TRANSLATE_NOOP("bath::RoutinePanel", "Side to side")},
-      {QStringLiteral("strokes-horizontal"), QT_TRANSLATE_NOOP("bath::RoutinePanel", "Side to side")},
+      {QStringLiteral("stroke-vertical"), QT_TRANSLATE_NOOP("bath::RoutinePanel", "Up and down")},
+      {QStringLiteral("stroke-horizontal"), QT_TRANSLATE_NOOP("bath::RoutinePanel", "Side to side")},
   };
   const auto it = labels.find(name);
   return it == labels.end() ? name : QCoreApplication::translate("bath::RoutinePanel", it.value());
@@ -49,6 +47,7 @@ QVector<QPointF> toQt(const std::vector<Eigen::Vector2d>& points) {
 QGroupBox* stepBox(const QString& title, QWidget* parent) {
   auto* box = new QGroupBox(title, parent);
   box->setStyleSheet(QStringLiteral("QGroupBox { font-size: 13pt; font-weight: bold; }"));
+  box->setContentsMargins(4, 8, 4, 4);
   return box;
 }
 
@@ -67,6 +66,7 @@ RoutinePanel::RoutinePanel(QWidget* parent) : QWidget(parent) {
   setObjectName(QStringLiteral("routinePanel"));
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
+  layout->setSpacing(4);
 
   // 1 Body region
   auto* region_box = stepBox(tr("1  Body region"), this);
@@ -85,12 +85,13 @@ RoutinePanel::RoutinePanel(QWidget* parent) : QWidget(parent) {
     region_grid->addWidget(b, i / 3, i % 3);
   }
   region_layout->addLayout(region_grid);
-  auto* region_hint = new QLabel(tr("To adjust, drag a box around the area on the depth image."), region_box);
+  auto* region_hint = new QLabel(tr("To adjust, drag a box on the depth image."), region_box);
   region_hint->setWordWrap(true);
   region_layout->addWidget(region_hint);
   region_summary_ = new QLabel(region_box);
   region_summary_->setObjectName(QStringLiteral("regionSummary"));
   region_summary_->setWordWrap(true);
+  region_summary_->setVisible(false);
   region_layout->addWidget(region_summary_);
   layout->addWidget(region_box);
   connect(region_group_, &QButtonGroup::idClicked, this, [this](int id) {
@@ -116,15 +117,16 @@ RoutinePanel::RoutinePanel(QWidget* parent) : QWidget(parent) {
     auto* b = new QToolButton(path_box);
     b->setObjectName(QStringLiteral("path_") + name);
     b->setCheckable(true);
-    b->setToolButtonStyle(Qt::ToolButtonTextUnderIcon);
+    b->setToolButtonStyle(Qt::ToolButtonIconOnly);
     b->setIcon(QIcon(pathThumbnail(toQt(path->points()), kThumbSize)));
     b->setIconSize(kThumbSize);
     b->setText(pathLabel(name));
-    b->setToolTip(QString::fromStdString(info.summary));
+    b->setAccessibleName(pathLabel(name));
+    b->setToolTip(pathLabel(name));
     b->setProperty("path", name);
     path_group_->addButton(b);
     gallery->addWidget(b, row, column);
-    if (++column == 6) {
+    if (++column == kGalleryColumns) {
       column = 0;
       ++row;
     }
@@ -132,41 +134,57 @@ RoutinePanel::RoutinePanel(QWidget* parent) : QWidget(parent) {
   own_path_button_ = new QToolButton(path_box);
   own_path_button_->setObjectName(QStringLiteral("path_custom"));
   own_path_button_->setCheckable(true);
-  own_path_button_->setToolButtonStyle(Qt::ToolButtonTextUnderIcon);
+  own_path_button_->setToolButtonStyle(Qt::ToolButtonIconOnly);
   own_path_button_->setIconSize(kThumbSize);
   own_path_button_->setText(tr("My own"));
+  own_path_button_->setAccessibleName(tr("My own"));
+  own_path_button_->setToolTip(tr("My own (draw it first)"));
+  {
+    QPixmap empty(kThumbSize);
+    empty.fill(QColor(250, 250, 247));
+    QPainter p(&empty);
+    p.setPen(QPen(QColor(150, 150, 150), 1.0, Qt::DashLine));
+    p.drawRect(QRectF(2.5, 2.5, kThumbSize.width() - 5.0, kThumbSize.height() - 5.0));
+    p.drawText(empty.rect(), Qt::AlignCenter, QStringLiteral("?"));
+    p.end();
+    own_path_button_->setIcon(QIcon(empty));
+  }
   own_path_button_->setProperty("path", QStringLiteral("custom"));
   own_path_button_->setEnabled(false);
   path_group_->addButton(own_path_button_);
   gallery->addWidget(own_path_button_, row, column);
-  path_layout->addLayout(gallery);
+  gallery->setRowStretch(row + 1, 1);
   connect(path_group_, &QButtonGroup::buttonClicked, this, [this](QAbstractButton* b) {
     RoutineDocument r = routine_;
     r.path_name = b->property("path").toString();
     emitEdit(r, tr("choose washing path"));
   });
 
+  path_name_label_ = new QLabel(path_box);
+  path_name_label_->setObjectName(QStringLiteral("pathNameLabel"));
+  path_layout->addWidget(path_name_label_);
   auto* canvas_row = new QHBoxLayout();
+  canvas_row->addLayout(gallery);
   canvas_ = new PathCanvas(path_box);
+  canvas_->setFixedSize(236, 236);
   canvas_row->addWidget(canvas_, 1);
-  auto* canvas_buttons = new QVBoxLayout();
-  draw_button_ = new QPushButton(tr("Draw\nmy own"), path_box);
+  path_layout->addLayout(canvas_row);
+  auto* canvas_buttons = new QHBoxLayout();
+  draw_button_ = new QPushButton(tr("Draw my own"), path_box);
   draw_button_->setObjectName(QStringLiteral("drawButton"));
   draw_button_->setCheckable(true);
-  area_button_ = new QPushButton(tr("Add\nsensitive area"), path_box);
+  area_button_ = new QPushButton(tr("Sensitive area"), path_box);
+  area_button_->setToolTip(tr("Mark an injured or sensitive area to keep away from (hold Shift for an oval)"));
   area_button_->setObjectName(QStringLiteral("addAreaButton"));
   area_button_->setCheckable(true);
-  clear_areas_button_ = new QPushButton(tr("Remove\nareas"), path_box);
+  clear_areas_button_ = new QPushButton(tr("Remove areas"), path_box);
   clear_areas_button_->setObjectName(QStringLiteral("clearAreasButton"));
   for (QPushButton* b : {draw_button_, area_button_, clear_areas_button_}) {
     b->setMinimumHeight(44);
-    b->setMaximumWidth(130);
     canvas_buttons->addWidget(b);
   }
-  canvas_buttons->addStretch(1);
-  canvas_row->addLayout(canvas_buttons);
-  path_layout->addLayout(canvas_row, 1);
-  layout->addWidget(path_box, 1);
+  path_layout->addLayout(canvas_buttons);
+  layout->addWidget(path_box);
   connect(draw_button_, &QPushButton::toggled, this, [this](bool on) {
     if (on) area_button_->setChecked(false);
     canvas_->setMode(on ? PathCanvas::Mode::Draw : PathCanvas::Mode::View);
@@ -206,17 +224,19 @@ RoutinePanel::RoutinePanel(QWidget* parent) : QWidget(parent) {
   speed_label_->setMinimumWidth(90);
   speed_layout->addWidget(speed_slider_, 0, 0, 1, 2);
   speed_layout->addWidget(speed_label_, 0, 2);
-  speed_layout->addWidget(new QLabel(tr("Repeat"), speed_box), 1, 0);
+  speed_layout->setVerticalSpacing(2);
+  speed_layout->addWidget(new QLabel(tr("Repeat"), speed_box), 1, 0, Qt::AlignRight);
   repetitions_ = new QSpinBox(speed_box);
   repetitions_->setObjectName(QStringLiteral("repetitions"));
   repetitions_->setAccessibleName(tr("Number of times"));
   repetitions_->setRange(1, RoutineDocument::kMaxRepetitions);
-  repetitions_->setSuffix(tr(" times"));
   repetitions_->setMinimumHeight(44);
+  repetitions_->setMinimumWidth(70);
   speed_layout->addWidget(repetitions_, 1, 1);
+  speed_layout->addWidget(new QLabel(tr("times"), speed_box), 1, 2);
   duration_label_ = new QLabel(speed_box);
   duration_label_->setObjectName(QStringLiteral("durationLabel"));
-  speed_layout->addWidget(duration_label_, 1, 2);
+  speed_layout->addWidget(duration_label_, 2, 0, 1, 3);
   layout->addWidget(speed_box);
   connect(speed_slider_, &QSlider::valueChanged, this, [this](int v) {
     if (updating_) return;
@@ -255,7 +275,11 @@ void RoutinePanel::refresh() {
   own_path_button_->setEnabled(!routine_.drawn_points.isEmpty());
   if (!routine_.drawn_points.isEmpty())
     own_path_button_->setIcon(QIcon(pathThumbnail(routine_.drawn_points, kThumbSize)));
-  for (QAbstractButton* b : path_group_->buttons()) b->setChecked(b->property("path").toString() == routine_.path_name);
+  for (QAbstractButton* b : path_group_->buttons()) {
+    const bool chosen = b->property("path").toString() == routine_.path_name;
+    b->setChecked(chosen);
+    if (chosen) path_name_label_->setText(tr("Chosen: %1").arg(b->text()));
+  }
   speed_slider_->setValue(static_cast<int>(std::lround(routine_.speed_cm_s * kSpeedStepsPerCm)));
   speed_label_->setText(tr("%1 cm/s").arg(routine_.speed_cm_s, 0, 'f', 1));
   repetitions_->setValue(routine_.repetitions);
@@ -269,16 +293,18 @@ void RoutinePanel::setPlannedPoints(const QVector<QPointF>& points) { canvas_->s
 
 void RoutinePanel::setRegionSummary(const QString& text, bool ok) {
   region_summary_->setText(text);
+  region_summary_->setVisible(!text.isEmpty());
   region_summary_->setStyleSheet(ok ? QString() : QStringLiteral("color: #b71c1c; font-weight: bold;"));
 }
 
 void RoutinePanel::setExpectedDuration(double seconds) {
   if (seconds < 0.0 || !std::isfinite(seconds)) {
-    duration_label_->setText(tr("takes: —"));
+    duration_label_->setText(tr("Time needed: shown once the body region is found"));
     return;
   }
   const int total = static_cast<int>(std::lround(seconds));
-  duration_label_->setText(tr("takes about %1:%2").arg(total / 60).arg(total % 60, 2, 10, QLatin1Char('0')));
+  duration_label_->setText(
+      tr("Time needed: about %1 min %2 s").arg(total / 60).arg(total % 60, 2, 10, QLatin1Char('0')));
 }
 
 void RoutinePanel::setEditable(bool editable) {

@@ -53,6 +53,7 @@ class RoutinePanel : public QWidget {
   QLabel* region_summary_ = nullptr;
   QButtonGroup* path_group_ = nullptr;
   QToolButton* own_path_button_ = nullptr;
+  QLabel* path_name_label_ = nullptr;
   PathCanvas* canvas_ = nullptr;
   QPushButton* draw_button_ = nullptr;
   QPushButton* area_button_ = nullptr;
