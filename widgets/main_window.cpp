@@ -2,9 +2,12 @@
 
 #include "widgets/cloud_view.h"
 #include "widgets/depth_image_view.h"
+#include "widgets/language.h"
 #include "widgets/routine_panel.h"
 
 #include <QAction>
+#include <QActionGroup>
+#include <QEvent>
 #include <QApplication>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -29,12 +32,37 @@ MainWindow::MainWindow(Engine& engine, std::unique_ptr<Camera> camera, QWidget* 
   setWindowTitle(tr("Bath assistant"));
   setWindowIcon(QIcon(QStringLiteral(":/icons/bathassist.svg")));
 
+  undo_stack_ = new QUndoStack(this);
+  connect(undo_stack_, &QUndoStack::cleanChanged, this, &MainWindow::updateTitle);
+  buildUi();
+
+  for (const QKeySequence& key : {QKeySequence(Qt::Key_Space), QKeySequence(Qt::Key_Escape)}) {
+    auto* shortcut = new QShortcut(key, this);
+    shortcut->setContext(Qt::ApplicationShortcut);
+    connect(shortcut, &QShortcut::activated, this, &MainWindow::stopEverything);
+  }
+
+  render_timer_ = new QTimer(this);
+  render_timer_->setInterval(kRenderPeriod_ms);
+  connect(render_timer_, &QTimer::timeout, this, &MainWindow::pollCamera);
+  render_timer_->start();
+
+  if (camera_) camera_->start();
+  updateCameraStatus();
+  applyRoutine(routine_);
+  undo_stack_->setClean();
+  updateTitle();
+  resize(1280, 800);
+}
+
+MainWindow::~MainWindow() {
+  if (camera_) camera_->stop();
+}
+
+void MainWindow::buildUi() {
   auto* central = new QWidget(this);
   auto* outer = new QVBoxLayout(central);
   outer->setContentsMargins(8, 8, 8, 8);
-
-  undo_stack_ = new QUndoStack(this);
-  connect(undo_stack_, &QUndoStack::cleanChanged, this, &MainWindow::updateTitle);
 
   auto* splitter = new QSplitter(Qt::Horizontal, central);
   auto* scroll = new QScrollArea(splitter);
@@ -82,33 +110,26 @@ MainWindow::MainWindow(Engine& engine, std::unique_ptr<Camera> camera, QWidget* 
   outer->addLayout(bar);
   setCentralWidget(central);
 
-  for (const QKeySequence& key : {QKeySequence(Qt::Key_Space), QKeySequence(Qt::Key_Escape)}) {
-    auto* shortcut = new QShortcut(key, this);
-    shortcut->setContext(Qt::ApplicationShortcut);
-    connect(shortcut, &QShortcut::activated, this, &MainWindow::stopEverything);
-  }
-
   camera_label_ = new QLabel(this);
   camera_label_->setObjectName(QStringLiteral("cameraLabel"));
   statusBar()->addPermanentWidget(camera_label_);
-
   buildMenus();
-
-  render_timer_ = new QTimer(this);
-  render_timer_->setInterval(kRenderPeriod_ms);
-  connect(render_timer_, &QTimer::timeout, this, &MainWindow::pollCamera);
-  render_timer_->start();
-
-  if (camera_) camera_->start();
-  updateCameraStatus();
-  applyRoutine(routine_);
-  undo_stack_->setClean();
-  updateTitle();
-  resize(1280, 800);
 }
 
-MainWindow::~MainWindow() {
-  if (camera_) camera_->stop();
+void MainWindow::changeEvent(QEvent* event) {
+  if (event->type() == QEvent::LanguageChange && centralWidget()) {
+    // Every text is set where the widgets are built: build them again in the new language.
+    menuBar()->clear();
+    delete takeCentralWidget();
+    statusBar()->removeWidget(camera_label_);
+    delete camera_label_;
+    buildUi();
+    have_frame_ = false;
+    applyRoutine(routine_);
+    updateTitle();
+    updateCameraStatus();
+  }
+  QMainWindow::changeEvent(event);
 }
 
 void MainWindow::showProblem(const QString& title, const QString& text) {
@@ -147,6 +168,19 @@ void MainWindow::buildMenus() {
   reset->setObjectName(QStringLiteral("resetViewAction"));
   reset->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_R));
   connect(reset, &QAction::triggered, cloud_view_, &CloudView::resetView);
+
+  QMenu* language = menuBar()->addMenu(tr("&Language"));
+  auto* language_group = new QActionGroup(language);
+  const QString current = savedLanguage();
+  for (const LanguageChoice& choice : availableLanguages()) {
+    QAction* a = language->addAction(choice.native_name);
+    a->setCheckable(true);
+    a->setChecked(choice.code == current);
+    a->setData(choice.code);
+    a->setObjectName(QStringLiteral("language_") + (choice.code.isEmpty() ? QStringLiteral("system") : choice.code));
+    language_group->addAction(a);
+    connect(a, &QAction::triggered, this, [code = choice.code] { applyLanguage(code); });
+  }
 
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   QAction* about = help->addAction(tr("&About"));

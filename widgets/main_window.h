@@ -48,6 +48,7 @@ class MainWindow : public QMainWindow {
 
  protected:
   void closeEvent(QCloseEvent* event) override;
+  void changeEvent(QEvent* event) override;
 
  private slots:
   void pollCamera();
@@ -59,6 +60,7 @@ class MainWindow : public QMainWindow {
   bool saveRoutineAsDialog();
 
  private:
+  void buildUi();
   void buildMenus();
   void updateCameraStatus();
   void updateTitle();

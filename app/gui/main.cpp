@@ -1,16 +1,14 @@
 // bathassist: the carer's and researcher's desktop application.
 #include "devices/camera.h"
 #include "engine/engine.h"
+#include "widgets/language.h"
 #include "widgets/main_window.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
-#include <QLibraryInfo>
-#include <QLocale>
 #include <QMessageBox>
 #include <QScreen>
 #include <QTimer>
-#include <QTranslator>
 
 #include <cstdio>
 
@@ -22,13 +20,7 @@ int main(int argc, char** argv) {
   QApplication::setApplicationVersion(QStringLiteral(BATH_VERSION));
   QApplication::setOrganizationName(QStringLiteral("bathassist"));
 
-  QTranslator translator;
-  if (translator.load(QLocale(), QStringLiteral("bathassist"), QStringLiteral("_"), QStringLiteral(":/i18n")))
-    QApplication::installTranslator(&translator);
-  QTranslator qt_translator;
-  if (qt_translator.load(QLocale(), QStringLiteral("qtbase"), QStringLiteral("_"),
-                         QLibraryInfo::path(QLibraryInfo::TranslationsPath)))
-    QApplication::installTranslator(&qt_translator);
+  bath::applyLanguage(bath::savedLanguage(), /*remember=*/false);
 
   QCommandLineParser parser;
   parser.setApplicationDescription(QObject::tr("Plans washing paths on live depth data for an assistive bath robot."));
