@@ -9,15 +9,20 @@ ThreadedCamera::~ThreadedCamera() { ThreadedCamera::stop(); }
 void ThreadedCamera::start() {
   if (thread_.joinable()) return;
   stop_requested_ = false;
+  frames_produced_ = 0;
   {
     std::lock_guard lock(status_mutex_);
-    status_ = {SourceState::Running, {}};
+    status_ = {paused_ ? SourceState::Paused : SourceState::Running, {}};
   }
   thread_ = std::thread([this] { run(); });
 }
 
 void ThreadedCamera::stop() {
-  stop_requested_ = true;
+  {
+    std::lock_guard lock(wake_mutex_);
+    stop_requested_ = true;
+  }
+  wake_.notify_all();
   if (thread_.joinable()) thread_.join();
   std::lock_guard lock(status_mutex_);
   if (status_.state == SourceState::Running || status_.state == SourceState::Paused)
@@ -25,16 +30,41 @@ void ThreadedCamera::stop() {
 }
 
 void ThreadedCamera::setPaused(bool paused) {
-  paused_ = paused;
+  {
+    std::lock_guard lock(wake_mutex_);
+    paused_ = paused;
+  }
+  wake_.notify_all();
   std::lock_guard lock(status_mutex_);
   if (status_.state == SourceState::Running && paused) status_.state = SourceState::Paused;
   if (status_.state == SourceState::Paused && !paused) status_.state = SourceState::Running;
+}
+
+void ThreadedCamera::stepOnce() {
+  {
+    std::lock_guard lock(wake_mutex_);
+    pending_steps_.fetch_add(1);
+  }
+  wake_.notify_all();
+}
+
+void ThreadedCamera::setPace(PlaybackPace pace, double speed_factor) {
+  pace_ = pace;
+  speed_factor_ = (speed_factor > 0.0 && std::isfinite(speed_factor)) ? speed_factor : 1.0;
+  wake_.notify_all();
+}
+
+void ThreadedCamera::setFrameListener(FrameListener listener) {
+  std::lock_guard lock(listener_mutex_);
+  listener_ = std::move(listener);
 }
 
 SourceStatus ThreadedCamera::status() const {
   std::lock_guard lock(status_mutex_);
   return status_;
 }
+
+double ThreadedCamera::secondsAfter(std::uint64_t /*sequence*/) const { return 1.0 / rate_hz_; }
 
 void ThreadedCamera::setError(const std::string& message) {
   std::lock_guard lock(status_mutex_);
@@ -53,20 +83,43 @@ void ThreadedCamera::setRunningMessage(const std::string& message) {
 
 void ThreadedCamera::run() {
   using namespace std::chrono;
-  const auto period = duration_cast<Clock::duration>(duration<double>(1.0 / rate_hz_));
   auto next = Clock::now();
   std::uint64_t sequence = 0;
   while (!stop_requested_) {
-    if (!paused_) {
+    bool stepping = false;
+    if (paused_) {
+      int steps = pending_steps_.load();
+      while (steps > 0 && !pending_steps_.compare_exchange_weak(steps, steps - 1)) {
+      }
+      stepping = steps > 0;
+    } else {
+      pending_steps_ = 0;  // a step asked for while running means nothing
+    }
+    if (!paused_ || stepping) {
       DepthFramePtr frame = produce(sequence);
       if (!frame) return;  // ended or failed; status already says why
-      slot_.publish(std::move(frame));
+      slot_.publish(frame);
+      frames_produced_.fetch_add(1, std::memory_order_relaxed);
+      {
+        std::lock_guard lock(listener_mutex_);
+        if (listener_) listener_(frame);
+      }
+      const double wait_s = secondsAfter(sequence);
       ++sequence;
+      if (pace_ == PlaybackPace::AsFastAsPossible) {
+        next = Clock::now();
+        continue;
+      }
+      next += duration_cast<Clock::duration>(duration<double>(wait_s / speed_factor_));
+      const auto now = Clock::now();
+      if (next < now) next = now;  // never try to catch up with a burst
+    } else {
+      next = Clock::now() + milliseconds(50);  // paused: wake for steps, unpause or stop
     }
-    next += period;
-    const auto now = Clock::now();
-    if (next < now) next = now;  // never try to catch up with a burst
-    std::this_thread::sleep_until(next);
+    std::unique_lock lock(wake_mutex_);
+    wake_.wait_until(lock, next, [this] {
+      return stop_requested_.load() || (paused_.load() && pending_steps_.load() > 0);
+    });
   }
 }
 

@@ -1,15 +1,71 @@
+#include "devices/back_scene.h"
+#include "devices/box_scene.h"
 #include "devices/camera.h"
+#include "devices/pcd_sequence.h"
+#include "devices/sequence_camera.h"
 #include "devices/simulated_camera.h"
+
+#if BATH_HAVE_OPENNI2
+#include "devices/openni2/openni2_camera.h"
+#endif
 
 namespace bath {
 
 std::vector<CameraSpecHelp> cameraSpecs() {
-  return {{"sim:box-static", "simulated Kinect v2 looking at a box in front of a wall"}};
+  std::vector<CameraSpecHelp> specs = {
+      {"sim:box-static", "simulated Kinect v2, a box 1 m away before a wall (paper experiment 1)"},
+      {"sim:box-moving", "simulated Kinect v2, the box turning ±15° about y, then about z (experiment 2)"},
+      {"sim:back", "simulated Kinect v2, a seated person's back, breathing and swaying (experiment 3)"},
+      {"seq:DIR", "a recorded folder: own recording, PCL ImageGrabber TIFF, PNG + calibration, or PCD files"},
+      {"pcd:FILE", "one organized .pcd file (ascii, binary or binary_compressed), repeated"},
+  };
+#if BATH_HAVE_OPENNI2
+  specs.push_back({"openni2[:URI]", "live OpenNI2 camera (Kinect v1, Xtion, Orbbec); first device without URI"});
+#endif
+  return specs;
 }
 
 std::unique_ptr<Camera> makeCamera(const std::string& spec, std::string* error) {
-  if (spec == "sim:box-static" || spec == "sim" || spec.empty()) return std::make_unique<SimulatedBoxCamera>();
-  if (error) *error = "unknown camera \"" + spec + "\": choose one of sim:box-static";
+  return makeCamera(spec, CameraOptions{}, error);
+}
+
+std::unique_ptr<Camera> makeCamera(const std::string& spec, const CameraOptions& options, std::string* error) {
+  auto rest = [&](const std::string& prefix) { return spec.substr(prefix.size()); };
+  const double rate = options.rate_hz > 0.0 ? options.rate_hz : 30.0;
+  if (spec == "sim:box-static" || spec == "sim" || spec.empty())
+    return std::make_unique<SimulatedCamera>(std::make_unique<BoxScene>(BoxMotion::Static), rate, options.seed);
+  if (spec == "sim:box-moving")
+    return std::make_unique<SimulatedCamera>(std::make_unique<BoxScene>(BoxMotion::Moving), rate, options.seed);
+  if (spec == "sim:back" || spec.rfind("sim:back:", 0) == 0) {
+    const std::string mesh = spec == "sim:back" ? BackScene::defaultMeshPath() : rest("sim:back:");
+    auto scene = BackScene::load(mesh, error);
+    if (!scene) return nullptr;
+    return std::make_unique<SimulatedCamera>(std::move(scene), rate, options.seed);
+  }
+  if (spec.rfind("seq:", 0) == 0 || spec.rfind("pcd:", 0) == 0) {
+    const std::string path = rest("seq:");
+    if (path.empty()) {
+      if (error) *error = "camera \"" + spec + "\": give a path after the colon";
+      return nullptr;
+    }
+    std::unique_ptr<FrameSequence> sequence =
+        spec[0] == 's' ? openSequence(path, error) : std::unique_ptr<FrameSequence>(PcdSequence::open(path, error));
+    if (!sequence) return nullptr;
+    return std::make_unique<SequenceCamera>(std::move(sequence), options);
+  }
+  if (spec == "openni2" || spec.rfind("openni2:", 0) == 0) {
+#if BATH_HAVE_OPENNI2
+    return OpenNi2Camera::open(spec == "openni2" ? std::string() : rest("openni2:"), error);
+#else
+    if (error) *error = "this build has no OpenNI2 support (libopenni2-dev was not found at build time)";
+    return nullptr;
+#endif
+  }
+  if (error) {
+    std::string list;
+    for (const auto& s : cameraSpecs()) list += (list.empty() ? "" : ", ") + s.spec;
+    *error = "unknown camera \"" + spec + "\": choose one of " + list;
+  }
   return nullptr;
 }
 

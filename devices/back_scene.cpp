@@ -1,0 +1,159 @@
+#include "devices/back_scene.h"
+
+#include "devices/obj_mesh_loader.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <numbers>
+
+#ifndef BATH_DEFAULT_MESH_DIR
+#define BATH_DEFAULT_MESH_DIR ""
+#endif
+
+namespace bath {
+namespace {
+
+constexpr float kDeg = static_cast<float>(std::numbers::pi / 180.0);
+// Landmarks of the standing SMPL-class body (metres, feet at y = 0).
+constexpr float kHipY_m = 0.93f;
+constexpr float kKneeY_m = 0.50f;
+constexpr float kShoulderX_m = 0.19f;
+constexpr float kShoulderY_m = 1.42f;
+
+float smoothstep(float edge0, float edge1, float x) {
+  const float t = std::clamp((x - edge0) / (edge1 - edge0), 0.0f, 1.0f);
+  return t * t * (3.0f - 2.0f * t);
+}
+
+// Rotates each vertex about an axis through pivot by weight[i] * angle: a one-bone blend that is
+// enough to pose a rest mesh without a skeleton.
+void bend(std::vector<Eigen::Vector3f>& v, const std::vector<float>& weight, const Eigen::Vector3f& pivot,
+          const Eigen::Vector3f& axis, float angle_rad) {
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    if (weight[i] <= 0.0f) continue;
+    const Eigen::AngleAxisf r(weight[i] * angle_rad, axis);
+    v[i] = pivot + r * (v[i] - pivot);
+  }
+}
+
+}  // namespace
+
+std::string BackScene::defaultMeshPath() {
+  const char* env = std::getenv("BATH_MESH_DIR");
+  std::vector<std::string> dirs;
+  if (env && *env) dirs.emplace_back(env);
+  if (*BATH_DEFAULT_MESH_DIR) dirs.emplace_back(BATH_DEFAULT_MESH_DIR);
+  dirs.emplace_back("../shared/data/meshes");
+  dirs.emplace_back("shared/data/meshes");
+  for (const auto& d : dirs) {
+    const std::filesystem::path p = std::filesystem::path(d) / "odedstein_human_man.obj";
+    std::error_code ec;
+    if (std::filesystem::exists(p, ec)) return p.string();
+  }
+  return (std::filesystem::path(dirs.front()) / "odedstein_human_man.obj").string();
+}
+
+std::unique_ptr<BackScene> BackScene::load(const std::string& mesh_path, std::string* error) {
+  auto mesh = loadObjMesh(mesh_path, ObjLoadOptions{}, error);
+  if (!mesh) return nullptr;
+  const Eigen::Vector3f lo = mesh->minCorner(), hi = mesh->maxCorner();
+  if (hi.y() - lo.y() < 1.2f || hi.y() - lo.y() > 2.2f) {
+    if (error) *error = mesh_path + ": expected a standing adult in metres (height " +
+                        std::to_string(hi.y() - lo.y()) + " m)";
+    return nullptr;
+  }
+  // Normalise: feet at y = 0, centred in x and z.
+  const Eigen::Vector3f shift(-(lo.x() + hi.x()) / 2, -lo.y(), 0.0f);
+  const std::vector<Eigen::Vector3f> rest = [&] {
+    std::vector<Eigen::Vector3f> r = mesh->vertices;
+    for (auto& p : r) p += shift;
+    return r;
+  }();
+  std::vector<Eigen::Vector3f> v = rest;
+  const std::size_t n = v.size();
+  std::vector<float> w(n);
+  // Arms from the T pose down beside the body (about the body's forward axis).
+  for (int side : {-1, 1}) {
+    for (std::size_t i = 0; i < n; ++i)
+      w[i] = rest[i].y() > 1.0f ? smoothstep(kShoulderX_m - 0.02f, kShoulderX_m + 0.08f, side * rest[i].x()) : 0.0f;
+    bend(v, w, {side * kShoulderX_m, kShoulderY_m, 0.0f}, Eigen::Vector3f::UnitZ(), -side * 72.0f * kDeg);
+  }
+  // Knees, then hips, at 90°: shins hang down, thighs point forward (away from the camera).
+  for (std::size_t i = 0; i < n; ++i) w[i] = 1.0f - smoothstep(kKneeY_m - 0.05f, kKneeY_m + 0.05f, rest[i].y());
+  bend(v, w, {0.0f, kKneeY_m, 0.0f}, Eigen::Vector3f::UnitX(), 90.0f * kDeg);
+  for (std::size_t i = 0; i < n; ++i) w[i] = 1.0f - smoothstep(kHipY_m - 0.10f, kHipY_m + 0.02f, rest[i].y());
+  bend(v, w, {0.0f, kHipY_m, 0.0f}, Eigen::Vector3f::UnitX(), -90.0f * kDeg);
+  mesh->vertices = std::move(v);
+
+  TriangleMesh stool = makeBoxMesh({0.22f, 0.23f, 0.20f});
+  for (auto& p : stool.vertices) p += Eigen::Vector3f(0.0f, kHipY_m - 0.12f - 0.23f, 0.05f);
+
+  std::unique_ptr<BackScene> scene(new BackScene(std::move(*mesh), stool));
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector3f& r = rest[i];
+    // The trunk between waist and shoulders breathes; arms (|x| beyond the shoulders) do not.
+    scene->torso_weight_[i] = smoothstep(kHipY_m + 0.05f, kHipY_m + 0.20f, r.y()) *
+                              (1.0f - smoothstep(kShoulderY_m - 0.10f, kShoulderY_m + 0.02f, r.y())) *
+                              (1.0f - smoothstep(kShoulderX_m - 0.04f, kShoulderX_m + 0.02f, std::abs(r.x())));
+    scene->upper_weight_[i] = smoothstep(kHipY_m - 0.02f, kHipY_m + 0.12f, r.y());
+    Eigen::Vector2f d(r.x(), r.z());
+    scene->radial_[i] = d.norm() > 1e-6f ? Eigen::Vector2f(d.normalized()) : Eigen::Vector2f(0.0f, 0.0f);
+  }
+  return scene;
+}
+
+BackScene::BackScene(TriangleMesh seated, const TriangleMesh& stool)
+    : seated_(std::move(seated)),
+      torso_weight_(seated_.vertices.size(), 0.0f),
+      upper_weight_(seated_.vertices.size(), 0.0f),
+      radial_(seated_.vertices.size(), Eigen::Vector2f::Zero()),
+      stool_(stool),
+      wall_(makeQuadMesh(3.0f, 3.0f)),
+      posed_(seated_) {}
+
+double BackScene::breathingOffset_m(double t_s) {
+  return kBreathingAmplitude_m * 0.5 * (1.0 - std::cos(2.0 * std::numbers::pi * kBreathingRate_hz * t_s));
+}
+
+void BackScene::render(double t_s, DepthRenderer& renderer, FrameTruth* truth) const {
+  const float breath = static_cast<float>(breathingOffset_m(t_s));
+  // Slow sway of the upper body about the hips: sideways and forward/back, incommensurate rates.
+  const float roll = 2.0f * kDeg * static_cast<float>(std::sin(2.0 * std::numbers::pi * 0.10 * t_s));
+  const float pitch = 1.5f * kDeg * static_cast<float>(std::sin(2.0 * std::numbers::pi * 0.07 * t_s + 1.0));
+  const Eigen::Vector3f hip(0.0f, kHipY_m, 0.0f);
+  for (std::size_t i = 0; i < seated_.vertices.size(); ++i) {
+    Eigen::Vector3f p = seated_.vertices[i];
+    const float tw = torso_weight_[i];
+    if (tw > 0.0f) {
+      p.x() += tw * breath * radial_[i].x();
+      p.z() += tw * breath * radial_[i].y();
+    }
+    const float uw = upper_weight_[i];
+    if (uw > 0.0f) {
+      const Eigen::Matrix3f r = (Eigen::AngleAxisf(uw * roll, Eigen::Vector3f::UnitZ()) *
+                                 Eigen::AngleAxisf(uw * pitch, Eigen::Vector3f::UnitX()))
+                                    .toRotationMatrix();
+      p = hip + r * (p - hip);
+    }
+    posed_.vertices[i] = p;
+  }
+  // Camera behind the person at mid-back height, looking the way they face:
+  // camera x = -body x, camera y = -body y (down), camera z = body z.
+  const float back_z = -0.12f;  // the back's surface in the body frame
+  const Eigen::Vector3f eye(0.0f, 1.20f, back_z - static_cast<float>(kBackDistance_m));
+  Eigen::Isometry3f body_to_camera = Eigen::Isometry3f::Identity();
+  body_to_camera.linear() = Eigen::Vector3f(-1.0f, -1.0f, 1.0f).asDiagonal();
+  body_to_camera.translation() = -(body_to_camera.linear() * eye);
+  renderer.draw(posed_, body_to_camera);
+  renderer.draw(stool_, body_to_camera);
+  Eigen::Isometry3f wall = body_to_camera;
+  wall.translation() += body_to_camera.linear() * Eigen::Vector3f(0.0f, 1.0f, 1.4f);
+  renderer.draw(wall_, wall);
+  if (truth) {
+    truth->object_pose.reset();
+    truth->description = "seated person, breathing offset " + std::to_string(breath * 1000.0f) + " mm";
+  }
+}
+
+}  // namespace bath

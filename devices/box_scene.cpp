@@ -1,0 +1,71 @@
+#include "devices/box_scene.h"
+
+#include <cmath>
+#include <numbers>
+
+namespace bath {
+
+TriangleMesh makeBoxMesh(const Eigen::Vector3f& h) {
+  TriangleMesh m;
+  for (int i = 0; i < 8; ++i)
+    m.vertices.emplace_back((i & 1) ? h.x() : -h.x(), (i & 2) ? h.y() : -h.y(), (i & 4) ? h.z() : -h.z());
+  // Two triangles per face; corner index bits are (x, y, z).
+  const int quads[6][4] = {{0, 1, 3, 2}, {4, 6, 7, 5}, {0, 4, 5, 1}, {2, 3, 7, 6}, {0, 2, 6, 4}, {1, 5, 7, 3}};
+  for (const auto& q : quads) {
+    m.triangles.emplace_back(q[0], q[1], q[2]);
+    m.triangles.emplace_back(q[0], q[2], q[3]);
+  }
+  return m;
+}
+
+TriangleMesh makeQuadMesh(float hw, float hh) {
+  TriangleMesh m;
+  m.vertices = {{-hw, -hh, 0.0f}, {hw, -hh, 0.0f}, {hw, hh, 0.0f}, {-hw, hh, 0.0f}};
+  m.triangles = {{0, 1, 2}, {0, 2, 3}};
+  return m;
+}
+
+BoxScene::BoxScene(BoxMotion motion)
+    : motion_(motion), box_(makeBoxMesh(half_extents_m_)), wall_(makeQuadMesh(3.0f, 3.0f)) {}
+
+std::string BoxScene::description() const {
+  return motion_ == BoxMotion::Static ? "simulated box (static)" : "simulated box (rotating about y, then z)";
+}
+
+Eigen::Matrix3d BoxScene::rotationAt(double t_s) const {
+  if (motion_ == BoxMotion::Static) return Eigen::Matrix3d::Identity();
+  const double cycle = std::fmod(std::max(0.0, t_s), 2.0 * kHalfCycle_s);
+  const double amplitude = kAmplitude_deg * std::numbers::pi / 180.0;
+  if (cycle < kHalfCycle_s) {
+    const double angle = amplitude * std::sin(2.0 * std::numbers::pi * cycle / kHalfCycle_s);
+    return Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  }
+  const double angle = amplitude * std::sin(2.0 * std::numbers::pi * (cycle - kHalfCycle_s) / kHalfCycle_s);
+  return Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+}
+
+Eigen::Isometry3d BoxScene::frontFacePose(double t_s) const {
+  // The box turns about its own centre, as on a turntable.
+  const Eigen::Vector3d centre(0.0, 0.0, kFrontDistance_m + half_extents_m_.z());
+  const Eigen::Matrix3d r = rotationAt(t_s);
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.linear() = r;
+  pose.translation() = centre + r * Eigen::Vector3d(0.0, 0.0, -half_extents_m_.z());
+  return pose;
+}
+
+void BoxScene::render(double t_s, DepthRenderer& renderer, FrameTruth* truth) const {
+  Eigen::Isometry3f wall = Eigen::Isometry3f::Identity();
+  wall.translation() = Eigen::Vector3f(0.0f, 0.0f, static_cast<float>(kWallDistance_m));
+  renderer.draw(wall_, wall);
+  const Eigen::Isometry3d face = frontFacePose(t_s);
+  Eigen::Isometry3d box = face;
+  box.translation() = face.translation() + face.linear() * Eigen::Vector3d(0.0, 0.0, half_extents_m_.z());
+  renderer.draw(box_, box.cast<float>());
+  if (truth) {
+    truth->object_pose = face;
+    truth->description = "box front face centre and orientation (normal = -R.col(2)) in the camera frame";
+  }
+}
+
+}  // namespace bath

@@ -1,0 +1,39 @@
+// A z-buffer rasteriser of triangle meshes into a pinhole depth image, with the true surface
+// normal of every pixel: the clean geometry the simulated camera adds sensor noise to.
+#pragma once
+
+#include "devices/triangle_mesh.h"
+#include "engine/depth_frame.h"
+
+#include <Eigen/Geometry>
+
+#include <vector>
+
+namespace bath {
+
+class DepthRenderer {
+ public:
+  explicit DepthRenderer(const Intrinsics& intrinsics);
+
+  // Empties the z-buffer (every pixel sees nothing).
+  void clear();
+  // Draws a mesh placed in the camera frame by mesh_to_camera. Triangles reaching closer than
+  // kNear_m are dropped; both sides of a triangle are drawn.
+  void draw(const TriangleMesh& mesh, const Eigen::Isometry3f& mesh_to_camera);
+
+  const Intrinsics& intrinsics() const { return intrinsics_; }
+  // Row-major depth along the optical axis in metres, NaN where nothing was hit.
+  const std::vector<float>& depth_m() const { return depth_m_; }
+  // Unit normal of the surface seen at each pixel, towards the camera; NaN where nothing was hit.
+  const std::vector<Eigen::Vector3f>& normals() const { return normals_; }
+
+  static constexpr float kNear_m = 0.05f;
+
+ private:
+  Intrinsics intrinsics_;
+  std::vector<float> depth_m_;
+  std::vector<Eigen::Vector3f> normals_;
+  std::vector<Eigen::Vector3f> camera_vertices_;  // scratch, reused between draws
+};
+
+}  // namespace bath
