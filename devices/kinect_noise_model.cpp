@@ -43,21 +43,41 @@ void KinectNoiseModel::apply(const Intrinsics& intrinsics, const std::vector<flo
   const int h = intrinsics.height;
   const float nan = std::numeric_limits<float>::quiet_NaN();
   out->assign(clean.size(), nan);
-  const double cos_start = std::cos(params_.grazing_start_deg * std::numbers::pi / 180.0);
-  const double cos_none = std::cos(params_.grazing_none_deg * std::numbers::pi / 180.0);
-  const float lateral = static_cast<float>(params_.lateral_sigma_px);
+  if (rays_.size() != clean.size() || ray_intrinsics_.fx != intrinsics.fx || ray_intrinsics_.cx != intrinsics.cx ||
+      ray_intrinsics_.fy != intrinsics.fy || ray_intrinsics_.cy != intrinsics.cy) {
+    // Unit viewing rays, once per geometry: a square root per pixel and frame is not needed.
+    ray_intrinsics_ = intrinsics;
+    rays_.resize(clean.size());
+    for (int v = 0; v < h; ++v)
+      for (int u = 0; u < w; ++u)
+        rays_[static_cast<std::size_t>(v) * w + u] =
+            Eigen::Vector3f(static_cast<float>((u - intrinsics.cx) / intrinsics.fx),
+                            static_cast<float>((v - intrinsics.cy) / intrinsics.fy), 1.0f)
+                .normalized();
+  }
+  if (lateral_table_.empty()) {
+    lateral_table_.resize(gaussian_table_.size());
+    for (std::size_t i = 0; i < gaussian_table_.size(); ++i)
+      lateral_table_[i] = static_cast<int>(std::lround(params_.lateral_sigma_px * gaussian_table_[i]));
+  }
+  const float cos_start = static_cast<float>(std::cos(params_.grazing_start_deg * std::numbers::pi / 180.0));
+  const float cos_none = static_cast<float>(std::cos(params_.grazing_none_deg * std::numbers::pi / 180.0));
   const float jump = static_cast<float>(params_.edge_jump_m);
+  const float min_z = static_cast<float>(params_.min_range_m), max_z = static_cast<float>(params_.max_range_m);
+  const double q = params_.quantum_m;
+  const double half_pi = std::numbers::pi / 2.0;
+  constexpr int kDu[4] = {1, -1, 0, 0}, kDv[4] = {0, 0, 1, -1};
   for (int v = 0; v < h; ++v) {
     for (int u = 0; u < w; ++u) {
       // Lateral noise: the return comes from a neighbouring point of the surface.
-      const int su = std::clamp(u + static_cast<int>(std::lround(lateral * gaussian())), 0, w - 1);
-      const int sv = std::clamp(v + static_cast<int>(std::lround(lateral * gaussian())), 0, h - 1);
+      const std::uint64_t bits = nextBits();
+      const int su = std::clamp(u + lateral_table_[bits >> (64 - kTableBits)], 0, w - 1);
+      const int sv = std::clamp(v + lateral_table_[(bits >> 8) & ((std::uint64_t{1} << kTableBits) - 1)], 0, h - 1);
       const std::size_t s = static_cast<std::size_t>(sv) * w + su;
       const float z = clean[s];
-      if (!(z >= params_.min_range_m && z <= params_.max_range_m)) continue;
+      if (!(z >= min_z && z <= max_z)) continue;
       // Depth edges: mixed returns are discarded by the sensor's own filter.
       bool at_edge = false;
-      constexpr int kDu[4] = {1, -1, 0, 0}, kDv[4] = {0, 0, 1, -1};
       for (int k = 0; k < 4; ++k) {
         const int nu = su + kDu[k], nv = sv + kDv[k];
         if (nu < 0 || nv < 0 || nu >= w || nv >= h) continue;
@@ -66,16 +86,21 @@ void KinectNoiseModel::apply(const Intrinsics& intrinsics, const std::vector<flo
       }
       if (at_edge && uniform01() < params_.edge_drop_probability) continue;
       // Incidence angle between the viewing ray and the normal.
-      const Eigen::Vector3f ray = Eigen::Vector3f(static_cast<float>((su - intrinsics.cx) / intrinsics.fx),
-                                                  static_cast<float>((sv - intrinsics.cy) / intrinsics.fy), 1.0f)
-                                      .normalized();
-      const float cos_theta = std::abs(ray.dot(normals[s]));
+      const float cos_theta = std::abs(rays_[s].dot(normals[s]));
       if (cos_theta <= cos_none) continue;
       if (cos_theta < cos_start && uniform01() > (cos_theta - cos_none) / (cos_start - cos_none)) continue;
-      const double theta = std::acos(std::min(1.0f, cos_theta));
-      const double noisy = z + axialSigma_m(z, theta) * gaussian();
-      const double q = params_.quantum_m;
-      (*out)[static_cast<std::size_t>(v) * w + u] = static_cast<float>(q > 0 ? std::round(noisy / q) * q : noisy);
+      double sigma_m = 0.0;
+      if (cos_theta > 0.9999f) {
+        sigma_m = axialSigma_m(z, 0.0);  // the angle term is below 1e-8 mm here: skip the acos
+      } else {
+        const double theta = std::acos(static_cast<double>(cos_theta));
+        const double zz = z;
+        sigma_m = (1.5 - 0.5 * zz + 0.3 * zz * zz +
+                   0.1 * zz * std::sqrt(zz) * theta * theta / ((half_pi - theta) * (half_pi - theta))) *
+                  1e-3;
+      }
+      const double noisy = z + sigma_m * gaussian();
+      (*out)[static_cast<std::size_t>(v) * w + u] = static_cast<float>(q > 0 ? std::floor(noisy / q + 0.5) * q : noisy);
     }
   }
 }
