@@ -7,7 +7,13 @@
 
 namespace bath {
 namespace {
-constexpr std::size_t kTableBits = 18;
+// Small tables stay in cache: random lookups into megabyte tables cost more than the maths.
+constexpr std::size_t kTableBits = 14;
+
+// acos with |error| < 7e-5 rad (Abramowitz & Stegun 4.4.45), for c in [0, 1].
+inline float fastAcos(float c) {
+  return std::sqrt(1.0f - c) * (1.5707288f + c * (-0.2121144f + c * (0.0742610f - 0.0187293f * c)));
+}
 }
 
 KinectNoiseModel::KinectNoiseModel(std::uint64_t seed, KinectNoiseParams params)
@@ -16,6 +22,13 @@ KinectNoiseModel::KinectNoiseModel(std::uint64_t seed, KinectNoiseParams params)
   std::normal_distribution<float> unit(0.0f, 1.0f);
   gaussian_table_.resize(std::size_t{1} << kTableBits);
   for (auto& g : gaussian_table_) g = unit(rng);
+  // Exactly zero mean and unit variance, so that a small table does not bias the noise level.
+  double mean = 0.0, var = 0.0;
+  for (float g : gaussian_table_) mean += g;
+  mean /= static_cast<double>(gaussian_table_.size());
+  for (float g : gaussian_table_) var += (g - mean) * (g - mean);
+  const double scale = 1.0 / std::sqrt(var / static_cast<double>(gaussian_table_.size()));
+  for (auto& g : gaussian_table_) g = static_cast<float>((g - mean) * scale);
 }
 
 double KinectNoiseModel::axialSigma_m(double z_m, double theta_rad) {
@@ -58,14 +71,15 @@ void KinectNoiseModel::apply(const Intrinsics& intrinsics, const std::vector<flo
   if (lateral_table_.empty()) {
     lateral_table_.resize(gaussian_table_.size());
     for (std::size_t i = 0; i < gaussian_table_.size(); ++i)
-      lateral_table_[i] = static_cast<int>(std::lround(params_.lateral_sigma_px * gaussian_table_[i]));
+      lateral_table_[i] = static_cast<std::int8_t>(std::clamp(std::lround(params_.lateral_sigma_px * gaussian_table_[i]), -100L, 100L));
   }
   const float cos_start = static_cast<float>(std::cos(params_.grazing_start_deg * std::numbers::pi / 180.0));
   const float cos_none = static_cast<float>(std::cos(params_.grazing_none_deg * std::numbers::pi / 180.0));
   const float jump = static_cast<float>(params_.edge_jump_m);
   const float min_z = static_cast<float>(params_.min_range_m), max_z = static_cast<float>(params_.max_range_m);
   const double q = params_.quantum_m;
-  const double half_pi = std::numbers::pi / 2.0;
+  const float qf = static_cast<float>(q), inv_q = q > 0 ? static_cast<float>(1.0 / q) : 0.0f;
+  const float half_pi = std::numbers::pi_v<float> / 2.0f;
   constexpr int kDu[4] = {1, -1, 0, 0}, kDv[4] = {0, 0, 1, -1};
   for (int v = 0; v < h; ++v) {
     for (int u = 0; u < w; ++u) {
@@ -89,18 +103,13 @@ void KinectNoiseModel::apply(const Intrinsics& intrinsics, const std::vector<flo
       const float cos_theta = std::abs(rays_[s].dot(normals[s]));
       if (cos_theta <= cos_none) continue;
       if (cos_theta < cos_start && uniform01() > (cos_theta - cos_none) / (cos_start - cos_none)) continue;
-      double sigma_m = 0.0;
-      if (cos_theta > 0.9999f) {
-        sigma_m = axialSigma_m(z, 0.0);  // the angle term is below 1e-8 mm here: skip the acos
-      } else {
-        const double theta = std::acos(static_cast<double>(cos_theta));
-        const double zz = z;
-        sigma_m = (1.5 - 0.5 * zz + 0.3 * zz * zz +
-                   0.1 * zz * std::sqrt(zz) * theta * theta / ((half_pi - theta) * (half_pi - theta))) *
-                  1e-3;
-      }
-      const double noisy = z + sigma_m * gaussian();
-      (*out)[static_cast<std::size_t>(v) * w + u] = static_cast<float>(q > 0 ? std::floor(noisy / q + 0.5) * q : noisy);
+      // The same formula as axialSigma_m, in float with a fast acos: this runs 200 000 times a frame.
+      const float theta = fastAcos(std::min(cos_theta, 1.0f));
+      const float rest = half_pi - theta;
+      const float sigma_m =
+          (1.5f - 0.5f * z + 0.3f * z * z + 0.1f * z * std::sqrt(z) * theta * theta / (rest * rest)) * 1e-3f;
+      const float noisy = z + sigma_m * gaussian();
+      (*out)[static_cast<std::size_t>(v) * w + u] = q > 0 ? std::floor(noisy * inv_q + 0.5f) * qf : noisy;
     }
   }
 }

@@ -48,7 +48,7 @@ class KinectNoiseModel {
   KinectNoiseParams params_;
   std::uint64_t state_;
   std::vector<float> gaussian_table_;
-  std::vector<int> lateral_table_;          // whole-pixel lateral offsets, same distribution
+  std::vector<std::int8_t> lateral_table_;         // whole-pixel lateral offsets, same distribution
   std::vector<Eigen::Vector3f> rays_;       // unit viewing ray per pixel
   Intrinsics ray_intrinsics_;
 };
