@@ -7,7 +7,11 @@ namespace bath {
 ThreadedCamera::~ThreadedCamera() { ThreadedCamera::stop(); }
 
 void ThreadedCamera::start() {
-  if (thread_.joinable()) return;
+  if (thread_.joinable()) {
+    const SourceState state = status().state;
+    if (state != SourceState::Ended && state != SourceState::Error) return;  // already running
+    thread_.join();  // a finished source starts again from its first frame
+  }
   stop_requested_ = false;
   frames_produced_ = 0;
   {

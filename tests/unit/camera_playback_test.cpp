@@ -71,6 +71,12 @@ TEST(CameraPlayback, fast_playback_delivers_every_frame_in_order_then_reports_th
   EXPECT_NE(cam->status().message.find("5 frames"), std::string::npos) << cam->status().message;
   ASSERT_TRUE(cam->latest());
   EXPECT_EQ(cam->latest()->sequence, 4u);
+  // Starting an ended source plays it again from the first frame.
+  cam->start();
+  ASSERT_TRUE(waitFor([&] { return cam->status().state == SourceState::Ended && cam->framesProduced() == 5; }));
+  std::lock_guard lock(m);
+  EXPECT_EQ(seen.size(), 10u);
+  EXPECT_EQ(seen[5], 0u);
 }
 
 TEST(CameraPlayback, recorded_rate_playback_keeps_the_recorded_gaps_and_speed_scales_them) {
