@@ -48,22 +48,28 @@ void DepthRenderer::draw(const TriangleMesh& mesh, const Eigen::Isometry3f& mesh
     const int vmax = std::min(height - 1, static_cast<int>(std::floor(std::max({v0, v1, v2}))));
     if (umin > umax || vmin > vmax) continue;
     const float inv_area = 1.0f / signed_area;
-    // 1/z is affine in the image of a pinhole camera: interpolate it with screen barycentrics.
+    // Barycentrics and 1/z are affine in (u, v) for a pinhole camera: step them along each row
+    // instead of re-evaluating the edge functions per pixel.
     const float iz0 = 1.0f / p0.z(), iz1 = 1.0f / p1.z(), iz2 = 1.0f / p2.z();
+    const float dw0_du = (v1 - v2) * inv_area, dw1_du = (v2 - v0) * inv_area;
+    const float diz_du = dw0_du * (iz0 - iz2) + dw1_du * (iz1 - iz2);
     for (int v = vmin; v <= vmax; ++v) {
       const float fv = static_cast<float>(v);
-      for (int u = umin; u <= umax; ++u) {
-        const float fu = static_cast<float>(u);
-        const float w0 = ((u1 - fu) * (v2 - fv) - (u2 - fu) * (v1 - fv)) * inv_area;
-        const float w1 = ((u2 - fu) * (v0 - fv) - (u0 - fu) * (v2 - fv)) * inv_area;
-        const float w2 = 1.0f - w0 - w1;
-        if (w0 < 0.0f || w1 < 0.0f || w2 < 0.0f) continue;
-        const float z = 1.0f / (w0 * iz0 + w1 * iz1 + w2 * iz2);
-        const std::size_t i = static_cast<std::size_t>(v) * width + u;
-        float& d = depth_m_[i];
+      const float fu = static_cast<float>(umin);
+      float w0 = ((u1 - fu) * (v2 - fv) - (u2 - fu) * (v1 - fv)) * inv_area;
+      float w1 = ((u2 - fu) * (v0 - fv) - (u0 - fu) * (v2 - fv)) * inv_area;
+      float iz = iz2 + w0 * (iz0 - iz2) + w1 * (iz1 - iz2);
+      float* depth_row = depth_m_.data() + static_cast<std::size_t>(v) * width;
+      Eigen::Vector3f* normal_row = normals_.data() + static_cast<std::size_t>(v) * width;
+      // A tiny negative tolerance keeps shared edges watertight despite the stepping's rounding.
+      constexpr float kEdgeTolerance = -1e-6f;
+      for (int u = umin; u <= umax; ++u, w0 += dw0_du, w1 += dw1_du, iz += diz_du) {
+        if (w0 < kEdgeTolerance || w1 < kEdgeTolerance || 1.0f - w0 - w1 < kEdgeTolerance) continue;
+        const float z = 1.0f / iz;
+        float& d = depth_row[u];
         if (!(z >= d)) {  // also true when d is NaN (empty)
           d = z;
-          normals_[i] = normal;
+          normal_row[u] = normal;
         }
       }
     }

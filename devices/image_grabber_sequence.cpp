@@ -187,10 +187,16 @@ bool ImageGrabberSequence::writeFrame(const std::string& dir, const DepthFrame& 
   std::ofstream xml(stem + ".xml");
   const Intrinsics& k = frame.intrinsics;
   xml.precision(17);
-  xml << "<?xml version=\"1.0\" encoding=\"utf-8\"?>\n<depth>\n\t<focal_length_x>" << k.fx
-      << "</focal_length_x>\n\t<focal_length_y>" << k.fy << "</focal_length_y>\n\t<principal_point_x>" << k.cx
-      << "</principal_point_x>\n\t<principal_point_y>" << k.cy
-      << "</principal_point_y>\n\t<z_multiplication_factor>0.001</z_multiplication_factor>\n</depth>\n";
+  // The same layout as PCL's own files: an <rgb> and a <depth> block (this product has no colour
+  // camera, so both carry the depth intrinsics).
+  xml << "<?xml version=\"1.0\" encoding=\"utf-8\"?>\n";
+  for (const char* block : {"rgb", "depth"}) {
+    xml << "<" << block << ">\n\t<focal_length_x>" << k.fx << "</focal_length_x>\n\t<focal_length_y>" << k.fy
+        << "</focal_length_y>\n\t<principal_point_x>" << k.cx << "</principal_point_x>\n\t<principal_point_y>" << k.cy
+        << "</principal_point_y>\n";
+    if (std::string(block) == "depth") xml << "\t<z_multiplication_factor>0.001</z_multiplication_factor>\n";
+    xml << "</" << block << ">\n";
+  }
   if (!xml) {
     if (error) *error = stem + ".xml: cannot write intrinsics";
     return false;
