@@ -252,3 +252,35 @@ TEST(CameraSim, a_simulated_frame_costs_well_under_a_frame_period) {
     EXPECT_LT(ms, 100.0);  // loose: the machine is shared; the target is < 10 ms
   }
 }
+
+TEST(CameraSim, back_scene_truth_normals_agree_with_the_rendered_surface) {
+  std::string error;
+  auto scene = BackScene::load(BackScene::defaultMeshPath(), &error);
+  ASSERT_TRUE(scene) << error;
+  SimulatedCamera cam(std::move(scene), 30.0, 1, NoiseMode::Off);
+  auto f = cam.renderFrame(45);
+  int checked = 0;
+  double worst = 0, sum = 0;
+  for (int v = 120; v < 280; v += 8)
+    for (int u = 216; u < 296; u += 8) {
+      std::vector<std::size_t> window;
+      bool complete = true;
+      for (int dv = -3; dv <= 3; ++dv)
+        for (int du = -3; du <= 3; ++du) {
+          const std::size_t i = static_cast<std::size_t>(v + dv) * 512 + static_cast<std::size_t>(u + du);
+          if (!(f->depth_m[i] < 1.3f)) complete = false;
+          window.push_back(i);
+        }
+      if (!complete) continue;
+      const Eigen::Vector3f truth = f->truth->normals[static_cast<std::size_t>(v) * 512 + static_cast<std::size_t>(u)];
+      const double a = angleDeg(fittedNormal(*f, window), truth.cast<double>());
+      worst = std::max(worst, a);
+      sum += a;
+      ++checked;
+    }
+  ASSERT_GT(checked, 100);
+  std::cout << "back: truth vs fitted normal over " << checked << " windows: mean " << sum / checked << " deg, worst "
+            << worst << " deg\n";
+  EXPECT_LT(sum / checked, 3.0);  // a 7x7 window spans a few triangles of the faceted mesh
+  EXPECT_LT(worst, 20.0);
+}
