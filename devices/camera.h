@@ -108,6 +108,9 @@ class ThreadedCamera : public Camera {
   SourceStatus status_;
 };
 
+// Sensor noise of a simulated source; Off = the exact rendered geometry.
+enum class NoiseMode { Off = 0, KinectV2 };
+
 // Options a user can give with a camera spec (the CLI's --fast and --loop, the GUI's menu).
 enum class LoopMode { Once = 0, Loop };
 struct CameraOptions {
@@ -115,6 +118,8 @@ struct CameraOptions {
   LoopMode loop = LoopMode::Once;
   double rate_hz = 30.0;  // simulated sources; recorded ones without timestamps
   unsigned seed = 1;      // simulated noise
+  // Simulated sources: Off renders the clean geometry (evaluation against the ground truth).
+  NoiseMode noise = NoiseMode::KinectV2;
 };
 
 // Creates a camera from a spec string such as "sim:box-static" or "seq:DIR".

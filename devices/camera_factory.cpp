@@ -32,15 +32,16 @@ std::unique_ptr<Camera> makeCamera(const std::string& spec, std::string* error) 
 std::unique_ptr<Camera> makeCamera(const std::string& spec, const CameraOptions& options, std::string* error) {
   auto rest = [&](const std::string& prefix) { return spec.substr(prefix.size()); };
   const double rate = options.rate_hz > 0.0 ? options.rate_hz : 30.0;
+  const NoiseMode noise = options.noise;
   if (spec == "sim:box-static" || spec == "sim" || spec.empty())
-    return std::make_unique<SimulatedCamera>(std::make_unique<BoxScene>(BoxMotion::Static), rate, options.seed);
+    return std::make_unique<SimulatedCamera>(std::make_unique<BoxScene>(BoxMotion::Static), rate, options.seed, noise);
   if (spec == "sim:box-moving")
-    return std::make_unique<SimulatedCamera>(std::make_unique<BoxScene>(BoxMotion::Moving), rate, options.seed);
+    return std::make_unique<SimulatedCamera>(std::make_unique<BoxScene>(BoxMotion::Moving), rate, options.seed, noise);
   if (spec == "sim:back" || spec.rfind("sim:back:", 0) == 0) {
     const std::string mesh = spec == "sim:back" ? BackScene::defaultMeshPath() : rest("sim:back:");
     auto scene = BackScene::load(mesh, error);
     if (!scene) return nullptr;
-    return std::make_unique<SimulatedCamera>(std::move(scene), rate, options.seed);
+    return std::make_unique<SimulatedCamera>(std::move(scene), rate, options.seed, noise);
   }
   if (spec.rfind("seq:", 0) == 0 || spec.rfind("pcd:", 0) == 0) {
     const std::string path = rest("seq:");

@@ -12,8 +12,6 @@
 
 namespace bath {
 
-enum class NoiseMode { Off = 0, KinectV2 };
-
 struct KinectNoiseParams {
   double lateral_sigma_px = 1.6;
   // Returns fade out between these incidence angles (ray vs. normal), degrees.

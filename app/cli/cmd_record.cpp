@@ -12,11 +12,12 @@
 namespace {
 
 constexpr const char* kUsage =
-    "usage: bathassist-cli record --camera SPEC --frames N --out DIR [--fast] [--loop] [--timeout SECONDS]\n"
+    "usage: bathassist-cli record --camera SPEC --frames N --out DIR [--fast] [--loop] [--clean] [--timeout SECONDS]\n"
     "  Records N frames of the camera SPEC (see docs/devices.md: sim:box-static, sim:box-moving,\n"
     "  sim:back, seq:DIR, pcd:FILE, openni2[:URI]) into the new folder DIR.\n"
     "  --fast     replay a recorded source as fast as possible instead of at its recorded rate\n"
     "  --loop     loop a recorded source until N frames are recorded\n"
+    "  --clean    simulated sources: no sensor noise (the exact rendered geometry)\n"
     "  --timeout  give up after this many seconds (default 60 + N/5)\n";
 
 int runRecord(const bath::cli::Args& args) {
@@ -40,6 +41,7 @@ int runRecord(const bath::cli::Args& args) {
   CameraOptions options;
   options.pace = cli::hasFlag(args, "fast") ? PlaybackPace::AsFastAsPossible : PlaybackPace::RecordedRate;
   options.loop = cli::hasFlag(args, "loop") ? LoopMode::Loop : LoopMode::Once;
+  options.noise = cli::hasFlag(args, "clean") ? NoiseMode::Off : NoiseMode::KinectV2;
   std::string error;
   std::unique_ptr<Camera> camera = makeCamera(spec, options, &error);
   if (!camera) return cli::fail("record", error);

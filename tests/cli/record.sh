@@ -19,6 +19,11 @@ for spec in sim:box-static sim:box-moving sim:back; do
 done
 grep -q ' pose ' "$WORK/box-moving/manifest.txt" || fail "box-moving: ground-truth pose not recorded"
 
+# --clean: the exact geometry, so the centre pixel of the static box is exactly 1 m (float 1.0 = 0000803f).
+"$CLI" record --camera sim:box-static --frames 1 --clean --out "$WORK/clean" >/dev/null 2>&1 || fail "clean: record failed"
+centre=$(( (212 * 512 + 256) * 4 ))
+[[ $(od -An -tx1 -j $centre -N4 "$WORK/clean/depth_000000.f32" | tr -d ' ') == "0000803f" ]] || fail "clean: centre pixel is not 1.0 m"
+
 # Recorded sources: the PCL grabber TIFF folder (3 frames) and a PCD file.
 msg=$("$CLI" record --camera "seq:$DATA/pcl_grabber_boxes" --frames 3 --fast --out "$WORK/boxes" 2>&1) || fail "seq tiff: $msg"
 [[ $(frames_in "$WORK/boxes") -eq 3 ]] || fail "seq tiff: expected 3 frames"
