@@ -109,6 +109,7 @@ std::shared_ptr<DepthFrame> readPcdDepth(const std::string& path, std::string* e
   if (counts.size() != names.size()) return fail("COUNT line does not match FIELDS");
   if (h.width <= 0 || h.height <= 1) return fail("not an organized cloud (HEIGHT must be > 1)");
   if (h.points != static_cast<std::size_t>(h.width) * h.height) return fail("POINTS is not WIDTH x HEIGHT");
+  if (h.width > 8192 || h.height > 8192) return fail("implausibly large cloud for a depth camera");
   std::size_t point_step = 0;
   for (std::size_t i = 0; i < names.size(); ++i) {
     if (sizes[i] <= 0 || counts[i] <= 0) return fail("bad SIZE or COUNT");

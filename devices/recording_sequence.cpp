@@ -90,7 +90,7 @@ std::unique_ptr<RecordingSequence> RecordingSequence::open(const std::string& di
     if (error) *error = path + ": the recording has no frames";
     return nullptr;
   }
-  if (!seq->intrinsics_.plausible()) {
+  if (!seq->intrinsics_.plausible() || seq->intrinsics_.width > 8192 || seq->intrinsics_.height > 8192) {
     if (error) *error = path + ": missing or implausible width/height/fx/fy/cx/cy";
     return nullptr;
   }

@@ -362,3 +362,35 @@ TEST(CameraReaders, a_truncated_recording_frame_is_reported_by_name) {
   EXPECT_NE(error.find("depth_000000.f32"), std::string::npos) << error;
   EXPECT_NE(error.find("truncated"), std::string::npos) << error;
 }
+
+TEST(CameraReaders, corrupted_pcd_and_recording_files_give_errors_never_crashes) {
+  const auto dir = scratchDir("corrupt");
+  std::ifstream in(sharedData("pcl_grabber_boxes/frame_20121214T142255.814212.pcd"), std::ios::binary);
+  const std::string original((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_GT(original.size(), 100000u);
+  std::mt19937 rng(11);
+  int refused = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    std::string bytes = original;
+    // Flip a few bytes, in the header for some trials and in the compressed data for others.
+    const std::size_t span = trial % 2 ? 400 : bytes.size();
+    for (int k = 0; k < 4; ++k) bytes[rng() % span] = static_cast<char>(rng());
+    const auto path = dir / "c.pcd";
+    std::ofstream(path, std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    std::string error;
+    auto f = readPcdDepth(path.string(), &error);
+    if (!f) {
+      ++refused;
+      EXPECT_NE(error.find("c.pcd"), std::string::npos) << error;
+    } else {
+      EXPECT_EQ(f->depth_m.size(), static_cast<std::size_t>(f->width()) * f->height());
+    }
+  }
+  EXPECT_GT(refused, 0);
+  // A manifest with garbage lines is refused with its line number.
+  const auto rec = scratchDir("corrupt_manifest");
+  std::ofstream(rec / "manifest.txt") << "bathassist-recording 1\nwidth 512\nheight x\n";
+  std::string error;
+  EXPECT_FALSE(openSequence(rec.string(), &error));
+  EXPECT_NE(error.find("manifest.txt:3"), std::string::npos) << error;
+}
