@@ -84,6 +84,10 @@ std::unique_ptr<PngDepthSequence> PngDepthSequence::open(const std::string& dir,
     if (error) *error = dir + ": no .png depth images";
     return nullptr;
   }
+  // Beside colour images (NAME_rgb.png), only the NAME_depth.png files are depth.
+  if (std::any_of(pngs.begin(), pngs.end(), [](const std::string& p) { return endsWith(p, "_depth.png"); }))
+    pngs.erase(std::remove_if(pngs.begin(), pngs.end(), [](const std::string& p) { return !endsWith(p, "_depth.png"); }),
+               pngs.end());
   std::sort(pngs.begin(), pngs.end());
   std::sort(calibrations.begin(), calibrations.end());
   // A calibration named after no frame serves the whole folder.

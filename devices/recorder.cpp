@@ -58,8 +58,13 @@ bool Recorder::finish(std::string* error) {
   }
   wake_.notify_one();
   if (thread_.joinable()) thread_.join();
+  std::uint64_t dropped = 0;
+  {
+    std::lock_guard lock(mutex_);  // the camera may still be offering (and counting) frames
+    dropped = dropped_;
+  }
   std::string close_error;
-  const bool closed = writer_->finish(dropped_, &close_error);
+  const bool closed = writer_->finish(dropped, &close_error);
   std::lock_guard lock(mutex_);
   if (!closed && error_.empty()) error_ = close_error;
   if (error && !error_.empty()) *error = error_;

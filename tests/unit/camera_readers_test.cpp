@@ -163,6 +163,8 @@ TEST(CameraReaders, png_sequence_with_per_frame_calibration_round_trips_to_the_m
   const DepthFrame a = bath::test::syntheticFrame(0), b = bath::test::syntheticFrame(1);
   ASSERT_TRUE(PngDepthSequence::writeFrame(dir.string(), "0001", a, &error)) << error;
   ASSERT_TRUE(PngDepthSequence::writeFrame(dir.string(), "0002", b, &error)) << error;
+  // A colour image beside them is not taken for depth.
+  std::ofstream(dir / "0001_rgb.png") << "not a depth image";
   auto seq = openSequence(dir.string(), &error);
   ASSERT_TRUE(seq) << error;
   ASSERT_EQ(seq->size(), 2u);
