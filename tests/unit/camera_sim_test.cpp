@@ -249,7 +249,9 @@ TEST(CameraSim, a_simulated_frame_costs_well_under_a_frame_period) {
     for (int s = 1; s <= kFrames; ++s) cam->renderFrame(static_cast<std::uint64_t>(s));
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() / kFrames;
     std::cout << cam->description() << ": " << ms << " ms per 512x424 frame\n";
+#if defined(NDEBUG) && !defined(__SANITIZE_ADDRESS__)
     EXPECT_LT(ms, 100.0);  // loose: the machine is shared; the target is < 10 ms
+#endif
   }
 }
 
