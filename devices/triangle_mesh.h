@@ -31,4 +31,9 @@ struct TriangleMesh {
   }
 };
 
+// The closed mesh of an axis-aligned box centred on the origin.
+TriangleMesh makeBoxMesh(const Eigen::Vector3f& half_extents_m);
+// A rectangle in the plane z = 0 centred on the origin (two triangles).
+TriangleMesh makeQuadMesh(float half_width_m, float half_height_m);
+
 }  // namespace bath
