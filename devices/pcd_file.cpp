@@ -69,7 +69,10 @@ bool fitIntrinsics(const std::vector<Eigen::Vector3f>& points, int width, int he
   }
   if (n < 100) return false;
   const Eigen::Vector2d su = au.ldlt().solve(bu), sv = av.ldlt().solve(bv);
-  *k = {width, height, su[0], sv[0], su[1], sv[1]};
+  // To a thousandth of a pixel: clouds of one camera then get identical intrinsics, not ones that
+  // differ in the sixth decimal (which a recording would refuse as a change of camera).
+  auto snap = [](double x) { return std::round(x * 1000.0) / 1000.0; };
+  *k = {width, height, snap(su[0]), snap(sv[0]), snap(su[1]), snap(sv[1])};
   return k->plausible();
 }
 

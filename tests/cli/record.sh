@@ -32,6 +32,11 @@ grep -q '^fx 525' "$WORK/boxes/manifest.txt" || fail "seq tiff: fx not 525"
 msg=$("$CLI" record --camera "pcd:$DATA/pcl_people/five_people.pcd" --frames 2 --loop --fast --out "$WORK/people" 2>&1) \
   || fail "pcd: $msg"
 [[ $(frames_in "$WORK/people") -eq 2 ]] || fail "pcd: expected 2 frames"
+# A folder of PCD clouds from one camera plays as one sequence with one set of intrinsics.
+msg=$("$CLI" record --camera "seq:$DATA/pcl_people" --frames 2 --fast --out "$WORK/people-dir" 2>&1) || fail "pcd folder: $msg"
+[[ $(frames_in "$WORK/people-dir") -eq 2 ]] || fail "pcd folder: expected 2 frames"
+grep -q '^fx 525$' "$WORK/people-dir/manifest.txt" || fail "pcd folder: fitted fx is not 525"
+grep -q '^dropped 0$' "$WORK/people-dir/manifest.txt" || fail "pcd folder: frames dropped"
 
 # A recording replayed into a new recording is identical, frame for frame.
 msg=$("$CLI" record --camera "seq:$WORK/box-moving" --frames 4 --fast --out "$WORK/replay" 2>&1) || fail "replay: $msg"
