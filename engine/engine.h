@@ -1,28 +1,141 @@
-// The streaming engine: owns the cycle that turns camera frames and the routine into arm targets.
-// This first version holds only the latched stop; the streaming cycle lands with the engine issue.
+// The streaming engine: a fixed-rate thread (default 100 Hz), independent of the GUI, that each
+// cycle takes the newest camera frame, updates the surface map when a frame is new, advances the
+// motion, maps it to a 6-D target, passes it through the safety filter and hands it to the arm.
+// GUI -> engine: Engine::stop() (an atomic latch, any thread) and typed commands through an SPSC
+// queue (one producer thread). Engine -> GUI: a snapshot per cycle through a latest-value slot and
+// log events through a second SPSC queue. No lock is shared with the GUI, so a blocked GUI thread
+// cannot delay a halt.
+//
+// Adapter seam: the motion (MotionSource, default ConstantSpeedMotion) and the perception
+// (SurfaceMapper, default WindowPcaMapper) are injected; the planner and the fitter plug in there.
 #pragma once
+
+#include "devices/arm.h"
+#include "engine/engine_command.h"
+#include "engine/engine_event.h"
+#include "engine/engine_snapshot.h"
+#include "engine/engine_state.h"
+#include "engine/latest_slot.h"
+#include "engine/motion_source.h"
+#include "engine/safety_filter.h"
+#include "engine/spsc_queue.h"
+#include "engine/surface_mapper.h"
+#include "engine/timing_stats.h"
 
 #include <atomic>
 #include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <thread>
 
 namespace bath {
 
-// Zero is "stopped", never "moving".
-enum class EngineState : int { Stopped = 0, Ready, Running, Halting };
+struct EngineConfig {
+  double rate_hz = 100.0;
+  double camera_rate_hz = 30.0;  // nominal, for the stale-camera rule
+  int preview_points = 48;
+  SafetyConfig safety;
+};
+
+// The newest frame of a camera (e.g. [&cam] { return cam.latest(); }); null before the first.
+using FrameSource = std::function<DepthFramePtr()>;
+using MotionFactory = std::function<std::unique_ptr<MotionSource>(const Routine&)>;
+
+// The default MotionFactory: ConstantSpeedMotion.
+std::unique_ptr<MotionSource> makeDefaultMotion(const Routine& routine);
 
 class Engine {
  public:
+  // An engine with no devices: commands and the stop latch work, nothing is sent anywhere.
+  Engine();
+  // `arm` must outlive the engine. A null `mapper` or `motion` selects the defaults.
+  Engine(EngineConfig config, FrameSource frames, std::unique_ptr<SurfaceMapper> mapper, Arm* arm,
+         MotionFactory motion = {});
+  ~Engine();
+  Engine(const Engine&) = delete;
+  Engine& operator=(const Engine&) = delete;
+
   // Latches a controlled halt. Safe to call from any thread, any number of times.
   void stop() {
-    stop_count_.fetch_add(1, std::memory_order_relaxed);
+    stop_count_.fetch_add(1, std::memory_order_acq_rel);
     state_.store(EngineState::Stopped, std::memory_order_release);
   }
   EngineState state() const { return state_.load(std::memory_order_acquire); }
   std::uint64_t stopCount() const { return stop_count_.load(std::memory_order_relaxed); }
 
+  // Command queue: call from one producer thread only. Returns false when the queue is full.
+  bool post(EngineCommand command);
+  bool loadRoutine(const Routine& routine);
+  bool start() { return post({EngineCommandType::Start, nullptr}); }
+  bool pause() { return post({EngineCommandType::Pause, nullptr}); }
+  bool reset() { return post({EngineCommandType::Reset, nullptr}); }
+
+  // Runs the cycle on its own thread at config.rate_hz until stopThread().
+  void startThread();
+  void stopThread();
+  bool threadRunning() const { return thread_.joinable(); }
+
+  // One cycle at engine time `now`, without a thread: what tests call.
+  void runCycle(Clock::time_point now) { runCycleScheduled(now, now); }
+
+  std::shared_ptr<const EngineSnapshot> snapshot() const { return snapshot_.latest(); }
+  // Log events, oldest first; call from one consumer thread only.
+  std::optional<EngineEvent> popEvent() { return events_.pop(); }
+  std::uint64_t eventsDropped() const { return events_dropped_.load(std::memory_order_relaxed); }
+
+  // Exact figures: read them from the engine thread's owner after stopThread() (or between
+  // runCycle() calls); the snapshot carries a copy refreshed ten times a second.
+  TimingSummary timingSummary() const { return timing_.summary(); }
+  const SafetyFilter& safety() const { return safety_; }
+  std::uint64_t commandsSent() const { return commands_sent_; }
+
  private:
+  void runCycleScheduled(Clock::time_point now, Clock::time_point scheduled);
+  void handleCommands(Clock::time_point now, const ArmFeedback& feedback);
+  void emit(EngineEventKind kind, HaltReason reason, Clock::time_point now, std::string message);
+  void refreshPreview();
+  EngineState deriveState(const SafetyOutput& out) const;
+  void threadMain();
+
+  EngineConfig config_;
+  FrameSource frames_;
+  std::unique_ptr<SurfaceMapper> mapper_;
+  Arm* arm_ = nullptr;
+  MotionFactory motion_factory_;
+
   std::atomic<EngineState> state_{EngineState::Stopped};
   std::atomic<std::uint64_t> stop_count_{0};
+  SpscQueue<EngineCommand, 64> commands_;
+  SpscQueue<EngineEvent, 1024> events_;
+  std::atomic<std::uint64_t> events_dropped_{0};
+  LatestSlot<EngineSnapshot> snapshot_;
+  std::thread thread_;
+  std::atomic<bool> quit_{false};
+
+  // Owned by the cycle (the engine thread, or the test calling runCycle).
+  SafetyFilter safety_;
+  TimingStats timing_;
+  TimingSummary timing_copy_;
+  std::uint64_t stops_seen_ = 0;
+  std::shared_ptr<const Routine> routine_;
+  std::unique_ptr<MotionSource> motion_;
+  bool run_requested_ = false;
+  bool paused_ = false;
+  bool finished_ = false;
+  bool safety_initialised_ = false;
+  SafetyMode prev_mode_ = SafetyMode::Held;
+  DepthFramePtr last_frame_;
+  Clock::time_point last_new_frame_time_{};
+  bool have_frame_ = false;
+  MapResult map_result_{MapStatus::NoFrame, "no frame yet"};
+  Clock::time_point last_cycle_time_{};
+  bool have_cycle_ = false;
+  std::uint64_t cycle_ = 0;
+  std::uint64_t commands_sent_ = 0;
+  std::uint64_t frames_seen_ = 0;
+  std::shared_ptr<const std::vector<Eigen::Vector3d>> preview_;
 };
 
 }  // namespace bath

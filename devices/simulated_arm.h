@@ -1,0 +1,60 @@
+// The simulated arm (the default arm): velocity- and acceleration-limited first-order tracking of the
+// commanded pose, a watchdog that brakes when commands stop arriving, and a simulated range finder
+// along the tool axis that ray-casts into the newest depth frame (the paper's ultrasonic sensor).
+#pragma once
+
+#include "devices/arm.h"
+
+#include <Eigen/Geometry>
+
+#include <functional>
+#include <mutex>
+
+namespace bath {
+
+struct SimulatedArmConfig {
+  double lag_s = 0.05;                 // first-order time constant of the tracking
+  double max_speed_m_s = 0.25;
+  double max_accel_m_s2 = 2.0;
+  double max_angular_speed_rad_s = 1.0;
+  double command_timeout_s = 0.1;      // no command for this long -> the arm brakes on its own
+  Pose initial_pose;                   // where the arm starts (base frame)
+  // Surface for the range finder: the newest depth frame and where its camera sits in the base frame.
+  std::function<DepthFramePtr()> surface;
+  Eigen::Isometry3d camera_to_base = Eigen::Isometry3d::Identity();
+  double range_max_m = 4.0;
+};
+
+class SimulatedArm final : public Arm {
+ public:
+  explicit SimulatedArm(SimulatedArmConfig config = {});
+  ~SimulatedArm() override;
+
+  std::string description() const override { return "simulated arm"; }
+  bool start(std::string* error) override;
+  void stop() override;
+  void command(const ArmCommand& cmd) override;
+  ArmFeedback feedback(Clock::time_point now) override;
+  ArmCommand lastCommand() const override;
+
+  // Fault injection for tests: a cut cable. While cut, commands are dropped and the arm reports
+  // Disconnected; the simulated joints brake as the watchdog would.
+  void setCableCut(bool cut);
+
+ private:
+  void advanceLocked(Clock::time_point now);
+  double rangeLocked() const;
+
+  SimulatedArmConfig config_;
+  mutable std::mutex mutex_;  // engine thread and test/monitor threads; held for microseconds
+  bool started_ = false;
+  bool cable_cut_ = false;
+  ArmCommand last_command_;
+  bool have_command_ = false;
+  Clock::time_point last_command_time_{};
+  Clock::time_point sim_time_{};
+  Pose executed_;
+  Eigen::Vector3d velocity_m_s_ = Eigen::Vector3d::Zero();
+};
+
+}  // namespace bath

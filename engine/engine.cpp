@@ -1,0 +1,286 @@
+#include "engine/engine.h"
+
+#include "engine/constant_speed_motion.h"
+#include "engine/window_pca_mapper.h"
+
+#include <pthread.h>
+#include <sched.h>
+
+#include <chrono>
+#include <cmath>
+
+namespace bath {
+namespace {
+
+double seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
+double micros(Clock::duration d) { return std::chrono::duration<double, std::micro>(d).count(); }
+
+}  // namespace
+
+const char* engineStateName(EngineState state) {
+  switch (state) {
+    case EngineState::Stopped: return "stopped";
+    case EngineState::Ready: return "ready";
+    case EngineState::Running: return "running";
+    case EngineState::Halting: return "halting";
+    case EngineState::Paused: return "paused";
+    case EngineState::Faulted: return "faulted";
+    case EngineState::Finished: return "finished";
+  }
+  return "stopped";
+}
+
+std::unique_ptr<MotionSource> makeDefaultMotion(const Routine& routine) {
+  return std::make_unique<ConstantSpeedMotion>(routine);
+}
+
+Engine::Engine() : Engine(EngineConfig{}, FrameSource{}, nullptr, nullptr) {}
+
+Engine::Engine(EngineConfig config, FrameSource frames, std::unique_ptr<SurfaceMapper> mapper, Arm* arm,
+               MotionFactory motion)
+    : config_(config),
+      frames_(std::move(frames)),
+      mapper_(mapper ? std::move(mapper) : std::make_unique<WindowPcaMapper>()),
+      arm_(arm),
+      motion_factory_(motion ? std::move(motion) : MotionFactory(&makeDefaultMotion)),
+      safety_(config.safety) {}
+
+Engine::~Engine() { stopThread(); }
+
+bool Engine::post(EngineCommand command) { return commands_.push(std::move(command)); }
+
+bool Engine::loadRoutine(const Routine& routine) {
+  return post({EngineCommandType::LoadRoutine, std::make_shared<const Routine>(routine)});
+}
+
+void Engine::emit(EngineEventKind kind, HaltReason reason, Clock::time_point now, std::string message) {
+  if (!events_.push(EngineEvent{kind, reason, now, std::move(message)}))
+    events_dropped_.fetch_add(1, std::memory_order_relaxed);
+}
+
+void Engine::handleCommands(Clock::time_point now, const ArmFeedback& feedback) {
+  const std::uint64_t stops = stop_count_.load(std::memory_order_acquire);
+  if (stops != stops_seen_) {
+    stops_seen_ = stops;
+    if (!safety_.stopLatched()) emit(EngineEventKind::Halt, HaltReason::StopCommand, now, "stop pressed: halting");
+    safety_.latchStop();
+    run_requested_ = false;
+  }
+  while (auto command = commands_.pop()) {
+    switch (command->type) {
+      case EngineCommandType::None: break;
+      case EngineCommandType::LoadRoutine:
+        if (prev_mode_ != SafetyMode::Held) {
+          emit(EngineEventKind::CommandRefused, HaltReason::None, now, "load refused: pause or stop first");
+        } else if (!command->routine || command->routine->path.empty()) {
+          emit(EngineEventKind::CommandRefused, HaltReason::None, now, "load refused: the routine has no path");
+        } else {
+          routine_ = command->routine;
+          motion_ = motion_factory_(*routine_);
+          motion_->reset();
+          safety_.setRegion(routine_->region);
+          run_requested_ = paused_ = finished_ = false;
+          emit(EngineEventKind::Info, HaltReason::None, now, "routine loaded: " + routine_->path_name);
+        }
+        break;
+      case EngineCommandType::Start:
+        if (!routine_) emit(EngineEventKind::CommandRefused, HaltReason::None, now, "start refused: no routine loaded");
+        else if (safety_.stopLatched())
+          emit(EngineEventKind::CommandRefused, HaltReason::StopCommand, now, "start refused: stop is latched, reset first");
+        else if (finished_)
+          emit(EngineEventKind::CommandRefused, HaltReason::None, now, "start refused: routine finished, reset to run it again");
+        else {
+          safety_.acknowledge();
+          run_requested_ = true;
+          paused_ = false;
+          emit(EngineEventKind::Info, HaltReason::None, now, "start");
+        }
+        break;
+      case EngineCommandType::Pause:
+        if (run_requested_) emit(EngineEventKind::Info, HaltReason::None, now, "pause");
+        run_requested_ = false;
+        paused_ = routine_ != nullptr && !finished_;
+        break;
+      case EngineCommandType::Reset:
+        if (!safety_.reset()) {
+          emit(EngineEventKind::CommandRefused, HaltReason::None, now, "reset refused: the arm is still decelerating");
+          break;
+        }
+        if (motion_) motion_->reset();
+        run_requested_ = paused_ = finished_ = false;
+        if (feedback.executed_valid) safety_.resetTo(feedback.executed);
+        emit(EngineEventKind::Info, HaltReason::None, now, "reset");
+        break;
+    }
+  }
+}
+
+void Engine::refreshPreview() {
+  if (!motion_ || !routine_) {
+    preview_.reset();
+    return;
+  }
+  auto points = std::make_shared<std::vector<Eigen::Vector3d>>();
+  for (const auto& q : motion_->preview(config_.preview_points)) {
+    const MappedPose p = mapper_->map(q, Eigen::Vector2d::UnitX(), 0.0);
+    if (p.ok()) points->push_back(p.pose.position);
+  }
+  preview_ = std::move(points);
+}
+
+EngineState Engine::deriveState(const SafetyOutput& out) const {
+  if (safety_.stopLatched() || !routine_) return EngineState::Stopped;
+  if (run_requested_) {
+    if (out.mode == SafetyMode::Tracking) return EngineState::Running;
+    return out.mode == SafetyMode::Decelerating ? EngineState::Halting : EngineState::Faulted;
+  }
+  if (out.mode != SafetyMode::Held) return EngineState::Halting;
+  if (finished_) return EngineState::Finished;
+  return paused_ ? EngineState::Paused : EngineState::Ready;
+}
+
+void Engine::runCycleScheduled(Clock::time_point now, Clock::time_point scheduled) {
+  const auto real_start = Clock::now();
+  const double dt_s = have_cycle_ ? seconds(now - last_cycle_time_) : 1.0 / config_.rate_hz;
+  last_cycle_time_ = now;
+  have_cycle_ = true;
+  ++cycle_;
+
+  ArmFeedback feedback;
+  if (arm_) feedback = arm_->feedback(now);
+  else feedback.message = "no arm configured";
+  if (!safety_initialised_ && feedback.executed_valid) {
+    safety_.resetTo(feedback.executed);
+    safety_initialised_ = true;
+  }
+  handleCommands(now, feedback);
+
+  // Newest frame: the map is rebuilt only when the frame is new.
+  bool new_frame = false;
+  Clock::time_point frame_pickup{};
+  DepthFramePtr frame = frames_ ? frames_() : nullptr;
+  if (frame && frame != last_frame_) {
+    frame_pickup = Clock::now();
+    last_frame_ = frame;
+    last_new_frame_time_ = now;
+    have_frame_ = true;
+    map_result_ = mapper_->update(frame);
+    new_frame = true;
+    ++frames_seen_;
+  }
+
+  // Motion advances only while the arm is actually tracking it, so a halt also holds the plan.
+  MotionSample sample;
+  if (motion_) {
+    if (run_requested_ && prev_mode_ == SafetyMode::Tracking) {
+      sample = motion_->step({dt_s, mapper_->metresPerUnit()});
+    } else {
+      if (prev_mode_ == SafetyMode::Tracking) motion_->hold();
+      sample = motion_->current();
+    }
+    if (new_frame) refreshPreview();
+  }
+
+  SafetyInput in;
+  in.now = now;
+  in.dt_s = dt_s;
+  in.cycle_period_s = 1.0 / config_.rate_hz;
+  in.demand = run_requested_ ? MotionDemand::Track : MotionDemand::Hold;
+  in.frame_age_s = have_frame_ ? seconds(now - last_new_frame_time_) : 1e9;
+  in.camera_period_s = 1.0 / config_.camera_rate_hz;
+  if (routine_ && motion_) {
+    in.target = mapper_->map(sample.point, sample.tangent, routine_->standoff_m);
+  } else {
+    in.target.status = MapStatus::Invalid;
+    in.target.reason = "no routine loaded";
+  }
+  in.arm = feedback.connection;
+  in.arm_message = feedback.message;
+  const SafetyOutput out = safety_.step(in);
+
+  ArmCommand command;
+  command.pose = out.pose;
+  command.linear_velocity_m_s = out.linear_velocity_m_s;
+  command.angular_velocity_rad_s = out.angular_velocity_rad_s;
+  command.stamp = now;
+  command.sequence = cycle_;
+  if (arm_ && safety_initialised_) {
+    arm_->command(command);
+    ++commands_sent_;
+  }
+  const auto real_sent = Clock::now();
+  if (new_frame) timing_.recordFrameToPose(micros(real_sent - frame_pickup), micros(real_sent - frame->stamp));
+
+  if (out.new_fault) {
+    emit(out.target_rejected ? EngineEventKind::Rejected : EngineEventKind::Halt, out.reason, now, out.message);
+  }
+  if (motion_ && sample.status == MotionStatus::Finished && run_requested_) {
+    run_requested_ = false;
+    finished_ = true;
+    emit(EngineEventKind::Info, HaltReason::None, now, "routine finished");
+  }
+  prev_mode_ = out.mode;
+  const EngineState st = deriveState(out);
+  // stop() may have raced with this cycle; the latch is only ever cleared by the cycle itself.
+  if (stop_count_.load(std::memory_order_acquire) == stops_seen_) state_.store(st, std::memory_order_release);
+
+  auto snap = std::make_shared<EngineSnapshot>();
+  snap->cycle = cycle_;
+  snap->time = now;
+  snap->state = st;
+  snap->safety_mode = out.mode;
+  snap->halt_reason = out.reason;
+  snap->message = out.message;
+  snap->target = safety_.lastValidTarget();
+  snap->target_valid = safety_.hasValidTarget();
+  snap->commanded = out.pose;
+  snap->commanded_velocity_m_s = out.linear_velocity_m_s;
+  snap->executed = feedback.executed;
+  snap->executed_valid = feedback.executed_valid;
+  snap->range_m = feedback.range_m;
+  snap->arm = feedback.connection;
+  snap->routine_name = routine_ ? routine_->path_name : std::string();
+  snap->progress = sample.progress;
+  snap->canonical_target = sample.point;
+  snap->preview_path = preview_;
+  snap->frames = frames_seen_;
+  const auto real_end = Clock::now();
+  const bool missed = real_end - scheduled > std::chrono::duration<double>(1.0 / config_.rate_hz);
+  timing_.recordCycle(micros(real_sent - real_start), micros(real_start - scheduled), missed);
+  if (cycle_ % static_cast<std::uint64_t>(std::max(1.0, config_.rate_hz / 10.0)) == 1) timing_copy_ = timing_.summary();
+  snap->timing = timing_copy_;
+  snapshot_.publish(std::move(snap));
+}
+
+void Engine::startThread() {
+  if (thread_.joinable()) return;
+  quit_ = false;
+  thread_ = std::thread([this] { threadMain(); });
+}
+
+void Engine::stopThread() {
+  quit_ = true;
+  if (thread_.joinable()) thread_.join();
+}
+
+void Engine::threadMain() {
+  // Ask for a real-time class; without the privilege the engine still runs, at normal priority.
+  sched_param param{};
+  param.sched_priority = 20;
+  if (pthread_setschedparam(pthread_self(), SCHED_FIFO, &param) == 0)
+    emit(EngineEventKind::Info, HaltReason::None, Clock::now(), "engine thread runs SCHED_FIFO priority 20");
+  else
+    emit(EngineEventKind::Info, HaltReason::None, Clock::now(),
+         "engine thread runs at normal priority (no permission for SCHED_FIFO)");
+  const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / config_.rate_hz));
+  auto next = Clock::now();
+  while (!quit_.load(std::memory_order_acquire)) {
+    runCycleScheduled(Clock::now(), next);
+    next += period;
+    const auto now = Clock::now();
+    if (next + period < now) next = now;  // fell far behind: do not burst to catch up
+    std::this_thread::sleep_until(next);
+  }
+}
+
+}  // namespace bath

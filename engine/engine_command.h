@@ -1,0 +1,18 @@
+// The typed commands the GUI (or the CLI) sends to the engine thread through its SPSC queue.
+// Stop is deliberately not among them: Engine::stop() is an atomic latch callable from any thread.
+#pragma once
+
+#include "engine/routine.h"
+
+#include <memory>
+
+namespace bath {
+
+enum class EngineCommandType : int { None = 0, LoadRoutine, Start, Pause, Reset };
+
+struct EngineCommand {
+  EngineCommandType type = EngineCommandType::None;
+  std::shared_ptr<const Routine> routine;  // LoadRoutine only
+};
+
+}  // namespace bath

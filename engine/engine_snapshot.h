@@ -1,0 +1,45 @@
+// What the GUI polls from the engine: one immutable snapshot per cycle through a latest-value slot.
+#pragma once
+
+#include "engine/engine_state.h"
+#include "engine/pose.h"
+#include "engine/safety_filter.h"
+#include "engine/timing_stats.h"
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace bath {
+
+struct EngineSnapshot {
+  std::uint64_t cycle = 0;
+  Clock::time_point time{};
+  EngineState state = EngineState::Stopped;
+  SafetyMode safety_mode = SafetyMode::Held;
+  HaltReason halt_reason = HaltReason::None;
+  std::string message;  // why the engine is not running, for the status bar
+
+  Pose target;               // the last valid target (held when the region is lost)
+  bool target_valid = false;
+  Pose commanded;            // what the arm was told this cycle
+  Eigen::Vector3d commanded_velocity_m_s = Eigen::Vector3d::Zero();
+  Pose executed;             // what the arm reports
+  bool executed_valid = false;
+  double range_m = 0.0;      // tool range finder, NaN when none
+  ArmConnection arm = ArmConnection::Disconnected;
+
+  std::string routine_name;
+  double progress = 0.0;
+  Eigen::Vector2d canonical_target = Eigen::Vector2d::Constant(0.5);
+  // The remaining path mapped to 3-D (base frame), refreshed when a new frame arrives.
+  std::shared_ptr<const std::vector<Eigen::Vector3d>> preview_path;
+
+  std::uint64_t frames = 0;
+  TimingSummary timing;  // refreshed ten times a second
+};
+
+}  // namespace bath

@@ -1,0 +1,43 @@
+// The seam between the engine and whatever plans motion in canonical space [0,1]^2.
+// The default implementation is ConstantSpeedMotion; the navigation-function planner plugs in here.
+#pragma once
+
+#include <Eigen/Core>
+
+#include <vector>
+
+namespace bath {
+
+// Zero value = nothing to do, never "moving".
+enum class MotionStatus : int { Idle = 0, Moving, Finished };
+
+struct MotionStepInput {
+  double dt_s = 0.0;
+  // How many metres one canonical unit spans on the current surface (from the SurfaceMapper),
+  // so that a speed given in m/s becomes a canonical rate. Zero when unknown.
+  double metres_per_unit = 0.0;
+};
+
+struct MotionSample {
+  Eigen::Vector2d point = Eigen::Vector2d::Constant(0.5);    // canonical target q
+  Eigen::Vector2d tangent = Eigen::Vector2d::UnitX();        // unit direction of travel (canonical)
+  double progress = 0.0;                                     // 0..1 over the whole routine
+  MotionStatus status = MotionStatus::Idle;
+};
+
+class MotionSource {
+ public:
+  virtual ~MotionSource() = default;
+  // Back to the start of the routine.
+  virtual void reset() = 0;
+  // Advances the plan by dt and returns the new canonical target.
+  virtual MotionSample step(const MotionStepInput& input) = 0;
+  // The engine stopped advancing the plan (pause or halt): the next step() starts smoothly again.
+  virtual void hold() = 0;
+  // The current target without advancing (what a paused or halted engine holds).
+  virtual MotionSample current() const = 0;
+  // The remaining planned path in canonical space, for the GUI preview (a few dozen points).
+  virtual std::vector<Eigen::Vector2d> preview(int max_points) const = 0;
+};
+
+}  // namespace bath

@@ -1,0 +1,40 @@
+// A washing routine as the carer chose it: which path, how fast, how often, how far from the skin.
+// Also reads the small JSON routine file of `bathassist-cli run --routine FILE` (format below).
+#pragma once
+
+#include "engine/canonical_path.h"
+
+#include <optional>
+#include <string>
+
+namespace bath {
+
+// Routine file: one JSON object, every key optional except "path":
+//   {
+//     "path": "sinusoid",      // a name from the path library (engine/path_library.h)
+//     "speed_m_s": 0.05,       // surface speed; ignored when "duration_s" is given
+//     "duration_s": 20,        // seconds per repetition (overrides speed_m_s)
+//     "repetitions": 2,        // passes; even passes run the path backwards, so motion stays continuous
+//     "standoff_m": 0.20,      // tool distance from the skin along the surface normal
+//     "region": "back"         // body region: selects the surface speed cap (engine/safety_filter.h)
+//   }
+struct Routine {
+  std::string path_name;
+  CanonicalPath path;
+  double speed_m_s = 0.05;
+  double duration_s = 0.0;  // per repetition; 0 = derive from speed_m_s
+  int repetitions = 1;
+  double standoff_m = 0.20;
+  std::string region = "back";
+};
+
+// Builds a routine around a library path with default settings; nullopt and *error for an unknown name.
+std::optional<Routine> routineForPath(const std::string& path_name, std::string* error);
+
+// Parses the routine JSON text. `what` names the source (a file name) in the one-line error.
+std::optional<Routine> parseRoutineJson(const std::string& text, const std::string& what, std::string* error);
+
+// Reads and parses a routine file.
+std::optional<Routine> loadRoutineFile(const std::string& file_path, std::string* error);
+
+}  // namespace bath
