@@ -6,9 +6,12 @@
 #include "engine/pose.h"
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include <cstdint>
+#include <functional>
 #include <limits>
+#include <memory>
 #include <string>
 
 namespace bath {
@@ -60,5 +63,27 @@ class Arm {
   // The last command handed to the arm (what a test checks: its velocity must reach zero).
   virtual ArmCommand lastCommand() const = 0;
 };
+
+}  // namespace bath
+
+namespace bath {
+
+// What an arm created from a spec may need to know about the rest of the set-up.
+struct ArmOptions {
+  // Simulated arm: the surface its range finder sees, and where that camera sits.
+  std::function<DepthFramePtr()> surface;
+  Eigen::Isometry3d camera_to_base = Eigen::Isometry3d::Identity();
+  Pose initial_pose;
+  // DDS arm (ROS 2 interop, method.md): topics get the "rt/" prefix on the wire.
+  int dds_domain_id = 0;
+  std::string dds_frame_id = "base_link";
+  std::string dds_target_topic = "bathassist/target_pose";
+  std::string dds_status_topic = "bathassist/status";
+  std::string dds_executed_topic = "bathassist/executed_pose";
+  double dds_peer_timeout_s = 0.5;  // no executed pose for this long = peer lost
+};
+
+// Creates an arm from "sim" or "dds". Null and a sentence in *error for an unknown or unavailable spec.
+std::unique_ptr<Arm> makeArm(const std::string& spec, const ArmOptions& options, std::string* error);
 
 }  // namespace bath

@@ -4,6 +4,12 @@
 #include <cmath>
 
 namespace bath {
+namespace {
+
+// Half the stretch of path (canonical units) whose chord gives the tool heading.
+constexpr double kHeadingHalfSpan = 0.06;
+
+}  // namespace
 
 ConstantSpeedMotion::ConstantSpeedMotion(const Routine& routine, double ramp_s)
     : path_(routine.path),
@@ -58,12 +64,21 @@ MotionSample ConstantSpeedMotion::step(const MotionStepInput& input) {
   return current();
 }
 
+Eigen::Vector2d ConstantSpeedMotion::heading(double along) const {
+  // The chord over a stretch of the path, not the instantaneous tangent: a zig-zag's tangent turns
+  // half a revolution at every peak, and the tool should not spin with it. The forward direction
+  // is kept on backward passes too, so the heading is continuous where a pass reverses.
+  const double h = path_.length() > 0.0 ? kHeadingHalfSpan / path_.length() : 0.0;
+  const Eigen::Vector2d chord = path_.at(std::min(1.0, along + h)) - path_.at(std::max(0.0, along - h));
+  return chord.norm() > 1e-9 ? Eigen::Vector2d(chord.normalized()) : path_.tangentAt(along);
+}
+
 MotionSample ConstantSpeedMotion::current() const {
   MotionSample sample;
   const bool backwards = pass_ % 2 == 1;
   const double along = backwards ? 1.0 - s_ : s_;
   sample.point = path_.at(along);
-  sample.tangent = backwards ? Eigen::Vector2d(-path_.tangentAt(along)) : path_.tangentAt(along);
+  sample.tangent = heading(along);
   sample.progress = std::clamp((pass_ + s_) / repetitions_, 0.0, 1.0);
   sample.status = finished_ ? MotionStatus::Finished : path_.empty() ? MotionStatus::Idle : MotionStatus::Moving;
   return sample;

@@ -23,6 +23,7 @@ class ConstantSpeedMotion final : public MotionSource {
  private:
   // Arc-length fraction per second at full speed; 0 when it cannot be known yet.
   double fullRate(double metres_per_unit) const;
+  Eigen::Vector2d heading(double along) const;
 
   CanonicalPath path_;
   double speed_m_s_;

@@ -62,7 +62,6 @@ void Engine::handleCommands(Clock::time_point now, const ArmFeedback& feedback) 
   const std::uint64_t stops = stop_count_.load(std::memory_order_acquire);
   if (stops != stops_seen_) {
     stops_seen_ = stops;
-    if (!safety_.stopLatched()) emit(EngineEventKind::Halt, HaltReason::StopCommand, now, "stop pressed: halting");
     safety_.latchStop();
     run_requested_ = false;
   }
@@ -79,7 +78,7 @@ void Engine::handleCommands(Clock::time_point now, const ArmFeedback& feedback) 
           motion_ = motion_factory_(*routine_);
           motion_->reset();
           safety_.setRegion(routine_->region);
-          run_requested_ = paused_ = finished_ = false;
+          run_requested_ = paused_ = finished_ = approached_ = false;
           emit(EngineEventKind::Info, HaltReason::None, now, "routine loaded: " + routine_->path_name);
         }
         break;
@@ -107,7 +106,7 @@ void Engine::handleCommands(Clock::time_point now, const ArmFeedback& feedback) 
           break;
         }
         if (motion_) motion_->reset();
-        run_requested_ = paused_ = finished_ = false;
+        run_requested_ = paused_ = finished_ = approached_ = false;
         if (feedback.executed_valid) safety_.resetTo(feedback.executed);
         emit(EngineEventKind::Info, HaltReason::None, now, "reset");
         break;
@@ -172,7 +171,11 @@ void Engine::runCycleScheduled(Clock::time_point now, Clock::time_point schedule
   // Motion advances only while the arm is actually tracking it, so a halt also holds the plan.
   MotionSample sample;
   if (motion_) {
-    if (run_requested_ && prev_mode_ == SafetyMode::Tracking) {
+    // The plan waits until the arm has reached its start (the approach), then runs.
+    if (!approached_ && safety_.hasValidTarget() &&
+        (safety_.commanded().position - safety_.lastValidTarget().position).norm() < config_.approach_tolerance_m)
+      approached_ = true;
+    if (run_requested_ && prev_mode_ == SafetyMode::Tracking && approached_) {
       sample = motion_->step({dt_s, mapper_->metresPerUnit()});
     } else {
       if (prev_mode_ == SafetyMode::Tracking) motion_->hold();
@@ -241,6 +244,7 @@ void Engine::runCycleScheduled(Clock::time_point now, Clock::time_point schedule
   snap->arm = feedback.connection;
   snap->routine_name = routine_ ? routine_->path_name : std::string();
   snap->progress = sample.progress;
+  snap->approached = approached_;
   snap->canonical_target = sample.point;
   snap->preview_path = preview_;
   snap->frames = frames_seen_;

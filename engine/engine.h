@@ -36,6 +36,8 @@ struct EngineConfig {
   double rate_hz = 100.0;
   double camera_rate_hz = 30.0;  // nominal, for the stale-camera rule
   int preview_points = 48;
+  // The routine's plan starts once the commanded pose is this close to the first target.
+  double approach_tolerance_m = 0.01;
   SafetyConfig safety;
 };
 
@@ -124,6 +126,7 @@ class Engine {
   bool run_requested_ = false;
   bool paused_ = false;
   bool finished_ = false;
+  bool approached_ = false;
   bool safety_initialised_ = false;
   SafetyMode prev_mode_ = SafetyMode::Held;
   DepthFramePtr last_frame_;

@@ -34,6 +34,7 @@ struct EngineSnapshot {
 
   std::string routine_name;
   double progress = 0.0;
+  bool approached = false;  // the arm reached the routine's start; the plan is running
   Eigen::Vector2d canonical_target = Eigen::Vector2d::Constant(0.5);
   // The remaining path mapped to 3-D (base frame), refreshed when a new frame arrives.
   std::shared_ptr<const std::vector<Eigen::Vector3d>> preview_path;

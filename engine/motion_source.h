@@ -20,7 +20,9 @@ struct MotionStepInput {
 
 struct MotionSample {
   Eigen::Vector2d point = Eigen::Vector2d::Constant(0.5);    // canonical target q
-  Eigen::Vector2d tangent = Eigen::Vector2d::UnitX();        // unit direction of travel (canonical)
+  // Unit tool heading in canonical space (the tool x axis): a smoothed path direction, which a
+  // source may keep unchanged when it runs a path backwards.
+  Eigen::Vector2d tangent = Eigen::Vector2d::UnitX();
   double progress = 0.0;                                     // 0..1 over the whole routine
   MotionStatus status = MotionStatus::Idle;
 };

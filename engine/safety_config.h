@@ -30,7 +30,7 @@ struct SafetyConfig {
   // A target that moves faster than this between two cycles is a glitch, not a motion: rejected
   // (UR targetWithinLimits). Far below industrial limits, far above any washing motion.
   double max_target_speed_m_s = 1.0;
-  double max_target_angular_speed_rad_s = 3.0;
+  double max_target_angular_speed_rad_s = 10.0;  // 0.1 rad per 10 ms cycle: a flip, not noise
   // Commanded surface speed cap (carer-facing default); body regions may lower it.
   double surface_speed_cap_m_s = 0.10;
   double max_angular_speed_rad_s = 0.6;

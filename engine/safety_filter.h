@@ -83,6 +83,7 @@ class SafetyFilter {
   // A new Start acknowledges a latched arm fault (it re-trips at once if the arm is still gone).
   void acknowledge();
 
+  const Pose& commanded() const { return commanded_; }
   const Pose& lastValidTarget() const { return last_valid_target_; }
   bool hasValidTarget() const { return has_valid_target_; }
   const SafetyConfig& config() const { return config_; }

@@ -13,7 +13,7 @@
 namespace bath {
 
 struct WindowPcaMapperConfig {
-  int window_half_px = 6;              // window is (2h+1)^2 pixels
+  int window_half_px = 10;             // window is (2h+1)^2 pixels (about 6 cm at 1 m)
   double min_window_fraction = 0.4;    // of the window's pixels that must be valid
   double band_m = 0.12;                // region = pixels within this depth of the nearest surface
   double near_m = 0.3;                 // depths outside [near, far] are ignored

@@ -1,0 +1,222 @@
+// bathassist-cli run: streams a routine headless (camera -> engine -> arm) and prints a summary.
+#include "cli/command.h"
+
+#include "devices/arm.h"
+#include "devices/camera.h"
+#include "engine/engine.h"
+#include "engine/routine.h"
+#include "engine/window_pca_mapper.h"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <sstream>
+#include <thread>
+
+namespace {
+
+constexpr const char* kName = "run";
+
+void printHelp() {
+  std::cout <<
+      "usage: bathassist-cli run [--routine FILE | --path NAME] [--camera SPEC] [--arm sim|dds]\n"
+      "                          [--duration S] [--rate HZ] [--log FILE] [--domain N] [--frame-id ID]\n"
+      "Streams a washing routine headless at the engine rate and prints a summary: poses sent,\n"
+      "halts and why, timing (cycle p50/p99, frame-to-pose latency, deadline misses), memory.\n"
+      "  --routine FILE  routine JSON: {\"path\": \"sinusoid\", \"speed_m_s\": 0.05 | \"duration_s\": 20,\n"
+      "                  \"repetitions\": 1, \"standoff_m\": 0.20, \"region\": \"back\"} (all but path optional)\n"
+      "  --path NAME     a library path with default settings (default sinusoid) instead of --routine\n"
+      "  --camera SPEC   depth source (default sim:box-static)\n"
+      "  --arm sim|dds   simulated arm (default) or ROS 2 over DDS (rt/bathassist/target_pose)\n"
+      "  --duration S    seconds to stream (default 10); the routine is stopped with a controlled halt\n"
+      "  --rate HZ       engine rate (default 100)\n"
+      "  --log FILE      one line per second (state, poses, timing, memory) plus every engine event\n"
+      "  --domain N      DDS domain id (default 0); --frame-id ID header frame (default base_link)\n"
+      "DDS runs loopback-only with multicast off unless CYCLONEDDS_URI is set.\n";
+}
+
+double residentMiB() {
+  std::ifstream statm("/proc/self/statm");
+  long pages_total = 0, pages_resident = 0;
+  statm >> pages_total >> pages_resident;
+  return static_cast<double>(pages_resident) * static_cast<double>(sysconf(_SC_PAGESIZE)) / (1024.0 * 1024.0);
+}
+
+std::string fmt(const char* f, double a, double b = 0.0, double c = 0.0) {
+  char buf[256];
+  std::snprintf(buf, sizeof buf, f, a, b, c);
+  return buf;
+}
+
+std::string poseText(const bath::Pose& p) {
+  return fmt("(%.3f, %.3f, %.3f)", p.position.x(), p.position.y(), p.position.z());
+}
+
+int runCommand(const bath::cli::Args& args) {
+  using namespace bath;
+  if (cli::hasFlag(args, "help") || cli::hasFlag(args, "h")) {
+    printHelp();
+    return 0;
+  }
+  std::string routine_file, path_name = "sinusoid", camera_spec = "sim:box-static", arm_spec = "sim", log_file, text;
+  const bool have_routine = cli::optionValue(args, "routine", &routine_file);
+  const bool have_path = cli::optionValue(args, "path", &path_name);
+  if (have_routine && have_path) return cli::fail(kName, "give --routine FILE or --path NAME, not both");
+  cli::optionValue(args, "camera", &camera_spec);
+  cli::optionValue(args, "arm", &arm_spec);
+  cli::optionValue(args, "log", &log_file);
+  double duration_s = 10.0, rate_hz = 100.0;
+  long domain = 0;
+  if (cli::optionValue(args, "duration", &text) && !cli::parseDouble(text, "--duration", &duration_s)) return 2;
+  if (cli::optionValue(args, "rate", &text) && !cli::parseDouble(text, "--rate", &rate_hz)) return 2;
+  if (cli::optionValue(args, "domain", &text) && !cli::parseInt(text, "--domain", &domain)) return 2;
+  if (!(duration_s > 0.0) || duration_s > 86400.0) return cli::fail(kName, "--duration must be in (0, 86400] seconds");
+  if (!(rate_hz >= 10.0 && rate_hz <= 1000.0)) return cli::fail(kName, "--rate must be in [10, 1000] Hz");
+  if (domain < 0 || domain > 232) return cli::fail(kName, "--domain must be a DDS domain id from 0 to 232");
+
+  std::string error;
+  auto routine = have_routine ? loadRoutineFile(routine_file, &error) : routineForPath(path_name, &error);
+  if (!routine) return cli::fail(kName, (have_routine ? "--routine " : "--path ") + error);
+
+  std::ofstream log;
+  if (!log_file.empty()) {
+    log.open(log_file);
+    if (!log) return cli::fail(kName, "--log " + log_file + ": cannot be written");
+  }
+  auto camera = makeCamera(camera_spec, &error);
+  if (!camera) return cli::fail(kName, "--camera " + error);
+
+  ArmOptions arm_options;
+  Camera* cam = camera.get();
+  arm_options.surface = [cam] { return cam->latest(); };
+  arm_options.initial_pose.position = Eigen::Vector3d(0.0, 0.0, 0.5);
+  arm_options.dds_domain_id = static_cast<int>(domain);
+  cli::optionValue(args, "frame-id", &arm_options.dds_frame_id);
+  auto arm = makeArm(arm_spec, arm_options, &error);
+  if (!arm) return cli::fail(kName, "--arm " + error);
+  if (!arm->start(&error)) return cli::fail(kName, "--arm " + arm_spec + ": " + error);
+
+  EngineConfig config;
+  config.rate_hz = rate_hz;
+  config.camera_rate_hz = camera->nominalRateHz();
+  Engine engine(config, [cam] { return cam->latest(); }, std::make_unique<WindowPcaMapper>(), arm.get());
+  camera->start();
+  // Start once the camera delivers, so a slow first frame is not reported as a stale camera.
+  for (int i = 0; i < 300 && !camera->latest(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  if (!camera->latest()) return cli::fail(kName, "--camera " + camera_spec + ": no frame within 3 s");
+  engine.loadRoutine(*routine);
+  engine.start();
+  engine.startThread();
+
+  auto say = [&](const std::string& line) {
+    if (log.is_open()) log << line << "\n";
+  };
+  say("run: routine " + routine->path_name + ", camera " + camera_spec + " (" + camera->description() + "), arm " +
+      arm->description() + fmt(", rate %.0f Hz, duration %.1f s", rate_hz, duration_s));
+  std::map<std::string, int> halts;
+  auto drain = [&] {
+    while (auto ev = engine.popEvent()) {
+      const double t = std::chrono::duration<double>(ev->time.time_since_epoch()).count();
+      say(fmt("event t=%.3f ", t) + ev->message);
+      if (ev->kind == EngineEventKind::Halt || ev->kind == EngineEventKind::Rejected) {
+        ++halts[haltReasonName(ev->reason)];
+        std::cerr << "bathassist-cli run: halt: " << ev->message << "\n";
+      } else if (ev->kind == EngineEventKind::CommandRefused) {
+        std::cerr << "bathassist-cli run: " << ev->message << "\n";
+      }
+    }
+  };
+
+  const auto t0 = std::chrono::steady_clock::now();
+  double rss_start_mib = 0.0, rss_max_mib = 0.0;
+  double range_sum_m = 0.0, track_err_sum_m = 0.0;
+  long range_n = 0, track_n = 0;
+  int second = 0;
+  while (true) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    drain();
+    const double elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    auto snap = engine.snapshot();
+    if (snap && snap->state == EngineState::Running && snap->approached) {
+      if (std::isfinite(snap->range_m)) {
+        range_sum_m += snap->range_m;
+        ++range_n;
+      }
+      if (snap->executed_valid && snap->target_valid) {
+        track_err_sum_m += (snap->executed.position - snap->target.position).norm();
+        ++track_n;
+      }
+    }
+    if (elapsed_s >= second + 1.0 || elapsed_s >= duration_s) {
+      ++second;
+      const double rss = residentMiB();
+      if (second == 1) rss_start_mib = rss;  // after one second of warm-up: buffers are allocated
+      rss_max_mib = std::max(rss_max_mib, rss);
+      if (snap) {
+        say(fmt("t=%.1f s ", elapsed_s) + "state " + engineStateName(snap->state) + ", halt " +
+            haltReasonName(snap->halt_reason) + fmt(", progress %.3f", snap->progress) + ", target " +
+            poseText(snap->target) + ", commanded " + poseText(snap->commanded) +
+            fmt(" at %.3f m/s", snap->commanded_velocity_m_s.norm()) + ", executed " + poseText(snap->executed) +
+            fmt(", range %.3f m, rss %.1f MiB", snap->range_m, rss) + ", " + snap->timing.describe());
+      }
+    }
+    if (elapsed_s >= duration_s) break;
+  }
+  engine.stop();  // controlled halt, then hold
+  std::this_thread::sleep_for(std::chrono::milliseconds(400));
+  engine.stopThread();
+  drain();
+  camera->stop();
+  const double rss_end_mib = residentMiB();
+  auto final_snap = engine.snapshot();
+  arm->stop();
+
+  const TimingSummary timing = engine.timingSummary();
+  std::ostringstream out;
+  out << "run summary\n";
+  out << "  routine        " << routine->path_name << fmt(" (standoff %.2f m, region ", routine->standoff_m)
+      << routine->region << fmt(", surface speed cap %.2f m/s)\n", engine.safety().speedCap_m_s());
+  out << "  poses sent     " << engine.commandsSent() << fmt(" in %.1f s", duration_s) << "\n";
+  out << "  progress       " << fmt("%.3f", final_snap ? final_snap->progress : 0.0) << "\n";
+  int halt_total = 0;
+  std::string halt_text;
+  for (const auto& [why, n] : halts) {
+    halt_total += n;
+    halt_text += (halt_text.empty() ? "" : ", ") + why + " x" + std::to_string(n);
+  }
+  out << "  halts          " << halt_total << (halt_text.empty() ? "" : " (" + halt_text + ")") << "\n";
+  out << "  rejected poses " << engine.safety().rejectedTargets() << "\n";
+  out << "  cycle time     " << fmt("p50 %.3f ms, p99 %.3f ms, max %.3f ms", timing.cycle_p50_us / 1e3,
+                                    timing.cycle_p99_us / 1e3, timing.cycle_max_us / 1e3)
+      << " over " << timing.cycles << " cycles\n";
+  out << "  deadline misses " << timing.deadline_misses
+      << fmt(" (cycle finished later than start + period; start lateness p99 %.3f ms, max %.3f ms)\n",
+             timing.start_late_p99_us / 1e3, timing.start_late_max_us / 1e3);
+  out << "  frame-to-pose  " << fmt("p50 %.3f ms, p99 %.3f ms, max %.3f ms", timing.frame_to_pose_p50_us / 1e3,
+                                    timing.frame_to_pose_p99_us / 1e3, timing.frame_to_pose_max_us / 1e3)
+      << " over " << timing.frames << fmt(" frames (capture-to-command age p99 %.1f ms)\n", timing.frame_age_p99_us / 1e3);
+  out << "  range finder   "
+      << (range_n ? fmt("mean %.4f m while running the plan (standoff %.2f m)", range_sum_m / range_n, routine->standoff_m)
+                  : std::string("no reading"))
+      << "\n";
+  out << "  tracking error "
+      << (track_n ? fmt("mean %.4f m between executed and target while running the plan", track_err_sum_m / track_n)
+                  : std::string("n/a"))
+      << "\n";
+  out << "  resident memory " << fmt("%.1f MiB at start (after 1 s), %.1f MiB at end, max %.1f MiB", rss_start_mib,
+                                      rss_end_mib, rss_max_mib)
+      << "\n";
+  if (engine.eventsDropped()) out << "  log events dropped " << engine.eventsDropped() << "\n";
+  std::cout << out.str();
+  if (log.is_open()) log << out.str();
+  return 0;
+}
+
+const bath::cli::Registrar kReg{kName, "stream a routine headless (camera -> engine -> arm) and summarise", &runCommand};
+
+}  // namespace
