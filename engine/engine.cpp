@@ -227,7 +227,7 @@ void Engine::runCycleScheduled(Clock::time_point now, Clock::time_point schedule
   // stop() may have raced with this cycle; the latch is only ever cleared by the cycle itself.
   if (stop_count_.load(std::memory_order_acquire) == stops_seen_) state_.store(st, std::memory_order_release);
 
-  auto snap = std::make_shared<EngineSnapshot>();
+  EngineSnapshot* snap = &snapshot_.back();
   snap->cycle = cycle_;
   snap->time = now;
   snap->state = st;
@@ -253,7 +253,7 @@ void Engine::runCycleScheduled(Clock::time_point now, Clock::time_point schedule
   timing_.recordCycle(micros(real_sent - real_start), micros(real_start - scheduled), missed);
   if (cycle_ % static_cast<std::uint64_t>(std::max(1.0, config_.rate_hz / 10.0)) == 1) timing_copy_ = timing_.summary();
   snap->timing = timing_copy_;
-  snapshot_.publish(std::move(snap));
+  snapshot_.publish();
 }
 
 void Engine::startThread() {

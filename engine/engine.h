@@ -15,12 +15,12 @@
 #include "engine/engine_event.h"
 #include "engine/engine_snapshot.h"
 #include "engine/engine_state.h"
-#include "engine/latest_slot.h"
 #include "engine/motion_source.h"
 #include "engine/safety_filter.h"
 #include "engine/spsc_queue.h"
 #include "engine/surface_mapper.h"
 #include "engine/timing_stats.h"
+#include "engine/triple_buffer.h"
 
 #include <atomic>
 #include <cstdint>
@@ -82,7 +82,8 @@ class Engine {
   // One cycle at engine time `now`, without a thread: what tests call.
   void runCycle(Clock::time_point now) { runCycleScheduled(now, now); }
 
-  std::shared_ptr<const EngineSnapshot> snapshot() const { return snapshot_.latest(); }
+  // The newest snapshot; false before the first cycle. Call from one reader thread only (the GUI).
+  bool snapshot(EngineSnapshot* out) { return snapshot_.read(out); }
   // Log events, oldest first; call from one consumer thread only.
   std::optional<EngineEvent> popEvent() { return events_.pop(); }
   std::uint64_t eventsDropped() const { return events_dropped_.load(std::memory_order_relaxed); }
@@ -112,7 +113,7 @@ class Engine {
   SpscQueue<EngineCommand, 64> commands_;
   SpscQueue<EngineEvent, 1024> events_;
   std::atomic<std::uint64_t> events_dropped_{0};
-  LatestSlot<EngineSnapshot> snapshot_;
+  TripleBuffer<EngineSnapshot> snapshot_;
   std::thread thread_;
   std::atomic<bool> quit_{false};
 

@@ -105,7 +105,10 @@ HaltReason SafetyFilter::checkTarget(const SafetyInput& in, std::string* why) {
     *why = "target pose rejected: NaN or Inf in position or orientation";
   } else {
     const Eigen::Matrix3d r = t.pose.orientation.toRotationMatrix();
-    const double err = (r.transpose() * r - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
+    // A scaled quaternion can still give an orthonormal matrix (a scaled identity does), so its
+    // norm is checked as well as the matrix it implies.
+    const double err = std::max((r.transpose() * r - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff(),
+                                std::abs(t.pose.orientation.norm() - 1.0));
     if (err > config_.orthonormal_tolerance || r.determinant() < 0.0) {
       bad = HaltReason::NonOrthonormalPose;
       *why = format("target pose rejected: rotation not orthonormal (error %.3g, tolerance %.1g)", err,
@@ -115,26 +118,29 @@ HaltReason SafetyFilter::checkTarget(const SafetyInput& in, std::string* why) {
       *why = "target pose rejected: position (" + format("%.3f, %.3f", t.pose.position.x(), t.pose.position.y()) +
              format(", %.3f) m is outside the workspace box", t.pose.position.z());
     } else if (step_reference_valid_) {
+      // Measured against the last accepted target over the time since then, so a target that
+      // really moved is accepted once a plausible motion could have got it there.
+      const double since_s = std::max(in.dt_s, std::chrono::duration<double>(in.now - step_reference_time_).count());
       const double step_m = (t.pose.position - step_reference_.position).norm();
-      const double limit_m = config_.max_target_speed_m_s * in.dt_s;
+      const double limit_m = config_.max_target_speed_m_s * since_s;
       const double turn_rad = t.pose.orientation.angularDistance(step_reference_.orientation);
-      const double turn_limit_rad = config_.max_target_angular_speed_rad_s * in.dt_s;
+      const double turn_limit_rad = config_.max_target_angular_speed_rad_s * since_s;
       if (step_m > limit_m) {
         bad = HaltReason::StepTooLarge;
-        *why = format("target step rejected: %.4f m in one cycle exceeds the limit %.4f m", step_m, limit_m);
+        *why = format("target step rejected: %.4f m since the last accepted target exceeds the limit %.4f m", step_m, limit_m);
       } else if (turn_rad > turn_limit_rad) {
         bad = HaltReason::StepTooLarge;
-        *why = format("target step rejected: %.4f rad in one cycle exceeds the limit %.4f rad", turn_rad,
+        *why = format("target step rejected: %.4f rad since the last accepted target exceeds the limit %.4f rad", turn_rad,
                       turn_limit_rad);
       }
     }
   }
   if (bad != HaltReason::None) {
-    step_reference_valid_ = false;
     ++rejected_;
     return bad;
   }
   step_reference_ = t.pose;
+  step_reference_time_ = in.now;
   step_reference_valid_ = true;
   last_valid_target_ = t.pose;
   last_valid_target_.orientation.normalize();

@@ -116,8 +116,9 @@ class SafetyFilter {
   bool had_fault_ = false;
   Pose last_valid_target_;
   bool has_valid_target_ = false;
-  // Reference for the step check: the target accepted in the previous cycle.
+  // Reference for the step check: the last accepted target and when it was accepted.
   Pose step_reference_;
+  Clock::time_point step_reference_time_{};
   bool step_reference_valid_ = false;
   std::uint64_t counts_[static_cast<int>(HaltReason::kCount)] = {};
   std::uint64_t rejected_ = 0;

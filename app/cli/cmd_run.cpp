@@ -141,7 +141,8 @@ int runCommand(const bath::cli::Args& args) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
     drain();
     const double elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    auto snap = engine.snapshot();
+    EngineSnapshot snapshot;
+    const EngineSnapshot* snap = engine.snapshot(&snapshot) ? &snapshot : nullptr;
     if (snap && snap->state == EngineState::Running && snap->approached) {
       if (std::isfinite(snap->range_m)) {
         range_sum_m += snap->range_m;
@@ -173,7 +174,8 @@ int runCommand(const bath::cli::Args& args) {
   drain();
   camera->stop();
   const double rss_end_mib = residentMiB();
-  auto final_snap = engine.snapshot();
+  EngineSnapshot final_snapshot;
+  const EngineSnapshot* final_snap = engine.snapshot(&final_snapshot) ? &final_snapshot : nullptr;
   arm->stop();
 
   const TimingSummary timing = engine.timingSummary();
