@@ -2,6 +2,8 @@
 // that plays the GUI is blocked for 500 ms (holding its own lock, reading no snapshots).
 #include "support/engine_rig.h"
 
+#include "engine/latest_slot.h"
+
 #include <gtest/gtest.h>
 
 #include <atomic>
