@@ -36,6 +36,9 @@ struct ArmCommand {
   Eigen::Vector3d angular_velocity_rad_s = Eigen::Vector3d::Zero();
   Clock::time_point stamp{};  // engine (monotonic) time of the cycle
   std::uint64_t sequence = 0;
+  // For status messages (static strings): the engine state and the active halt reason.
+  const char* engine_state = "stopped";
+  const char* halt_reason = "none";
 };
 
 struct ArmFeedback {

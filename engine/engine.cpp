@@ -207,6 +207,8 @@ void Engine::runCycleScheduled(Clock::time_point now, Clock::time_point schedule
   command.angular_velocity_rad_s = out.angular_velocity_rad_s;
   command.stamp = now;
   command.sequence = cycle_;
+  command.engine_state = engineStateName(deriveState(out));
+  command.halt_reason = haltReasonName(out.reason);
   if (arm_ && safety_initialised_) {
     arm_->command(command);
     ++commands_sent_;

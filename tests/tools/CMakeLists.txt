@@ -1,0 +1,14 @@
+# Helper programs that tests run as separate processes.
+if(BATH_HAVE_DDS)
+  # The DDS peer: its own IDL of geometry_msgs/PoseStamped, plain C, no project code.
+  idlc_generate(TARGET bath_dds_peer_types
+    FILES ${CMAKE_CURRENT_SOURCE_DIR}/peer_pose_stamped.idl
+    WARNINGS no-implicit-extensibility
+    NO_TYPE_INFO)
+  add_executable(bath_dds_peer ${CMAKE_CURRENT_SOURCE_DIR}/dds_peer.c)
+  target_link_libraries(bath_dds_peer PRIVATE bath_dds_peer_types CycloneDDS::ddsc m)
+  if(TARGET bath_fault_tests)
+    target_compile_definitions(bath_fault_tests PRIVATE BATH_DDS_PEER_PATH="$<TARGET_FILE:bath_dds_peer>")
+    add_dependencies(bath_fault_tests bath_dds_peer)
+  endif()
+endif()
