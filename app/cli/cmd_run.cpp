@@ -109,6 +109,15 @@ int runCommand(const bath::cli::Args& args) {
   // Start once the camera delivers, so a slow first frame is not reported as a stale camera.
   for (int i = 0; i < 300 && !camera->latest(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
   if (!camera->latest()) return cli::fail(kName, "--camera " + camera_spec + ": no frame within 3 s");
+  // Likewise wait for the arm (a DDS peer must be discovered and report its pose first).
+  ArmFeedback arm_state = arm->feedback(Clock::now());
+  for (int i = 0; i < 1000 && arm_state.connection != ArmConnection::Connected; ++i) {
+    if (i == 50) std::cerr << "bathassist-cli run: waiting for the arm: " << arm_state.message << "\n";
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    arm_state = arm->feedback(Clock::now());
+  }
+  if (arm_state.connection != ArmConnection::Connected)
+    return cli::fail(kName, "--arm " + arm_spec + ": not connected within 10 s: " + arm_state.message);
   engine.loadRoutine(*routine);
   engine.start();
   engine.startThread();

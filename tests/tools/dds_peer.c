@@ -1,7 +1,9 @@
 /* bath_dds_peer: a stand-in for a ROS 2 node, run as a separate process by the DDS tests.
  * Subscribes to the target pose (geometry_msgs/PoseStamped on rt/bathassist/target_pose),
  * checks every sample (frame id, finite position, unit quaternion, system-clock stamp within 2 s),
- * and echoes each one as the executed pose on rt/bathassist/executed_pose.
+ * and behaves like an arm that tracks perfectly: every 10 ms it publishes its executed pose on
+ * rt/bathassist/executed_pose -- its start pose (0, 0, 0.5) until a target arrives, then the
+ * newest target.
  *
  * usage: bath_dds_peer [--domain N] [--frame-id ID] [--count N] [--lost-timeout S] [--start-timeout S]
  * Exit codes: 0 = received --count valid poses; 1 = some pose failed a check; 3 = the publisher went
@@ -87,6 +89,14 @@ int main(int argc, char** argv) {
   printf("bath_dds_peer: listening on domain %d\n", domain);
   fflush(stdout);
 
+  geometry_msgs_msg_dds__PoseStamped_ executed;
+  memset(&executed, 0, sizeof executed);
+  executed.pose.position.z = 0.5;
+  executed.pose.orientation.w = 1.0;
+  char executed_frame[128];
+  snprintf(executed_frame, sizeof executed_frame, "%s", frame_id);
+  executed.header.frame_id = executed_frame;
+  double t_published = 0.0;
   long received = 0, invalid = 0;
   const double t_start = monotonicSeconds();
   double t_last = 0.0;
@@ -112,12 +122,17 @@ int main(int argc, char** argv) {
       }
       ++received;
       t_last = monotonicSeconds();
-      /* Echo as the executed pose: this peer is an arm that tracks perfectly. */
-      geometry_msgs_msg_dds__PoseStamped_ echo = *m;
-      dds_write(writer, &echo);
+      executed.pose = m->pose;
     }
     if (n > 0) dds_return_loan(reader, samples, n);
     const double now = monotonicSeconds();
+    if (now - t_published >= 0.01) {
+      const double t = systemSeconds();
+      executed.header.stamp.sec = (int32_t)t;
+      executed.header.stamp.nanosec = (uint32_t)((t - floor(t)) * 1e9);
+      dds_write(writer, &executed);
+      t_published = now;
+    }
     if (count > 0 && received >= count) {
       code = invalid ? 1 : 0;
       break;
