@@ -2,12 +2,18 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace bath {
 namespace {
 
 // Half the stretch of path (canonical units) whose chord gives the tool heading.
 constexpr double kHeadingHalfSpan = 0.06;
+// The heading turns towards that chord no faster than this: the tool must not spin round at the
+// tight turns of a zig-zag, whatever the speed.
+constexpr double kMaxHeadingRate_rad_s = 1.0;
+
+double angleOf(const Eigen::Vector2d& v) { return std::atan2(v.y(), v.x()); }
 
 }  // namespace
 
@@ -16,13 +22,16 @@ ConstantSpeedMotion::ConstantSpeedMotion(const Routine& routine, double ramp_s)
       speed_m_s_(routine.speed_m_s),
       duration_s_(routine.duration_s),
       repetitions_(std::max(1, routine.repetitions)),
-      ramp_s_(std::max(0.0, ramp_s)) {}
+      ramp_s_(std::max(0.0, ramp_s)) {
+  reset();
+}
 
 void ConstantSpeedMotion::reset() {
   pass_ = 0;
   s_ = 0.0;
   ramp_elapsed_s_ = 0.0;
   finished_ = false;
+  heading_rad_ = path_.empty() ? 0.0 : angleOf(chord(0.0));
 }
 
 double ConstantSpeedMotion::fullRate(double metres_per_unit) const {
@@ -51,6 +60,11 @@ MotionSample ConstantSpeedMotion::step(const MotionStepInput& input) {
     if (remaining < braking) factor = std::min(factor, std::max(0.05, std::sqrt(remaining / braking)));
   }
   s_ += factor * rate * input.dt_s;
+  const double pass_fraction = std::min(s_, 1.0);
+  const double wanted = angleOf(chord(pass_ % 2 == 1 ? 1.0 - pass_fraction : pass_fraction));
+  const double turn = std::remainder(wanted - heading_rad_, 2.0 * std::numbers::pi);
+  const double max_turn = kMaxHeadingRate_rad_s * input.dt_s;
+  heading_rad_ += std::clamp(turn, -max_turn, max_turn);
   if (s_ >= 1.0) {
     if (pass_ + 1 < repetitions_) {
       ++pass_;
@@ -64,7 +78,7 @@ MotionSample ConstantSpeedMotion::step(const MotionStepInput& input) {
   return current();
 }
 
-Eigen::Vector2d ConstantSpeedMotion::heading(double along) const {
+Eigen::Vector2d ConstantSpeedMotion::chord(double along) const {
   // The chord over a stretch of the path, not the instantaneous tangent: a zig-zag's tangent turns
   // half a revolution at every peak, and the tool should not spin with it. The forward direction
   // is kept on backward passes too, so the heading is continuous where a pass reverses.
@@ -78,7 +92,7 @@ MotionSample ConstantSpeedMotion::current() const {
   const bool backwards = pass_ % 2 == 1;
   const double along = backwards ? 1.0 - s_ : s_;
   sample.point = path_.at(along);
-  sample.tangent = heading(along);
+  sample.tangent = Eigen::Vector2d(std::cos(heading_rad_), std::sin(heading_rad_));
   sample.progress = std::clamp((pass_ + s_) / repetitions_, 0.0, 1.0);
   sample.status = finished_ ? MotionStatus::Finished : path_.empty() ? MotionStatus::Idle : MotionStatus::Moving;
   return sample;

@@ -23,7 +23,8 @@ class ConstantSpeedMotion final : public MotionSource {
  private:
   // Arc-length fraction per second at full speed; 0 when it cannot be known yet.
   double fullRate(double metres_per_unit) const;
-  Eigen::Vector2d heading(double along) const;
+  // Direction of the path's chord around arc fraction `along` (forward direction of the path).
+  Eigen::Vector2d chord(double along) const;
 
   CanonicalPath path_;
   double speed_m_s_;
@@ -34,6 +35,7 @@ class ConstantSpeedMotion final : public MotionSource {
   double s_ = 0.0;      // arc-length fraction along the current pass, 0..1
   double ramp_elapsed_s_ = 0.0;
   bool finished_ = false;
+  double heading_rad_ = 0.0;  // tool heading in canonical space, rate-limited
 };
 
 }  // namespace bath
