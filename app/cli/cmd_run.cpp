@@ -142,7 +142,9 @@ int runCommand(const bath::cli::Args& args) {
   };
 
   const auto t0 = std::chrono::steady_clock::now();
-  double rss_start_mib = 0.0, rss_max_mib = 0.0;
+  // Resident memory: at 1 s, at 2 s (after warm-up: glibc raises its mmap threshold once the first
+  // frames are freed, which moves frame buffers onto the heap), at the end of streaming, and the max.
+  double rss_1s_mib = 0.0, rss_start_mib = 0.0, rss_last_mib = 0.0, rss_max_mib = 0.0;
   double range_sum_m = 0.0, track_err_sum_m = 0.0;
   long range_n = 0, track_n = 0;
   int second = 0;
@@ -165,7 +167,9 @@ int runCommand(const bath::cli::Args& args) {
     if (elapsed_s >= second + 1.0 || elapsed_s >= duration_s) {
       ++second;
       const double rss = residentMiB();
-      if (second == 1) rss_start_mib = rss;  // after one second of warm-up: buffers are allocated
+      if (second == 1) rss_1s_mib = rss;
+      if (second == 2 || rss_start_mib == 0.0) rss_start_mib = rss;
+      rss_last_mib = rss;
       rss_max_mib = std::max(rss_max_mib, rss);
       if (snap) {
         say(fmt("t=%.1f s ", elapsed_s) + "state " + engineStateName(snap->state) + ", halt " +
@@ -219,9 +223,9 @@ int runCommand(const bath::cli::Args& args) {
       << (track_n ? fmt("mean %.4f m between executed and target while running the plan", track_err_sum_m / track_n)
                   : std::string("n/a"))
       << "\n";
-  out << "  resident memory " << fmt("%.1f MiB at start (after 1 s), %.1f MiB at end, max %.1f MiB", rss_start_mib,
-                                      rss_end_mib, rss_max_mib)
-      << "\n";
+  out << "  resident memory " << fmt("%.1f MiB at start (after 2 s warm-up; %.1f MiB at 1 s), ", rss_start_mib, rss_1s_mib)
+      << fmt("%.1f MiB at the end of streaming, max %.1f MiB, ", rss_last_mib, rss_max_mib)
+      << fmt("%.1f MiB after shutdown\n", rss_end_mib);
   if (engine.eventsDropped()) out << "  log events dropped " << engine.eventsDropped() << "\n";
   std::cout << out.str();
   if (log.is_open()) log << out.str();
