@@ -7,6 +7,7 @@
 #include "engine/routine.h"
 #include "engine/window_pca_mapper.h"
 
+#include <malloc.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -79,6 +80,12 @@ int runCommand(const bath::cli::Args& args) {
   if (!(rate_hz >= 10.0 && rate_hz <= 1000.0)) return cli::fail(kName, "--rate must be in [10, 1000] Hz");
   if (domain < 0 || domain > 232) return cli::fail(kName, "--domain must be a DDS domain id from 0 to 232");
 
+  // Depth frames (~0.9 MB each, 30 a second) are recycled from the heap and the heap is never
+  // trimmed: no mmap/munmap (and no page faults) on the engine thread when it drops the last
+  // reference to a frame, and resident memory settles after warm-up instead of stepping when
+  // glibc's dynamic mmap threshold moves.
+  mallopt(M_MMAP_THRESHOLD, 32 * 1024 * 1024);
+  mallopt(M_TRIM_THRESHOLD, 64 * 1024 * 1024);
   std::string error;
   auto routine = have_routine ? loadRoutineFile(routine_file, &error) : routineForPath(path_name, &error);
   if (!routine) return cli::fail(kName, (have_routine ? "--routine " : "--path ") + error);
