@@ -102,7 +102,7 @@ void Engine::handleCommands(Clock::time_point now, const ArmFeedback& feedback) 
         break;
       case EngineCommandType::Reset:
         if (!safety_.reset()) {
-          emit(EngineEventKind::CommandRefused, HaltReason::None, now, "reset refused: the arm is still decelerating");
+          emit(EngineEventKind::CommandRefused, HaltReason::None, now, "reset refused: the arm is still moving (stop or pause, then reset once it is at rest)");
           break;
         }
         if (motion_) motion_->reset();
