@@ -83,7 +83,9 @@ struct ArmOptions {
   std::string dds_target_topic = "bathassist/target_pose";
   std::string dds_status_topic = "bathassist/status";
   std::string dds_executed_topic = "bathassist/executed_pose";
-  double dds_peer_timeout_s = 0.5;  // no executed pose for this long = peer lost
+  // No executed pose for this long = peer lost; 0.4 s so that, with the cycle and the peer's own
+  // publishing period on top, a lost peer is always noticed within 0.5 s.
+  double dds_peer_timeout_s = 0.4;
 };
 
 // Creates an arm from "sim" or "dds". Null and a sentence in *error for an unknown or unavailable spec.

@@ -5,7 +5,7 @@
 // system-clock stamps.
 //
 // Connection: Connected while a subscriber is matched on the target topic AND an executed pose
-// arrived within dds_peer_timeout_s (0.5 s); Connecting before the first executed pose; otherwise
+// arrived within dds_peer_timeout_s (0.4 s); Connecting before the first executed pose; otherwise
 // Disconnected with the reason. A killed peer is therefore noticed within 0.5 s, without waiting
 // for the DDS lease to expire.
 #pragma once

@@ -168,11 +168,11 @@ TEST(DdsArm, KillingThePeerMidStreamDisconnectsWithin500msAndHaltsTheEngine) {
   const auto killed = Clock::now();
   while (snap.arm == ArmConnection::Connected && Clock::now() - killed < 2s) cycle();
   const double noticed_s = std::chrono::duration<double>(Clock::now() - killed).count();
-  EXPECT_LE(noticed_s, 0.5 + 0.05) << "peer loss noticed after " << noticed_s << " s";
+  EXPECT_LE(noticed_s, 0.5) << "peer loss noticed after " << noticed_s << " s";
   while (snap.commanded_velocity_m_s.norm() != 0.0 && Clock::now() - killed < 3s) cycle();
   const double halted_s = std::chrono::duration<double>(Clock::now() - killed).count();
   EXPECT_EQ(snap.commanded_velocity_m_s.norm(), 0.0);
-  EXPECT_LE(halted_s, 0.5 + 0.3 + 0.1);
+  EXPECT_LE(halted_s, 0.5 + 0.3);
   std::printf("peer killed: loss noticed after %.3f s, commanded velocity zero after %.3f s\n", noticed_s, halted_s);
   EXPECT_EQ(snap.halt_reason, HaltReason::ArmDisconnected);
   EXPECT_NE(snap.message.find("peer lost"), std::string::npos) << snap.message;
