@@ -53,7 +53,7 @@ bool Engine::loadRoutine(const Routine& routine) {
   return post({EngineCommandType::LoadRoutine, std::make_shared<const Routine>(routine)});
 }
 
-void Engine::emit(EngineEventKind kind, HaltReason reason, Clock::time_point now, std::string message) {
+void Engine::emitEvent(EngineEventKind kind, HaltReason reason, Clock::time_point now, std::string message) {
   if (!events_.push(EngineEvent{kind, reason, now, std::move(message)}))
     events_dropped_.fetch_add(1, std::memory_order_relaxed);
 }
@@ -70,45 +70,45 @@ void Engine::handleCommands(Clock::time_point now, const ArmFeedback& feedback) 
       case EngineCommandType::None: break;
       case EngineCommandType::LoadRoutine:
         if (prev_mode_ != SafetyMode::Held) {
-          emit(EngineEventKind::CommandRefused, HaltReason::None, now, "load refused: pause or stop first");
+          emitEvent(EngineEventKind::CommandRefused, HaltReason::None, now, "load refused: pause or stop first");
         } else if (!command->routine || command->routine->path.empty()) {
-          emit(EngineEventKind::CommandRefused, HaltReason::None, now, "load refused: the routine has no path");
+          emitEvent(EngineEventKind::CommandRefused, HaltReason::None, now, "load refused: the routine has no path");
         } else {
           routine_ = command->routine;
           motion_ = motion_factory_(*routine_);
           motion_->reset();
           safety_.setRegion(routine_->region);
           run_requested_ = paused_ = finished_ = approached_ = false;
-          emit(EngineEventKind::Info, HaltReason::None, now, "routine loaded: " + routine_->path_name);
+          emitEvent(EngineEventKind::Info, HaltReason::None, now, "routine loaded: " + routine_->path_name);
         }
         break;
       case EngineCommandType::Start:
-        if (!routine_) emit(EngineEventKind::CommandRefused, HaltReason::None, now, "start refused: no routine loaded");
+        if (!routine_) emitEvent(EngineEventKind::CommandRefused, HaltReason::None, now, "start refused: no routine loaded");
         else if (safety_.stopLatched())
-          emit(EngineEventKind::CommandRefused, HaltReason::StopCommand, now, "start refused: stop is latched, reset first");
+          emitEvent(EngineEventKind::CommandRefused, HaltReason::StopCommand, now, "start refused: stop is latched, reset first");
         else if (finished_)
-          emit(EngineEventKind::CommandRefused, HaltReason::None, now, "start refused: routine finished, reset to run it again");
+          emitEvent(EngineEventKind::CommandRefused, HaltReason::None, now, "start refused: routine finished, reset to run it again");
         else {
           safety_.acknowledge();
           run_requested_ = true;
           paused_ = false;
-          emit(EngineEventKind::Info, HaltReason::None, now, "start");
+          emitEvent(EngineEventKind::Info, HaltReason::None, now, "start");
         }
         break;
       case EngineCommandType::Pause:
-        if (run_requested_) emit(EngineEventKind::Info, HaltReason::None, now, "pause");
+        if (run_requested_) emitEvent(EngineEventKind::Info, HaltReason::None, now, "pause");
         run_requested_ = false;
         paused_ = routine_ != nullptr && !finished_;
         break;
       case EngineCommandType::Reset:
         if (!safety_.reset()) {
-          emit(EngineEventKind::CommandRefused, HaltReason::None, now, "reset refused: the arm is still moving (stop or pause, then reset once it is at rest)");
+          emitEvent(EngineEventKind::CommandRefused, HaltReason::None, now, "reset refused: the arm is still moving (stop or pause, then reset once it is at rest)");
           break;
         }
         if (motion_) motion_->reset();
         run_requested_ = paused_ = finished_ = approached_ = false;
         if (feedback.executed_valid) safety_.resetTo(feedback.executed);
-        emit(EngineEventKind::Info, HaltReason::None, now, "reset");
+        emitEvent(EngineEventKind::Info, HaltReason::None, now, "reset");
         break;
     }
   }
@@ -217,12 +217,12 @@ void Engine::runCycleScheduled(Clock::time_point now, Clock::time_point schedule
   if (new_frame) timing_.recordFrameToPose(micros(real_sent - frame_pickup), micros(real_sent - frame->stamp));
 
   if (out.new_fault) {
-    emit(out.target_rejected ? EngineEventKind::Rejected : EngineEventKind::Halt, out.reason, now, out.message);
+    emitEvent(out.target_rejected ? EngineEventKind::Rejected : EngineEventKind::Halt, out.reason, now, out.message);
   }
   if (motion_ && sample.status == MotionStatus::Finished && run_requested_) {
     run_requested_ = false;
     finished_ = true;
-    emit(EngineEventKind::Info, HaltReason::None, now, "routine finished");
+    emitEvent(EngineEventKind::Info, HaltReason::None, now, "routine finished");
   }
   prev_mode_ = out.mode;
   const EngineState st = deriveState(out);
@@ -274,9 +274,9 @@ void Engine::threadMain() {
   sched_param param{};
   param.sched_priority = 20;
   if (pthread_setschedparam(pthread_self(), SCHED_FIFO, &param) == 0)
-    emit(EngineEventKind::Info, HaltReason::None, Clock::now(), "engine thread runs SCHED_FIFO priority 20");
+    emitEvent(EngineEventKind::Info, HaltReason::None, Clock::now(), "engine thread runs SCHED_FIFO priority 20");
   else
-    emit(EngineEventKind::Info, HaltReason::None, Clock::now(),
+    emitEvent(EngineEventKind::Info, HaltReason::None, Clock::now(),
          "engine thread runs at normal priority (no permission for SCHED_FIFO)");
   const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / config_.rate_hz));
   auto next = Clock::now();

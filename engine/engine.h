@@ -97,7 +97,7 @@ class Engine {
  private:
   void runCycleScheduled(Clock::time_point now, Clock::time_point scheduled);
   void handleCommands(Clock::time_point now, const ArmFeedback& feedback);
-  void emit(EngineEventKind kind, HaltReason reason, Clock::time_point now, std::string message);
+  void emitEvent(EngineEventKind kind, HaltReason reason, Clock::time_point now, std::string message);
   void refreshPreview();
   EngineState deriveState(const SafetyOutput& out) const;
   void threadMain();
