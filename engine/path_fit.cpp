@@ -1,0 +1,62 @@
+#include "engine/path_fit.h"
+
+#include <algorithm>
+
+namespace bath {
+
+PathFitter::PathFitter(PathFitterConfig config, CanonicalPath path)
+    : config_(std::move(config)),
+      path_(std::move(path)),
+      segmenter_(config_.region, config_.segmenter),
+      estimator_(config_.pose) {
+  const int n = std::max(config_.preview_points, 0);
+  preview_.resize(static_cast<std::size_t>(n));
+  preview_fractions_.resize(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) preview_fractions_[static_cast<std::size_t>(i)] = n > 1 ? static_cast<double>(i) / (n - 1) : 0.0;
+}
+
+SurfacePose PathFitter::poseAt(const Eigen::Vector2d& canonical, const Eigen::Vector2d& canonical_direction) {
+  SurfacePose pose;
+  if (!frame_) {
+    pose.status = PoseStatus::NoRegion;
+    pose.reason = "no depth frame yet";
+    return pose;
+  }
+  const Segmentation& seg = segmenter_.result();
+  if (!seg.valid()) {
+    pose.status = PoseStatus::NoRegion;
+    pose.reason = seg.reason;
+    return pose;
+  }
+  if (!map_.valid()) {
+    pose.status = PoseStatus::NoRegion;
+    pose.reason = "region too thin for the canonical map";
+    return pose;
+  }
+  const Eigen::Vector2d pixel = map_.toImage(canonical);
+  pose.pixel = pixel;
+  return estimator_.estimate(*frame_, &seg, pixel, map_.directionToImage(canonical_direction));
+}
+
+SurfacePose PathFitter::poseAtFraction(double s) { return poseAt(path_.at(s), path_.tangentAt(s)); }
+
+void PathFitter::update(DepthFramePtr frame, double current_fraction) {
+  frame_ = std::move(frame);
+  valid_preview_ = 0;
+  if (!frame_) {
+    map_ = CanonicalMap();
+    for (auto& p : preview_) p = poseAt(Eigen::Vector2d::Zero(), Eigen::Vector2d::UnitX());
+    current_ = poseAt(Eigen::Vector2d::Zero(), Eigen::Vector2d::UnitX());
+    return;
+  }
+  const Segmentation& seg = segmenter_.run(*frame_);
+  if (seg.valid()) map_.fit(seg, config_.rotation);
+  else map_ = CanonicalMap();
+  for (std::size_t i = 0; i < preview_.size(); ++i) {
+    preview_[i] = poseAtFraction(preview_fractions_[i]);
+    valid_preview_ += preview_[i].valid() ? 1 : 0;
+  }
+  current_ = poseAtFraction(current_fraction);
+}
+
+}  // namespace bath

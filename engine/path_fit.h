@@ -1,0 +1,71 @@
+// The per-frame perception job: segment the region, fit the canonical map to it, and fit poses
+// along the whole path (a preview for the GUI) and at the current target.
+//
+// How the streaming engine uses it, all on one thread:
+//   PathFitter fitter(config, path);
+//   on each new camera frame (<= 30 Hz):   fitter.update(frame, s_now);
+//   on each control cycle (100 Hz):        SurfacePose p = fitter.poseAt(q, q_dot);
+// where q is the commanded canonical point and q_dot its direction of travel. poseAt() reuses the
+// newest frame given to update(); with no usable frame it returns an invalid pose with a reason.
+// Buffers are reused: once warm (after the first frame of a given size) nothing allocates.
+#pragma once
+
+#include "engine/canonical_map.h"
+#include "engine/canonical_path.h"
+#include "engine/depth_frame.h"
+#include "engine/segmentation.h"
+#include "engine/surface_pose.h"
+
+#include <Eigen/Core>
+
+#include <vector>
+
+namespace bath {
+
+struct PathFitterConfig {
+  RegionSpec region;
+  SegmenterConfig segmenter;
+  MapRotation rotation = MapRotation::None;
+  SurfacePoseConfig pose;
+  int preview_points = 256;  // poses evenly spaced in arc length along the whole path
+};
+
+class PathFitter {
+ public:
+  PathFitter(PathFitterConfig config, CanonicalPath path);
+
+  // Processes a new frame: segmentation, canonical map, the preview along the path and the pose at
+  // arc-length fraction `current_fraction`. Keeps a reference to the frame for poseAt().
+  void update(DepthFramePtr frame, double current_fraction = 0.0);
+
+  // Pose at canonical point `canonical` with the path heading `canonical_direction` there (any
+  // length; it sets the tangent), on the newest frame.
+  SurfacePose poseAt(const Eigen::Vector2d& canonical, const Eigen::Vector2d& canonical_direction);
+  // Pose at arc-length fraction s of the path.
+  SurfacePose poseAtFraction(double s);
+
+  const Segmentation& segmentation() const { return segmenter_.result(); }
+  const CanonicalMap& map() const { return map_; }
+  const std::vector<SurfacePose>& preview() const { return preview_; }
+  // Arc-length fraction of each preview pose.
+  const std::vector<double>& previewFractions() const { return preview_fractions_; }
+  const SurfacePose& current() const { return current_; }
+  const CanonicalPath& path() const { return path_; }
+  const PathFitterConfig& config() const { return config_; }
+  // Valid preview poses in the newest frame.
+  int validPreviewCount() const { return valid_preview_; }
+
+ private:
+  PathFitterConfig config_;
+  CanonicalPath path_;
+  Segmenter segmenter_;
+  CanonicalMap map_;
+  SurfacePoseEstimator estimator_;
+  DepthFramePtr frame_;
+  std::vector<SurfacePose> preview_;
+  std::vector<double> preview_fractions_;
+  SurfacePose current_;
+  int valid_preview_ = 0;
+};
+
+}  // namespace bath

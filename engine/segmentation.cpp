@@ -1,0 +1,387 @@
+#include "engine/segmentation.h"
+
+#include <algorithm>
+#include <cstdlib>
+#include <limits>
+#include <cmath>
+
+namespace bath {
+namespace {
+
+bool parseNumbers(const std::string& text, std::size_t count, std::vector<double>* out) {
+  out->clear();
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const std::size_t comma = text.find(',', start);
+    const std::string item = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    char* end = nullptr;
+    const double v = std::strtod(item.c_str(), &end);
+    if (item.empty() || end != item.c_str() + item.size() || !std::isfinite(v)) return false;
+    out->push_back(v);
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return out->size() == count;
+}
+
+bool usableDepth(float z, double near_m, double far_m) { return z >= near_m && z <= far_m; }  // NaN fails
+
+}  // namespace
+
+std::optional<RegionSpec> parseRegionSpec(const std::string& text, std::string* error) {
+  auto failWith = [&](const std::string& message) -> std::optional<RegionSpec> {
+    if (error) *error = "region \"" + text + "\": " + message;
+    return std::nullopt;
+  };
+  const std::size_t colon = text.find(':');
+  if (colon == std::string::npos) return failWith("expected box:..., mask:FILE, rect:U0,V0,U1,V1 or preset:back");
+  const std::string kind = text.substr(0, colon);
+  const std::string rest = text.substr(colon + 1);
+  RegionSpec spec;
+  std::vector<double> v;
+  if (kind == "box") {
+    if (!parseNumbers(rest, 6, &v)) return failWith("box needs six numbers XMIN,XMAX,YMIN,YMAX,ZMIN,ZMAX (metres)");
+    spec.kind = RegionKind::Box;
+    spec.box_min = {v[0], v[2], v[4]};
+    spec.box_max = {v[1], v[3], v[5]};
+    if ((spec.box_max - spec.box_min).minCoeff() <= 0.0) return failWith("each maximum must exceed its minimum");
+    return spec;
+  }
+  if (kind == "rect") {
+    if (!parseNumbers(rest, 4, &v)) return failWith("rect needs four pixel numbers U0,V0,U1,V1");
+    for (double x : v)
+      if (x < 0.0 || x != std::floor(x)) return failWith("rect corners must be whole, non-negative pixels");
+    spec.kind = RegionKind::Rect;
+    spec.rect_u0 = static_cast<int>(std::min(v[0], v[2]));
+    spec.rect_u1 = static_cast<int>(std::max(v[0], v[2]));
+    spec.rect_v0 = static_cast<int>(std::min(v[1], v[3]));
+    spec.rect_v1 = static_cast<int>(std::max(v[1], v[3]));
+    return spec;
+  }
+  if (kind == "preset") {
+    if (rest != "back") return failWith("unknown preset (known: back)");
+    spec.kind = RegionKind::BackPreset;
+    return spec;
+  }
+  if (kind == "mask") return failWith("mask regions are read from an image file by the caller");
+  return failWith("unknown region kind \"" + kind + "\" (box, mask, rect, preset)");
+}
+
+Segmenter::Segmenter(RegionSpec spec, SegmenterConfig config) : spec_(std::move(spec)), config_(config) {}
+
+void Segmenter::resize(int width, int height) {
+  const auto n = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+  if (out_.width == width && out_.height == height && out_.mask.size() == n) return;
+  out_.width = width;
+  out_.height = height;
+  out_.mask.assign(n, 0);
+  labels_.assign(n, 0);
+  queue_.assign(n, 0);
+  ray_u_.assign(static_cast<std::size_t>(width), 0.0f);
+  ray_v_.assign(static_cast<std::size_t>(height), 0.0f);
+  row_first_.assign(static_cast<std::size_t>(height), 0);
+  row_last_.assign(static_cast<std::size_t>(height), -1);
+  component_sizes_.reserve(4096);
+  component_depth_m_.reserve(4096);
+  widths_.reserve(static_cast<std::size_t>(height));
+}
+
+const Segmentation& Segmenter::run(const DepthFrame& frame) {
+  const Intrinsics& k = frame.intrinsics;
+  out_.status = RegionStatus::BadInput;
+  if (!k.plausible() || frame.depth_m.size() != static_cast<std::size_t>(k.width) * k.height) {
+    out_.reason = "depth frame size does not match its intrinsics";
+    out_.pixel_count = 0;
+    out_.bbox = {};
+    return out_;
+  }
+  resize(k.width, k.height);
+  for (int u = 0; u < k.width; ++u) ray_u_[static_cast<std::size_t>(u)] = static_cast<float>((u - k.cx) / k.fx);
+  for (int v = 0; v < k.height; ++v) ray_v_[static_cast<std::size_t>(v)] = static_cast<float>((v - k.cy) / k.fy);
+  switch (spec_.kind) {
+    case RegionKind::Box: runBox(frame); break;
+    case RegionKind::Mask:
+      if (spec_.mask_width != k.width || spec_.mask_height != k.height ||
+          spec_.mask.size() != static_cast<std::size_t>(k.width) * k.height) {
+        out_.reason = "mask image size differs from the depth image size";
+        out_.pixel_count = 0;
+        out_.bbox = {};
+        return out_;
+      }
+      runMask(frame);
+      break;
+    case RegionKind::Rect: runRect(frame); break;
+    case RegionKind::BackPreset: runBack(frame); break;
+    case RegionKind::None:
+      out_.reason = "no region chosen";
+      out_.pixel_count = 0;
+      out_.bbox = {};
+      return out_;
+  }
+  finish();
+  return out_;
+}
+
+void Segmenter::runBox(const DepthFrame& frame) {
+  const int w = frame.width();
+  const int h = frame.height();
+  const float* depth = frame.depth_m.data();
+  std::uint8_t* mask = out_.mask.data();
+  const float* ray_u = ray_u_.data();
+  // A camera-frame box is the base-frame case with the identity, but the identity lets the compiler
+  // drop nine multiplications per pixel, so the two are kept apart.
+  const Eigen::Isometry3d t = spec_.box_frame == BoxFrame::Base ? config_.camera_to_base : Eigen::Isometry3d::Identity();
+  const Eigen::Matrix3f r = t.linear().cast<float>();
+  const Eigen::Vector3f o = t.translation().cast<float>();
+  const float x0 = static_cast<float>(spec_.box_min.x()), x1 = static_cast<float>(spec_.box_max.x());
+  const float y0 = static_cast<float>(spec_.box_min.y()), y1 = static_cast<float>(spec_.box_max.y());
+  const float z0 = static_cast<float>(spec_.box_min.z()), z1 = static_cast<float>(spec_.box_max.z());
+  if (spec_.box_frame == BoxFrame::Camera) {
+    for (int v = 0; v < h; ++v) {
+      const float rv = ray_v_[static_cast<std::size_t>(v)];
+      const float* row = depth + static_cast<std::size_t>(v) * w;
+      std::uint8_t* mrow = mask + static_cast<std::size_t>(v) * w;
+      for (int u = 0; u < w; ++u) {
+        const float z = row[u];
+        const float x = ray_u[u] * z;
+        const float y = rv * z;
+        // Comparisons with NaN are false, so holes drop out without a separate test.
+        mrow[u] = static_cast<std::uint8_t>((z >= z0) & (z <= z1) & (x >= x0) & (x <= x1) & (y >= y0) & (y <= y1));
+      }
+    }
+    return;
+  }
+  for (int v = 0; v < h; ++v) {
+    const float rv = ray_v_[static_cast<std::size_t>(v)];
+    // Base-frame ray direction for this row, without the per-column part.
+    const float ax = r(0, 1) * rv + r(0, 2), ay = r(1, 1) * rv + r(1, 2), az = r(2, 1) * rv + r(2, 2);
+    const float* row = depth + static_cast<std::size_t>(v) * w;
+    std::uint8_t* mrow = mask + static_cast<std::size_t>(v) * w;
+    for (int u = 0; u < w; ++u) {
+      const float z = row[u];
+      const float ru = ray_u[u];
+      const float x = (ax + r(0, 0) * ru) * z + o.x();
+      const float y = (ay + r(1, 0) * ru) * z + o.y();
+      const float zb = (az + r(2, 0) * ru) * z + o.z();
+      mrow[u] = static_cast<std::uint8_t>((zb >= z0) & (zb <= z1) & (x >= x0) & (x <= x1) & (y >= y0) & (y <= y1) &
+                                          (z > 0.0f));
+    }
+  }
+}
+
+void Segmenter::runMask(const DepthFrame& frame) {
+  const std::size_t n = frame.depth_m.size();
+  const float* depth = frame.depth_m.data();
+  const std::uint8_t* in = spec_.mask.data();
+  std::uint8_t* mask = out_.mask.data();
+  for (std::size_t i = 0; i < n; ++i) {
+    const float z = depth[i];
+    mask[i] = static_cast<std::uint8_t>((in[i] != 0) & (z > 0.0f) & (z < 1e4f));
+  }
+}
+
+int Segmenter::floodFill(const DepthFrame& frame, int seed, int label, int u0, int v0, int u1, int v1) {
+  const int w = frame.width();
+  const float* depth = frame.depth_m.data();
+  int* labels = labels_.data();
+  int* queue = queue_.data();
+  const float step = static_cast<float>(config_.connect_step_per_m);
+  const double near_m = config_.near_m, far_m = config_.far_m;
+  int head = 0, tail = 0;
+  labels[seed] = label;
+  queue[tail++] = seed;
+  while (head < tail) {
+    const int i = queue[head++];
+    const int u = i % w;
+    const int v = i / w;
+    const float z = depth[i];
+    const float max_step = step * z;
+    auto visit = [&](int j) {
+      if (labels[j] != 0) return;
+      const float zj = depth[j];
+      if (!usableDepth(zj, near_m, far_m) || std::abs(zj - z) > max_step) return;
+      labels[j] = label;
+      queue[tail++] = j;
+    };
+    if (u > u0) visit(i - 1);
+    if (u < u1) visit(i + 1);
+    if (v > v0) visit(i - w);
+    if (v < v1) visit(i + w);
+  }
+  return tail;
+}
+
+void Segmenter::runRect(const DepthFrame& frame) {
+  const int w = frame.width();
+  const int h = frame.height();
+  std::fill(out_.mask.begin(), out_.mask.end(), std::uint8_t{0});
+  const int u0 = std::clamp(spec_.rect_u0, 0, w - 1), u1 = std::clamp(spec_.rect_u1, 0, w - 1);
+  const int v0 = std::clamp(spec_.rect_v0, 0, h - 1), v1 = std::clamp(spec_.rect_v1, 0, h - 1);
+  for (int v = v0; v <= v1; ++v)
+    std::fill_n(labels_.begin() + static_cast<std::ptrdiff_t>(v) * w + u0, u1 - u0 + 1, 0);
+  const float* depth = frame.depth_m.data();
+  const float step = static_cast<float>(config_.connect_step_per_m);
+  // The nearest surface is where the carer's rectangle points; a seed must agree with its right and
+  // lower neighbours so a lone flying pixel in front of the body cannot be chosen. If the nearest
+  // surface is only a speck, the next-nearest unlabelled one gets its turn.
+  for (int attempt = 1; attempt <= 8; ++attempt) {
+    int seed = -1;
+    float best = std::numeric_limits<float>::infinity();
+    for (int v = v0; v < v1; ++v) {
+      for (int u = u0; u < u1; ++u) {
+        const int i = v * w + u;
+        const float z = depth[i];
+        if (!(z < best) || labels_[static_cast<std::size_t>(i)] != 0 || !usableDepth(z, config_.near_m, config_.far_m))
+          continue;
+        if (std::abs(depth[i + 1] - z) > step * z || std::abs(depth[i + w] - z) > step * z) continue;  // NaN: skip too
+        best = z;
+        seed = i;
+      }
+    }
+    if (seed < 0) break;
+    const int reached = floodFill(frame, seed, attempt, u0, v0, u1, v1);
+    if (reached >= config_.min_pixels) {
+      for (int t = 0; t < reached; ++t) out_.mask[static_cast<std::size_t>(queue_[static_cast<std::size_t>(t)])] = 1;
+      return;
+    }
+  }
+}
+
+void Segmenter::runBack(const DepthFrame& frame) {
+  const int w = frame.width();
+  const int h = frame.height();
+  const auto n = static_cast<std::size_t>(w) * h;
+  std::fill(out_.mask.begin(), out_.mask.end(), std::uint8_t{0});
+  std::fill(labels_.begin(), labels_.end(), 0);
+  component_sizes_.clear();
+  component_sizes_.push_back(0);  // label 0 = unlabelled
+  std::vector<double>& mean_depth = component_depth_m_;
+  mean_depth.clear();
+  mean_depth.push_back(0.0);
+  const float* depth = frame.depth_m.data();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (labels_[i] != 0 || !usableDepth(depth[i], config_.near_m, config_.far_m)) continue;
+    const int label = static_cast<int>(component_sizes_.size());
+    const int reached = floodFill(frame, static_cast<int>(i), label, 0, 0, w - 1, h - 1);
+    double sum = 0.0;
+    for (int t = 0; t < reached; ++t) sum += depth[queue_[static_cast<std::size_t>(t)]];
+    component_sizes_.push_back(reached);
+    mean_depth.push_back(sum / reached);
+  }
+  // "Near": within half a metre of the nearest sizeable surface. The wall behind a person is often the
+  // largest surface of all, so size alone would pick it.
+  const int sizeable = std::max(config_.min_pixels, static_cast<int>(n / 50));
+  double nearest = std::numeric_limits<double>::infinity();
+  for (std::size_t c = 1; c < component_sizes_.size(); ++c)
+    if (component_sizes_[c] >= sizeable) nearest = std::min(nearest, mean_depth[c]);
+  int chosen = 0;
+  for (std::size_t c = 1; c < component_sizes_.size(); ++c) {
+    if (component_sizes_[c] < sizeable || mean_depth[c] > nearest + 0.5) continue;
+    if (chosen == 0 || component_sizes_[c] > component_sizes_[static_cast<std::size_t>(chosen)]) chosen = static_cast<int>(c);
+  }
+  if (chosen == 0) return;
+
+  // Column of the body's centre line.
+  double sum_u = 0.0;
+  for (std::size_t i = 0; i < n; ++i)
+    if (labels_[i] == chosen) sum_u += static_cast<double>(i % static_cast<std::size_t>(w));
+  const int centre_u = static_cast<int>(std::lround(sum_u / component_sizes_[static_cast<std::size_t>(chosen)]));
+  // Per row keep the run that holds the centre line (or the run nearest to it): arms hanging apart
+  // from the torso are separate runs and fall away.
+  std::vector<int>& widths = widths_;
+  widths.clear();
+  for (int v = 0; v < h; ++v) {
+    const int* row = labels_.data() + static_cast<std::size_t>(v) * w;
+    int best_first = 0, best_last = -1, best_distance = w + 1;
+    for (int u = 0; u < w;) {
+      if (row[u] != chosen) {
+        ++u;
+        continue;
+      }
+      const int first = u;
+      while (u < w && row[u] == chosen) ++u;
+      const int last = u - 1;
+      const int distance = centre_u < first ? first - centre_u : (centre_u > last ? centre_u - last : 0);
+      if (distance < best_distance) {
+        best_distance = distance;
+        best_first = first;
+        best_last = last;
+      }
+    }
+    row_first_[static_cast<std::size_t>(v)] = best_first;
+    row_last_[static_cast<std::size_t>(v)] = best_last;
+    if (best_last >= best_first) widths.push_back(best_last - best_first + 1);
+  }
+  if (widths.empty()) return;
+  std::nth_element(widths.begin(), widths.begin() + static_cast<std::ptrdiff_t>(widths.size() / 2), widths.end());
+  const double torso_width = widths[widths.size() / 2];
+  const double min_width = config_.torso_min_width_fraction * torso_width;
+  auto rowWidth = [&](int v) { return row_last_[static_cast<std::size_t>(v)] - row_first_[static_cast<std::size_t>(v)] + 1; };
+  // Head and neck sit on top of the shoulders, legs below the hips: both are narrow runs at the ends.
+  int top = 0;
+  while (top < h && rowWidth(top) < min_width) ++top;
+  int bottom = h - 1;
+  while (bottom > top && rowWidth(bottom) < min_width) --bottom;
+  for (int v = top; v <= bottom; ++v) {
+    std::uint8_t* mrow = out_.mask.data() + static_cast<std::size_t>(v) * w;
+    for (int u = row_first_[static_cast<std::size_t>(v)]; u <= row_last_[static_cast<std::size_t>(v)]; ++u) mrow[u] = 1;
+  }
+}
+
+void Segmenter::finish() {
+  const int w = out_.width;
+  const int h = out_.height;
+  PixelBox box{w, -1, h, -1};
+  std::int64_t count = 0, su = 0, sv = 0, suu = 0, svv = 0, suv = 0;
+  for (int v = 0; v < h; ++v) {
+    const std::uint8_t* row = out_.mask.data() + static_cast<std::size_t>(v) * w;
+    // Integer row sums vectorise; the 64-bit totals are only touched once per row.
+    // (int32 holds the sum of u^2 over a row for widths up to 1800 pixels.)
+    std::int32_t c = 0, s1 = 0, s2 = 0;
+    for (int u = 0; u < w; ++u) {
+      const std::int32_t m = row[u];
+      c += m;
+      s1 += m * u;
+      s2 += m * u * u;
+    }
+    if (c == 0) continue;
+    int first = 0;
+    while (row[first] == 0) ++first;
+    int last = w - 1;
+    while (row[last] == 0) --last;
+    box.u_min = std::min(box.u_min, first);
+    box.u_max = std::max(box.u_max, last);
+    box.v_min = std::min(box.v_min, v);
+    box.v_max = v;
+    count += c;
+    su += s1;
+    suu += s2;
+    sv += static_cast<std::int64_t>(c) * v;
+    svv += static_cast<std::int64_t>(c) * v * v;
+    suv += static_cast<std::int64_t>(s1) * v;
+  }
+  out_.pixel_count = static_cast<int>(count);
+  if (count == 0) {
+    out_.bbox = {};
+    out_.status = RegionStatus::Empty;
+    out_.reason = "no valid pixel in the region";
+    return;
+  }
+  out_.bbox = box;
+  const double nc = static_cast<double>(count);
+  const double mu = static_cast<double>(su) / nc, mv = static_cast<double>(sv) / nc;
+  out_.centroid_px = {mu, mv};
+  const double cuu = static_cast<double>(suu) / nc - mu * mu;
+  const double cvv = static_cast<double>(svv) / nc - mv * mv;
+  const double cuv = static_cast<double>(suv) / nc - mu * mv;
+  out_.covariance_px2 << cuu, cuv, cuv, cvv;
+  if (count < config_.min_pixels || box.width() < 3 || box.height() < 3) {
+    out_.status = RegionStatus::TooSmall;
+    out_.reason = "region too small to be a body part (fewer valid pixels than the minimum)";
+    return;
+  }
+  out_.status = RegionStatus::Valid;
+  out_.reason = "";
+}
+
+}  // namespace bath

@@ -1,0 +1,125 @@
+// Segmentation of the body region in a depth image: which pixels are "valid" for the method.
+// Four ways in: a Cartesian box (the paper's choice), an external mask (the hook for a learned
+// body-part segmenter), the nearest connected surface inside a rectangle (what the carer's GUI draws),
+// and the `back` preset (a torso seen from behind). Buffers are reused: once warm, run() does not
+// allocate unless the image size changes.
+#pragma once
+
+#include "engine/depth_frame.h"
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace bath {
+
+enum class RegionKind { None = 0, Box, Mask, Rect, BackPreset };
+
+// The coordinates a box region is given in.
+enum class BoxFrame { Camera = 0, Base };
+
+// What the user asked for. Parse it from the CLI/GUI spelling with parseRegionSpec().
+struct RegionSpec {
+  RegionKind kind = RegionKind::None;
+  // Box: axis-aligned bounds in metres, in `box_frame` coordinates.
+  Eigen::Vector3d box_min = Eigen::Vector3d::Constant(-1.0);
+  Eigen::Vector3d box_max = Eigen::Vector3d::Constant(1.0);
+  BoxFrame box_frame = BoxFrame::Camera;
+  // Mask: one byte per pixel, row-major, non-zero = region; must match the image size.
+  std::vector<std::uint8_t> mask;
+  int mask_width = 0;
+  int mask_height = 0;
+  // Rect: inclusive pixel corners of the seed rectangle.
+  int rect_u0 = 0, rect_v0 = 0, rect_u1 = 0, rect_v1 = 0;
+};
+
+// Parses "box:XMIN,XMAX,YMIN,YMAX,ZMIN,ZMAX", "rect:U0,V0,U1,V1", "preset:back".
+// "mask:FILE" needs an image reader, so the CLI loads the file and fills `mask` itself; here it is
+// rejected with a message saying so. nullopt and *error set (one line) on bad input.
+std::optional<RegionSpec> parseRegionSpec(const std::string& text, std::string* error);
+
+// Zero value = nothing found, so a default-constructed result is never mistaken for a region.
+enum class RegionStatus { Empty = 0, Valid, TooSmall, BadInput };
+
+// Inclusive pixel bounds of the region.
+struct PixelBox {
+  int u_min = 0, u_max = -1, v_min = 0, v_max = -1;
+  bool empty() const { return u_max < u_min || v_max < v_min; }
+  int width() const { return u_max - u_min + 1; }
+  int height() const { return v_max - v_min + 1; }
+};
+
+struct Segmentation {
+  int width = 0;
+  int height = 0;
+  std::vector<std::uint8_t> mask;  // 1 = valid pixel of the region, 0 otherwise
+  PixelBox bbox;
+  int pixel_count = 0;
+  // Image moments of the mask (pixels), for the principal axis of the region.
+  Eigen::Vector2d centroid_px = Eigen::Vector2d::Zero();
+  Eigen::Matrix2d covariance_px2 = Eigen::Matrix2d::Zero();
+  RegionStatus status = RegionStatus::Empty;
+  const char* reason = "not segmented yet";  // static text, so a frame never allocates for it
+
+  bool valid() const { return status == RegionStatus::Valid; }
+  bool inside(int u, int v) const { return mask[static_cast<std::size_t>(v) * width + u] != 0; }
+};
+
+struct SegmenterConfig {
+  // Camera pose in the robot base frame, for BoxFrame::Base boxes.
+  Eigen::Isometry3d camera_to_base = Eigen::Isometry3d::Identity();
+  // Fewer valid pixels than this is "implausible": too small to wash or a stray blob.
+  int min_pixels = 200;
+  // Neighbouring pixels belong to the same surface when their depths differ by less than this
+  // fraction of the depth (a 2 cm step at 1 m): steeper than any body surface seen by the sensor.
+  double connect_step_per_m = 0.02;
+  // Depth range the rect and back segmenters consider at all (metres).
+  double near_m = 0.25;
+  double far_m = 3.0;
+  // Back preset: rows narrower than this fraction of the torso's median width are head, neck or
+  // below the hips, and are dropped.
+  double torso_min_width_fraction = 0.6;
+};
+
+class Segmenter {
+ public:
+  explicit Segmenter(RegionSpec spec = {}, SegmenterConfig config = {});
+
+  void setSpec(RegionSpec spec) { spec_ = std::move(spec); }
+  const RegionSpec& spec() const { return spec_; }
+  const SegmenterConfig& config() const { return config_; }
+
+  // Segments one frame; the result stays valid until the next call.
+  const Segmentation& run(const DepthFrame& frame);
+  const Segmentation& result() const { return out_; }
+
+ private:
+  void resize(int width, int height);
+  void runBox(const DepthFrame& frame);
+  void runMask(const DepthFrame& frame);
+  void runRect(const DepthFrame& frame);
+  void runBack(const DepthFrame& frame);
+  // Flood fill from `seed` over depth-continuous pixels inside [u0,u1]x[v0,v1] that are not yet
+  // labelled; writes `label` into labels_ and returns the number of pixels reached.
+  int floodFill(const DepthFrame& frame, int seed, int label, int u0, int v0, int u1, int v1);
+  // Fills bbox, count and moments from the mask (one pass), then judges plausibility.
+  void finish();
+
+  RegionSpec spec_;
+  SegmenterConfig config_;
+  Segmentation out_;
+  std::vector<float> ray_u_;  // (u - cx) / fx per column
+  std::vector<float> ray_v_;  // (v - cy) / fy per row
+  std::vector<int> labels_;
+  std::vector<int> queue_;
+  std::vector<int> component_sizes_;
+  std::vector<double> component_depth_m_;  // mean depth per component
+  std::vector<int> widths_;
+  std::vector<int> row_first_, row_last_;
+};
+
+}  // namespace bath

@@ -1,0 +1,233 @@
+#include "engine/surface_pose.h"
+
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numbers>
+
+namespace bath {
+namespace {
+
+SurfacePose invalid(SurfacePose pose, PoseStatus status, const char* reason) {
+  pose.status = status;
+  pose.reason = reason;
+  return pose;
+}
+
+// Median of the valid depths in a (2k+1)^2 patch: the window's reference depth. A median, not the
+// centre pixel, so a single noisy or flying pixel cannot move the whole window.
+float patchMedianDepth(const DepthFrame& frame, const Segmentation* region, int pu, int pv, int k) {
+  std::array<float, 81> values{};
+  int n = 0;
+  const int w = frame.width(), h = frame.height();
+  for (int v = std::max(0, pv - k); v <= std::min(h - 1, pv + k); ++v) {
+    for (int u = std::max(0, pu - k); u <= std::min(w - 1, pu + k); ++u) {
+      if (region && !region->inside(u, v)) continue;
+      const float z = frame.at(u, v);
+      if (z > 0.0f && std::isfinite(z) && n < static_cast<int>(values.size())) values[static_cast<std::size_t>(n++)] = z;
+    }
+  }
+  if (n == 0) return std::numeric_limits<float>::quiet_NaN();
+  std::nth_element(values.begin(), values.begin() + n / 2, values.begin() + n);
+  return values[static_cast<std::size_t>(n / 2)];
+}
+
+// Where the camera ray through (u, v) meets the plane through `m` with normal `n`; false at grazing
+// incidence, where the intersection is ill-conditioned.
+bool rayPlane(const Intrinsics& k, double u, double v, const Eigen::Vector3d& m, const Eigen::Vector3d& n,
+              Eigen::Vector3d* out) {
+  const Eigen::Vector3d ray((u - k.cx) / k.fx, (v - k.cy) / k.fy, 1.0);
+  const double denom = n.dot(ray);
+  if (std::abs(denom) < 0.2 * ray.norm()) return false;
+  *out = ray * (n.dot(m) / denom);
+  return true;
+}
+
+}  // namespace
+
+SurfacePoseEstimator::SurfacePoseEstimator(SurfacePoseConfig config) { setConfig(config); }
+
+void SurfacePoseEstimator::setConfig(const SurfacePoseConfig& config) {
+  config_ = config;
+  config_.max_window_px = std::clamp(config_.max_window_px, 1, 200);
+  const auto side = static_cast<std::size_t>(2 * config_.max_window_px + 1);
+  xs_.resize(side * side);
+  ys_.resize(side * side);
+  zs_.resize(side * side);
+}
+
+void SurfacePoseEstimator::fitPlane(int n, Eigen::Vector3d* mean, Eigen::Vector3d* normal, double* lambda_min) const {
+  // Single pass of sums: the points are already relative to the window's reference point, a few
+  // centimetres at most, so float sums lose nothing that matters and the loop vectorises.
+  float sx = 0, sy = 0, sz = 0, sxx = 0, sxy = 0, sxz = 0, syy = 0, syz = 0, szz = 0;
+  const float* x = xs_.data();
+  const float* y = ys_.data();
+  const float* z = zs_.data();
+  for (int i = 0; i < n; ++i) {
+    sx += x[i];
+    sy += y[i];
+    sz += z[i];
+    sxx += x[i] * x[i];
+    sxy += x[i] * y[i];
+    sxz += x[i] * z[i];
+    syy += y[i] * y[i];
+    syz += y[i] * z[i];
+    szz += z[i] * z[i];
+  }
+  const double inv = 1.0 / n;
+  const Eigen::Vector3d m(sx * inv, sy * inv, sz * inv);
+  Eigen::Matrix3d c;
+  c(0, 0) = sxx * inv - m.x() * m.x();
+  c(0, 1) = sxy * inv - m.x() * m.y();
+  c(0, 2) = sxz * inv - m.x() * m.z();
+  c(1, 1) = syy * inv - m.y() * m.y();
+  c(1, 2) = syz * inv - m.y() * m.z();
+  c(2, 2) = szz * inv - m.z() * m.z();
+  c(1, 0) = c(0, 1);
+  c(2, 0) = c(0, 2);
+  c(2, 1) = c(1, 2);
+  // Closed-form 3x3 solver: a plane's smallest eigenvalue is well separated from the other two,
+  // which is where computeDirect is accurate, and it is several times faster than the iterative one.
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver;
+  solver.computeDirect(c);
+  *mean = m;
+  *normal = solver.eigenvectors().col(0).normalized();
+  *lambda_min = std::max(0.0, solver.eigenvalues()(0));
+}
+
+SurfacePose SurfacePoseEstimator::estimate(const DepthFrame& frame, const Segmentation* region,
+                                           const Eigen::Vector2d& pixel, const Eigen::Vector2d& image_direction) {
+  SurfacePose pose;
+  pose.pixel = pixel;
+  const Intrinsics& k = frame.intrinsics;
+  if (!pixel.allFinite()) return invalid(pose, PoseStatus::OutsideImage, "image point is not finite");
+  if (region && (!region->valid() || region->width != k.width || region->height != k.height))
+    return invalid(pose, PoseStatus::NoRegion, "no valid region in this frame");
+  const int pu = static_cast<int>(std::lround(pixel.x()));
+  const int pv = static_cast<int>(std::lround(pixel.y()));
+  if (pu < 0 || pv < 0 || pu >= k.width || pv >= k.height)
+    return invalid(pose, PoseStatus::OutsideImage, "image point outside the depth image");
+
+  float z_ref = patchMedianDepth(frame, region, pu, pv, 2);
+  if (!std::isfinite(z_ref)) z_ref = patchMedianDepth(frame, region, pu, pv, 4);
+  if (!std::isfinite(z_ref)) return invalid(pose, PoseStatus::NoDepth, "no valid depth at the image point");
+
+  const double radius_m = config_.window_radius_m;
+  const Eigen::Vector3d ref = k.backProject(pixel.x(), pixel.y(), z_ref);
+  const double radius_px_exact = radius_m * std::max(k.fx, k.fy) / z_ref;
+  const int r_px = std::clamp(static_cast<int>(std::ceil(radius_px_exact)), 1, config_.max_window_px);
+
+  // Gather the window: valid pixels whose 3-D point lies within the ball of radius_m around the
+  // reference point. The ball, unlike a pixel square, drops the far side of a depth edge outright.
+  const float r2 = static_cast<float>(radius_m * radius_m);
+  const float inv_fx = static_cast<float>(1.0 / k.fx), inv_fy = static_cast<float>(1.0 / k.fy);
+  const float cx = static_cast<float>(k.cx), cy = static_cast<float>(k.cy);
+  const float rx = static_cast<float>(ref.x()), ry = static_cast<float>(ref.y()), rz = static_cast<float>(ref.z());
+  const int u0 = std::max(0, pu - r_px), u1 = std::min(k.width - 1, pu + r_px);
+  const int v0 = std::max(0, pv - r_px), v1 = std::min(k.height - 1, pv + r_px);
+  int n = 0;
+  float* xs = xs_.data();
+  float* ys = ys_.data();
+  float* zs = zs_.data();
+  for (int v = v0; v <= v1; ++v) {
+    const float* drow = frame.depth_m.data() + static_cast<std::size_t>(v) * k.width;
+    const std::uint8_t* mrow = region ? region->mask.data() + static_cast<std::size_t>(v) * k.width : nullptr;
+    const float ray_v = (static_cast<float>(v) - cy) * inv_fy;
+    for (int u = u0; u <= u1; ++u) {
+      const float z = drow[u];
+      if (mrow && mrow[u] == 0) continue;
+      const float dx = (static_cast<float>(u) - cx) * inv_fx * z - rx;
+      const float dy = ray_v * z - ry;
+      const float dz = z - rz;
+      // NaN depth makes the comparison false and the pixel drops out.
+      if (dx * dx + dy * dy + dz * dz <= r2) {
+        xs[n] = dx;
+        ys[n] = dy;
+        zs[n] = dz;
+        ++n;
+      }
+    }
+  }
+  pose.points_used = n;
+  const double expected = std::numbers::pi * radius_px_exact * radius_px_exact;
+  if (n < config_.min_points || n < config_.min_fill_fraction * std::min(expected, static_cast<double>((u1 - u0 + 1) * (v1 - v0 + 1))))
+    return invalid(pose, PoseStatus::TooFewPoints, "too few valid pixels in the window (hole, edge or occlusion)");
+
+  Eigen::Vector3d mean, normal;
+  double lambda_min = 0.0;
+  fitPlane(n, &mean, &normal, &lambda_min);
+  // Trim the points off the plane and refit: a window across an edge holds a minority of points of
+  // another surface, which tilt the first fit; they sit far from the plane of the majority.
+  int rejected = 0;
+  for (int it = 0; it < config_.trim_iterations; ++it) {
+    const double tau = std::max(config_.trim_sigmas * std::sqrt(lambda_min), config_.trim_floor_m);
+    const float nx = static_cast<float>(normal.x()), ny = static_cast<float>(normal.y()), nz = static_cast<float>(normal.z());
+    const float offset = static_cast<float>(normal.dot(mean));
+    const float tau_f = static_cast<float>(tau);
+    int kept = 0;
+    for (int i = 0; i < n; ++i) {
+      const float d = nx * xs[i] + ny * ys[i] + nz * zs[i] - offset;
+      if (std::abs(d) <= tau_f) {
+        xs[kept] = xs[i];
+        ys[kept] = ys[i];
+        zs[kept] = zs[i];
+        ++kept;
+      }
+    }
+    if (kept == n) break;
+    rejected += n - kept;
+    n = kept;
+    if (n < config_.min_points)
+      return invalid(pose, PoseStatus::TooFewPoints, "too few points left on the plane after trimming outliers");
+    fitPlane(n, &mean, &normal, &lambda_min);
+  }
+  pose.points_used = n;
+  pose.points_rejected = rejected;
+  pose.residual_rms_m = std::sqrt(lambda_min);
+  if (pose.residual_rms_m > config_.max_residual_m)
+    return invalid(pose, PoseStatus::NotPlanar, "window is not a surface patch (residual too large)");
+
+  mean += ref;
+  if (normal.dot(mean) > 0.0) normal = -normal;  // towards the camera at the origin
+  if (!normal.allFinite()) return invalid(pose, PoseStatus::NotPlanar, "plane fit did not converge");
+
+  // The surface point under the requested pixel, not the window mean: where an edge cuts the window
+  // the mean slides inwards, while the ray through the pixel stays where the path asked to be.
+  Eigen::Vector3d point;
+  if (!rayPlane(k, pixel.x(), pixel.y(), mean, normal, &point)) point = mean;
+
+  // Tangent: the path's image direction lifted onto the fitted plane.
+  Eigen::Vector2d dir = image_direction;
+  if (!(dir.norm() > 1e-12) || !dir.allFinite()) dir = Eigen::Vector2d::UnitX();
+  dir.normalize();
+  Eigen::Vector3d ahead;
+  const Eigen::Vector2d pixel_ahead = pixel + 4.0 * dir;
+  Eigen::Vector3d tangent;
+  if (rayPlane(k, pixel_ahead.x(), pixel_ahead.y(), mean, normal, &ahead)) tangent = ahead - point;
+  else tangent = Eigen::Vector3d(dir.x(), dir.y(), 0.0);
+  tangent -= tangent.dot(normal) * normal;
+  if (!(tangent.norm() > 1e-12)) {
+    // The path direction is along the normal (seen edge-on): any in-plane direction keeps the frame valid.
+    tangent = normal.unitOrthogonal();
+  }
+  tangent.normalize();
+
+  pose.point_cam = point;
+  pose.normal_cam = normal;
+  pose.tangent_cam = tangent;
+  pose.tool_cam.position = point + config_.standoff_m * normal;
+  pose.tool_cam.orientation = Eigen::Quaterniond(toolFrame(normal, tangent));
+  pose.tool_cam.orientation.normalize();
+  pose.tool_base.position = config_.camera_to_base * pose.tool_cam.position;
+  pose.tool_base.orientation = Eigen::Quaterniond(config_.camera_to_base.linear()) * pose.tool_cam.orientation;
+  pose.tool_base.orientation.normalize();
+  if (!pose.tool_cam.isFinite() || !pose.tool_base.isFinite())
+    return invalid(pose, PoseStatus::NotPlanar, "pose is not finite");
+  pose.status = PoseStatus::Valid;
+  pose.reason = "";
+  return pose;
+}
+
+}  // namespace bath

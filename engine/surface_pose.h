@@ -1,0 +1,80 @@
+// Image -> task space: the 6-D pose of the body surface at one image point (method.md, Section V).
+// The valid pixels within a ball of a few centimetres around the point are back-projected, their
+// mean and covariance give the plane, the smallest eigenvector the normal. Outliers (the other side
+// of a depth edge, a side face) are trimmed, and a window without enough support is invalid with a
+// reason: no pose is ever made up.
+#pragma once
+
+#include "engine/depth_frame.h"
+#include "engine/pose.h"
+#include "engine/segmentation.h"
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <vector>
+
+namespace bath {
+
+// Zero value = invalid: a default pose must never be sent to an arm.
+enum class PoseStatus { Invalid = 0, Valid, NoRegion, OutsideImage, NoDepth, TooFewPoints, NotPlanar };
+
+struct SurfacePose {
+  PoseStatus status = PoseStatus::Invalid;
+  const char* reason = "not computed";  // static text; empty when valid
+  Eigen::Vector2d pixel = Eigen::Vector2d::Zero();         // the image point asked for
+  Eigen::Vector3d point_cam = Eigen::Vector3d::Zero();     // surface point under the pixel, camera frame (m)
+  Eigen::Vector3d normal_cam = Eigen::Vector3d::UnitZ();   // unit normal, towards the camera
+  Eigen::Vector3d tangent_cam = Eigen::Vector3d::UnitX();  // unit tangent along the path direction
+  Pose tool_cam;   // tool frame at point + standoff along the normal: z = -n, x = t (camera frame)
+  Pose tool_base;  // the same pose in the robot base frame
+  int points_used = 0;
+  int points_rejected = 0;        // trimmed as outliers of the plane
+  double residual_rms_m = 0.0;    // RMS distance of the used points to the plane
+
+  bool valid() const { return status == PoseStatus::Valid; }
+};
+
+struct SurfacePoseConfig {
+  // Radius of the window on the surface: the same patch of skin at any distance (paper: a few cm).
+  double window_radius_m = 0.025;
+  // Fewer points than this, or less than `min_fill_fraction` of the pixels the window should hold,
+  // is not enough support for a trustworthy plane.
+  int min_points = 24;
+  double min_fill_fraction = 0.2;
+  // Cap on the window's pixel radius, so a point very close to the camera stays cheap.
+  int max_window_px = 40;
+  // Points farther than max(trim_sigmas * plane RMS, trim_floor_m) from the plane are outliers.
+  double trim_sigmas = 2.5;
+  double trim_floor_m = 0.0015;
+  int trim_iterations = 3;
+  // After trimming the RMS residual must be below this for the patch to count as a surface.
+  double max_residual_m = 0.01;
+  // Distance the tool keeps from the surface along the normal (paper's experiments: about 0.20 m).
+  double standoff_m = 0.0;
+  Eigen::Isometry3d camera_to_base = Eigen::Isometry3d::Identity();
+};
+
+class SurfacePoseEstimator {
+ public:
+  explicit SurfacePoseEstimator(SurfacePoseConfig config = {});
+  const SurfacePoseConfig& config() const { return config_; }
+  void setConfig(const SurfacePoseConfig& config);
+
+  // Pose at image point `pixel`. `image_direction` is the path's direction in the image (pixels,
+  // any length) and sets the tangent; zero means "along +u". `region` restricts the window to its
+  // mask; null uses every valid depth pixel. Not thread-safe: it reuses scratch buffers.
+  SurfacePose estimate(const DepthFrame& frame, const Segmentation* region, const Eigen::Vector2d& pixel,
+                       const Eigen::Vector2d& image_direction);
+
+ private:
+  // Mean, covariance and eigen-decomposition of the first `n` scratch points; returns the normal
+  // (not yet oriented), the mean and the smallest eigenvalue.
+  void fitPlane(int n, Eigen::Vector3d* mean, Eigen::Vector3d* normal, double* lambda_min) const;
+
+  SurfacePoseConfig config_;
+  // Points of the current window relative to its reference point, structure of arrays.
+  std::vector<float> xs_, ys_, zs_;
+};
+
+}  // namespace bath
