@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace bath {
@@ -56,6 +57,7 @@ void SurfacePoseEstimator::setConfig(const SurfacePoseConfig& config) {
   xs_.resize(side * side);
   ys_.resize(side * side);
   zs_.resize(side * side);
+  quadrant_.resize(side * side);
 }
 
 void SurfacePoseEstimator::fitPlane(int n, Eigen::Vector3d* mean, Eigen::Vector3d* normal, double* lambda_min) const {
@@ -97,6 +99,81 @@ void SurfacePoseEstimator::fitPlane(int n, Eigen::Vector3d* mean, Eigen::Vector3
   *lambda_min = std::max(0.0, solver.eigenvalues()(0));
 }
 
+namespace {
+
+// Sums of a point set for its mean and covariance.
+struct Moments {
+  double n = 0, x = 0, y = 0, z = 0, xx = 0, xy = 0, xz = 0, yy = 0, yz = 0, zz = 0;
+  void add(const Moments& o) {
+    n += o.n; x += o.x; y += o.y; z += o.z;
+    xx += o.xx; xy += o.xy; xz += o.xz; yy += o.yy; yz += o.yz; zz += o.zz;
+  }
+  // Plane through the set; false when it has too few points to define one.
+  bool plane(Eigen::Vector3d* mean, Eigen::Vector3d* normal, double* lambda_min) const {
+    if (n < 6) return false;
+    const Eigen::Vector3d m(x / n, y / n, z / n);
+    Eigen::Matrix3d c;
+    c << xx / n - m.x() * m.x(), xy / n - m.x() * m.y(), xz / n - m.x() * m.z(),
+         xy / n - m.x() * m.y(), yy / n - m.y() * m.y(), yz / n - m.y() * m.z(),
+         xz / n - m.x() * m.z(), yz / n - m.y() * m.z(), zz / n - m.z() * m.z();
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver;
+    solver.computeDirect(c);
+    *mean = m;
+    *normal = solver.eigenvectors().col(0).normalized();
+    *lambda_min = std::max(0.0, solver.eigenvalues()(0));
+    return normal->allFinite();
+  }
+};
+
+}  // namespace
+
+void SurfacePoseEstimator::robustRestart(int n, Eigen::Vector3d* mean, Eigen::Vector3d* normal,
+                                         double* lambda_min) const {
+  std::array<Moments, 4> q{};
+  for (int i = 0; i < n; ++i) {
+    Moments& m = q[quadrant_[static_cast<std::size_t>(i)]];
+    const double x = xs_[static_cast<std::size_t>(i)], y = ys_[static_cast<std::size_t>(i)], z = zs_[static_cast<std::size_t>(i)];
+    m.n += 1; m.x += x; m.y += y; m.z += z;
+    m.xx += x * x; m.xy += x * y; m.xz += x * z; m.yy += y * y; m.yz += y * z; m.zz += z * z;
+  }
+  // Quadrants 0..3 are (u<0,v<0), (u>=0,v<0), (u<0,v>=0), (u>=0,v>=0) around the centre. A crease
+  // leaves at least one half wholly on one face, a corner at least one quadrant.
+  constexpr std::array<std::array<int, 2>, 8> kCandidates{{{0, -1}, {1, -1}, {2, -1}, {3, -1},
+                                                           {0, 1}, {2, 3}, {0, 2}, {1, 3}}};
+  struct Candidate { Eigen::Vector3d mean, normal; double lambda; };
+  std::array<Candidate, kCandidates.size()> planes{};
+  std::array<bool, kCandidates.size()> ok{};
+  double best_sigma = std::numeric_limits<double>::infinity();
+  for (std::size_t c = 0; c < kCandidates.size(); ++c) {
+    Moments m = q[static_cast<std::size_t>(kCandidates[c][0])];
+    if (kCandidates[c][1] >= 0) m.add(q[static_cast<std::size_t>(kCandidates[c][1])]);
+    ok[c] = m.n >= 0.15 * n && m.plane(&planes[c].mean, &planes[c].normal, &planes[c].lambda);
+    if (ok[c]) best_sigma = std::min(best_sigma, std::sqrt(planes[c].lambda));
+  }
+  if (!std::isfinite(best_sigma)) return;
+  // One threshold for all candidates, set by the cleanest, so they compete on equal terms.
+  const double tau = std::max(3.0 * best_sigma, config_.trim_floor_m);
+  int best_count = -1;
+  for (std::size_t c = 0; c < kCandidates.size(); ++c) {
+    if (!ok[c]) continue;
+    const Eigen::Vector3f nf = planes[c].normal.cast<float>();
+    const float offset = static_cast<float>(planes[c].normal.dot(planes[c].mean));
+    const float tau_f = static_cast<float>(tau);
+    int count = 0;
+    for (int i = 0; i < n; ++i) {
+      const float d = nf.x() * xs_[static_cast<std::size_t>(i)] + nf.y() * ys_[static_cast<std::size_t>(i)] +
+                      nf.z() * zs_[static_cast<std::size_t>(i)] - offset;
+      count += std::abs(d) <= tau_f ? 1 : 0;
+    }
+    if (count > best_count) {
+      best_count = count;
+      *mean = planes[c].mean;
+      *normal = planes[c].normal;
+      *lambda_min = planes[c].lambda;
+    }
+  }
+}
+
 SurfacePose SurfacePoseEstimator::estimate(const DepthFrame& frame, const Segmentation* region,
                                            const Eigen::Vector2d& pixel, const Eigen::Vector2d& image_direction) {
   SurfacePose pose;
@@ -131,8 +208,13 @@ SurfacePose SurfacePoseEstimator::estimate(const DepthFrame& frame, const Segmen
   float* xs = xs_.data();
   float* ys = ys_.data();
   float* zs = zs_.data();
+  std::uint8_t* quadrant = quadrant_.data();
+  const float edge_step = static_cast<float>(config_.edge_step_per_m);
   for (int v = v0; v <= v1; ++v) {
+    const std::uint8_t q_row = v >= pv ? 2 : 0;
     const float* drow = frame.depth_m.data() + static_cast<std::size_t>(v) * k.width;
+    const float* up = frame.depth_m.data() + static_cast<std::size_t>(std::max(v - 1, 0)) * k.width;
+    const float* down = frame.depth_m.data() + static_cast<std::size_t>(std::min(v + 1, k.height - 1)) * k.width;
     const std::uint8_t* mrow = region ? region->mask.data() + static_cast<std::size_t>(v) * k.width : nullptr;
     const float ray_v = (static_cast<float>(v) - cy) * inv_fy;
     for (int u = u0; u <= u1; ++u) {
@@ -141,11 +223,18 @@ SurfacePose SurfacePoseEstimator::estimate(const DepthFrame& frame, const Segmen
       const float dx = (static_cast<float>(u) - cx) * inv_fx * z - rx;
       const float dy = ray_v * z - ry;
       const float dz = z - rz;
-      // NaN depth makes the comparison false and the pixel drops out.
-      if (dx * dx + dy * dy + dz * dz <= r2) {
+      // A pixel beside a depth jump or a hole is a mixed or flying pixel more often than not: on a
+      // tilted face such pixels are biased towards one side and bend the fit, so they stay out.
+      const float step = edge_step * z;
+      const int ul = std::max(u - 1, 0), ur = std::min(u + 1, k.width - 1);
+      const bool smooth = std::abs(drow[ul] - z) <= step && std::abs(drow[ur] - z) <= step &&
+                          std::abs(up[u] - z) <= step && std::abs(down[u] - z) <= step;
+      // NaN depth makes the comparisons false and the pixel drops out.
+      if (smooth && dx * dx + dy * dy + dz * dz <= r2) {
         xs[n] = dx;
         ys[n] = dy;
         zs[n] = dz;
+        quadrant[n] = static_cast<std::uint8_t>(q_row + (u >= pu ? 1 : 0));
         ++n;
       }
     }
@@ -158,6 +247,7 @@ SurfacePose SurfacePoseEstimator::estimate(const DepthFrame& frame, const Segmen
   Eigen::Vector3d mean, normal;
   double lambda_min = 0.0;
   fitPlane(n, &mean, &normal, &lambda_min);
+  if (std::sqrt(lambda_min) > config_.clean_residual_m) robustRestart(n, &mean, &normal, &lambda_min);
   // Trim the points off the plane and refit: a window across an edge holds a minority of points of
   // another surface, which tilt the first fit; they sit far from the plane of the majority.
   int rejected = 0;
@@ -173,6 +263,7 @@ SurfacePose SurfacePoseEstimator::estimate(const DepthFrame& frame, const Segmen
         xs[kept] = xs[i];
         ys[kept] = ys[i];
         zs[kept] = zs[i];
+        quadrant[kept] = quadrant[i];
         ++kept;
       }
     }

@@ -37,17 +37,23 @@ struct SurfacePose {
 
 struct SurfacePoseConfig {
   // Radius of the window on the surface: the same patch of skin at any distance (paper: a few cm).
-  double window_radius_m = 0.025;
+  double window_radius_m = 0.03;
   // Fewer points than this, or less than `min_fill_fraction` of the pixels the window should hold,
   // is not enough support for a trustworthy plane.
   int min_points = 24;
   double min_fill_fraction = 0.2;
+  // A pixel whose 4-neighbour differs in depth by more than this fraction of its depth (or is a
+  // hole) sits on an edge and is left out of the fit.
+  double edge_step_per_m = 0.015;
   // Cap on the window's pixel radius, so a point very close to the camera stays cheap.
   int max_window_px = 40;
   // Points farther than max(trim_sigmas * plane RMS, trim_floor_m) from the plane are outliers.
   double trim_sigmas = 2.5;
   double trim_floor_m = 0.0015;
   int trim_iterations = 3;
+  // A first fit with an RMS residual above this may mix two surfaces (a crease, a corner): then the
+  // plane of one image quadrant or half, whichever explains the most points, replaces it.
+  double clean_residual_m = 0.002;
   // After trimming the RMS residual must be below this for the patch to count as a surface.
   double max_residual_m = 0.01;
   // Distance the tool keeps from the surface along the normal (paper's experiments: about 0.20 m).
@@ -71,10 +77,13 @@ class SurfacePoseEstimator {
   // Mean, covariance and eigen-decomposition of the first `n` scratch points; returns the normal
   // (not yet oriented), the mean and the smallest eigenvalue.
   void fitPlane(int n, Eigen::Vector3d* mean, Eigen::Vector3d* normal, double* lambda_min) const;
+  // Replaces a fit that mixes surfaces by the best of the quadrant/half-window planes.
+  void robustRestart(int n, Eigen::Vector3d* mean, Eigen::Vector3d* normal, double* lambda_min) const;
 
   SurfacePoseConfig config_;
   // Points of the current window relative to its reference point, structure of arrays.
   std::vector<float> xs_, ys_, zs_;
+  std::vector<std::uint8_t> quadrant_;  // image quadrant of each point around the window centre
 };
 
 }  // namespace bath

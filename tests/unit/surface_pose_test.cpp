@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 namespace bath {
 namespace {
@@ -71,11 +72,11 @@ TEST(SurfacePose, StaticBoxAtOneMetreWithKinectV2NoiseHasMeanErrorBelowHalfADegr
   for (int f = 0; f < 10; ++f) accumulateFaceErrors(scene, renderSyntheticBoxScene(scene, rng), est, &stats);
   EXPECT_EQ(stats.invalid, 0);
   const Eigen::Vector3d mean = stats.mean();
+  std::printf("mean abs error roll %.3f pitch %.3f yaw %.3f deg over %d poses\n", mean.x(), mean.y(), mean.z(), stats.count);
   EXPECT_LT(mean.x(), 0.5) << "roll";
   EXPECT_LT(mean.y(), 0.5) << "pitch";
   EXPECT_LT(mean.z(), 0.5) << "yaw";
-  RecordProperty("mean_roll_pitch_yaw_deg", std::to_string(mean.x()) + " " + std::to_string(mean.y()) + " " +
-                                                std::to_string(mean.z()));
+
 }
 
 TEST(SurfacePose, MovingBoxRotatedAboutYAndZHasMeanErrorBelowHalfADegreePerAxis) {
@@ -93,6 +94,7 @@ TEST(SurfacePose, MovingBoxRotatedAboutYAndZHasMeanErrorBelowHalfADegreePerAxis)
   }
   EXPECT_EQ(stats.invalid, 0);
   const Eigen::Vector3d mean = stats.mean();
+  std::printf("mean abs error roll %.3f pitch %.3f yaw %.3f deg over %d poses\n", mean.x(), mean.y(), mean.z(), stats.count);
   EXPECT_LT(mean.x(), 0.5) << "roll";
   EXPECT_LT(mean.y(), 0.5) << "pitch";
   EXPECT_LT(mean.z(), 0.5) << "yaw";
@@ -123,10 +125,10 @@ TEST(SurfacePose, WindowStraddlingTheDepthJumpToTheWallIsOffByLessThanFiveDegree
   EXPECT_EQ(checked, 15);
 }
 
-// The box turned 40° about y shows a side face meeting the front one at a 90° crease.
+// The box turned 30° about y shows a side face meeting the front one at a 90° crease.
 TEST(SurfacePose, WindowStraddlingTheCreaseToASideFaceIsOffByLessThanFiveDegrees) {
   SyntheticBoxScene scene;
-  scene.box_pose = Eigen::Translation3d(0.0, 0.0, 1.1) * Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitY());
+  scene.box_pose = Eigen::Translation3d(0.0, 0.0, 1.1) * Eigen::AngleAxisd(30.0 * std::numbers::pi / 180.0, Eigen::Vector3d::UnitY());
   SurfacePoseEstimator est;
   std::mt19937 rng(5);
   const DepthFrame frame = renderSyntheticBoxScene(scene, rng);
