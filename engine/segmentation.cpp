@@ -1,5 +1,7 @@
 #include "engine/segmentation.h"
 
+#include "engine/simd_lanes.h"
+
 #include <algorithm>
 #include <cstdlib>
 #include <limits>
@@ -128,41 +130,42 @@ void Segmenter::runBox(const DepthFrame& frame) {
   const float* depth = frame.depth_m.data();
   std::uint8_t* mask = out_.mask.data();
   const float* ray_u = ray_u_.data();
-  // A camera-frame box is the base-frame case with the identity, but the identity lets the compiler
-  // drop nine multiplications per pixel, so the two are kept apart.
   const Eigen::Isometry3d t = spec_.box_frame == BoxFrame::Base ? config_.camera_to_base : Eigen::Isometry3d::Identity();
   const Eigen::Matrix3f r = t.linear().cast<float>();
   const Eigen::Vector3f o = t.translation().cast<float>();
   const float x0 = static_cast<float>(spec_.box_min.x()), x1 = static_cast<float>(spec_.box_max.x());
   const float y0 = static_cast<float>(spec_.box_min.y()), y1 = static_cast<float>(spec_.box_max.y());
   const float z0 = static_cast<float>(spec_.box_min.z()), z1 = static_cast<float>(spec_.box_max.z());
-  if (spec_.box_frame == BoxFrame::Camera) {
-    for (int v = 0; v < h; ++v) {
-      const float rv = ray_v_[static_cast<std::size_t>(v)];
-      const float* row = depth + static_cast<std::size_t>(v) * w;
-      std::uint8_t* mrow = mask + static_cast<std::size_t>(v) * w;
-      for (int u = 0; u < w; ++u) {
-        const float z = row[u];
-        const float x = ray_u[u] * z;
-        const float y = rv * z;
-        // Comparisons with NaN are false, so holes drop out without a separate test.
-        mrow[u] = static_cast<std::uint8_t>((z >= z0) & (z <= z1) & (x >= x0) & (x <= x1) & (y >= y0) & (y <= y1));
-      }
-    }
-    return;
-  }
+  using namespace simd;
+  const F8 vx0 = splat(x0), vx1 = splat(x1), vy0 = splat(y0), vy1 = splat(y1), vz0 = splat(z0), vz1 = splat(z1);
+  const bool camera = spec_.box_frame == BoxFrame::Camera;
   for (int v = 0; v < h; ++v) {
     const float rv = ray_v_[static_cast<std::size_t>(v)];
-    // Base-frame ray direction for this row, without the per-column part.
-    const float ax = r(0, 1) * rv + r(0, 2), ay = r(1, 1) * rv + r(1, 2), az = r(2, 1) * rv + r(2, 2);
     const float* row = depth + static_cast<std::size_t>(v) * w;
     std::uint8_t* mrow = mask + static_cast<std::size_t>(v) * w;
-    for (int u = 0; u < w; ++u) {
+    // Base-frame ray direction for this row, without the per-column part.
+    const float ax = camera ? 0.0f : r(0, 1) * rv + r(0, 2);
+    const float ay = camera ? rv : r(1, 1) * rv + r(1, 2);
+    const float az = camera ? 1.0f : r(2, 1) * rv + r(2, 2);
+    const float bx = camera ? 1.0f : r(0, 0), by = camera ? 0.0f : r(1, 0), bz = camera ? 0.0f : r(2, 0);
+    const float ox = camera ? 0.0f : o.x(), oy = camera ? 0.0f : o.y(), oz = camera ? 0.0f : o.z();
+    int u = 0;
+    // Eight pixels at a time; comparisons with NaN are false, so holes drop out without a test.
+    for (; u + kLanes <= w; u += kLanes) {
+      const F8 z = load(row + u);
+      const F8 ru = load(ray_u + u);
+      const F8 x = (splat(ax) + splat(bx) * ru) * z + splat(ox);
+      const F8 y = (splat(ay) + splat(by) * ru) * z + splat(oy);
+      const F8 zb = (splat(az) + splat(bz) * ru) * z + splat(oz);
+      const I8 in = (zb >= vz0) & (zb <= vz1) & (x >= vx0) & (x <= vx1) & (y >= vy0) & (y <= vy1) & (z > splat(0.0f));
+      storeBytes(mrow + u, toBytes(bit(in)));
+    }
+    for (; u < w; ++u) {
       const float z = row[u];
       const float ru = ray_u[u];
-      const float x = (ax + r(0, 0) * ru) * z + o.x();
-      const float y = (ay + r(1, 0) * ru) * z + o.y();
-      const float zb = (az + r(2, 0) * ru) * z + o.z();
+      const float x = (ax + bx * ru) * z + ox;
+      const float y = (ay + by * ru) * z + oy;
+      const float zb = (az + bz * ru) * z + oz;
       mrow[u] = static_cast<std::uint8_t>((zb >= z0) & (zb <= z1) & (x >= x0) & (x <= x1) & (y >= y0) & (y <= y1) &
                                           (z > 0.0f));
     }
@@ -333,22 +336,33 @@ void Segmenter::finish() {
   const int h = out_.height;
   PixelBox box{w, -1, h, -1};
   std::int64_t count = 0, su = 0, sv = 0, suu = 0, svv = 0, suv = 0;
+  using namespace simd;
   for (int v = 0; v < h; ++v) {
     const std::uint8_t* row = out_.mask.data() + static_cast<std::size_t>(v) * w;
-    // Integer row sums vectorise; the 64-bit totals are only touched once per row.
-    // (int32 holds the sum of u^2 over a row for widths up to 1800 pixels.)
-    std::int32_t c = 0, s1 = 0, s2 = 0;
-    for (int u = 0; u < w; ++u) {
-      const std::int32_t m = row[u];
-      c += m;
-      s1 += m * u;
-      s2 += m * u * u;
+    // Per-lane integer sums, eight pixels at a time; int32 lanes hold the sum of u^2 over a row
+    // for any sensor width below 4000 pixels.
+    I8 c8 = splatI(0), s1_8 = splatI(0), s2_8 = splatI(0), first8 = splatI(w), last8 = splatI(-1);
+    int u = 0;
+    for (; u + kLanes <= w; u += kLanes) {
+      const I8 m = fromBytes(loadBytes(row + u)) != splatI(0);
+      const I8 lane = iota(u);
+      c8 += bit(m);
+      s1_8 += lane & m;
+      s2_8 += (lane * lane) & m;
+      first8 = m ? (lane < first8 ? lane : first8) : first8;
+      last8 = m ? lane : last8;
+    }
+    std::int64_t c = sumI(c8), s1 = sumI(s1_8), s2 = sumI(s2_8);
+    int first = minI(first8), last = maxI(last8);
+    for (; u < w; ++u) {
+      if (row[u] == 0) continue;
+      ++c;
+      s1 += u;
+      s2 += static_cast<std::int64_t>(u) * u;
+      first = std::min(first, u);
+      last = std::max(last, u);
     }
     if (c == 0) continue;
-    int first = 0;
-    while (row[first] == 0) ++first;
-    int last = w - 1;
-    while (row[last] == 0) --last;
     box.u_min = std::min(box.u_min, first);
     box.u_max = std::max(box.u_max, last);
     box.v_min = std::min(box.v_min, v);
@@ -356,9 +370,9 @@ void Segmenter::finish() {
     count += c;
     su += s1;
     suu += s2;
-    sv += static_cast<std::int64_t>(c) * v;
-    svv += static_cast<std::int64_t>(c) * v * v;
-    suv += static_cast<std::int64_t>(s1) * v;
+    sv += c * v;
+    svv += c * v * v;
+    suv += s1 * v;
   }
   out_.pixel_count = static_cast<int>(count);
   if (count == 0) {

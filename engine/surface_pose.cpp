@@ -1,5 +1,7 @@
 #include "engine/surface_pose.h"
 
+#include "engine/simd_lanes.h"
+
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
@@ -99,10 +101,8 @@ void SurfacePoseEstimator::fitPlane(int n, Eigen::Vector3d* mean, Eigen::Vector3
   *lambda_min = std::max(0.0, solver.eigenvalues()(0));
 }
 
-namespace {
-
 // Sums of a point set for its mean and covariance.
-struct Moments {
+struct SurfacePoseEstimator::Moments {
   double n = 0, x = 0, y = 0, z = 0, xx = 0, xy = 0, xz = 0, yy = 0, yz = 0, zz = 0;
   void add(const Moments& o) {
     n += o.n; x += o.x; y += o.y; z += o.z;
@@ -125,7 +125,14 @@ struct Moments {
   }
 };
 
-}  // namespace
+
+struct SurfacePoseEstimator::WindowGeometry {
+  int u0, u1, v0, v1;  // inclusive pixel bounds
+  int pu, pv;          // centre pixel
+  float rx, ry, rz;    // reference point (camera frame)
+  float r2;            // squared ball radius
+  float edge_step;     // edge test: fraction of the depth
+};
 
 void SurfacePoseEstimator::robustRestart(int n, Eigen::Vector3d* mean, Eigen::Vector3d* normal,
                                          double* lambda_min) const {
@@ -174,42 +181,85 @@ void SurfacePoseEstimator::robustRestart(int n, Eigen::Vector3d* mean, Eigen::Ve
   }
 }
 
-SurfacePose SurfacePoseEstimator::estimate(const DepthFrame& frame, const Segmentation* region,
-                                           const Eigen::Vector2d& pixel, const Eigen::Vector2d& image_direction) {
-  SurfacePose pose;
-  pose.pixel = pixel;
+SurfacePoseEstimator::Moments SurfacePoseEstimator::windowMoments(const DepthFrame& frame, const Segmentation* region,
+                                            const WindowGeometry& g) const {
+  using namespace simd;
   const Intrinsics& k = frame.intrinsics;
-  if (!pixel.allFinite()) return invalid(pose, PoseStatus::OutsideImage, "image point is not finite");
-  if (region && (!region->valid() || region->width != k.width || region->height != k.height))
-    return invalid(pose, PoseStatus::NoRegion, "no valid region in this frame");
-  const int pu = static_cast<int>(std::lround(pixel.x()));
-  const int pv = static_cast<int>(std::lround(pixel.y()));
-  if (pu < 0 || pv < 0 || pu >= k.width || pv >= k.height)
-    return invalid(pose, PoseStatus::OutsideImage, "image point outside the depth image");
+  const float inv_fy = static_cast<float>(1.0 / k.fy);
+  const float cy = static_cast<float>(k.cy);
+  const float* depth = frame.depth_m.data();
+  const float* ray_u = ray_u_.data();
+  const F8 rx = splat(g.rx), ry = splat(g.ry), rz = splat(g.rz), r2 = splat(g.r2), edge = splat(g.edge_step);
+  const F8 zero = splat(0.0f);
+  // Per-lane partial sums (see simd_lanes.h); folded into doubles once per window.
+  F8 n8 = zero, x8 = zero, y8 = zero, z8 = zero, xx8 = zero, xy8 = zero, xz8 = zero, yy8 = zero, yz8 = zero, zz8 = zero;
+  Moments tail;
+  auto scalarPixel = [&](int u, const float* drow, const float* up, const float* down, const std::uint8_t* mrow,
+                         float ray_v) {
+    if (mrow && mrow[u] == 0) return;
+    const float z = drow[u];
+    const float dx = ray_u[u] * z - g.rx, dy = ray_v * z - g.ry, dz = z - g.rz;
+    const float step = g.edge_step * z;
+    const int ul = std::max(u - 1, 0), ur = std::min(u + 1, k.width - 1);
+    const bool smooth = std::abs(drow[ul] - z) <= step && std::abs(drow[ur] - z) <= step &&
+                        std::abs(up[u] - z) <= step && std::abs(down[u] - z) <= step;
+    if (!smooth || !(dx * dx + dy * dy + dz * dz <= g.r2)) return;
+    tail.n += 1; tail.x += dx; tail.y += dy; tail.z += dz;
+    tail.xx += dx * dx; tail.xy += dx * dy; tail.xz += dx * dz; tail.yy += dy * dy; tail.yz += dy * dz; tail.zz += dz * dz;
+  };
+  for (int v = g.v0; v <= g.v1; ++v) {
+    const float* drow = depth + static_cast<std::size_t>(v) * k.width;
+    const float* up = depth + static_cast<std::size_t>(std::max(v - 1, 0)) * k.width;
+    const float* down = depth + static_cast<std::size_t>(std::min(v + 1, k.height - 1)) * k.width;
+    const std::uint8_t* mrow = region ? region->mask.data() + static_cast<std::size_t>(v) * k.width : nullptr;
+    const float ray_v_s = (static_cast<float>(v) - cy) * inv_fy;
+    const F8 ray_v = splat(ray_v_s);
+    const bool rows_inside = v > 0 && v + 1 < k.height;
+    int u = g.u0;
+    if (rows_inside && u > 0) {
+      const I8 last = splatI(g.u1);
+      // Eight pixels per step; a step may run past u1 (those lanes are masked off) but never past
+      // the row, since its right neighbours must be readable too.
+      for (; u <= g.u1 && u + kLanes < k.width; u += kLanes) {
+        const F8 z = load(drow + u);
+        const F8 step = edge * z;
+        const F8 dl = load(drow + u - 1) - z, dr = load(drow + u + 1) - z;
+        const F8 du = load(up + u) - z, dd = load(down + u) - z;
+        // |d| <= step as two comparisons: NaN fails both, so holes and their rims drop out.
+        I8 ok = (dl <= step) & (-dl <= step) & (dr <= step) & (-dr <= step) & (du <= step) & (-du <= step) &
+                (dd <= step) & (-dd <= step) & (iota(u) <= last);
+        if (mrow) ok &= fromBytes(loadBytes(mrow + u)) != splatI(0);
+        const F8 dx = load(ray_u + u) * z - rx, dy = ray_v * z - ry, dz = z - rz;
+        ok &= (dx * dx + dy * dy + dz * dz) <= r2;
+        // Masked lanes may hold NaN coordinates, which a zero weight would not cancel, so the sums
+        // take the masked values themselves.
+        const F8 mx = ok ? dx : zero, my = ok ? dy : zero, mz = ok ? dz : zero;
+        n8 += weight(ok);
+        x8 += mx; y8 += my; z8 += mz;
+        xx8 += mx * mx; xy8 += mx * my; xz8 += mx * mz; yy8 += my * my; yz8 += my * mz; zz8 += mz * mz;
+      }
+    }
+    for (; u <= g.u1; ++u) scalarPixel(u, drow, up, down, mrow, ray_v_s);
+  }
+  Moments m;
+  m.n = sum(n8) + tail.n;
+  m.x = sum(x8) + tail.x; m.y = sum(y8) + tail.y; m.z = sum(z8) + tail.z;
+  m.xx = sum(xx8) + tail.xx; m.xy = sum(xy8) + tail.xy; m.xz = sum(xz8) + tail.xz;
+  m.yy = sum(yy8) + tail.yy; m.yz = sum(yz8) + tail.yz; m.zz = sum(zz8) + tail.zz;
+  return m;
+}
 
-  float z_ref = patchMedianDepth(frame, region, pu, pv, 2);
-  if (!std::isfinite(z_ref)) z_ref = patchMedianDepth(frame, region, pu, pv, 4);
-  if (!std::isfinite(z_ref)) return invalid(pose, PoseStatus::NoDepth, "no valid depth at the image point");
-
-  const double radius_m = config_.window_radius_m;
-  const Eigen::Vector3d ref = k.backProject(pixel.x(), pixel.y(), z_ref);
-  const double radius_px_exact = radius_m * std::max(k.fx, k.fy) / z_ref;
-  const int r_px = std::clamp(static_cast<int>(std::ceil(radius_px_exact)), 1, config_.max_window_px);
-
-  // Gather the window: valid pixels whose 3-D point lies within the ball of radius_m around the
-  // reference point. The ball, unlike a pixel square, drops the far side of a depth edge outright.
-  const float r2 = static_cast<float>(radius_m * radius_m);
-  const float inv_fx = static_cast<float>(1.0 / k.fx), inv_fy = static_cast<float>(1.0 / k.fy);
-  const float cx = static_cast<float>(k.cx), cy = static_cast<float>(k.cy);
-  const float rx = static_cast<float>(ref.x()), ry = static_cast<float>(ref.y()), rz = static_cast<float>(ref.z());
-  const int u0 = std::max(0, pu - r_px), u1 = std::min(k.width - 1, pu + r_px);
-  const int v0 = std::max(0, pv - r_px), v1 = std::min(k.height - 1, pv + r_px);
+int SurfacePoseEstimator::gatherPoints(const DepthFrame& frame, const Segmentation* region, const WindowGeometry& g) {
+  const Intrinsics& k = frame.intrinsics;
+  const float inv_fy = static_cast<float>(1.0 / k.fy);
+  const float cy = static_cast<float>(k.cy);
+  const int u0 = g.u0, u1 = g.u1, v0 = g.v0, v1 = g.v1, pu = g.pu, pv = g.pv;
+  const float rx = g.rx, ry = g.ry, rz = g.rz, r2 = g.r2, edge_step = g.edge_step;
   int n = 0;
   float* xs = xs_.data();
   float* ys = ys_.data();
   float* zs = zs_.data();
   std::uint8_t* quadrant = quadrant_.data();
-  const float edge_step = static_cast<float>(config_.edge_step_per_m);
   for (int v = v0; v <= v1; ++v) {
     const std::uint8_t q_row = v >= pv ? 2 : 0;
     const float* drow = frame.depth_m.data() + static_cast<std::size_t>(v) * k.width;
@@ -220,7 +270,7 @@ SurfacePose SurfacePoseEstimator::estimate(const DepthFrame& frame, const Segmen
     for (int u = u0; u <= u1; ++u) {
       const float z = drow[u];
       if (mrow && mrow[u] == 0) continue;
-      const float dx = (static_cast<float>(u) - cx) * inv_fx * z - rx;
+      const float dx = ray_u_[static_cast<std::size_t>(u)] * z - rx;
       const float dy = ray_v * z - ry;
       const float dz = z - rz;
       // A pixel beside a depth jump or a hole is a mixed or flying pixel more often than not: on a
@@ -239,40 +289,94 @@ SurfacePose SurfacePoseEstimator::estimate(const DepthFrame& frame, const Segmen
       }
     }
   }
+  return n;
+}
+
+SurfacePose SurfacePoseEstimator::estimate(const DepthFrame& frame, const Segmentation* region,
+                                           const Eigen::Vector2d& pixel, const Eigen::Vector2d& image_direction) {
+  SurfacePose pose;
+  pose.pixel = pixel;
+  const Intrinsics& k = frame.intrinsics;
+  if (!pixel.allFinite()) return invalid(pose, PoseStatus::OutsideImage, "image point is not finite");
+  if (region && (!region->valid() || region->width != k.width || region->height != k.height))
+    return invalid(pose, PoseStatus::NoRegion, "no valid region in this frame");
+  const int pu = static_cast<int>(std::lround(pixel.x()));
+  const int pv = static_cast<int>(std::lround(pixel.y()));
+  if (pu < 0 || pv < 0 || pu >= k.width || pv >= k.height)
+    return invalid(pose, PoseStatus::OutsideImage, "image point outside the depth image");
+
+  if (ray_width_ != k.width || ray_cx_ != k.cx || ray_fx_ != k.fx) {
+    // Per-column ray slopes, recomputed only when the intrinsics change.
+    ray_u_.resize(static_cast<std::size_t>(k.width));
+    for (int u = 0; u < k.width; ++u) ray_u_[static_cast<std::size_t>(u)] = static_cast<float>((u - k.cx) / k.fx);
+    ray_width_ = k.width;
+    ray_cx_ = k.cx;
+    ray_fx_ = k.fx;
+  }
+
+  float z_ref = patchMedianDepth(frame, region, pu, pv, 2);
+  if (!std::isfinite(z_ref)) z_ref = patchMedianDepth(frame, region, pu, pv, 4);
+  if (!std::isfinite(z_ref)) return invalid(pose, PoseStatus::NoDepth, "no valid depth at the image point");
+
+  const double radius_m = config_.window_radius_m;
+  const Eigen::Vector3d ref = k.backProject(pixel.x(), pixel.y(), z_ref);
+  const double radius_px_exact = radius_m * std::max(k.fx, k.fy) / z_ref;
+  const int r_px = std::clamp(static_cast<int>(std::ceil(radius_px_exact)), 1, config_.max_window_px);
+
+  // Gather the window: valid pixels whose 3-D point lies within the ball of radius_m around the
+  // reference point. The ball, unlike a pixel square, drops the far side of a depth edge outright.
+  const float r2 = static_cast<float>(radius_m * radius_m);
+  const float rx = static_cast<float>(ref.x()), ry = static_cast<float>(ref.y()), rz = static_cast<float>(ref.z());
+  const int u0 = std::max(0, pu - r_px), u1 = std::min(k.width - 1, pu + r_px);
+  const int v0 = std::max(0, pv - r_px), v1 = std::min(k.height - 1, pv + r_px);
+  const float edge_step = static_cast<float>(config_.edge_step_per_m);
+  const WindowGeometry geo{u0, u1, v0, v1, pu, pv, rx, ry, rz, r2, edge_step};
+  // Fast path: one vectorised pass of sums over the window. Most windows are clean surface, and for
+  // them trimming would change nothing; only a window whose first fit leaves a large residual goes
+  // through the slow path that keeps the points, restarts from a quadrant and trims.
+  const Moments sums = windowMoments(frame, region, geo);
+  int n = static_cast<int>(sums.n);
   pose.points_used = n;
   const double expected = std::numbers::pi * radius_px_exact * radius_px_exact;
   if (n < config_.min_points || n < config_.min_fill_fraction * std::min(expected, static_cast<double>((u1 - u0 + 1) * (v1 - v0 + 1))))
     return invalid(pose, PoseStatus::TooFewPoints, "too few valid pixels in the window (hole, edge or occlusion)");
-
   Eigen::Vector3d mean, normal;
   double lambda_min = 0.0;
-  fitPlane(n, &mean, &normal, &lambda_min);
-  if (std::sqrt(lambda_min) > config_.clean_residual_m) robustRestart(n, &mean, &normal, &lambda_min);
-  // Trim the points off the plane and refit: a window across an edge holds a minority of points of
-  // another surface, which tilt the first fit; they sit far from the plane of the majority.
+  if (!sums.plane(&mean, &normal, &lambda_min)) return invalid(pose, PoseStatus::NotPlanar, "plane fit failed");
   int rejected = 0;
-  for (int it = 0; it < config_.trim_iterations; ++it) {
-    const double tau = std::max(config_.trim_sigmas * std::sqrt(lambda_min), config_.trim_floor_m);
-    const float nx = static_cast<float>(normal.x()), ny = static_cast<float>(normal.y()), nz = static_cast<float>(normal.z());
-    const float offset = static_cast<float>(normal.dot(mean));
-    const float tau_f = static_cast<float>(tau);
-    int kept = 0;
-    for (int i = 0; i < n; ++i) {
-      const float d = nx * xs[i] + ny * ys[i] + nz * zs[i] - offset;
-      if (std::abs(d) <= tau_f) {
-        xs[kept] = xs[i];
-        ys[kept] = ys[i];
-        zs[kept] = zs[i];
-        quadrant[kept] = quadrant[i];
-        ++kept;
-      }
-    }
-    if (kept == n) break;
-    rejected += n - kept;
-    n = kept;
-    if (n < config_.min_points)
-      return invalid(pose, PoseStatus::TooFewPoints, "too few points left on the plane after trimming outliers");
+  if (std::sqrt(lambda_min) > config_.clean_residual_m) {
+    n = gatherPoints(frame, region, geo);
     fitPlane(n, &mean, &normal, &lambda_min);
+    robustRestart(n, &mean, &normal, &lambda_min);
+    // Trim the points off the plane and refit: a window across an edge holds a minority of points of
+    // another surface, which tilt the first fit; they sit far from the plane of the majority.
+    float* xs = xs_.data();
+    float* ys = ys_.data();
+    float* zs = zs_.data();
+    std::uint8_t* quadrant = quadrant_.data();
+    for (int it = 0; it < config_.trim_iterations; ++it) {
+      const double tau = std::max(config_.trim_sigmas * std::sqrt(lambda_min), config_.trim_floor_m);
+      const float nx = static_cast<float>(normal.x()), ny = static_cast<float>(normal.y()), nz = static_cast<float>(normal.z());
+      const float offset = static_cast<float>(normal.dot(mean));
+      const float tau_f = static_cast<float>(tau);
+      int kept = 0;
+      for (int i = 0; i < n; ++i) {
+        const float d = nx * xs[i] + ny * ys[i] + nz * zs[i] - offset;
+        if (std::abs(d) <= tau_f) {
+          xs[kept] = xs[i];
+          ys[kept] = ys[i];
+          zs[kept] = zs[i];
+          quadrant[kept] = quadrant[i];
+          ++kept;
+        }
+      }
+      if (kept == n) break;
+      rejected += n - kept;
+      n = kept;
+      if (n < config_.min_points)
+        return invalid(pose, PoseStatus::TooFewPoints, "too few points left on the plane after trimming outliers");
+      fitPlane(n, &mean, &normal, &lambda_min);
+    }
   }
   pose.points_used = n;
   pose.points_rejected = rejected;

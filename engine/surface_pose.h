@@ -74,6 +74,12 @@ class SurfacePoseEstimator {
                        const Eigen::Vector2d& image_direction);
 
  private:
+  struct Moments;
+  struct WindowGeometry;
+  // Sums over the window's valid points in one vectorised pass, without storing them.
+  Moments windowMoments(const DepthFrame& frame, const Segmentation* region, const WindowGeometry& g) const;
+  // The same points, stored in the scratch arrays for the robust slow path; returns their count.
+  int gatherPoints(const DepthFrame& frame, const Segmentation* region, const WindowGeometry& g);
   // Mean, covariance and eigen-decomposition of the first `n` scratch points; returns the normal
   // (not yet oriented), the mean and the smallest eigenvalue.
   void fitPlane(int n, Eigen::Vector3d* mean, Eigen::Vector3d* normal, double* lambda_min) const;
@@ -83,7 +89,10 @@ class SurfacePoseEstimator {
   SurfacePoseConfig config_;
   // Points of the current window relative to its reference point, structure of arrays.
   std::vector<float> xs_, ys_, zs_;
-  std::vector<std::uint8_t> quadrant_;  // image quadrant of each point around the window centre
+  std::vector<std::uint8_t> quadrant_;
+  std::vector<float> ray_u_;  // (u - cx) / fx per column, for the current intrinsics
+  int ray_width_ = 0;
+  double ray_cx_ = 0.0, ray_fx_ = 0.0;  // image quadrant of each point around the window centre
 };
 
 }  // namespace bath
