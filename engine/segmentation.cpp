@@ -3,6 +3,8 @@
 #include "engine/simd_lanes.h"
 
 #include <algorithm>
+#include <bit>
+#include <cstring>
 #include <cstdlib>
 #include <limits>
 #include <cmath>
@@ -137,7 +139,7 @@ void Segmenter::runBox(const DepthFrame& frame) {
   const float y0 = static_cast<float>(spec_.box_min.y()), y1 = static_cast<float>(spec_.box_max.y());
   const float z0 = static_cast<float>(spec_.box_min.z()), z1 = static_cast<float>(spec_.box_max.z());
   using namespace simd;
-  const F8 vx0 = splat(x0), vx1 = splat(x1), vy0 = splat(y0), vy1 = splat(y1), vz0 = splat(z0), vz1 = splat(z1);
+  const FV vx0 = splat(x0), vx1 = splat(x1), vy0 = splat(y0), vy1 = splat(y1), vz0 = splat(z0), vz1 = splat(z1);
   const bool camera = spec_.box_frame == BoxFrame::Camera;
   for (int v = 0; v < h; ++v) {
     const float rv = ray_v_[static_cast<std::size_t>(v)];
@@ -150,15 +152,15 @@ void Segmenter::runBox(const DepthFrame& frame) {
     const float bx = camera ? 1.0f : r(0, 0), by = camera ? 0.0f : r(1, 0), bz = camera ? 0.0f : r(2, 0);
     const float ox = camera ? 0.0f : o.x(), oy = camera ? 0.0f : o.y(), oz = camera ? 0.0f : o.z();
     int u = 0;
-    // Eight pixels at a time; comparisons with NaN are false, so holes drop out without a test.
+    // A lane group of pixels at a time; comparisons with NaN are false, so holes drop out without a test.
     for (; u + kLanes <= w; u += kLanes) {
-      const F8 z = load(row + u);
-      const F8 ru = load(ray_u + u);
-      const F8 x = (splat(ax) + splat(bx) * ru) * z + splat(ox);
-      const F8 y = (splat(ay) + splat(by) * ru) * z + splat(oy);
-      const F8 zb = (splat(az) + splat(bz) * ru) * z + splat(oz);
-      const I8 in = (zb >= vz0) & (zb <= vz1) & (x >= vx0) & (x <= vx1) & (y >= vy0) & (y <= vy1) & (z > splat(0.0f));
-      storeBytes(mrow + u, toBytes(bit(in)));
+      const FV z = load(row + u);
+      const FV ru = load(ray_u + u);
+      const FV x = (splat(ax) + splat(bx) * ru) * z + splat(ox);
+      const FV y = (splat(ay) + splat(by) * ru) * z + splat(oy);
+      const FV zb = (splat(az) + splat(bz) * ru) * z + splat(oz);
+      const IV in = (zb >= vz0) & (zb <= vz1) & (x >= vx0) & (x <= vx1) & (y >= vy0) & (y <= vy1) & (z > splat(0.0f));
+      storeIntsAsBytes(mrow + u, bit(in));
     }
     for (; u < w; ++u) {
       const float z = row[u];
@@ -336,24 +338,31 @@ void Segmenter::finish() {
   const int h = out_.height;
   PixelBox box{w, -1, h, -1};
   std::int64_t count = 0, su = 0, sv = 0, suu = 0, svv = 0, suv = 0;
-  using namespace simd;
   for (int v = 0; v < h; ++v) {
     const std::uint8_t* row = out_.mask.data() + static_cast<std::size_t>(v) * w;
-    // Per-lane integer sums, eight pixels at a time; int32 lanes hold the sum of u^2 over a row
-    // for any sensor width below 4000 pixels.
-    I8 c8 = splatI(0), s1_8 = splatI(0), s2_8 = splatI(0), first8 = splatI(w), last8 = splatI(-1);
+    std::int64_t c = 0, s1 = 0, s2 = 0;
+    int first = w, last = -1;
     int u = 0;
-    for (; u + kLanes <= w; u += kLanes) {
-      const I8 m = fromBytes(loadBytes(row + u)) != splatI(0);
-      const I8 lane = iota(u);
-      c8 += bit(m);
-      s1_8 += lane & m;
-      s2_8 += (lane * lane) & m;
-      first8 = m ? (lane < first8 ? lane : first8) : first8;
-      last8 = m ? lane : last8;
+    // Eight mask bytes (each 0 or 1) per 64-bit word. One multiplication sums a word's bytes into
+    // its top byte; with weights i and i^2 in the multiplier it sums i*m_i and i^2*m_i instead
+    // (at most 28 and 140, so no byte overflows). Background words cost one comparison.
+    static_assert(std::endian::native == std::endian::little, "byte i of the word must be pixel u + i");
+    constexpr std::uint64_t kOnes = 0x0101010101010101ull;
+    constexpr std::uint64_t kIndex = 0x0001020304050607ull;    // byte j holds 7 - j
+    constexpr std::uint64_t kIndex2 = 0x0001040910192431ull;  // byte j holds (7 - j)^2
+    for (; u + 8 <= w; u += 8) {
+      std::uint64_t word;
+      std::memcpy(&word, row + u, sizeof word);
+      if (word == 0) continue;
+      const std::int64_t n = static_cast<std::int64_t>((word * kOnes) >> 56);
+      const std::int64_t si = static_cast<std::int64_t>((word * kIndex) >> 56);
+      const std::int64_t si2 = static_cast<std::int64_t>((word * kIndex2) >> 56);
+      c += n;
+      s1 += n * u + si;
+      s2 += n * u * u + 2 * u * si + si2;
+      first = std::min(first, u + std::countr_zero(word) / 8);
+      last = std::max(last, u + (63 - std::countl_zero(word)) / 8);
     }
-    std::int64_t c = sumI(c8), s1 = sumI(s1_8), s2 = sumI(s2_8);
-    int first = minI(first8), last = maxI(last8);
     for (; u < w; ++u) {
       if (row[u] == 0) continue;
       ++c;

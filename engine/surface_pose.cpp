@@ -189,10 +189,10 @@ SurfacePoseEstimator::Moments SurfacePoseEstimator::windowMoments(const DepthFra
   const float cy = static_cast<float>(k.cy);
   const float* depth = frame.depth_m.data();
   const float* ray_u = ray_u_.data();
-  const F8 rx = splat(g.rx), ry = splat(g.ry), rz = splat(g.rz), r2 = splat(g.r2), edge = splat(g.edge_step);
-  const F8 zero = splat(0.0f);
+  const FV rx = splat(g.rx), ry = splat(g.ry), rz = splat(g.rz), r2 = splat(g.r2), edge = splat(g.edge_step);
+  const FV zero = splat(0.0f);
   // Per-lane partial sums (see simd_lanes.h); folded into doubles once per window.
-  F8 n8 = zero, x8 = zero, y8 = zero, z8 = zero, xx8 = zero, xy8 = zero, xz8 = zero, yy8 = zero, yz8 = zero, zz8 = zero;
+  FV n8 = zero, x8 = zero, y8 = zero, z8 = zero, xx8 = zero, xy8 = zero, xz8 = zero, yy8 = zero, yz8 = zero, zz8 = zero;
   Moments tail;
   auto scalarPixel = [&](int u, const float* drow, const float* up, const float* down, const std::uint8_t* mrow,
                          float ray_v) {
@@ -213,27 +213,27 @@ SurfacePoseEstimator::Moments SurfacePoseEstimator::windowMoments(const DepthFra
     const float* down = depth + static_cast<std::size_t>(std::min(v + 1, k.height - 1)) * k.width;
     const std::uint8_t* mrow = region ? region->mask.data() + static_cast<std::size_t>(v) * k.width : nullptr;
     const float ray_v_s = (static_cast<float>(v) - cy) * inv_fy;
-    const F8 ray_v = splat(ray_v_s);
+    const FV ray_v = splat(ray_v_s);
     const bool rows_inside = v > 0 && v + 1 < k.height;
     int u = g.u0;
     if (rows_inside && u > 0) {
-      const I8 last = splatI(g.u1);
-      // Eight pixels per step; a step may run past u1 (those lanes are masked off) but never past
+      const IV last = splatI(g.u1);
+      // kLanes pixels per step; a step may run past u1 (those lanes are masked off) but never past
       // the row, since its right neighbours must be readable too.
       for (; u <= g.u1 && u + kLanes < k.width; u += kLanes) {
-        const F8 z = load(drow + u);
-        const F8 step = edge * z;
-        const F8 dl = load(drow + u - 1) - z, dr = load(drow + u + 1) - z;
-        const F8 du = load(up + u) - z, dd = load(down + u) - z;
+        const FV z = load(drow + u);
+        const FV step = edge * z;
+        const FV dl = load(drow + u - 1) - z, dr = load(drow + u + 1) - z;
+        const FV du = load(up + u) - z, dd = load(down + u) - z;
         // |d| <= step as two comparisons: NaN fails both, so holes and their rims drop out.
-        I8 ok = (dl <= step) & (-dl <= step) & (dr <= step) & (-dr <= step) & (du <= step) & (-du <= step) &
+        IV ok = (dl <= step) & (-dl <= step) & (dr <= step) & (-dr <= step) & (du <= step) & (-du <= step) &
                 (dd <= step) & (-dd <= step) & (iota(u) <= last);
-        if (mrow) ok &= fromBytes(loadBytes(mrow + u)) != splatI(0);
-        const F8 dx = load(ray_u + u) * z - rx, dy = ray_v * z - ry, dz = z - rz;
+        if (mrow) ok &= loadBytesAsInts(mrow + u) != splatI(0);
+        const FV dx = load(ray_u + u) * z - rx, dy = ray_v * z - ry, dz = z - rz;
         ok &= (dx * dx + dy * dy + dz * dz) <= r2;
         // Masked lanes may hold NaN coordinates, which a zero weight would not cancel, so the sums
         // take the masked values themselves.
-        const F8 mx = ok ? dx : zero, my = ok ? dy : zero, mz = ok ? dz : zero;
+        const FV mx = ok ? dx : zero, my = ok ? dy : zero, mz = ok ? dz : zero;
         n8 += weight(ok);
         x8 += mx; y8 += my; z8 += mz;
         xx8 += mx * mx; xy8 += mx * my; xz8 += mx * mz; yy8 += my * my; yz8 += my * mz; zz8 += mz * mz;
