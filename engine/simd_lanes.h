@@ -48,6 +48,15 @@ inline FV weight(IV mask) {
   std::memcpy(&out, &bits, sizeof out);
   return out;
 }
+// Absolute value by clearing the sign bit (NaN stays NaN).
+inline FV abs(FV v) {
+  IV bits;
+  std::memcpy(&bits, &v, sizeof bits);
+  bits &= splatI(0x7fffffff);
+  FV out;
+  std::memcpy(&out, &bits, sizeof out);
+  return out;
+}
 inline IV bit(IV mask) { return mask & splatI(1); }
 // Widening bytes to int lanes and narrowing back: __builtin_convertvector lowers these to scalar
 // code on SSE2, so the x86 path packs and unpacks explicitly.

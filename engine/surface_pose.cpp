@@ -132,6 +132,19 @@ struct SurfacePoseEstimator::WindowGeometry {
   float rx, ry, rz;    // reference point (camera frame)
   float r2;            // squared ball radius
   float edge_step;     // edge test: fraction of the depth
+  double span_px;      // image radius the ball can reach (its near side projects largest)
+
+  // Columns of row v that the ball can reach: the disk of radius span_px around the centre, cut to
+  // the window. False when the row is outside the disk.
+  bool rowSpan(int v, int* ua, int* ub) const {
+    const double dv = v - pv;
+    const double h2 = span_px * span_px - dv * dv;
+    if (h2 < 0.0) return false;
+    const int half = static_cast<int>(std::ceil(std::sqrt(h2)));
+    *ua = std::max(u0, pu - half);
+    *ub = std::min(u1, pu + half);
+    return *ua <= *ub;
+  }
 };
 
 void SurfacePoseEstimator::robustRestart(int n, Eigen::Vector3d* mean, Eigen::Vector3d* normal,
@@ -208,6 +221,8 @@ SurfacePoseEstimator::Moments SurfacePoseEstimator::windowMoments(const DepthFra
     tail.xx += dx * dx; tail.xy += dx * dy; tail.xz += dx * dz; tail.yy += dy * dy; tail.yz += dy * dz; tail.zz += dz * dz;
   };
   for (int v = g.v0; v <= g.v1; ++v) {
+    int ua = 0, ub = -1;
+    if (!g.rowSpan(v, &ua, &ub)) continue;
     const float* drow = depth + static_cast<std::size_t>(v) * k.width;
     const float* up = depth + static_cast<std::size_t>(std::max(v - 1, 0)) * k.width;
     const float* down = depth + static_cast<std::size_t>(std::min(v + 1, k.height - 1)) * k.width;
@@ -215,19 +230,18 @@ SurfacePoseEstimator::Moments SurfacePoseEstimator::windowMoments(const DepthFra
     const float ray_v_s = (static_cast<float>(v) - cy) * inv_fy;
     const FV ray_v = splat(ray_v_s);
     const bool rows_inside = v > 0 && v + 1 < k.height;
-    int u = g.u0;
+    int u = ua;
     if (rows_inside && u > 0) {
-      const IV last = splatI(g.u1);
+      const IV last = splatI(ub);
       // kLanes pixels per step; a step may run past u1 (those lanes are masked off) but never past
       // the row, since its right neighbours must be readable too.
-      for (; u <= g.u1 && u + kLanes < k.width; u += kLanes) {
+      for (; u <= ub && u + kLanes < k.width; u += kLanes) {
         const FV z = load(drow + u);
         const FV step = edge * z;
         const FV dl = load(drow + u - 1) - z, dr = load(drow + u + 1) - z;
         const FV du = load(up + u) - z, dd = load(down + u) - z;
-        // |d| <= step as two comparisons: NaN fails both, so holes and their rims drop out.
-        IV ok = (dl <= step) & (-dl <= step) & (dr <= step) & (-dr <= step) & (du <= step) & (-du <= step) &
-                (dd <= step) & (-dd <= step) & (iota(u) <= last);
+        // |d| <= step; |NaN| is NaN and fails, so holes and their rims drop out.
+        IV ok = (abs(dl) <= step) & (abs(dr) <= step) & (abs(du) <= step) & (abs(dd) <= step) & (iota(u) <= last);
         if (mrow) ok &= loadBytesAsInts(mrow + u) != splatI(0);
         const FV dx = load(ray_u + u) * z - rx, dy = ray_v * z - ry, dz = z - rz;
         ok &= (dx * dx + dy * dy + dz * dz) <= r2;
@@ -239,7 +253,7 @@ SurfacePoseEstimator::Moments SurfacePoseEstimator::windowMoments(const DepthFra
         xx8 += mx * mx; xy8 += mx * my; xz8 += mx * mz; yy8 += my * my; yz8 += my * mz; zz8 += mz * mz;
       }
     }
-    for (; u <= g.u1; ++u) scalarPixel(u, drow, up, down, mrow, ray_v_s);
+    for (; u <= ub; ++u) scalarPixel(u, drow, up, down, mrow, ray_v_s);
   }
   Moments m;
   m.n = sum(n8) + tail.n;
@@ -253,7 +267,7 @@ int SurfacePoseEstimator::gatherPoints(const DepthFrame& frame, const Segmentati
   const Intrinsics& k = frame.intrinsics;
   const float inv_fy = static_cast<float>(1.0 / k.fy);
   const float cy = static_cast<float>(k.cy);
-  const int u0 = g.u0, u1 = g.u1, v0 = g.v0, v1 = g.v1, pu = g.pu, pv = g.pv;
+  const int v0 = g.v0, v1 = g.v1, pu = g.pu, pv = g.pv;
   const float rx = g.rx, ry = g.ry, rz = g.rz, r2 = g.r2, edge_step = g.edge_step;
   int n = 0;
   float* xs = xs_.data();
@@ -261,13 +275,15 @@ int SurfacePoseEstimator::gatherPoints(const DepthFrame& frame, const Segmentati
   float* zs = zs_.data();
   std::uint8_t* quadrant = quadrant_.data();
   for (int v = v0; v <= v1; ++v) {
+    int ua = 0, ub = -1;
+    if (!g.rowSpan(v, &ua, &ub)) continue;
     const std::uint8_t q_row = v >= pv ? 2 : 0;
     const float* drow = frame.depth_m.data() + static_cast<std::size_t>(v) * k.width;
     const float* up = frame.depth_m.data() + static_cast<std::size_t>(std::max(v - 1, 0)) * k.width;
     const float* down = frame.depth_m.data() + static_cast<std::size_t>(std::min(v + 1, k.height - 1)) * k.width;
     const std::uint8_t* mrow = region ? region->mask.data() + static_cast<std::size_t>(v) * k.width : nullptr;
     const float ray_v = (static_cast<float>(v) - cy) * inv_fy;
-    for (int u = u0; u <= u1; ++u) {
+    for (int u = ua; u <= ub; ++u) {
       const float z = drow[u];
       if (mrow && mrow[u] == 0) continue;
       const float dx = ray_u_[static_cast<std::size_t>(u)] * z - rx;
@@ -330,7 +346,8 @@ SurfacePose SurfacePoseEstimator::estimate(const DepthFrame& frame, const Segmen
   const int u0 = std::max(0, pu - r_px), u1 = std::min(k.width - 1, pu + r_px);
   const int v0 = std::max(0, pv - r_px), v1 = std::min(k.height - 1, pv + r_px);
   const float edge_step = static_cast<float>(config_.edge_step_per_m);
-  const WindowGeometry geo{u0, u1, v0, v1, pu, pv, rx, ry, rz, r2, edge_step};
+  const double span_px = z_ref > 2.0 * radius_m ? radius_m * std::max(k.fx, k.fy) / (z_ref - radius_m) + 1.0 : 1e9;
+  const WindowGeometry geo{u0, u1, v0, v1, pu, pv, rx, ry, rz, r2, edge_step, span_px};
   // Fast path: one vectorised pass of sums over the window. Most windows are clean surface, and for
   // them trimming would change nothing; only a window whose first fit leaves a large residual goes
   // through the slow path that keeps the points, restarts from a quadrant and trims.

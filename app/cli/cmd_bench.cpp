@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -50,19 +51,30 @@ namespace {
 
 using Ms = std::chrono::duration<double, std::milli>;
 
+// CPU time of this thread: on a shared machine it leaves out the time the thread waited for a core,
+// which wall-clock time (what the targets are judged on) includes.
+double threadCpuMs() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) * 1e-6;
+}
+
 struct Timing {
   std::string name;
   double median_ms = 0.0;
   double p99_ms = 0.0;
+  double cpu_median_ms = 0.0;
   double mean_normal_error_deg = 0.0;
   int valid = 0;
   int total = 0;
 };
 
-void summarise(std::vector<double> samples_ms, Timing* t) {
+void summarise(std::vector<double> samples_ms, std::vector<double> cpu_ms, Timing* t) {
   std::sort(samples_ms.begin(), samples_ms.end());
+  std::sort(cpu_ms.begin(), cpu_ms.end());
   t->median_ms = samples_ms[samples_ms.size() / 2];
   t->p99_ms = samples_ms[std::min(samples_ms.size() - 1, static_cast<std::size_t>(std::ceil(0.99 * samples_ms.size())) - 1)];
+  t->cpu_median_ms = cpu_ms.empty() ? std::nan("") : cpu_ms[cpu_ms.size() / 2];
 }
 
 double angleDeg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
@@ -126,8 +138,9 @@ int runBench(const Args& args) {
   // Warm-up: buffers reach their final size on the first frame.
   for (int i = 0; i < 20; ++i) fitter.update(frames[static_cast<std::size_t>(i) % frames.size()], 0.5);
 
-  std::vector<double> samples;
+  std::vector<double> samples, cpu_samples;
   samples.reserve(static_cast<std::size_t>(frames_n));
+  cpu_samples.reserve(static_cast<std::size_t>(frames_n));
   double error_sum = 0.0;
   int error_count = 0;
   std::uint64_t alloc_bytes = 0, alloc_count = 0;
@@ -136,12 +149,15 @@ int runBench(const Args& args) {
     const double s = static_cast<double>(i % 1000) / 1000.0;
     const std::uint64_t bytes0 = g_alloc_bytes.load(std::memory_order_relaxed);
     const std::uint64_t count0 = g_alloc_count.load(std::memory_order_relaxed);
+    const double c0 = threadCpuMs();
     const auto t0 = std::chrono::steady_clock::now();
     fitter.update(frame, s);
     const auto t1 = std::chrono::steady_clock::now();
+    const double c1 = threadCpuMs();
     alloc_bytes += g_alloc_bytes.load(std::memory_order_relaxed) - bytes0;
     alloc_count += g_alloc_count.load(std::memory_order_relaxed) - count0;
     samples.push_back(Ms(t1 - t0).count());
+    cpu_samples.push_back(c1 - c0);
     if (i < static_cast<long>(frames.size())) {
       const Eigen::Vector3d n_true = trueNormal(*frame);
       for (const SurfacePose& p : fitter.preview())
@@ -151,8 +167,8 @@ int runBench(const Args& args) {
         }
     }
   }
-  Timing pipeline{"bathassist pipeline (segmentation + bbox + 256 preview + current pose)"};
-  summarise(samples, &pipeline);
+  Timing pipeline{"bathassist pipeline (segmentation + bbox + 256-pose preview + current pose)"};
+  summarise(samples, cpu_samples, &pipeline);
   pipeline.valid = fitter.validPreviewCount() + (fitter.current().valid() ? 1 : 0);
   pipeline.total = 257;
   pipeline.mean_normal_error_deg = error_count ? error_sum / error_count : std::nan("");
@@ -177,24 +193,26 @@ int runBench(const Args& args) {
     pose_samples.push_back(Ms(t2 - t1).count());
   }
   Timing seg_t{"  stage: segmentation + bbox + canonical map"};
-  summarise(seg_samples, &seg_t);
+  summarise(seg_samples, {}, &seg_t);
   Timing pose_t{"  stage: 257 surface poses"};
-  summarise(pose_samples, &pose_t);
+  summarise(pose_samples, {}, &pose_t);
 
   std::vector<Timing> pcl;
   for (PclVariant variant : {PclVariant::CovarianceWindows, PclVariant::IntegralImageCovariance,
                              PclVariant::IntegralImageAverage3DGradient}) {
     PclBaseline baseline(variant, config.region.box_min, config.region.box_max, radius_m, 257, *path);
     for (int i = 0; i < 3; ++i) baseline.run(*frames[static_cast<std::size_t>(i)]);
-    std::vector<double> pcl_samples;
+    std::vector<double> pcl_samples, pcl_cpu;
     Timing t{pclVariantName(variant)};
     double err = 0.0;
     int err_n = 0;
     for (long i = 0; i < pcl_frames_n; ++i) {
       const DepthFrame& frame = *frames[static_cast<std::size_t>(i) % frames.size()];
+      const double c0 = threadCpuMs();
       const auto t0 = std::chrono::steady_clock::now();
       const int found = baseline.run(frame);
       const auto t1 = std::chrono::steady_clock::now();
+      pcl_cpu.push_back(threadCpuMs() - c0);
       pcl_samples.push_back(Ms(t1 - t0).count());
       t.valid = found;
       if (i < static_cast<long>(frames.size())) {
@@ -209,7 +227,7 @@ int runBench(const Args& args) {
     }
     t.total = 257;
     t.mean_normal_error_deg = err_n ? err / err_n : std::nan("");
-    summarise(pcl_samples, &t);
+    summarise(pcl_samples, pcl_cpu, &t);
     pcl.push_back(t);
   }
   const Timing* best = &pcl.front();
@@ -219,13 +237,15 @@ int runBench(const Args& args) {
   std::printf("frames: 512x424 synthetic Kinect v2 (moving box, 0.5 x 0.6 m face at ~1 m, Kinect v2 noise); "
               "window radius %.3f m; pipeline %ld frames, PCL %ld frames each; one thread\n\n",
               radius_m, frames_n, pcl_frames_n);
-  std::printf("%-78s %10s %10s %12s %10s\n", "job", "median ms", "p99 ms", "normal err", "valid");
+  std::printf("%-72s %10s %8s %10s %11s %9s\n", "job", "median ms", "p99 ms", "cpu ms", "normal err", "valid");
   auto row = [](const Timing& t) {
+    char cpu[32] = "";
+    if (std::isfinite(t.cpu_median_ms)) std::snprintf(cpu, sizeof cpu, "%.3f", t.cpu_median_ms);
     if (t.total > 0)
-      std::printf("%-78s %10.3f %10.3f %10.2f° %6d/%d\n", t.name.c_str(), t.median_ms, t.p99_ms, t.mean_normal_error_deg,
-                  t.valid, t.total);
+      std::printf("%-72s %10.3f %8.3f %10s %10.2f° %5d/%d\n", t.name.c_str(), t.median_ms, t.p99_ms, cpu,
+                  t.mean_normal_error_deg, t.valid, t.total);
     else
-      std::printf("%-78s %10.3f %10.3f %12s %10s\n", t.name.c_str(), t.median_ms, t.p99_ms, "", "");
+      std::printf("%-72s %10.3f %8.3f %10s\n", t.name.c_str(), t.median_ms, t.p99_ms, cpu);
   };
   row(pipeline);
   row(seg_t);
@@ -238,8 +258,10 @@ int runBench(const Args& args) {
               bytes_per_frame, allocs_per_frame);
   std::printf("speed-up over the best PCL variant: %.1fx\n\n", ratio);
   std::printf("{\"pipeline_median_ms\": %.4f, \"pipeline_p99_ms\": %.4f, \"pcl_best_median_ms\": %.4f, \"ratio\": %.2f, "
-              "\"bytes_allocated_per_frame\": %.1f, \"allocations_per_frame\": %.3f, \"frames\": %ld}\n",
-              pipeline.median_ms, pipeline.p99_ms, best->median_ms, ratio, bytes_per_frame, allocs_per_frame, frames_n);
+              "\"pipeline_cpu_median_ms\": %.4f, \"bytes_allocated_per_frame\": %.1f, \"allocations_per_frame\": %.3f, "
+              "\"frames\": %ld}\n",
+              pipeline.median_ms, pipeline.p99_ms, best->median_ms, ratio, pipeline.cpu_median_ms, bytes_per_frame,
+              allocs_per_frame, frames_n);
   return 0;
 }
 

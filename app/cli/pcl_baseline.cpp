@@ -36,7 +36,8 @@ struct PclBaseline::Impl {
   pcl::PointCloud<pcl::PointXYZ>::Ptr pass_y{new pcl::PointCloud<pcl::PointXYZ>};
   pcl::PointCloud<pcl::PointXYZ>::Ptr filtered{new pcl::PointCloud<pcl::PointXYZ>};
   pcl::PointCloud<pcl::Normal> normals;
-  pcl::PassThrough<pcl::PointXYZ> pass;
+  // true: keep the removed indices, which setKeepOrganized needs (PCL warns otherwise).
+  pcl::PassThrough<pcl::PointXYZ> pass{true};
   pcl::IntegralImageNormalEstimation<pcl::PointXYZ, pcl::Normal> integral;
   pcl::Indices window;
   pcl::IndicesPtr centres{new pcl::Indices};
