@@ -35,7 +35,8 @@ SurfacePose PathFitter::poseAt(const Eigen::Vector2d& canonical, const Eigen::Ve
   }
   const Eigen::Vector2d pixel = map_.toImage(canonical);
   pose.pixel = pixel;
-  return estimator_.estimate(*frame_, &seg, pixel, map_.directionToImage(canonical_direction));
+  return estimator_.estimate(*frame_, &fit_region_, pixel, map_.directionToImage(canonical_direction),
+                             EdgePixels::AlreadyMasked);
 }
 
 SurfacePose PathFitter::poseAtFraction(double s) { return poseAt(path_.at(s), path_.tangentAt(s)); }
@@ -52,6 +53,8 @@ void PathFitter::update(DepthFramePtr frame, double current_fraction) {
   const Segmentation& seg = segmenter_.run(*frame_);
   if (seg.valid()) map_.fit(seg, config_.rotation);
   else map_ = CanonicalMap();
+  // The edge test once per pixel here, instead of once per pixel per overlapping window.
+  estimator_.maskEdges(*frame_, seg, &fit_region_);
   for (std::size_t i = 0; i < preview_.size(); ++i) {
     preview_[i] = poseAtFraction(preview_fractions_[i]);
     valid_preview_ += preview_[i].valid() ? 1 : 0;

@@ -62,6 +62,7 @@ class PathFitter {
   CanonicalMap map_;
   SurfacePoseEstimator estimator_;
   DepthFramePtr frame_;
+  Segmentation fit_region_;  // the region without its edge pixels: what the windows fit
   std::vector<SurfacePose> preview_;
   std::vector<double> preview_fractions_;
   SurfacePose current_;

@@ -140,26 +140,47 @@ void Segmenter::runBox(const DepthFrame& frame) {
   const float z0 = static_cast<float>(spec_.box_min.z()), z1 = static_cast<float>(spec_.box_max.z());
   using namespace simd;
   const FV vx0 = splat(x0), vx1 = splat(x1), vy0 = splat(y0), vy1 = splat(y1), vz0 = splat(z0), vz1 = splat(z1);
-  const bool camera = spec_.box_frame == BoxFrame::Camera;
+  const FV zpos = splat(0.0f);
+  if (spec_.box_frame == BoxFrame::Camera) {
+    // Camera-frame box: x = ru z and y = rv z, two multiplications per pixel.
+    for (int v = 0; v < h; ++v) {
+      const float rv = ray_v_[static_cast<std::size_t>(v)];
+      const FV vrv = splat(rv);
+      const float* row = depth + static_cast<std::size_t>(v) * w;
+      std::uint8_t* mrow = mask + static_cast<std::size_t>(v) * w;
+      int u = 0;
+      // Comparisons with NaN are false, so holes drop out without a separate test.
+      for (; u + kLanes <= w; u += kLanes) {
+        const FV z = load(row + u);
+        const FV x = load(ray_u + u) * z;
+        const FV y = vrv * z;
+        const IV in = (z >= vz0) & (z <= vz1) & (x >= vx0) & (x <= vx1) & (y >= vy0) & (y <= vy1);
+        storeIntsAsBytes(mrow + u, bit(in));
+      }
+      for (; u < w; ++u) {
+        const float z = row[u];
+        const float x = ray_u[u] * z, y = rv * z;
+        mrow[u] = static_cast<std::uint8_t>((z >= z0) & (z <= z1) & (x >= x0) & (x <= x1) & (y >= y0) & (y <= y1));
+      }
+    }
+    return;
+  }
   for (int v = 0; v < h; ++v) {
     const float rv = ray_v_[static_cast<std::size_t>(v)];
     const float* row = depth + static_cast<std::size_t>(v) * w;
     std::uint8_t* mrow = mask + static_cast<std::size_t>(v) * w;
     // Base-frame ray direction for this row, without the per-column part.
-    const float ax = camera ? 0.0f : r(0, 1) * rv + r(0, 2);
-    const float ay = camera ? rv : r(1, 1) * rv + r(1, 2);
-    const float az = camera ? 1.0f : r(2, 1) * rv + r(2, 2);
-    const float bx = camera ? 1.0f : r(0, 0), by = camera ? 0.0f : r(1, 0), bz = camera ? 0.0f : r(2, 0);
-    const float ox = camera ? 0.0f : o.x(), oy = camera ? 0.0f : o.y(), oz = camera ? 0.0f : o.z();
+    const float ax = r(0, 1) * rv + r(0, 2), ay = r(1, 1) * rv + r(1, 2), az = r(2, 1) * rv + r(2, 2);
+    const float bx = r(0, 0), by = r(1, 0), bz = r(2, 0);
+    const float ox = o.x(), oy = o.y(), oz = o.z();
     int u = 0;
-    // A lane group of pixels at a time; comparisons with NaN are false, so holes drop out without a test.
     for (; u + kLanes <= w; u += kLanes) {
       const FV z = load(row + u);
       const FV ru = load(ray_u + u);
       const FV x = (splat(ax) + splat(bx) * ru) * z + splat(ox);
       const FV y = (splat(ay) + splat(by) * ru) * z + splat(oy);
       const FV zb = (splat(az) + splat(bz) * ru) * z + splat(oz);
-      const IV in = (zb >= vz0) & (zb <= vz1) & (x >= vx0) & (x <= vx1) & (y >= vy0) & (y <= vy1) & (z > splat(0.0f));
+      const IV in = (zb >= vz0) & (zb <= vz1) & (x >= vx0) & (x <= vx1) & (y >= vy0) & (y <= vy1) & (z > zpos);
       storeIntsAsBytes(mrow + u, bit(in));
     }
     for (; u < w; ++u) {

@@ -22,7 +22,7 @@ SurfacePose invalid(SurfacePose pose, PoseStatus status, const char* reason) {
 // Median of the valid depths in a (2k+1)^2 patch: the window's reference depth. A median, not the
 // centre pixel, so a single noisy or flying pixel cannot move the whole window.
 float patchMedianDepth(const DepthFrame& frame, const Segmentation* region, int pu, int pv, int k) {
-  std::array<float, 81> values{};
+  std::array<float, 81> values;  // k <= 4; left uninitialised, only the first n are read
   int n = 0;
   const int w = frame.width(), h = frame.height();
   for (int v = std::max(0, pv - k); v <= std::min(h - 1, pv + k); ++v) {
@@ -194,6 +194,7 @@ void SurfacePoseEstimator::robustRestart(int n, Eigen::Vector3d* mean, Eigen::Ve
   }
 }
 
+template <bool kTestEdges>
 SurfacePoseEstimator::Moments SurfacePoseEstimator::windowMoments(const DepthFrame& frame, const Segmentation* region,
                                             const WindowGeometry& g) const {
   using namespace simd;
@@ -214,8 +215,8 @@ SurfacePoseEstimator::Moments SurfacePoseEstimator::windowMoments(const DepthFra
     const float dx = ray_u[u] * z - g.rx, dy = ray_v * z - g.ry, dz = z - g.rz;
     const float step = g.edge_step * z;
     const int ul = std::max(u - 1, 0), ur = std::min(u + 1, k.width - 1);
-    const bool smooth = std::abs(drow[ul] - z) <= step && std::abs(drow[ur] - z) <= step &&
-                        std::abs(up[u] - z) <= step && std::abs(down[u] - z) <= step;
+    const bool smooth = !kTestEdges || (std::abs(drow[ul] - z) <= step && std::abs(drow[ur] - z) <= step &&
+                                        std::abs(up[u] - z) <= step && std::abs(down[u] - z) <= step);
     if (!smooth || !(dx * dx + dy * dy + dz * dz <= g.r2)) return;
     tail.n += 1; tail.x += dx; tail.y += dy; tail.z += dz;
     tail.xx += dx * dx; tail.xy += dx * dy; tail.xz += dx * dz; tail.yy += dy * dy; tail.yz += dy * dz; tail.zz += dz * dz;
@@ -237,11 +238,14 @@ SurfacePoseEstimator::Moments SurfacePoseEstimator::windowMoments(const DepthFra
       // the row, since its right neighbours must be readable too.
       for (; u <= ub && u + kLanes < k.width; u += kLanes) {
         const FV z = load(drow + u);
-        const FV step = edge * z;
-        const FV dl = load(drow + u - 1) - z, dr = load(drow + u + 1) - z;
-        const FV du = load(up + u) - z, dd = load(down + u) - z;
-        // |d| <= step; |NaN| is NaN and fails, so holes and their rims drop out.
-        IV ok = (abs(dl) <= step) & (abs(dr) <= step) & (abs(du) <= step) & (abs(dd) <= step) & (iota(u) <= last);
+        IV ok = iota(u) <= last;
+        if constexpr (kTestEdges) {
+          const FV step = edge * z;
+          const FV dl = load(drow + u - 1) - z, dr = load(drow + u + 1) - z;
+          const FV du = load(up + u) - z, dd = load(down + u) - z;
+          // |d| <= step; |NaN| is NaN and fails, so holes and their rims drop out.
+          ok &= (abs(dl) <= step) & (abs(dr) <= step) & (abs(du) <= step) & (abs(dd) <= step);
+        }
         if (mrow) ok &= loadBytesAsInts(mrow + u) != splatI(0);
         const FV dx = load(ray_u + u) * z - rx, dy = ray_v * z - ry, dz = z - rz;
         ok &= (dx * dx + dy * dy + dz * dz) <= r2;
@@ -308,8 +312,53 @@ int SurfacePoseEstimator::gatherPoints(const DepthFrame& frame, const Segmentati
   return n;
 }
 
+void SurfacePoseEstimator::maskEdges(const DepthFrame& frame, const Segmentation& region, Segmentation* out) const {
+  using namespace simd;
+  out->width = region.width;
+  out->height = region.height;
+  out->bbox = region.bbox;
+  out->pixel_count = region.pixel_count;
+  out->centroid_px = region.centroid_px;
+  out->covariance_px2 = region.covariance_px2;
+  out->status = region.status;
+  out->reason = region.reason;
+  out->mask.resize(region.mask.size());
+  std::fill(out->mask.begin(), out->mask.end(), std::uint8_t{0});
+  if (!region.valid() || region.bbox.empty()) return;
+  const int w = region.width, h = region.height;
+  const float* depth = frame.depth_m.data();
+  const FV edge = splat(static_cast<float>(config_.edge_step_per_m));
+  const float edge_s = static_cast<float>(config_.edge_step_per_m);
+  for (int v = region.bbox.v_min; v <= region.bbox.v_max; ++v) {
+    const float* drow = depth + static_cast<std::size_t>(v) * w;
+    const float* up = depth + static_cast<std::size_t>(std::max(v - 1, 0)) * w;
+    const float* down = depth + static_cast<std::size_t>(std::min(v + 1, h - 1)) * w;
+    const std::uint8_t* in = region.mask.data() + static_cast<std::size_t>(v) * w;
+    std::uint8_t* o = out->mask.data() + static_cast<std::size_t>(v) * w;
+    int u = region.bbox.u_min;
+    if (u > 0) {
+      for (; u + kLanes < w && u + kLanes - 1 <= region.bbox.u_max; u += kLanes) {
+        const FV z = load(drow + u);
+        const FV step = edge * z;
+        const IV ok = (abs(load(drow + u - 1) - z) <= step) & (abs(load(drow + u + 1) - z) <= step) &
+                      (abs(load(up + u) - z) <= step) & (abs(load(down + u) - z) <= step) &
+                      (loadBytesAsInts(in + u) != splatI(0));
+        storeIntsAsBytes(o + u, bit(ok));
+      }
+    }
+    for (; u <= region.bbox.u_max; ++u) {
+      const float z = drow[u];
+      const float step = edge_s * z;
+      const int ul = std::max(u - 1, 0), ur = std::min(u + 1, w - 1);
+      o[u] = static_cast<std::uint8_t>(in[u] != 0 && std::abs(drow[ul] - z) <= step && std::abs(drow[ur] - z) <= step &&
+                                       std::abs(up[u] - z) <= step && std::abs(down[u] - z) <= step);
+    }
+  }
+}
+
 SurfacePose SurfacePoseEstimator::estimate(const DepthFrame& frame, const Segmentation* region,
-                                           const Eigen::Vector2d& pixel, const Eigen::Vector2d& image_direction) {
+                                           const Eigen::Vector2d& pixel, const Eigen::Vector2d& image_direction,
+                                           EdgePixels edges) {
   SurfacePose pose;
   pose.pixel = pixel;
   const Intrinsics& k = frame.intrinsics;
@@ -330,6 +379,7 @@ SurfacePose SurfacePoseEstimator::estimate(const DepthFrame& frame, const Segmen
     ray_fx_ = k.fx;
   }
 
+  // Reference depth: the median of the 5 x 5 patch, the majority surface at the point.
   float z_ref = patchMedianDepth(frame, region, pu, pv, 2);
   if (!std::isfinite(z_ref)) z_ref = patchMedianDepth(frame, region, pu, pv, 4);
   if (!std::isfinite(z_ref)) return invalid(pose, PoseStatus::NoDepth, "no valid depth at the image point");
@@ -351,7 +401,8 @@ SurfacePose SurfacePoseEstimator::estimate(const DepthFrame& frame, const Segmen
   // Fast path: one vectorised pass of sums over the window. Most windows are clean surface, and for
   // them trimming would change nothing; only a window whose first fit leaves a large residual goes
   // through the slow path that keeps the points, restarts from a quadrant and trims.
-  const Moments sums = windowMoments(frame, region, geo);
+  const Moments sums = edges == EdgePixels::AlreadyMasked && region ? windowMoments<false>(frame, region, geo)
+                                                                     : windowMoments<true>(frame, region, geo);
   int n = static_cast<int>(sums.n);
   pose.points_used = n;
   const double expected = std::numbers::pi * radius_px_exact * radius_px_exact;

@@ -16,6 +16,10 @@
 
 namespace bath {
 
+// Whether the region's mask already leaves out the pixels on depth edges (see maskEdges()), or the
+// estimator has to test each window pixel's neighbours itself.
+enum class EdgePixels { TestInWindow = 0, AlreadyMasked };
+
 // Zero value = invalid: a default pose must never be sent to an arm.
 enum class PoseStatus { Invalid = 0, Valid, NoRegion, OutsideImage, NoDepth, TooFewPoints, NotPlanar };
 
@@ -71,12 +75,18 @@ class SurfacePoseEstimator {
   // any length) and sets the tangent; zero means "along +u". `region` restricts the window to its
   // mask; null uses every valid depth pixel. Not thread-safe: it reuses scratch buffers.
   SurfacePose estimate(const DepthFrame& frame, const Segmentation* region, const Eigen::Vector2d& pixel,
-                       const Eigen::Vector2d& image_direction);
+                       const Eigen::Vector2d& image_direction, EdgePixels edges = EdgePixels::TestInWindow);
+
+  // Copies `region` into `out` without the pixels on depth edges or beside holes (the test the
+  // windows would otherwise repeat for every overlapping window), within the region's bounding box.
+  // `out` keeps its buffer between calls: no allocation once warm.
+  void maskEdges(const DepthFrame& frame, const Segmentation& region, Segmentation* out) const;
 
  private:
   struct Moments;
   struct WindowGeometry;
   // Sums over the window's valid points in one vectorised pass, without storing them.
+  template <bool kTestEdges>
   Moments windowMoments(const DepthFrame& frame, const Segmentation* region, const WindowGeometry& g) const;
   // The same points, stored in the scratch arrays for the robust slow path; returns their count.
   int gatherPoints(const DepthFrame& frame, const Segmentation* region, const WindowGeometry& g);
