@@ -16,6 +16,11 @@ PathFitter::PathFitter(PathFitterConfig config, CanonicalPath path)
 }
 
 SurfacePose PathFitter::poseAt(const Eigen::Vector2d& canonical, const Eigen::Vector2d& canonical_direction) {
+  return fitAt(canonical, canonical_direction, 1);
+}
+
+SurfacePose PathFitter::fitAt(const Eigen::Vector2d& canonical, const Eigen::Vector2d& canonical_direction,
+                              int row_step) {
   SurfacePose pose;
   if (!frame_) {
     pose.status = PoseStatus::NoRegion;
@@ -36,7 +41,7 @@ SurfacePose PathFitter::poseAt(const Eigen::Vector2d& canonical, const Eigen::Ve
   const Eigen::Vector2d pixel = map_.toImage(canonical);
   pose.pixel = pixel;
   return estimator_.estimate(*frame_, &fit_region_, pixel, map_.directionToImage(canonical_direction),
-                             EdgePixels::AlreadyMasked);
+                             EdgePixels::AlreadyMasked, row_step);
 }
 
 SurfacePose PathFitter::poseAtFraction(double s) { return poseAt(path_.at(s), path_.tangentAt(s)); }
@@ -56,7 +61,8 @@ void PathFitter::update(DepthFramePtr frame, double current_fraction) {
   // The edge test once per pixel here, instead of once per pixel per overlapping window.
   estimator_.maskEdges(*frame_, seg, &fit_region_);
   for (std::size_t i = 0; i < preview_.size(); ++i) {
-    preview_[i] = poseAtFraction(preview_fractions_[i]);
+    const double s = preview_fractions_[i];
+    preview_[i] = fitAt(path_.at(s), path_.tangentAt(s), config_.preview_row_step);
     valid_preview_ += preview_[i].valid() ? 1 : 0;
   }
   current_ = poseAtFraction(current_fraction);

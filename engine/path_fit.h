@@ -28,6 +28,9 @@ struct PathFitterConfig {
   MapRotation rotation = MapRotation::None;
   SurfacePoseConfig pose;
   int preview_points = 256;  // poses evenly spaced in arc length along the whole path
+  // The preview is drawn, not followed: its windows sample every n-th row, which halves their cost
+  // at 2 for a normal about 1.4x noisier. The current pose and poseAt() always use every row.
+  int preview_row_step = 2;
 };
 
 class PathFitter {
@@ -56,6 +59,8 @@ class PathFitter {
   int validPreviewCount() const { return valid_preview_; }
 
  private:
+  SurfacePose fitAt(const Eigen::Vector2d& canonical, const Eigen::Vector2d& canonical_direction, int row_step);
+
   PathFitterConfig config_;
   CanonicalPath path_;
   Segmenter segmenter_;

@@ -22,19 +22,38 @@ SurfacePose invalid(SurfacePose pose, PoseStatus status, const char* reason) {
 // Median of the valid depths in a (2k+1)^2 patch: the window's reference depth. A median, not the
 // centre pixel, so a single noisy or flying pixel cannot move the whole window.
 float patchMedianDepth(const DepthFrame& frame, const Segmentation* region, int pu, int pv, int k) {
-  std::array<float, 81> values;  // k <= 4; left uninitialised, only the first n are read
+  // k <= 4; padded with +inf to whole lane groups so the rank counts below need no tail.
+  alignas(16) std::array<float, 84> values;
   int n = 0;
   const int w = frame.width(), h = frame.height();
   for (int v = std::max(0, pv - k); v <= std::min(h - 1, pv + k); ++v) {
+    const float* drow = frame.depth_m.data() + static_cast<std::size_t>(v) * w;
+    const std::uint8_t* mrow = region ? region->mask.data() + static_cast<std::size_t>(v) * w : nullptr;
     for (int u = std::max(0, pu - k); u <= std::min(w - 1, pu + k); ++u) {
-      if (region && !region->inside(u, v)) continue;
-      const float z = frame.at(u, v);
-      if (z > 0.0f && std::isfinite(z) && n < static_cast<int>(values.size())) values[static_cast<std::size_t>(n++)] = z;
+      const float z = drow[u];
+      values[static_cast<std::size_t>(n)] = z;
+      n += (!mrow || mrow[u] != 0) && z > 0.0f && z < std::numeric_limits<float>::infinity() ? 1 : 0;
     }
   }
   if (n == 0) return std::numeric_limits<float>::quiet_NaN();
-  std::nth_element(values.begin(), values.begin() + n / 2, values.begin() + n);
-  return values[static_cast<std::size_t>(n / 2)];
+  const int padded = (n + simd::kLanes - 1) / simd::kLanes * simd::kLanes;
+  for (int i = n; i < padded; ++i) values[static_cast<std::size_t>(i)] = std::numeric_limits<float>::infinity();
+  // Median by rank counting: branch-free comparisons instead of a selection whose branches the
+  // predictor cannot learn (noisy depths); ties, common in quantised depth, are handled by counting
+  // both "less" and "less or equal".
+  const int half = n / 2;
+  for (int i = 0; i < n; ++i) {
+    const simd::FV vi = simd::splat(values[static_cast<std::size_t>(i)]);
+    simd::IV less = simd::splatI(0), less_equal = simd::splatI(0);
+    for (int j = 0; j < padded; j += simd::kLanes) {
+      const simd::FV vj = simd::load(values.data() + j);
+      less -= vj < vi;
+      less_equal -= vj <= vi;
+    }
+    const std::int64_t l = simd::sumI(less), le = simd::sumI(less_equal);
+    if (l <= half && half < le) return values[static_cast<std::size_t>(i)];
+  }
+  return values[static_cast<std::size_t>(half)];  // not reached: some element has the median rank
 }
 
 // Where the camera ray through (u, v) meets the plane through `m` with normal `n`; false at grazing
@@ -133,6 +152,7 @@ struct SurfacePoseEstimator::WindowGeometry {
   float r2;            // squared ball radius
   float edge_step;     // edge test: fraction of the depth
   double span_px;      // image radius the ball can reach (its near side projects largest)
+  int row_step;        // rows sampled by the fast path: every row_step-th, through the centre row
 
   // Columns of row v that the ball can reach: the disk of radius span_px around the centre, cut to
   // the window. False when the row is outside the disk.
@@ -221,7 +241,8 @@ SurfacePoseEstimator::Moments SurfacePoseEstimator::windowMoments(const DepthFra
     tail.n += 1; tail.x += dx; tail.y += dy; tail.z += dz;
     tail.xx += dx * dx; tail.xy += dx * dy; tail.xz += dx * dz; tail.yy += dy * dy; tail.yz += dy * dz; tail.zz += dz * dz;
   };
-  for (int v = g.v0; v <= g.v1; ++v) {
+  const int v_first = g.v0 + ((g.pv - g.v0) % g.row_step);
+  for (int v = v_first; v <= g.v1; v += g.row_step) {
     int ua = 0, ub = -1;
     if (!g.rowSpan(v, &ua, &ub)) continue;
     const float* drow = depth + static_cast<std::size_t>(v) * k.width;
@@ -358,7 +379,7 @@ void SurfacePoseEstimator::maskEdges(const DepthFrame& frame, const Segmentation
 
 SurfacePose SurfacePoseEstimator::estimate(const DepthFrame& frame, const Segmentation* region,
                                            const Eigen::Vector2d& pixel, const Eigen::Vector2d& image_direction,
-                                           EdgePixels edges) {
+                                           EdgePixels edges, int row_step) {
   SurfacePose pose;
   pose.pixel = pixel;
   const Intrinsics& k = frame.intrinsics;
@@ -397,7 +418,8 @@ SurfacePose SurfacePoseEstimator::estimate(const DepthFrame& frame, const Segmen
   const int v0 = std::max(0, pv - r_px), v1 = std::min(k.height - 1, pv + r_px);
   const float edge_step = static_cast<float>(config_.edge_step_per_m);
   const double span_px = z_ref > 2.0 * radius_m ? radius_m * std::max(k.fx, k.fy) / (z_ref - radius_m) + 1.0 : 1e9;
-  const WindowGeometry geo{u0, u1, v0, v1, pu, pv, rx, ry, rz, r2, edge_step, span_px};
+  row_step = std::clamp(row_step, 1, 4);
+  const WindowGeometry geo{u0, u1, v0, v1, pu, pv, rx, ry, rz, r2, edge_step, span_px, row_step};
   // Fast path: one vectorised pass of sums over the window. Most windows are clean surface, and for
   // them trimming would change nothing; only a window whose first fit leaves a large residual goes
   // through the slow path that keeps the points, restarts from a quadrant and trims.
@@ -405,8 +427,9 @@ SurfacePose SurfacePoseEstimator::estimate(const DepthFrame& frame, const Segmen
                                                                      : windowMoments<true>(frame, region, geo);
   int n = static_cast<int>(sums.n);
   pose.points_used = n;
-  const double expected = std::numbers::pi * radius_px_exact * radius_px_exact;
-  if (n < config_.min_points || n < config_.min_fill_fraction * std::min(expected, static_cast<double>((u1 - u0 + 1) * (v1 - v0 + 1))))
+  const double expected = std::numbers::pi * radius_px_exact * radius_px_exact / row_step;
+  const double window_px = static_cast<double>((u1 - u0 + 1) * (v1 - v0 + 1)) / row_step;
+  if (n < config_.min_points || n < config_.min_fill_fraction * std::min(expected, window_px))
     return invalid(pose, PoseStatus::TooFewPoints, "too few valid pixels in the window (hole, edge or occlusion)");
   Eigen::Vector3d mean, normal;
   double lambda_min = 0.0;

@@ -73,9 +73,11 @@ class SurfacePoseEstimator {
 
   // Pose at image point `pixel`. `image_direction` is the path's direction in the image (pixels,
   // any length) and sets the tangent; zero means "along +u". `region` restricts the window to its
-  // mask; null uses every valid depth pixel. Not thread-safe: it reuses scratch buffers.
+  // mask; null uses every valid depth pixel. `row_step` > 1 samples every n-th row of the window
+  // (a cheaper, slightly noisier fit: for previews). Not thread-safe: it reuses scratch buffers.
   SurfacePose estimate(const DepthFrame& frame, const Segmentation* region, const Eigen::Vector2d& pixel,
-                       const Eigen::Vector2d& image_direction, EdgePixels edges = EdgePixels::TestInWindow);
+                       const Eigen::Vector2d& image_direction, EdgePixels edges = EdgePixels::TestInWindow,
+                       int row_step = 1);
 
   // Copies `region` into `out` without the pixels on depth edges or beside holes (the test the
   // windows would otherwise repeat for every overlapping window), within the region's bounding box.

@@ -173,6 +173,37 @@ int runBench(const Args& args) {
   pipeline.total = 257;
   pipeline.mean_normal_error_deg = error_count ? error_sum / error_count : std::nan("");
 
+  // The same job with the preview windows at full row density, as PCL computes them.
+  Timing full{"  same job, preview windows using every row (like the PCL variants)"};
+  {
+    PathFitterConfig full_config = config;
+    full_config.preview_row_step = 1;
+    PathFitter full_fitter(full_config, *path);
+    for (int i = 0; i < 5; ++i) full_fitter.update(frames[static_cast<std::size_t>(i)], 0.5);
+    std::vector<double> wall, cpu;
+    double err = 0.0;
+    int err_n = 0;
+    for (long i = 0; i < frames_n; ++i) {
+      const DepthFramePtr& frame = frames[static_cast<std::size_t>(i) % frames.size()];
+      const double c0 = threadCpuMs();
+      const auto t0 = std::chrono::steady_clock::now();
+      full_fitter.update(frame, 0.5);
+      const auto t1 = std::chrono::steady_clock::now();
+      cpu.push_back(threadCpuMs() - c0);
+      wall.push_back(Ms(t1 - t0).count());
+      if (i < static_cast<long>(frames.size()))
+        for (const SurfacePose& p : full_fitter.preview())
+          if (p.valid()) {
+            err += angleDeg(p.normal_cam, trueNormal(*frame));
+            ++err_n;
+          }
+    }
+    summarise(wall, cpu, &full);
+    full.valid = full_fitter.validPreviewCount() + (full_fitter.current().valid() ? 1 : 0);
+    full.total = 257;
+    full.mean_normal_error_deg = err_n ? err / err_n : std::nan("");
+  }
+
   // The stages on their own, for the table.
   Segmenter segmenter(config.region, config.segmenter);
   CanonicalMap map;
@@ -186,7 +217,8 @@ int runBench(const Args& args) {
     const auto t1 = std::chrono::steady_clock::now();
     for (int k = 0; k < 257; ++k) {
       const double s = k / 256.0;
-      estimator.estimate(frame, &seg, map.toImage(path->at(s)), map.directionToImage(path->tangentAt(s)));
+      estimator.estimate(frame, &seg, map.toImage(path->at(s)), map.directionToImage(path->tangentAt(s)),
+                         EdgePixels::TestInWindow, k < 256 ? config.preview_row_step : 1);
     }
     const auto t2 = std::chrono::steady_clock::now();
     seg_samples.push_back(Ms(t1 - t0).count());
@@ -194,7 +226,7 @@ int runBench(const Args& args) {
   }
   Timing seg_t{"  stage: segmentation + bbox + canonical map"};
   summarise(seg_samples, {}, &seg_t);
-  Timing pose_t{"  stage: 257 surface poses"};
+  Timing pose_t{"  stage: 257 surface poses (256 preview + current)"};
   summarise(pose_samples, {}, &pose_t);
 
   std::vector<Timing> pcl;
@@ -235,8 +267,9 @@ int runBench(const Args& args) {
     if (t.median_ms < best->median_ms) best = &t;
 
   std::printf("frames: 512x424 synthetic Kinect v2 (moving box, 0.5 x 0.6 m face at ~1 m, Kinect v2 noise); "
-              "window radius %.3f m; pipeline %ld frames, PCL %ld frames each; one thread\n\n",
-              radius_m, frames_n, pcl_frames_n);
+              "window radius %.3f m; preview windows sample every %d rows, the current pose every row; "
+              "pipeline %ld frames, PCL %ld frames each; one thread\n\n",
+              radius_m, config.preview_row_step, frames_n, pcl_frames_n);
   std::printf("%-72s %10s %8s %10s %11s %9s\n", "job", "median ms", "p99 ms", "cpu ms", "normal err", "valid");
   auto row = [](const Timing& t) {
     char cpu[32] = "";
@@ -248,6 +281,7 @@ int runBench(const Args& args) {
       std::printf("%-72s %10.3f %8.3f %10s\n", t.name.c_str(), t.median_ms, t.p99_ms, cpu);
   };
   row(pipeline);
+  row(full);
   row(seg_t);
   row(pose_t);
   for (const Timing& t : pcl) row(t);
@@ -256,12 +290,13 @@ int runBench(const Args& args) {
   const double ratio = best->median_ms / pipeline.median_ms;
   std::printf("\nheap: %.1f bytes and %.3f allocations per frame in the warm pipeline (operator new count)\n",
               bytes_per_frame, allocs_per_frame);
-  std::printf("speed-up over the best PCL variant: %.1fx\n\n", ratio);
+  std::printf("speed-up over the best PCL variant: %.1fx (%.1fx with full-density preview windows)\n\n", ratio,
+              best->median_ms / full.median_ms);
   std::printf("{\"pipeline_median_ms\": %.4f, \"pipeline_p99_ms\": %.4f, \"pcl_best_median_ms\": %.4f, \"ratio\": %.2f, "
-              "\"pipeline_cpu_median_ms\": %.4f, \"bytes_allocated_per_frame\": %.1f, \"allocations_per_frame\": %.3f, "
-              "\"frames\": %ld}\n",
-              pipeline.median_ms, pipeline.p99_ms, best->median_ms, ratio, pipeline.cpu_median_ms, bytes_per_frame,
-              allocs_per_frame, frames_n);
+              "\"pipeline_cpu_median_ms\": %.4f, \"full_density_median_ms\": %.4f, \"bytes_allocated_per_frame\": %.1f, "
+              "\"allocations_per_frame\": %.3f, \"frames\": %ld}\n",
+              pipeline.median_ms, pipeline.p99_ms, best->median_ms, ratio, pipeline.cpu_median_ms, full.median_ms,
+              bytes_per_frame, allocs_per_frame, frames_n);
   return 0;
 }
 
