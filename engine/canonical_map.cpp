@@ -34,6 +34,11 @@ CanonicalMap CanonicalMap::fromBox(const PixelBox& box) {
   return map;
 }
 
+void CanonicalMap::inset(double fraction) {
+  if (!valid() || !(fraction > 0.0 && fraction < 0.5)) return;
+  setAffine(origin_px_ + jacobian_ * Eigen::Vector2d::Constant(fraction), jacobian_ * (1.0 - 2.0 * fraction));
+}
+
 void CanonicalMap::fit(const Segmentation& seg, MapRotation rotation) {
   angle_rad_ = 0.0;
   if (!seg.valid() || seg.bbox.empty()) {

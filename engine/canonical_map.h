@@ -25,6 +25,10 @@ class CanonicalMap {
   // the box is the tight oriented box of the mask; that costs one pass over the bounding box.
   void fit(const Segmentation& segmentation, MapRotation rotation);
 
+  // Shrinks the mapped box towards its centre by `fraction` of its size on every side, so paths keep
+  // away from the region's edge, where the depth jumps and no trustworthy pose exists.
+  void inset(double fraction);
+
   MapStatus status() const { return status_; }
   bool valid() const { return status_ == MapStatus::Valid; }
   // Angle of the canonical x axis in the image, radians (0 without rotation).

@@ -56,7 +56,10 @@ void PathFitter::update(DepthFramePtr frame, double current_fraction) {
     return;
   }
   const Segmentation& seg = segmenter_.run(*frame_);
-  if (seg.valid()) map_.fit(seg, config_.rotation);
+  if (seg.valid()) {
+    map_.fit(seg, config_.rotation);
+    map_.inset(config_.edge_inset_fraction);
+  }
   else map_ = CanonicalMap();
   // The edge test once per pixel here, instead of once per pixel per overlapping window.
   estimator_.maskEdges(*frame_, seg, &fit_region_);

@@ -31,6 +31,9 @@ struct PathFitterConfig {
   // The preview is drawn, not followed: its windows sample every n-th row, which halves their cost
   // at 2 for a normal about 1.4x noisier. The current pose and poseAt() always use every row.
   int preview_row_step = 2;
+  // The canonical square maps onto the region's box shrunk by this fraction on every side, so the path
+  // can stay on the body rather than on its edge. 0 = the paper's map onto the bounding box itself.
+  double edge_inset_fraction = 0.0;
 };
 
 class PathFitter {

@@ -119,7 +119,7 @@ CloudView::CloudView(QWidget* parent) : QWidget(parent) {
     actor->SetVisibility(false);
     renderer->AddActor(actor);
   };
-  makeLines(preview_, preview_actor_, 3.0f);
+  makeLines(preview_, preview_actor_, 5.0f);
   makeLines(target_, target_actor_, 6.0f);
   renderer->SetBackground(0.12, 0.13, 0.15);
   renderer->SetBackground2(0.22, 0.24, 0.28);
@@ -205,28 +205,50 @@ void CloudView::setRegionMask(const std::vector<std::uint8_t>& mask, int width, 
 
 void CloudView::setPreviewPath(const std::vector<Eigen::Vector3d>& points, const std::vector<bool>& valid) {
   if (!gl_) return;
+  // Only finite points go into VTK (a NaN would poison the bounds); a gap breaks the line.
   vtkPoints* pts = preview_->GetPoints();
+  pts->SetNumberOfPoints(0);
   auto lines = vtkSmartPointer<vtkCellArray>::New();
   auto* colours = vtkUnsignedCharArray::SafeDownCast(preview_->GetCellData()->GetScalars());
   colours->SetNumberOfTuples(0);
-  pts->SetNumberOfPoints(static_cast<vtkIdType>(points.size()));
-  for (std::size_t i = 0; i < points.size(); ++i) pts->SetPoint(static_cast<vtkIdType>(i), points[i].data());
-  std::size_t shown = 0;
-  for (std::size_t i = 1; i < points.size(); ++i) {
-    const bool ok = i < valid.size() && valid[i] && valid[i - 1];
-    if (!points[i].allFinite() || !points[i - 1].allFinite()) continue;
-    const vtkIdType ids[2] = {static_cast<vtkIdType>(i - 1), static_cast<vtkIdType>(i)};
-    lines->InsertNextCell(2, ids);
-    const unsigned char white[3] = {255, 255, 255};
-    const unsigned char red[3] = {239, 83, 80};
-    colours->InsertNextTypedTuple(ok ? white : red);
-    ++shown;
+  const unsigned char white[3] = {0, 229, 255};  // cyan: stands out on the warm colours of a near body
+  const unsigned char red[3] = {255, 23, 68};
+  vtkIdType previous = -1;
+  bool previous_valid = false;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (!points[i].allFinite()) {
+      previous = -1;
+      continue;
+    }
+    const vtkIdType id = pts->InsertNextPoint(points[i].data());
+    const bool ok = i < valid.size() && valid[i];
+    if (previous >= 0) {
+      const vtkIdType ids[2] = {previous, id};
+      lines->InsertNextCell(2, ids);
+      colours->InsertNextTypedTuple(ok && previous_valid ? white : red);
+    }
+    previous = id;
+    previous_valid = ok;
   }
   preview_->SetLines(lines);
   pts->Modified();
   preview_->Modified();
+  const vtkIdType shown = lines->GetNumberOfCells();
   preview_actor_->SetVisibility(shown > 0);
-  preview_points_shown_ = shown > 0 ? points.size() : 0;
+  preview_points_shown_ = shown > 0 ? static_cast<std::size_t>(pts->GetNumberOfPoints()) : 0;
+  if (shown > 0 && !focused_on_region_) {
+    // Once the region is known, look at it rather than at the whole room.
+    double bounds[6];
+    preview_->GetBounds(bounds);
+    const double pad = 0.25;
+    for (int a = 0; a < 3; ++a) {
+      bounds[2 * a] -= pad;
+      bounds[2 * a + 1] += pad;
+    }
+    focus_bounds_ = {bounds[0], bounds[1], bounds[2], bounds[3], bounds[4], bounds[5]};
+    focused_on_region_ = true;
+    resetView();
+  }
   gl_->update();
 }
 
@@ -274,7 +296,11 @@ void CloudView::resetView() {
   camera->Azimuth(25.0);
   camera->Elevation(-15.0);
   camera->OrthogonalizeViewUp();
-  renderer->ResetCamera();
+  if (focused_on_region_) {
+    renderer->ResetCamera(focus_bounds_.data());
+  } else {
+    renderer->ResetCamera();
+  }
   renderer->ResetCameraClippingRange();
   gl_->update();
 }

@@ -7,6 +7,7 @@
 
 #include <QWidget>
 
+#include <array>
 #include <optional>
 #include <vector>
 
@@ -67,6 +68,8 @@ class CloudView : public QWidget {
   std::vector<std::uint8_t> region_mask_;
   int mask_width_ = 0;
   std::size_t preview_points_shown_ = 0;
+  bool focused_on_region_ = false;
+  std::array<double, 6> focus_bounds_{};
   std::size_t points_shown_ = 0;
   int stride_ = 2;
   bool view_initialised_ = false;

@@ -3,23 +3,26 @@
 #include "widgets/cloud_view.h"
 #include "widgets/depth_image_view.h"
 #include "widgets/language.h"
+#include "widgets/live_preview.h"
+#include "widgets/robot_system.h"
 #include "widgets/routine_panel.h"
 
 #include <QAction>
 #include <QActionGroup>
-#include <QEvent>
 #include <QApplication>
+#include <QEvent>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QProgressBar>
 #include <QPushButton>
 #include <QScrollArea>
-#include <QUndoStack>
 #include <QShortcut>
 #include <QSplitter>
 #include <QStatusBar>
 #include <QTimer>
+#include <QUndoStack>
 #include <QVBoxLayout>
 
 namespace bath {
@@ -27,15 +30,14 @@ namespace {
 constexpr int kRenderPeriod_ms = 33;  // one repaint timer for every view (~30 Hz)
 }
 
-MainWindow::MainWindow(Engine& engine, std::unique_ptr<Camera> camera, QWidget* parent)
-    : QMainWindow(parent), engine_(engine), camera_(std::move(camera)) {
-  setWindowTitle(tr("Bath assistant"));
+MainWindow::MainWindow(RobotSystem& system, QWidget* parent)
+    : QMainWindow(parent), system_(system), preview_(std::make_unique<LivePreview>()) {
   setWindowIcon(QIcon(QStringLiteral(":/icons/bathassist.svg")));
-
   undo_stack_ = new QUndoStack(this);
   connect(undo_stack_, &QUndoStack::cleanChanged, this, &MainWindow::updateTitle);
   buildUi();
 
+  // Stop from anywhere in the application, whatever has the focus.
   for (const QKeySequence& key : {QKeySequence(Qt::Key_Space), QKeySequence(Qt::Key_Escape)}) {
     auto* shortcut = new QShortcut(key, this);
     shortcut->setContext(Qt::ApplicationShortcut);
@@ -44,25 +46,23 @@ MainWindow::MainWindow(Engine& engine, std::unique_ptr<Camera> camera, QWidget* 
 
   render_timer_ = new QTimer(this);
   render_timer_->setInterval(kRenderPeriod_ms);
-  connect(render_timer_, &QTimer::timeout, this, &MainWindow::pollCamera);
+  connect(render_timer_, &QTimer::timeout, this, &MainWindow::tick);
   render_timer_->start();
 
-  if (camera_) camera_->start();
-  updateCameraStatus();
   applyRoutine(routine_);
   undo_stack_->setClean();
   updateTitle();
   resize(1280, 800);
+  if (!system_.devicesProblem().empty())
+    statusBar()->showMessage(QString::fromStdString(system_.devicesProblem()), 15000);
 }
 
-MainWindow::~MainWindow() {
-  if (camera_) camera_->stop();
-}
+MainWindow::~MainWindow() { system_.engine().stop(); }
 
 void MainWindow::buildUi() {
   auto* central = new QWidget(this);
   auto* outer = new QVBoxLayout(central);
-  outer->setContentsMargins(8, 8, 8, 8);
+  outer->setContentsMargins(8, 4, 8, 4);
 
   auto* splitter = new QSplitter(Qt::Horizontal, central);
   auto* scroll = new QScrollArea(splitter);
@@ -78,6 +78,7 @@ void MainWindow::buildUi() {
   cloud_view_ = new CloudView(splitter);
   cloud_view_->setAccessibleName(tr("3-D view of the camera"));
   depth_view_ = new DepthImageView(splitter);
+  connect(depth_view_, &DepthImageView::regionBoxDrawn, this, &MainWindow::onRegionBoxDrawn);
   splitter->addWidget(cloud_view_);
   splitter->addWidget(depth_view_);
   splitter->setStretchFactor(0, 0);
@@ -87,21 +88,50 @@ void MainWindow::buildUi() {
   splitter->setChildrenCollapsible(false);
   outer->addWidget(splitter, 1);
 
-  // The bottom bar: state in plain words, and STOP — the largest control, always in the same place.
+  // The bottom bar: the state in plain words and the progress, Start, and STOP — the largest control,
+  // always in the same place.
   auto* bar = new QHBoxLayout();
-  state_label_ = new QLabel(tr("Ready. Nothing is moving."), central);
+  auto* state_column = new QVBoxLayout();
+  state_label_ = new QLabel(central);
   state_label_->setObjectName(QStringLiteral("stateLabel"));
-  state_label_->setStyleSheet(QStringLiteral("font-size: 15pt;"));
+  state_label_->setStyleSheet(QStringLiteral("font-size: 15pt; font-weight: bold;"));
   state_label_->setWordWrap(true);
-  bar->addWidget(state_label_, 1);
+  state_column->addWidget(state_label_);
+  auto* progress_row = new QHBoxLayout();
+  progress_ = new QProgressBar(central);
+  progress_->setObjectName(QStringLiteral("routineProgress"));
+  progress_->setRange(0, 100);
+  progress_->setFormat(tr("%p% washed"));
+  progress_->setMinimumWidth(200);
+  progress_row->addWidget(progress_);
+  start_hint_ = new QLabel(central);
+  start_hint_->setObjectName(QStringLiteral("startHint"));
+  start_hint_->setWordWrap(true);
+  progress_row->addWidget(start_hint_, 1);
+  state_column->addLayout(progress_row);
+  bar->addLayout(state_column, 1);
+
+  start_button_ = new QPushButton(tr("Start"), central);
+  start_button_->setObjectName(QStringLiteral("startButton"));
+  start_button_->setAccessibleName(tr("Start washing"));
+  start_button_->setMinimumSize(150, 64);
+  start_button_->setStyleSheet(QStringLiteral(
+      "QPushButton { background: #2e7d32; color: white; font-size: 18pt; font-weight: bold;"
+      " border-radius: 10px; padding: 6px 20px; }"
+      "QPushButton:disabled { background: #a5a5a5; color: #eeeeee; }"
+      "QPushButton:focus { border: 4px solid #ffd54f; }"));
+  connect(start_button_, &QPushButton::clicked, this, &MainWindow::startRoutine);
+  bar->addWidget(start_button_);
+  bar->addSpacing(24);
+
   stop_button_ = new QPushButton(tr("STOP"), central);
   stop_button_->setObjectName(QStringLiteral("stopButton"));
   stop_button_->setAccessibleName(tr("Stop the arm"));
   stop_button_->setToolTip(tr("Stops the arm at once (Space or Esc)"));
-  stop_button_->setMinimumSize(240, 72);
+  stop_button_->setMinimumSize(260, 76);
   stop_button_->setFocusPolicy(Qt::StrongFocus);
   stop_button_->setStyleSheet(QStringLiteral(
-      "QPushButton { background: #c62828; color: white; font-size: 22pt; font-weight: bold;"
+      "QPushButton { background: #c62828; color: white; font-size: 24pt; font-weight: bold;"
       " border-radius: 10px; padding: 8px 28px; }"
       "QPushButton:focus { border: 4px solid #ffd54f; }"
       "QPushButton:pressed { background: #8e0000; }"));
@@ -110,10 +140,15 @@ void MainWindow::buildUi() {
   outer->addLayout(bar);
   setCentralWidget(central);
 
+  arm_label_ = new QLabel(this);
+  arm_label_->setContentsMargins(0, 0, 16, 0);
+  arm_label_->setObjectName(QStringLiteral("armLabel"));
+  statusBar()->addPermanentWidget(arm_label_);
   camera_label_ = new QLabel(this);
   camera_label_->setObjectName(QStringLiteral("cameraLabel"));
   statusBar()->addPermanentWidget(camera_label_);
   buildMenus();
+  state_label_->setText(stateText());
 }
 
 void MainWindow::changeEvent(QEvent* event) {
@@ -121,8 +156,10 @@ void MainWindow::changeEvent(QEvent* event) {
     // Every text is set where the widgets are built: build them again in the new language.
     menuBar()->clear();
     delete takeCentralWidget();
-    statusBar()->removeWidget(camera_label_);
-    delete camera_label_;
+    for (QLabel* label : {camera_label_, arm_label_}) {
+      statusBar()->removeWidget(label);
+      delete label;
+    }
     buildUi();
     have_frame_ = false;
     applyRoutine(routine_);
@@ -163,6 +200,8 @@ void MainWindow::buildMenus() {
   edit->addAction(undo);
   edit->addAction(redo);
 
+  buildDevicesMenu(menuBar()->addMenu(tr("&Devices")));
+
   QMenu* view = menuBar()->addMenu(tr("&View"));
   QAction* reset = view->addAction(tr("&Reset 3-D view"));
   reset->setObjectName(QStringLiteral("resetViewAction"));
@@ -176,7 +215,6 @@ void MainWindow::buildMenus() {
     QAction* a = language->addAction(choice.native_name);
     a->setCheckable(true);
     a->setChecked(choice.code == current);
-    a->setData(choice.code);
     a->setObjectName(QStringLiteral("language_") + (choice.code.isEmpty() ? QStringLiteral("system") : choice.code));
     language_group->addAction(a);
     connect(a, &QAction::triggered, this, [code = choice.code] { applyLanguage(code); });
@@ -189,50 +227,6 @@ void MainWindow::buildMenus() {
                        tr("Bath assistant %1\nPlans washing paths on live depth data for an assistive bath robot.")
                            .arg(QApplication::applicationVersion()));
   });
-}
-
-void MainWindow::stopEverything() {
-  engine_.stop();
-  state_label_->setText(tr("Stopped by you. Nothing is moving."));
-}
-
-void MainWindow::pollCamera() {
-  if (!camera_) return;
-  const DepthFramePtr frame = camera_->latest();
-  if (frame && (!have_frame_ || frame->sequence != last_sequence_)) {
-    have_frame_ = true;
-    last_sequence_ = frame->sequence;
-    const auto now = Clock::now();
-    frame_times_.push_back(now);
-    while (!frame_times_.empty() && now - frame_times_.front() > std::chrono::seconds(2)) frame_times_.pop_front();
-    if (frame_times_.size() >= 2) {
-      const double span_s = std::chrono::duration<double>(frame_times_.back() - frame_times_.front()).count();
-      fps_ = span_s > 0.0 ? static_cast<double>(frame_times_.size() - 1) / span_s : 0.0;
-    }
-    cloud_view_->setFrame(frame);
-    depth_view_->setFrame(frame);
-  }
-  updateCameraStatus();
-}
-
-void MainWindow::updateCameraStatus() {
-  if (!camera_) {
-    camera_label_->setText(tr("No camera connected"));
-    return;
-  }
-  const SourceStatus status = camera_->status();
-  const QString name = QString::fromStdString(camera_->description());
-  switch (status.state) {
-    case SourceState::Running:
-      camera_label_->setText(tr("Camera: %1 · %2 frames/s").arg(name).arg(fps_, 0, 'f', 0));
-      break;
-    case SourceState::Paused: camera_label_->setText(tr("Camera: %1 · paused").arg(name)); break;
-    case SourceState::Ended: camera_label_->setText(tr("Camera: %1 · recording ended").arg(name)); break;
-    case SourceState::Error:
-      camera_label_->setText(tr("Camera problem: %1").arg(QString::fromStdString(status.message)));
-      break;
-    case SourceState::Stopped: camera_label_->setText(tr("Camera: %1 · stopped").arg(name)); break;
-  }
 }
 
 }  // namespace bath

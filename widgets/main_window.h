@@ -1,18 +1,20 @@
-// The main window: 3-D view and depth image of the live camera, status, and the big Stop button.
+// The main window: the carer's three steps on the left, the live 3-D view and depth image, the state in
+// plain words, Start, and the big Stop button. Split by concern: main_window.cpp (layout, menus),
+// main_window_routine.cpp (the routine as a document), main_window_run.cpp (devices, engine, preview).
 #pragma once
 
-#include "devices/camera.h"
-#include "engine/engine.h"
-
+#include "engine/depth_frame.h"
 #include "widgets/routine_document.h"
 
 #include <QMainWindow>
 
 #include <deque>
 #include <memory>
+#include <optional>
 
 class QLabel;
 class QMenu;
+class QProgressBar;
 class QPushButton;
 class QTimer;
 class QUndoStack;
@@ -21,20 +23,30 @@ namespace bath {
 
 class CloudView;
 class DepthImageView;
+class LivePreview;
+class RobotSystem;
 class RoutinePanel;
+struct EngineSnapshot;
+struct PreviewResult;
+struct Routine;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
  public:
-  MainWindow(Engine& engine, std::unique_ptr<Camera> camera, QWidget* parent = nullptr);
+  explicit MainWindow(RobotSystem& system, QWidget* parent = nullptr);
   ~MainWindow() override;
 
   CloudView* cloudView() const { return cloud_view_; }
   DepthImageView* depthView() const { return depth_view_; }
   QPushButton* stopButton() const { return stop_button_; }
+  QPushButton* startButton() const { return start_button_; }
   RoutinePanel* routinePanel() const { return routine_panel_; }
   QUndoStack* undoStack() const { return undo_stack_; }
   double framesPerSecond() const { return fps_; }
+  RobotSystem& system() { return system_; }
+  // Why Start is not possible now, in plain words; empty when it is.
+  QString startBlocker() const { return start_blocker_; }
+  QString stateText() const;
 
   const RoutineDocument& routine() const { return routine_; }
   // Replaces the routine (open, undo, redo) and refreshes every view of it.
@@ -45,15 +57,17 @@ class MainWindow : public QMainWindow {
 
  public slots:
   void stopEverything();
+  void startRoutine();
 
  protected:
   void closeEvent(QCloseEvent* event) override;
   void changeEvent(QEvent* event) override;
 
  private slots:
-  void pollCamera();
+  void tick();
   void onRoutineEdited(const RoutineDocument& routine, const QString& what);
   void onDrawingFinished(const QVector<QPointF>& points, const QVector<double>& times_s);
+  void onRegionBoxDrawn(const QRect& box);
   void newRoutine();
   void openRoutineDialog();
   bool saveRoutine();
@@ -62,29 +76,47 @@ class MainWindow : public QMainWindow {
  private:
   void buildUi();
   void buildMenus();
+  void buildDevicesMenu(QMenu* menu);
+  void chooseCamera(const QString& spec);
+  void chooseArm(const QString& spec);
+  void pollCamera();
+  void pollEngine();
+  void showPreview(const PreviewResult& preview);
   void updateCameraStatus();
+  void updateStartButton();
   void updateTitle();
   void rememberRecent(const QString& path);
   void rebuildRecentMenu();
   // Asks whether to save unsaved changes; false when the carer cancels.
   bool maybeSave();
   void showProblem(const QString& title, const QString& text);
+  // The engine's routine for the current document, or nullopt with *why.
+  std::optional<Routine> engineRoutine(QString* why) const;
 
-  Engine& engine_;
-  std::unique_ptr<Camera> camera_;
+  RobotSystem& system_;
+  std::unique_ptr<LivePreview> preview_;
   CloudView* cloud_view_ = nullptr;
   DepthImageView* depth_view_ = nullptr;
   QPushButton* stop_button_ = nullptr;
+  QPushButton* start_button_ = nullptr;
+  QProgressBar* progress_ = nullptr;
   QLabel* state_label_ = nullptr;
+  QLabel* start_hint_ = nullptr;
   QLabel* camera_label_ = nullptr;
+  QLabel* arm_label_ = nullptr;
+  QTimer* render_timer_ = nullptr;
   RoutinePanel* routine_panel_ = nullptr;
   QUndoStack* undo_stack_ = nullptr;
   QMenu* recent_menu_ = nullptr;
   RoutineDocument routine_;
   QString routine_path_;
-  QTimer* render_timer_ = nullptr;
+  QString start_blocker_;
   std::uint64_t last_sequence_ = 0;
   bool have_frame_ = false;
+  bool preview_ok_ = false;
+  double preview_length_m_ = 0.0;
+  std::uint64_t stops_at_start_ = 0;  // stop count when Start was last pressed
+  bool started_once_ = false;
   std::deque<Clock::time_point> frame_times_;
   double fps_ = 0.0;
 };

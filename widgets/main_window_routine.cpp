@@ -1,6 +1,7 @@
 // MainWindow: the routine as a document — edits on the undo stack, open/save, recent files, quit prompt.
 #include "engine/path_library.h"
 #include "widgets/main_window.h"
+#include "widgets/live_preview.h"
 #include "widgets/routine_panel.h"
 #include "widgets/routine_preview.h"
 
@@ -44,6 +45,8 @@ void MainWindow::applyRoutine(const RoutineDocument& routine) {
   QVector<QPointF> planned;
   if (path && !routine_.sensitive_areas.isEmpty()) planned = plannedMotion(routine_, *path, &error);
   routine_panel_->setPlannedPoints(planned);
+  preview_->configure(routine_, path);
+  have_frame_ = false;  // refit the preview on the newest frame now
   if (!error.isEmpty()) statusBar()->showMessage(error, 10000);
 }
 

@@ -21,7 +21,7 @@ namespace bath {
 namespace {
 
 constexpr int kSpeedStepsPerCm = 2;  // the slider moves in 0.5 cm/s steps
-const QSize kThumbSize(46, 46);
+const QSize kThumbSize(40, 40);
 constexpr int kGalleryColumns = 2;
 
 QString pathLabel(const QString& name) {
@@ -166,7 +166,7 @@ RoutinePanel::RoutinePanel(QWidget* parent) : QWidget(parent) {
   auto* canvas_row = new QHBoxLayout();
   canvas_row->addLayout(gallery);
   canvas_ = new PathCanvas(path_box);
-  canvas_->setFixedSize(236, 236);
+  canvas_->setFixedSize(210, 210);
   canvas_row->addWidget(canvas_, 1);
   path_layout->addLayout(canvas_row);
   auto* canvas_buttons = new QHBoxLayout();

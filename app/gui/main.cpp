@@ -1,8 +1,7 @@
 // bathassist: the carer's and researcher's desktop application.
-#include "devices/camera.h"
-#include "engine/engine.h"
 #include "widgets/language.h"
 #include "widgets/main_window.h"
+#include "widgets/robot_system.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
@@ -26,23 +25,25 @@ int main(int argc, char** argv) {
   parser.setApplicationDescription(QObject::tr("Plans washing paths on live depth data for an assistive bath robot."));
   parser.addHelpOption();
   parser.addVersionOption();
-  QCommandLineOption camera_option(QStringLiteral("camera"), QObject::tr("Camera to open (default: sim:box-static)."),
-                                   QStringLiteral("SPEC"), QStringLiteral("sim:box-static"));
+  QCommandLineOption camera_option(QStringLiteral("camera"), QObject::tr("Camera to open (default: sim:back)."),
+                                   QStringLiteral("SPEC"), QStringLiteral("sim:back"));
+  QCommandLineOption arm_option(QStringLiteral("arm"), QObject::tr("Arm to drive: sim or dds (default: sim)."),
+                                QStringLiteral("SPEC"), QStringLiteral("sim"));
   QCommandLineOption screenshot_option(QStringLiteral("screenshot"),
                                        QObject::tr("Save a picture of the window to FILE after a few seconds, then quit."),
                                        QStringLiteral("FILE"));
   parser.addOption(camera_option);
+  parser.addOption(arm_option);
   parser.addOption(screenshot_option);
   parser.process(app);
 
-  std::string error;
-  std::unique_ptr<bath::Camera> camera = bath::makeCamera(parser.value(camera_option).toStdString(), &error);
-  bath::Engine engine;
-  bath::MainWindow window(engine, std::move(camera));
+  bath::RobotSystem system(parser.value(camera_option).toStdString(), parser.value(arm_option).toStdString());
+  bath::MainWindow window(system);
   window.show();
-  if (!error.empty()) {
-    QMessageBox::warning(&window, QObject::tr("Camera"),
-                         QObject::tr("The camera could not be opened: %1").arg(QString::fromStdString(error)));
+  if (!system.devicesProblem().empty()) {
+    QMessageBox::warning(&window, QObject::tr("Devices"),
+                         QObject::tr("Not every device could be opened: %1")
+                             .arg(QString::fromStdString(system.devicesProblem())));
   }
 
   if (parser.isSet(screenshot_option)) {

@@ -1,6 +1,6 @@
 // The carer's workflow, driven with synthesized mouse and keyboard events on the offscreen platform.
-#include "devices/simulated_camera.h"
 #include "engine/engine.h"
+#include "widgets/robot_system.h"
 #include "widgets/main_window.h"
 #include "widgets/path_canvas.h"
 #include "widgets/routine_panel.h"
@@ -18,14 +18,14 @@ class CarerWorkflowTest : public QObject {
  private slots:
   void init() {
     QCoreApplication::setOrganizationName(QStringLiteral("bathassist-tests"));
-    engine_ = std::make_unique<bath::Engine>();
-    window_ = std::make_unique<bath::MainWindow>(*engine_, std::make_unique<bath::SimulatedBoxCamera>());
+    system_ = std::make_unique<bath::RobotSystem>("sim:box-static", "sim");
+    window_ = std::make_unique<bath::MainWindow>(*system_);
     window_->show();
     QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
   }
   void cleanup() {
     window_.reset();
-    engine_.reset();
+    system_.reset();
   }
 
   void choosing_region_path_area_and_speed_edits_the_routine_and_undoes() {
@@ -127,7 +127,7 @@ class CarerWorkflowTest : public QObject {
   }
 
  private:
-  std::unique_ptr<bath::Engine> engine_;
+  std::unique_ptr<bath::RobotSystem> system_;
   std::unique_ptr<bath::MainWindow> window_;
 };
 

@@ -1,6 +1,6 @@
 // The main window as a carer meets it, on Qt's offscreen platform (no OpenGL there).
-#include "devices/simulated_camera.h"
 #include "engine/engine.h"
+#include "widgets/robot_system.h"
 #include "widgets/cloud_view.h"
 #include "widgets/depth_image_view.h"
 #include "widgets/main_window.h"
@@ -13,14 +13,14 @@ class MainWindowTest : public QObject {
   Q_OBJECT
  private slots:
   void init() {
-    engine_ = std::make_unique<bath::Engine>();
-    window_ = std::make_unique<bath::MainWindow>(*engine_, std::make_unique<bath::SimulatedBoxCamera>());
+    system_ = std::make_unique<bath::RobotSystem>("sim:box-static", "sim");
+    window_ = std::make_unique<bath::MainWindow>(*system_);
     window_->show();
     QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
   }
   void cleanup() {
     window_.reset();
-    engine_.reset();
+    system_.reset();
   }
 
   void stop_button_is_visible_enabled_and_the_largest_button() {
@@ -46,8 +46,8 @@ class MainWindowTest : public QObject {
     }
     QVERIFY2(reached, "Tab never reaches the Stop button");
     QTest::keyClick(window_->stopButton(), Qt::Key_Space);
-    QVERIFY(engine_->stopCount() >= 1);
-    QCOMPARE(engine_->state(), bath::EngineState::Stopped);
+    QVERIFY(system_->engine().stopCount() >= 1);
+    QCOMPARE(system_->engine().state(), bath::EngineState::Stopped);
     auto* state = window_->findChild<QLabel*>(QStringLiteral("stateLabel"));
     QVERIFY(state->text().contains(QStringLiteral("Stopped by you")));
   }
@@ -55,9 +55,9 @@ class MainWindowTest : public QObject {
   void escape_stops_from_anywhere_in_the_window() {
     window_->activateWindow();
     QVERIFY(QTest::qWaitForWindowActive(window_.get()));
-    const auto before = engine_->stopCount();
+    const auto before = system_->engine().stopCount();
     QTest::keyClick(window_->depthView(), Qt::Key_Escape);
-    QCOMPARE(engine_->stopCount(), before + 1);
+    QCOMPARE(system_->engine().stopCount(), before + 1);
   }
 
   void depth_view_receives_frames_from_the_camera() {
@@ -80,7 +80,7 @@ class MainWindowTest : public QObject {
   }
 
  private:
-  std::unique_ptr<bath::Engine> engine_;
+  std::unique_ptr<bath::RobotSystem> system_;
   std::unique_ptr<bath::MainWindow> window_;
 };
 

@@ -1,0 +1,134 @@
+#include "widgets/live_preview.h"
+
+#include "engine/path_fit.h"
+#include "engine/segmentation.h"
+#include "widgets/routine_panel.h"
+
+#include <QCoreApplication>
+
+#include <algorithm>
+#include <cmath>
+
+namespace bath {
+namespace {
+
+QString tr(const char* text) { return QCoreApplication::translate("bath::LivePreview", text); }
+
+constexpr int kPreviewPoses = 128;
+
+QString presetName(const QString& preset) {
+  for (const auto& p : RoutinePanel::regionPresets())
+    if (p.first == preset) return p.second.toLower();
+  return preset;
+}
+
+// The segmenter's reasons are short engineering phrases; say them in the carer's words.
+QString regionProblem(const Segmentation& s) {
+  switch (s.status) {
+    case RegionStatus::TooSmall: return tr("The area found is too small to wash. Drag a larger box around it.");
+    case RegionStatus::BadInput: return tr("The camera picture cannot be used right now.");
+    case RegionStatus::Empty:
+    case RegionStatus::Valid: break;
+  }
+  return tr("Nobody is in view of the camera in that area. Check the camera, or drag a box around the area.");
+}
+
+}  // namespace
+
+std::string regionSpecFor(const RoutineDocument& routine, QString* why) {
+  if (!routine.region_rect.isEmpty()) {
+    const QRect& r = routine.region_rect;
+    return "rect:" + std::to_string(r.left()) + "," + std::to_string(r.top()) + "," + std::to_string(r.right()) +
+           "," + std::to_string(r.bottom());
+  }
+  if (routine.region_preset == QLatin1String("back")) return "preset:back";
+  if (why) {
+    *why = routine.region_preset == QLatin1String("custom")
+               ? tr("Drag a box around the area to wash on the depth image.")
+               : tr("Drag a box around the %1 on the depth image.").arg(presetName(routine.region_preset));
+  }
+  return {};
+}
+
+LivePreview::LivePreview() = default;
+LivePreview::~LivePreview() = default;
+
+void LivePreview::configure(const RoutineDocument& routine, const std::optional<CanonicalPath>& path) {
+  fitter_.reset();
+  not_ready_.clear();
+  region_name_ = presetName(routine.region_preset);
+  const std::string spec_text = regionSpecFor(routine, &not_ready_);
+  if (spec_text.empty()) return;
+  std::string error;
+  auto spec = parseRegionSpec(spec_text, &error);
+  if (!spec) {
+    not_ready_ = QString::fromStdString(error);
+    return;
+  }
+  if (!path) {
+    not_ready_ = tr("Choose a washing path.");
+    return;
+  }
+  PathFitterConfig config;
+  config.region = *spec;
+  config.preview_points = kPreviewPoses;
+  config.edge_inset_fraction = kRegionEdgeInset;
+  fitter_ = std::make_unique<PathFitter>(config, *path);
+}
+
+PreviewResult LivePreview::update(const DepthFramePtr& frame_ptr) {
+  PreviewResult out;
+  if (!fitter_ || !frame_ptr) {
+    out.region_text = not_ready_;
+    return out;
+  }
+  const DepthFrame& frame = *frame_ptr;
+  fitter_->update(frame_ptr, 0.0);
+  const Segmentation& seg = fitter_->segmentation();
+  if (!seg.valid()) {
+    out.region_text = regionProblem(seg);
+    return out;
+  }
+  out.region_ok = true;
+  out.mask = seg.mask;
+  out.width = seg.width;
+  out.height = seg.height;
+  out.bbox = QRect(QPoint(seg.bbox.u_min, seg.bbox.v_min), QPoint(seg.bbox.u_max, seg.bbox.v_max));
+  float near_m = INFINITY;
+  float far_m = 0.0f;
+  const std::size_t n = seg.mask.size();
+  for (std::size_t i = 0; i < n; i += 7) {  // a sparse pass is plenty for a depth range
+    if (!seg.mask[i]) continue;
+    const float z = frame.depth_m[i];
+    if (!std::isfinite(z)) continue;
+    near_m = std::min(near_m, z);
+    far_m = std::max(far_m, z);
+  }
+  const auto& poses = fitter_->preview();
+  out.path_uv.reserve(static_cast<int>(poses.size()));
+  Eigen::Vector3d previous = Eigen::Vector3d::Constant(NAN);
+  for (const SurfacePose& p : poses) {
+    out.path_uv.append(QPointF(p.pixel.x(), p.pixel.y()));
+    out.path_valid.append(p.valid());
+    out.path_xyz.push_back(p.valid() ? p.point_cam : Eigen::Vector3d::Constant(NAN));
+    out.path_xyz_valid.push_back(p.valid());
+    if (p.valid()) {
+      ++out.valid_poses;
+      if (previous.allFinite()) out.path_length_m += (p.point_cam - previous).norm();
+      previous = p.point_cam;
+    }
+  }
+  const int invalid = static_cast<int>(poses.size()) - out.valid_poses;
+  out.region_text = tr("Found the %1: %2 points, %3–%4 m from the camera.")
+                        .arg(region_name_)
+                        .arg(seg.pixel_count)
+                        .arg(near_m, 0, 'f', 2)
+                        .arg(far_m, 0, 'f', 2);
+  if (invalid > 0)
+    out.region_text += QLatin1Char(' ') + tr("%1 of %2 points of the path cannot be reached safely (shown red).")
+                                               .arg(invalid)
+                                               .arg(poses.size());
+  return out;
+}
+
+}  // namespace bath

@@ -1,0 +1,62 @@
+// The carer's live preview, computed on the GUI side at display rate: the body region segmented in the
+// newest frame and the washing path fitted on it (independent of the engine, so it also runs before Start).
+#pragma once
+
+#include "engine/canonical_path.h"
+#include "engine/depth_frame.h"
+#include "widgets/routine_document.h"
+
+#include <QPointF>
+#include <QRect>
+#include <QString>
+#include <QVector>
+
+#include <Eigen/Core>
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace bath {
+
+class PathFitter;
+
+// How far inside the body region's edge the carer's path stays (fraction of the region's box on each
+// side, about one pose window on a back): at the edge the depth jumps and no pose can be trusted.
+inline constexpr double kRegionEdgeInset = 0.08;
+
+struct PreviewResult {
+  bool region_ok = false;
+  QString region_text;  // what was found, or why nothing was, in plain words
+  std::vector<std::uint8_t> mask;
+  int width = 0;
+  int height = 0;
+  QRect bbox;
+  QVector<QPointF> path_uv;                // fitted path in image pixels
+  QVector<bool> path_valid;                // a trustworthy pose exists there
+  std::vector<Eigen::Vector3d> path_xyz;   // fitted path on the body, camera frame (m)
+  std::vector<bool> path_xyz_valid;
+  double path_length_m = 0.0;              // length of one pass on the body
+  int valid_poses = 0;
+};
+
+// The region spec string (engine/segmentation.h spelling) for a routine, or empty with *why when the
+// carer still has to drag a box.
+std::string regionSpecFor(const RoutineDocument& routine, QString* why);
+
+class LivePreview {
+ public:
+  LivePreview();
+  ~LivePreview();
+  // Takes the routine's region and path; call again after every edit.
+  void configure(const RoutineDocument& routine, const std::optional<CanonicalPath>& path);
+  PreviewResult update(const DepthFramePtr& frame);
+
+ private:
+  std::unique_ptr<PathFitter> fitter_;
+  QString not_ready_;  // why there is no preview (no region chosen, no path)
+  QString region_name_;
+};
+
+}  // namespace bath

@@ -1,0 +1,313 @@
+// MainWindow: devices, the engine (Start/Stop, state in plain words), and the live preview.
+#include "engine/engine.h"
+#include "engine/routine.h"
+#include "widgets/cloud_view.h"
+#include "widgets/depth_image_view.h"
+#include "widgets/live_preview.h"
+#include "widgets/main_window.h"
+#include "widgets/robot_system.h"
+#include "widgets/routine_panel.h"
+#include "widgets/routine_preview.h"
+
+#include <QFileDialog>
+#include <QInputDialog>
+#include <QLabel>
+#include <QMenu>
+#include <QMenuBar>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QStatusBar>
+
+#include <cmath>
+
+namespace bath {
+namespace {
+
+// The engine's body region (it sets the surface speed cap) for a region preset.
+std::string engineRegion(const QString& preset) {
+  if (preset.endsWith(QLatin1String("arm"))) return "arm";
+  if (preset.endsWith(QLatin1String("leg"))) return "leg";
+  return preset.toStdString();
+}
+
+QString haltText(HaltReason reason) {
+  switch (reason) {
+    case HaltReason::StopCommand: return MainWindow::tr("Stopped by you. Nothing is moving. Press Start to begin again.");
+    case HaltReason::ArmDisconnected:
+      return MainWindow::tr("Stopped: the arm is not connected. Check the arm, then press Start.");
+    case HaltReason::StaleCamera:
+      return MainWindow::tr("Holding still: the camera picture stopped coming. It continues when the camera is back.");
+    case HaltReason::CycleOverrun:
+      return MainWindow::tr("Holding still: the computer was too slow for a moment. It continues by itself.");
+    case HaltReason::RegionLost:
+      return MainWindow::tr("Holding still: the camera lost sight of the body area. It continues when it is seen again.");
+    case HaltReason::InvalidPose:
+    case HaltReason::NonFinitePose:
+    case HaltReason::NonOrthonormalPose:
+    case HaltReason::StepTooLarge:
+      return MainWindow::tr("Holding still: the body surface could not be followed safely here.");
+    case HaltReason::OutsideWorkspace:
+      return MainWindow::tr("Holding still: the next point is outside the arm's safe working area.");
+    case HaltReason::Holdoff: return MainWindow::tr("Waiting a moment before continuing…");
+    case HaltReason::None:
+    case HaltReason::kCount: break;
+  }
+  return MainWindow::tr("Holding still.");
+}
+
+}  // namespace
+
+void MainWindow::stopEverything() {
+  system_.engine().stop();
+  state_label_->setText(tr("Stopped by you. Nothing is moving. Press Start to begin again."));
+  updateStartButton();
+}
+
+std::optional<Routine> MainWindow::engineRoutine(QString* why) const {
+  const auto path = bath::routinePath(routine_, why);
+  if (!path) return std::nullopt;
+  Routine r;
+  r.path_name = routine_.path_name.toStdString();
+  r.path = *path;
+  r.speed_m_s = routine_.speed_cm_s / 100.0;
+  r.repetitions = routine_.repetitions;
+  r.region = engineRegion(routine_.region_preset);
+  return r;
+}
+
+void MainWindow::startRoutine() {
+  updateStartButton();
+  if (!start_blocker_.isEmpty()) {
+    showProblem(tr("Start"), start_blocker_);
+    return;
+  }
+  QString why;
+  const auto routine = engineRoutine(&why);
+  if (!routine) {
+    showProblem(tr("Start"), why);
+    return;
+  }
+  Engine& engine = system_.engine();
+  // After a stop (latched), a finished routine or a fault, the engine starts over from a reset.
+  const EngineState s = engine.state();
+  if (s == EngineState::Stopped || s == EngineState::Finished || s == EngineState::Faulted) engine.reset();
+  if (!engine.loadRoutine(*routine) || !engine.start()) {
+    showProblem(tr("Start"), tr("The arm controller is busy; press Start again in a moment."));
+    return;
+  }
+  stops_at_start_ = engine.stopCount();
+  started_once_ = true;
+  routine_panel_->setEditable(false);
+  state_label_->setText(tr("Starting…"));
+}
+
+QString MainWindow::stateText() const {
+  if (!system_.arm()) return tr("Arm not connected — open Devices to connect it.");
+  EngineSnapshot snap;
+  const bool have = system_.engine().snapshot(&snap);
+  if (!have) return tr("Ready. Nothing is moving.");
+  if (snap.arm != ArmConnection::Connected) return tr("Arm not connected — check the arm or open Devices.");
+  switch (snap.state) {
+    case EngineState::Stopped:
+      if (system_.engine().stopCount() > stops_at_start_) return haltText(HaltReason::StopCommand);
+      return tr("Ready. Nothing is moving.");
+    case EngineState::Ready: return tr("Ready. Press Start to begin washing.");
+    case EngineState::Running:
+      if (!snap.approached) return tr("Moving to the start of the path…");
+      return tr("Washing — %1% done.").arg(static_cast<int>(std::lround(snap.progress * 100.0)));
+    case EngineState::Halting:
+      return snap.halt_reason == HaltReason::StopCommand ? tr("Stopping…") : haltText(snap.halt_reason);
+    case EngineState::Paused: return tr("Paused. Press Start to continue.");
+    case EngineState::Faulted: return haltText(snap.halt_reason);
+    case EngineState::Finished: return tr("Finished. The arm is holding still.");
+  }
+  return {};
+}
+
+void MainWindow::tick() {
+  pollCamera();
+  pollEngine();
+}
+
+void MainWindow::pollCamera() {
+  Camera* camera = system_.camera();
+  if (!camera) {
+    updateCameraStatus();
+    return;
+  }
+  const DepthFramePtr frame = camera->latest();
+  if (frame && (!have_frame_ || frame->sequence != last_sequence_)) {
+    have_frame_ = true;
+    last_sequence_ = frame->sequence;
+    const auto now = Clock::now();
+    frame_times_.push_back(now);
+    while (!frame_times_.empty() && now - frame_times_.front() > std::chrono::seconds(2)) frame_times_.pop_front();
+    if (frame_times_.size() >= 2) {
+      const double span_s = std::chrono::duration<double>(frame_times_.back() - frame_times_.front()).count();
+      fps_ = span_s > 0.0 ? static_cast<double>(frame_times_.size() - 1) / span_s : 0.0;
+    }
+    const PreviewResult preview = preview_->update(frame);
+    showPreview(preview);
+    cloud_view_->setFrame(frame);
+    depth_view_->setFrame(frame);
+  }
+  updateCameraStatus();
+}
+
+void MainWindow::showPreview(const PreviewResult& preview) {
+  preview_ok_ = preview.region_ok && preview.valid_poses > 0;
+  preview_length_m_ = preview.path_length_m;
+  routine_panel_->setRegionSummary(preview.region_text, preview.region_ok);
+  depth_view_->setRegionMask(preview.mask, preview.width, preview.height);
+  depth_view_->setRegionBox(routine_.region_rect);
+  depth_view_->setPathOverlay(preview.path_uv, preview.path_valid);
+  cloud_view_->setRegionMask(preview.mask, preview.width, preview.height);
+  cloud_view_->setPreviewPath(preview.path_xyz, preview.path_xyz_valid);
+  if (preview_ok_ && preview_length_m_ > 0.0) {
+    const double cap_m_s = std::min(routine_.speed_cm_s / 100.0, 0.10);
+    routine_panel_->setExpectedDuration(preview_length_m_ * routine_.repetitions / cap_m_s);
+  } else {
+    routine_panel_->setExpectedDuration(-1.0);
+  }
+}
+
+void MainWindow::pollEngine() {
+  EngineSnapshot snap;
+  const bool have = system_.engine().snapshot(&snap);
+  const bool moving = have && (snap.state == EngineState::Running || snap.state == EngineState::Halting);
+  routine_panel_->setEditable(!moving);
+  if (have && snap.target_valid && (snap.state == EngineState::Running || snap.state == EngineState::Halting ||
+                                    snap.state == EngineState::Faulted || snap.state == EngineState::Paused)) {
+    cloud_view_->setTargetPose(snap.target);
+    const DepthFramePtr frame = system_.camera() ? system_.camera()->latest() : nullptr;
+    if (frame) {
+      // Base frame = camera frame unless extrinsics are configured; project the target into the image.
+      const Eigen::Vector3d p = snap.target.position;
+      const Intrinsics& k = frame->intrinsics;
+      if (p.z() > 0.0) depth_view_->setTarget(QPointF(k.fx * p.x() / p.z() + k.cx, k.fy * p.y() / p.z() + k.cy));
+    }
+  } else {
+    cloud_view_->setTargetPose(std::nullopt);
+    depth_view_->setTarget(QPointF(-1.0, -1.0));
+  }
+  progress_->setValue(have ? static_cast<int>(std::lround(snap.progress * 100.0)) : 0);
+  state_label_->setText(stateText());
+  if (!system_.arm()) {
+    arm_label_->setText(tr("Arm: not connected"));
+  } else {
+    const QString name = QString::fromStdString(system_.arm()->description());
+    const bool connected = have && snap.arm == ArmConnection::Connected;
+    arm_label_->setText(!connected ? tr("Arm: %1 · not connected").arg(name)
+                        : moving   ? tr("Arm: %1 · moving").arg(name)
+                                   : tr("Arm: %1 · still").arg(name));
+  }
+  updateStartButton();
+}
+
+void MainWindow::updateStartButton() {
+  EngineSnapshot snap;
+  const bool have = system_.engine().snapshot(&snap);
+  QString why;
+  if (!system_.arm()) {
+    why = tr("Connect the arm first (Devices menu).");
+  } else if (!have || snap.arm != ArmConnection::Connected) {
+    why = tr("Waiting for the arm to connect.");
+  } else if (snap.state == EngineState::Running || snap.state == EngineState::Halting) {
+    why = tr("Washing is under way.");
+  } else if (!engineRoutine(&why)) {
+    // why is set
+  } else if (!preview_ok_) {
+    why = tr("The body area is not found yet.");
+  }
+  start_blocker_ = why;
+  start_button_->setEnabled(why.isEmpty());
+  start_button_->setToolTip(why.isEmpty() ? tr("Start washing with this routine") : why);
+  start_hint_->setText(why);
+}
+
+void MainWindow::updateCameraStatus() {
+  Camera* camera = system_.camera();
+  if (!camera) {
+    camera_label_->setText(tr("No camera — open Devices to choose one"));
+    return;
+  }
+  const SourceStatus status = camera->status();
+  const QString name = QString::fromStdString(camera->description());
+  switch (status.state) {
+    case SourceState::Running:
+      camera_label_->setText(tr("Camera: %1 · %2 frames/s").arg(name).arg(fps_, 0, 'f', 0));
+      break;
+    case SourceState::Paused: camera_label_->setText(tr("Camera: %1 · paused").arg(name)); break;
+    case SourceState::Ended: camera_label_->setText(tr("Camera: %1 · recording ended").arg(name)); break;
+    case SourceState::Error:
+      camera_label_->setText(tr("Camera problem: %1").arg(QString::fromStdString(status.message)));
+      break;
+    case SourceState::Stopped: camera_label_->setText(tr("Camera: %1 · stopped").arg(name)); break;
+  }
+}
+
+void MainWindow::onRegionBoxDrawn(const QRect& box) {
+  RoutineDocument r = routine_;
+  r.region_rect = box;
+  if (r.region_preset == QLatin1String("back") && box.isEmpty()) r.region_preset = QStringLiteral("custom");
+  onRoutineEdited(r, tr("adjust body region"));
+}
+
+void MainWindow::buildDevicesMenu(QMenu* menu) {
+  QMenu* cameras = menu->addMenu(tr("&Camera"));
+  for (const CameraSpecHelp& help : cameraSpecs()) {
+    const QString spec = QString::fromStdString(help.spec);
+    if (spec.contains(QLatin1String("DIR")) || spec.contains(QLatin1String("FILE"))) continue;
+    const QString clean = spec.section(QLatin1Char('['), 0, 0);
+    QAction* a = cameras->addAction(QString::fromStdString(help.summary));
+    a->setCheckable(true);
+    a->setChecked(clean.toStdString() == system_.cameraSpec());
+    connect(a, &QAction::triggered, this, [this, clean] { chooseCamera(clean); });
+  }
+  cameras->addSeparator();
+  cameras->addAction(tr("Open a recorded sequence…"), this, [this] {
+    const QString dir = QFileDialog::getExistingDirectory(this, tr("Recorded sequence"));
+    if (!dir.isEmpty()) chooseCamera(QStringLiteral("seq:") + dir);
+  });
+  cameras->addAction(tr("Open a point cloud file…"), this, [this] {
+    const QString file =
+        QFileDialog::getOpenFileName(this, tr("Point cloud"), QString(), tr("Point clouds (*.pcd)"));
+    if (!file.isEmpty()) chooseCamera(QStringLiteral("pcd:") + file);
+  });
+  QMenu* arms = menu->addMenu(tr("&Arm"));
+  QAction* sim = arms->addAction(tr("Simulated arm"));
+  sim->setCheckable(true);
+  sim->setChecked(system_.armSpec() == "sim");
+  connect(sim, &QAction::triggered, this, [this] { chooseArm(QStringLiteral("sim")); });
+  QAction* dds = arms->addAction(tr("ROS 2 robot (DDS, this computer only)"));
+  dds->setCheckable(true);
+  dds->setChecked(system_.armSpec() == "dds");
+  connect(dds, &QAction::triggered, this, [this] { chooseArm(QStringLiteral("dds")); });
+}
+
+void MainWindow::chooseCamera(const QString& spec) {
+  std::string error;
+  if (!system_.setCamera(spec.toStdString(), &error)) {
+    showProblem(tr("Camera"), tr("The camera could not be changed: %1").arg(QString::fromStdString(error)));
+    return;
+  }
+  have_frame_ = false;
+  frame_times_.clear();
+  fps_ = 0.0;
+  menuBar()->clear();
+  buildMenus();
+  statusBar()->showMessage(tr("Camera changed."), 5000);
+}
+
+void MainWindow::chooseArm(const QString& spec) {
+  std::string error;
+  if (!system_.setArm(spec.toStdString(), &error)) {
+    showProblem(tr("Arm"), tr("The arm could not be changed: %1").arg(QString::fromStdString(error)));
+    return;
+  }
+  menuBar()->clear();
+  buildMenus();
+  statusBar()->showMessage(tr("Arm changed."), 5000);
+}
+
+}  // namespace bath

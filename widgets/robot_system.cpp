@@ -1,0 +1,111 @@
+#include "widgets/robot_system.h"
+
+#include "engine/window_pca_mapper.h"
+
+namespace bath {
+namespace {
+
+std::unique_ptr<Arm> openArm(const std::string& spec, Camera* camera, std::string* error) {
+  ArmOptions options;
+  options.surface = [camera] { return camera ? camera->latest() : nullptr; };
+  options.initial_pose.position = Eigen::Vector3d(0.0, 0.0, 0.5);
+  auto arm = makeArm(spec, options, error);
+  if (arm && !arm->start(error)) arm.reset();
+  return arm;
+}
+
+}  // namespace
+
+RobotSystem::RobotSystem(const std::string& camera_spec, const std::string& arm_spec)
+    : camera_spec_(camera_spec), arm_spec_(arm_spec) {
+  std::string error;
+  camera_ = makeCamera(camera_spec, &error);
+  if (!camera_) problem_ = "camera: " + error;
+  if (camera_) camera_->start();
+  if (!arm_spec.empty()) {
+    arm_ = openArm(arm_spec, camera_.get(), &error);
+    if (!arm_) problem_ += (problem_.empty() ? "" : "; ") + std::string("arm: ") + error;
+  }
+  rebuildEngine();
+}
+
+RobotSystem::~RobotSystem() {
+  if (engine_) {
+    engine_->stop();
+    engine_->stopThread();
+  }
+  engine_.reset();
+  if (arm_) arm_->stop();
+  if (camera_) camera_->stop();
+}
+
+bool RobotSystem::idle() const {
+  const EngineState s = engine_->state();
+  return s != EngineState::Running && s != EngineState::Halting;
+}
+
+void RobotSystem::rebuildEngine() {
+  if (engine_) {
+    engine_->stop();
+    engine_->stopThread();
+  }
+  if (!camera_ || !arm_) {
+    engine_ = std::make_unique<Engine>();  // no devices: the stop latch and commands still work
+    return;
+  }
+  EngineConfig config;
+  config.camera_rate_hz = camera_->nominalRateHz();
+  Camera* cam = camera_.get();
+  engine_ = std::make_unique<Engine>(config, [cam] { return cam->latest(); }, std::make_unique<WindowPcaMapper>(),
+                                     arm_.get());
+  engine_->startThread();
+}
+
+bool RobotSystem::setCamera(const std::string& spec, std::string* error) {
+  if (!idle()) {
+    if (error) *error = "the arm is moving: stop it before changing the camera";
+    return false;
+  }
+  auto camera = makeCamera(spec, error);
+  if (!camera) return false;
+  if (engine_) {
+    engine_->stop();
+    engine_->stopThread();
+  }
+  if (camera_) camera_->stop();
+  camera_ = std::move(camera);
+  camera_->start();
+  camera_spec_ = spec;
+  // The simulated arm's range finder looks into the camera's frames: reopen it on the new camera.
+  if (arm_) {
+    arm_->stop();
+    std::string arm_error;
+    arm_ = openArm(arm_spec_, camera_.get(), &arm_error);
+    problem_ = arm_ ? std::string() : "arm: " + arm_error;
+  } else {
+    problem_.clear();
+  }
+  rebuildEngine();
+  return true;
+}
+
+bool RobotSystem::setArm(const std::string& spec, std::string* error) {
+  if (!idle()) {
+    if (error) *error = "the arm is moving: stop it before changing the arm";
+    return false;
+  }
+  auto arm = openArm(spec, camera_.get(), error);
+  if (!arm) return false;
+  if (engine_) {
+    engine_->stop();
+    engine_->stopThread();
+  }
+  if (arm_) arm_->stop();
+  arm_ = std::move(arm);
+  arm_spec_ = spec;
+  problem_ = camera_ ? std::string() : problem_;
+  rebuildEngine();
+  return true;
+}
+
+}  // namespace bath

@@ -1,0 +1,49 @@
+// The devices and the engine the window drives: one camera, one arm, and the streaming engine thread
+// between them. Changing a device rebuilds the engine, and is only allowed while nothing moves.
+#pragma once
+
+#include "devices/arm.h"
+#include "devices/camera.h"
+#include "engine/engine.h"
+
+#include <memory>
+#include <string>
+
+namespace bath {
+
+class RobotSystem {
+ public:
+  // Opens the devices; a device that cannot be opened is left out and devicesProblem() says why.
+  RobotSystem(const std::string& camera_spec, const std::string& arm_spec);
+  ~RobotSystem();
+  RobotSystem(const RobotSystem&) = delete;
+  RobotSystem& operator=(const RobotSystem&) = delete;
+
+  Engine& engine() { return *engine_; }
+  const Engine& engine() const { return *engine_; }
+  Camera* camera() const { return camera_.get(); }
+  Arm* arm() const { return arm_.get(); }
+  const std::string& cameraSpec() const { return camera_spec_; }
+  const std::string& armSpec() const { return arm_spec_; }
+  // Why a device is missing, for a person; empty when both are there.
+  const std::string& devicesProblem() const { return problem_; }
+
+  // True when the arm is still or the engine has no arm: a device may be changed.
+  bool idle() const;
+  // Replaces the camera (or the arm); false with *error when not idle or the device cannot be opened
+  // (then the previous one is kept).
+  bool setCamera(const std::string& spec, std::string* error);
+  bool setArm(const std::string& spec, std::string* error);
+
+ private:
+  void rebuildEngine();
+
+  std::string camera_spec_;
+  std::string arm_spec_;
+  std::string problem_;
+  std::unique_ptr<Camera> camera_;
+  std::unique_ptr<Arm> arm_;
+  std::unique_ptr<Engine> engine_;
+};
+
+}  // namespace bath
