@@ -5,144 +5,707 @@
     <name>QObject</name>
     <message>
         <source>Plans washing paths on live depth data for an assistive bath robot.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Camera to open (default: sim:box-static).</source>
-        <translation type="unfinished"></translation>
+        <translation>Plant Waschbahnen für einen Bade-Assistenzroboter anhand aktueller Tiefenbilder der Kamera.</translation>
     </message>
     <message>
         <source>Save a picture of the window to FILE after a few seconds, then quit.</source>
-        <translation type="unfinished"></translation>
+        <translation>Nach einigen Sekunden ein Bild des Fensters in FILE speichern und dann beenden.</translation>
     </message>
     <message>
-        <source>Camera</source>
-        <translation type="unfinished"></translation>
+        <source>Camera to open (default: sim:back).</source>
+        <translation>Zu öffnende Kamera (Standard: sim:back).</translation>
     </message>
     <message>
-        <source>The camera could not be opened: %1</source>
-        <translation type="unfinished"></translation>
+        <source>Arm to drive: sim or dds (default: sim).</source>
+        <translation>Zu steuernder Roboterarm: sim oder dds (Standard: sim).</translation>
+    </message>
+    <message>
+        <source>Devices</source>
+        <translation>Geräte</translation>
+    </message>
+    <message>
+        <source>Not every device could be opened: %1</source>
+        <translation>Nicht alle Geräte konnten geöffnet werden: %1</translation>
+    </message>
+</context>
+<context>
+    <name>bath</name>
+    <message>
+        <source>The area found is too small to wash. Drag a larger box around it.</source>
+        <translation>Der gefundene Bereich ist zu klein zum Waschen. Ziehen Sie einen größeren Rahmen darum.</translation>
+    </message>
+    <message>
+        <source>The camera picture cannot be used right now.</source>
+        <translation>Das Kamerabild kann gerade nicht verwendet werden.</translation>
+    </message>
+    <message>
+        <source>Nobody is in view of the camera in that area. Check the camera, or drag a box around the area.</source>
+        <translation>In diesem Bereich sieht die Kamera niemanden. Prüfen Sie die Kamera oder ziehen Sie einen Rahmen um den Bereich.</translation>
+    </message>
+    <message>
+        <source>This is not a washing routine file (no schema version).</source>
+        <translation>Dies ist keine Datei mit einem Waschablauf (keine Schemaversion).</translation>
+    </message>
+    <message>
+        <source>This routine was saved by a newer version of Bath assistant (format %1; this version reads up to %2). Please update the program to open it.</source>
+        <translation>Dieser Ablauf wurde mit einer neueren Version des Badeassistenten gespeichert (Format %1; diese Version liest bis Format %2). Bitte aktualisieren Sie das Programm, um ihn zu öffnen.</translation>
+    </message>
+    <message>
+        <source>The drawn path has a point outside the square.</source>
+        <translation>Die gezeichnete Waschbahn hat einen Punkt außerhalb des Quadrats.</translation>
+    </message>
+    <message>
+        <source>The drawn path&apos;s timing is incomplete.</source>
+        <translation>Die Zeitangaben der gezeichneten Waschbahn sind unvollständig.</translation>
+    </message>
+    <message>
+        <source>A sensitive area in the file is not inside the square.</source>
+        <translation>Eine empfindliche Stelle in der Datei liegt nicht innerhalb des Quadrats.</translation>
+    </message>
+    <message>
+        <source>The speed in the file (%1 cm/s) is outside the safe range of %2 to %3 cm/s.</source>
+        <translation>Die Geschwindigkeit in der Datei (%1 cm/s) liegt außerhalb des sicheren Bereichs von %2 bis %3 cm/s.</translation>
+    </message>
+    <message>
+        <source>The number of repetitions in the file (%1) must be between 1 and %2.</source>
+        <translation>Die Anzahl der Wiederholungen in der Datei (%1) muss zwischen 1 und %2 liegen.</translation>
+    </message>
+    <message>
+        <source>The file names no washing path.</source>
+        <translation>In der Datei ist keine Waschbahn angegeben.</translation>
+    </message>
+    <message>
+        <source>Could not save to %1: %2</source>
+        <translation>Speichern in %1 nicht möglich: %2</translation>
+    </message>
+    <message>
+        <source>Could not open %1: %2</source>
+        <translation>%1 konnte nicht geöffnet werden: %2</translation>
+    </message>
+    <message>
+        <source>%1 is not a readable routine file (%2).</source>
+        <translation>%1 ist keine lesbare Ablaufdatei (%2).</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>The drawing is too short to learn a washing motion from.</source>
+        <translation>Die Zeichnung ist zu kurz, um daraus eine Waschbewegung zu lernen.</translation>
+    </message>
+    <message>
+        <source>The drawing could not be learned: %1</source>
+        <translation>Die Zeichnung konnte nicht gelernt werden: %1</translation>
+    </message>
+    <message>
+        <source>The drawing could not be used: %1</source>
+        <translation>Die Zeichnung konnte nicht verwendet werden: %1</translation>
+    </message>
+    <message>
+        <source>Draw your own path first, or choose one of the paths.</source>
+        <translation>Zeichnen Sie zuerst Ihre eigene Waschbahn oder wählen Sie eine der Waschbahnen.</translation>
+    </message>
+    <message>
+        <source>Unknown washing path: %1</source>
+        <translation>Unbekannte Waschbahn: %1</translation>
+    </message>
+    <message>
+        <source>Two sensitive areas are too close together; remove one and draw them as one larger area.</source>
+        <translation>Zwei empfindliche Stellen liegen zu nah beieinander. Entfernen Sie eine und zeichnen Sie beide als eine größere Stelle.</translation>
     </message>
 </context>
 <context>
     <name>bath::CloudView</name>
     <message>
         <source>The 3-D view is not available here: this session has no display with OpenGL.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die 3D-Ansicht ist hier nicht verfügbar: Diese Sitzung hat keine Anzeige mit OpenGL.</translation>
     </message>
     <message>
         <source>The 3-D view is not available: OpenGL could not be started on this display.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die 3D-Ansicht ist nicht verfügbar: OpenGL konnte auf dieser Anzeige nicht gestartet werden.</translation>
     </message>
     <message>
         <source>The 3-D view needs OpenGL 3.2; this display offers %1.%2.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die 3D-Ansicht benötigt OpenGL 3.2; diese Anzeige bietet %1.%2.</translation>
     </message>
 </context>
 <context>
     <name>bath::DepthImageView</name>
     <message>
         <source>Depth image</source>
-        <translation type="unfinished"></translation>
+        <translation>Tiefenbild</translation>
     </message>
     <message>
         <source>Waiting for the camera…</source>
-        <translation type="unfinished"></translation>
+        <translation>Warten auf die Kamera…</translation>
+    </message>
+    <message>
+        <source>Drag a box around the body area to wash</source>
+        <translation>Ziehen Sie einen Rahmen um den Körperbereich, der gewaschen werden soll</translation>
+    </message>
+</context>
+<context>
+    <name>bath::Language</name>
+    <message>
+        <source>System language</source>
+        <translation>Systemsprache</translation>
+    </message>
+</context>
+<context>
+    <name>bath::LivePreview</name>
+    <message>
+        <source>Choose a washing path.</source>
+        <translation>Wählen Sie eine Waschbahn.</translation>
+    </message>
+    <message>
+        <source>Found the %1: %2 points, %3–%4 m from the camera.</source>
+        <translation>Bereich „%1“ gefunden: %2 Punkte, %3–%4 m von der Kamera entfernt.</translation>
+    </message>
+    <message>
+        <source>%1 of %2 points of the path cannot be reached safely (shown red).</source>
+        <translation>%1 von %2 Punkten der Waschbahn sind nicht sicher erreichbar (rot markiert).</translation>
     </message>
 </context>
 <context>
     <name>bath::MainWindow</name>
     <message>
-        <source>Bath assistant</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>3-D view of the camera</source>
-        <translation type="unfinished"></translation>
+        <translation>3D-Ansicht der Kamera</translation>
     </message>
     <message>
         <source>Ready. Nothing is moving.</source>
-        <translation type="unfinished"></translation>
+        <translation>Bereit. Nichts bewegt sich.</translation>
     </message>
     <message>
         <source>STOP</source>
-        <translation type="unfinished"></translation>
+        <translation>STOPP</translation>
     </message>
     <message>
         <source>Stop the arm</source>
-        <translation type="unfinished"></translation>
+        <translation>Roboterarm anhalten</translation>
     </message>
     <message>
         <source>Stops the arm at once (Space or Esc)</source>
-        <translation type="unfinished"></translation>
+        <translation>Hält den Roboterarm sofort an (Leertaste oder Esc)</translation>
     </message>
     <message>
         <source>&amp;File</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Datei</translation>
     </message>
     <message>
         <source>&amp;Quit</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Beenden</translation>
     </message>
     <message>
         <source>&amp;View</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Ansicht</translation>
     </message>
     <message>
         <source>&amp;Reset 3-D view</source>
-        <translation type="unfinished"></translation>
+        <translation>3D-Ansicht &amp;zurücksetzen</translation>
     </message>
     <message>
         <source>&amp;Help</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Hilfe</translation>
     </message>
     <message>
         <source>&amp;About</source>
-        <translation type="unfinished"></translation>
+        <translation>Ü&amp;ber</translation>
     </message>
     <message>
         <source>About Bath assistant</source>
-        <translation type="unfinished"></translation>
+        <translation>Über Badeassistent</translation>
     </message>
     <message>
         <source>Bath assistant %1
 Plans washing paths on live depth data for an assistive bath robot.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Stopped by you. Nothing is moving.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>No camera connected</source>
-        <translation type="unfinished"></translation>
+        <translation>Badeassistent %1
+Plant Waschbahnen für einen Bade-Assistenzroboter anhand aktueller Tiefenbilder der Kamera.</translation>
     </message>
     <message>
         <source>Camera: %1 · %2 frames/s</source>
-        <translation type="unfinished"></translation>
+        <translation>Kamera: %1 · %2 Bilder/s</translation>
     </message>
     <message>
         <source>Camera: %1 · paused</source>
-        <translation type="unfinished"></translation>
+        <translation>Kamera: %1 · pausiert</translation>
     </message>
     <message>
         <source>Camera: %1 · recording ended</source>
-        <translation type="unfinished"></translation>
+        <translation>Kamera: %1 · Aufnahme zu Ende</translation>
     </message>
     <message>
         <source>Camera problem: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Problem mit der Kamera: %1</translation>
     </message>
     <message>
         <source>Camera: %1 · stopped</source>
-        <translation type="unfinished"></translation>
+        <translation>Kamera: %1 · gestoppt</translation>
+    </message>
+    <message>
+        <source>%p% washed</source>
+        <translation>%p% gewaschen</translation>
+    </message>
+    <message>
+        <source>Start</source>
+        <translation>Start</translation>
+    </message>
+    <message>
+        <source>Start washing</source>
+        <translation>Waschen starten</translation>
+    </message>
+    <message>
+        <source>&amp;New routine</source>
+        <translation>&amp;Neuer Ablauf</translation>
+    </message>
+    <message>
+        <source>&amp;Open routine…</source>
+        <translation>Ablauf ö&amp;ffnen…</translation>
+    </message>
+    <message>
+        <source>Open &amp;recent</source>
+        <translation>&amp;Zuletzt geöffnet</translation>
+    </message>
+    <message>
+        <source>&amp;Save routine</source>
+        <translation>Ablauf &amp;speichern</translation>
+    </message>
+    <message>
+        <source>Save routine &amp;as…</source>
+        <translation>Ablauf speichern &amp;unter…</translation>
+    </message>
+    <message>
+        <source>&amp;Edit</source>
+        <translation>&amp;Bearbeiten</translation>
+    </message>
+    <message>
+        <source>&amp;Undo</source>
+        <translation>&amp;Rückgängig:</translation>
+    </message>
+    <message>
+        <source>&amp;Redo</source>
+        <translation>&amp;Wiederherstellen:</translation>
+    </message>
+    <message>
+        <source>&amp;Devices</source>
+        <translation>&amp;Geräte</translation>
+    </message>
+    <message>
+        <source>&amp;Language</source>
+        <translation>&amp;Sprache</translation>
+    </message>
+    <message>
+        <source>Draw my own</source>
+        <translation>Selbst zeichnen</translation>
+    </message>
+    <message>
+        <source>draw own path</source>
+        <translation>eigene Waschbahn zeichnen</translation>
+    </message>
+    <message>
+        <source>New routine</source>
+        <translation>Neuer Ablauf</translation>
+    </message>
+    <message>
+        <source>%1[*] — Bath assistant</source>
+        <translation>%1[*] — Badeassistent</translation>
+    </message>
+    <message>
+        <source>Open routine</source>
+        <translation>Ablauf öffnen</translation>
+    </message>
+    <message>
+        <source>Opened %1</source>
+        <translation>%1 geöffnet</translation>
+    </message>
+    <message>
+        <source>Washing routines (*.bathroutine *.json)</source>
+        <translation>Waschabläufe (*.bathroutine *.json)</translation>
+    </message>
+    <message>
+        <source>Save routine</source>
+        <translation>Ablauf speichern</translation>
+    </message>
+    <message>
+        <source>Your routine is still open and nothing was lost.</source>
+        <translation>Ihr Ablauf ist noch geöffnet, es ist nichts verloren gegangen.</translation>
+    </message>
+    <message>
+        <source>Saved %1</source>
+        <translation>%1 gespeichert</translation>
+    </message>
+    <message>
+        <source>Washing routines (*.bathroutine)</source>
+        <translation>Waschabläufe (*.bathroutine)</translation>
+    </message>
+    <message>
+        <source>Unsaved routine</source>
+        <translation>Ablauf nicht gespeichert</translation>
+    </message>
+    <message>
+        <source>The routine has changes that are not saved. Save them?</source>
+        <translation>Der Ablauf hat Änderungen, die noch nicht gespeichert sind. Jetzt speichern?</translation>
+    </message>
+    <message>
+        <source>Stopped by you. Nothing is moving. Press Start to begin again.</source>
+        <translation>Von Ihnen gestoppt. Nichts bewegt sich. Drücken Sie „Start“, um neu zu beginnen.</translation>
+    </message>
+    <message>
+        <source>Stopped: the arm is not connected. Check the arm, then press Start.</source>
+        <translation>Gestoppt: Der Roboterarm ist nicht verbunden. Prüfen Sie den Roboterarm und drücken Sie dann „Start“.</translation>
+    </message>
+    <message>
+        <source>Holding still: the camera picture stopped coming. It continues when the camera is back.</source>
+        <translation>Roboterarm hält still: Das Kamerabild kommt nicht mehr an. Es geht weiter, sobald die Kamera wieder da ist.</translation>
+    </message>
+    <message>
+        <source>Holding still: the computer was too slow for a moment. It continues by itself.</source>
+        <translation>Roboterarm hält still: Der Computer war kurz zu langsam. Es geht von selbst weiter.</translation>
+    </message>
+    <message>
+        <source>Holding still: the camera lost sight of the body area. It continues when it is seen again.</source>
+        <translation>Roboterarm hält still: Die Kamera sieht den Körperbereich nicht mehr. Es geht weiter, sobald er wieder zu sehen ist.</translation>
+    </message>
+    <message>
+        <source>Holding still: the body surface could not be followed safely here.</source>
+        <translation>Roboterarm hält still: Er kann hier der Körperoberfläche nicht sicher folgen.</translation>
+    </message>
+    <message>
+        <source>Holding still: the next point is outside the arm&apos;s safe working area.</source>
+        <translation>Roboterarm hält still: Der nächste Punkt liegt außerhalb seines sicheren Arbeitsbereichs.</translation>
+    </message>
+    <message>
+        <source>Waiting a moment before continuing…</source>
+        <translation>Kurze Pause, dann geht es weiter…</translation>
+    </message>
+    <message>
+        <source>Holding still.</source>
+        <translation>Der Roboterarm hält still.</translation>
+    </message>
+    <message>
+        <source>The arm controller is busy; press Start again in a moment.</source>
+        <translation>Die Steuerung des Roboterarms ist gerade beschäftigt. Drücken Sie gleich noch einmal „Start“.</translation>
+    </message>
+    <message>
+        <source>Starting…</source>
+        <translation>Wird gestartet…</translation>
+    </message>
+    <message>
+        <source>Arm not connected — open Devices to connect it.</source>
+        <translation>Roboterarm nicht verbunden — öffnen Sie „Geräte“, um ihn zu verbinden.</translation>
+    </message>
+    <message>
+        <source>Arm not connected — check the arm or open Devices.</source>
+        <translation>Roboterarm nicht verbunden — prüfen Sie den Roboterarm oder öffnen Sie „Geräte“.</translation>
+    </message>
+    <message>
+        <source>Ready. Press Start to begin washing.</source>
+        <translation>Bereit. Drücken Sie „Start“, um mit dem Waschen zu beginnen.</translation>
+    </message>
+    <message>
+        <source>Moving to the start of the path…</source>
+        <translation>Fährt zum Anfang der Waschbahn…</translation>
+    </message>
+    <message>
+        <source>Washing — %1% done.</source>
+        <translation>Waschen — %1% erledigt.</translation>
+    </message>
+    <message>
+        <source>Stopping…</source>
+        <translation>Wird angehalten…</translation>
+    </message>
+    <message>
+        <source>Paused. Press Start to continue.</source>
+        <translation>Pausiert. Drücken Sie „Start“, um fortzufahren.</translation>
+    </message>
+    <message>
+        <source>Finished. The arm is holding still.</source>
+        <translation>Fertig. Der Roboterarm hält still.</translation>
+    </message>
+    <message>
+        <source>Arm: not connected</source>
+        <translation>Roboterarm: nicht verbunden</translation>
+    </message>
+    <message>
+        <source>Arm: %1 · not connected</source>
+        <translation>Roboterarm: %1 · nicht verbunden</translation>
+    </message>
+    <message>
+        <source>Arm: %1 · moving</source>
+        <translation>Roboterarm: %1 · bewegt sich</translation>
+    </message>
+    <message>
+        <source>Arm: %1 · still</source>
+        <translation>Roboterarm: %1 · steht still</translation>
+    </message>
+    <message>
+        <source>Connect the arm first (Devices menu).</source>
+        <translation>Verbinden Sie zuerst den Roboterarm (Menü „Geräte“).</translation>
+    </message>
+    <message>
+        <source>Waiting for the arm to connect.</source>
+        <translation>Warten auf die Verbindung zum Roboterarm.</translation>
+    </message>
+    <message>
+        <source>Washing is under way.</source>
+        <translation>Das Waschen läuft.</translation>
+    </message>
+    <message>
+        <source>The body area is not found yet.</source>
+        <translation>Der Körperbereich wurde noch nicht gefunden.</translation>
+    </message>
+    <message>
+        <source>Start washing with this routine</source>
+        <translation>Waschen mit diesem Ablauf starten</translation>
+    </message>
+    <message>
+        <source>No camera — open Devices to choose one</source>
+        <translation>Keine Kamera — öffnen Sie „Geräte“, um eine zu wählen</translation>
+    </message>
+    <message>
+        <source>adjust body region</source>
+        <translation>Körperbereich anpassen</translation>
+    </message>
+    <message>
+        <source>&amp;Camera</source>
+        <translation>&amp;Kamera</translation>
+    </message>
+    <message>
+        <source>Open a recorded sequence…</source>
+        <translation>Aufnahme öffnen…</translation>
+    </message>
+    <message>
+        <source>Recorded sequence</source>
+        <translation>Aufnahme</translation>
+    </message>
+    <message>
+        <source>Open a point cloud file…</source>
+        <translation>Punktwolken-Datei öffnen…</translation>
+    </message>
+    <message>
+        <source>Point cloud</source>
+        <translation>Punktwolke</translation>
+    </message>
+    <message>
+        <source>Point clouds (*.pcd)</source>
+        <translation>Punktwolken (*.pcd)</translation>
+    </message>
+    <message>
+        <source>&amp;Arm</source>
+        <translation>&amp;Roboterarm</translation>
+    </message>
+    <message>
+        <source>Simulated arm</source>
+        <translation>Simulierter Roboterarm</translation>
+    </message>
+    <message>
+        <source>ROS 2 robot (DDS, this computer only)</source>
+        <translation>ROS-2-Roboter (DDS, nur auf diesem Computer)</translation>
+    </message>
+    <message>
+        <source>Camera</source>
+        <translation>Kamera</translation>
+    </message>
+    <message>
+        <source>The camera could not be changed: %1</source>
+        <translation>Die Kamera konnte nicht gewechselt werden: %1</translation>
+    </message>
+    <message>
+        <source>Camera changed.</source>
+        <translation>Kamera gewechselt.</translation>
+    </message>
+    <message>
+        <source>Arm</source>
+        <translation>Roboterarm</translation>
+    </message>
+    <message>
+        <source>The arm could not be changed: %1</source>
+        <translation>Der Roboterarm konnte nicht gewechselt werden: %1</translation>
+    </message>
+    <message>
+        <source>Arm changed.</source>
+        <translation>Roboterarm gewechselt.</translation>
+    </message>
+</context>
+<context>
+    <name>bath::PathCanvas</name>
+    <message>
+        <source>Washing path</source>
+        <translation>Waschbahn</translation>
+    </message>
+    <message>
+        <source>Draw the washing motion with your finger or the mouse</source>
+        <translation>Zeichnen Sie die Waschbewegung mit dem Finger oder der Maus</translation>
+    </message>
+    <message>
+        <source>Press on the sensitive area and drag to its size</source>
+        <translation>Drücken Sie auf die empfindliche Stelle und ziehen Sie bis zu ihrer Größe</translation>
+    </message>
+</context>
+<context>
+    <name>bath::RoutinePanel</name>
+    <message>
+        <source>Waves</source>
+        <translation>Wellen</translation>
+    </message>
+    <message>
+        <source>Rows</source>
+        <translation>Reihen</translation>
+    </message>
+    <message>
+        <source>Spiral</source>
+        <translation>Spirale</translation>
+    </message>
+    <message>
+        <source>Circles</source>
+        <translation>Kreise</translation>
+    </message>
+    <message>
+        <source>Up and down</source>
+        <translation>Auf und ab</translation>
+    </message>
+    <message>
+        <source>Side to side</source>
+        <translation>Hin und her</translation>
+    </message>
+    <message>
+        <source>Back</source>
+        <translation>Rücken</translation>
+    </message>
+    <message>
+        <source>Left upper arm</source>
+        <translation>Linker Oberarm</translation>
+    </message>
+    <message>
+        <source>Right upper arm</source>
+        <translation>Rechter Oberarm</translation>
+    </message>
+    <message>
+        <source>Left lower leg</source>
+        <translation>Linker Unterschenkel</translation>
+    </message>
+    <message>
+        <source>Right lower leg</source>
+        <translation>Rechter Unterschenkel</translation>
+    </message>
+    <message>
+        <source>Own area</source>
+        <translation>Eigener Bereich</translation>
+    </message>
+    <message>
+        <source>1  Body region</source>
+        <translation>1  Körperbereich</translation>
+    </message>
+    <message>
+        <source>To adjust, drag a box on the depth image.</source>
+        <translation>Zum Anpassen ziehen Sie einen Rahmen im Tiefenbild.</translation>
+    </message>
+    <message>
+        <source>choose body region</source>
+        <translation>Körperbereich wählen</translation>
+    </message>
+    <message>
+        <source>2  Washing path</source>
+        <translation>2  Waschbahn</translation>
+    </message>
+    <message>
+        <source>My own</source>
+        <translation>Eigene</translation>
+    </message>
+    <message>
+        <source>My own (draw it first)</source>
+        <translation>Eigene (zuerst zeichnen)</translation>
+    </message>
+    <message>
+        <source>choose washing path</source>
+        <translation>Waschbahn wählen</translation>
+    </message>
+    <message>
+        <source>Draw my own</source>
+        <translation>Selbst zeichnen</translation>
+    </message>
+    <message>
+        <source>Sensitive area</source>
+        <translation>Empfindliche Stelle</translation>
+    </message>
+    <message>
+        <source>Mark an injured or sensitive area to keep away from (hold Shift for an oval)</source>
+        <translation>Markieren Sie eine verletzte oder empfindliche Stelle, die ausgespart wird (Umschalttaste halten für ein Oval)</translation>
+    </message>
+    <message>
+        <source>Remove areas</source>
+        <translation>Stellen entfernen</translation>
+    </message>
+    <message>
+        <source>remove sensitive areas</source>
+        <translation>empfindliche Stellen entfernen</translation>
+    </message>
+    <message>
+        <source>add sensitive area</source>
+        <translation>empfindliche Stelle hinzufügen</translation>
+    </message>
+    <message>
+        <source>3  Speed</source>
+        <translation>3  Geschwindigkeit</translation>
+    </message>
+    <message>
+        <source>Speed on the body</source>
+        <translation>Geschwindigkeit auf dem Körper</translation>
+    </message>
+    <message>
+        <source>Repeat</source>
+        <translation>Wiederholen</translation>
+    </message>
+    <message>
+        <source>Number of times</source>
+        <translation>Anzahl der Wiederholungen</translation>
+    </message>
+    <message>
+        <source>times</source>
+        <translation>Mal</translation>
+    </message>
+    <message>
+        <source>change speed</source>
+        <translation>Geschwindigkeit ändern</translation>
+    </message>
+    <message>
+        <source>change repetitions</source>
+        <translation>Wiederholungen ändern</translation>
+    </message>
+    <message>
+        <source>Chosen: %1</source>
+        <translation>Gewählt: %1</translation>
+    </message>
+    <message>
+        <source>%1 cm/s</source>
+        <translation>%1 cm/s</translation>
+    </message>
+    <message>
+        <source>Time needed: shown once the body region is found</source>
+        <translation>Benötigte Zeit: wird angezeigt, sobald der Körperbereich gefunden ist</translation>
+    </message>
+    <message>
+        <source>Time needed: about %1 min %2 s</source>
+        <translation>Benötigte Zeit: etwa %1 min %2 s</translation>
     </message>
 </context>
 <context>
     <name>bath::VtkGLWidget</name>
     <message>
         <source>The 3-D view needs OpenGL 3.2; this display offers %1.%2.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die 3D-Ansicht benötigt OpenGL 3.2; diese Anzeige bietet %1.%2.</translation>
+    </message>
+</context>
+<context>
+    <name>std</name>
+    <message>
+        <source>Drag a box around the area to wash on the depth image.</source>
+        <translation>Ziehen Sie im Tiefenbild einen Rahmen um den Bereich, der gewaschen werden soll.</translation>
+    </message>
+    <message>
+        <source>Drag a box around the %1 on the depth image.</source>
+        <translation>Ziehen Sie im Tiefenbild einen Rahmen um den Bereich „%1“.</translation>
     </message>
 </context>
 </TS>

@@ -5,144 +5,707 @@
     <name>QObject</name>
     <message>
         <source>Plans washing paths on live depth data for an assistive bath robot.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Camera to open (default: sim:box-static).</source>
-        <translation type="unfinished"></translation>
+        <translation>Σχεδιάζει διαδρομές πλυσίματος για ένα ρομπότ υποβοήθησης στο μπάνιο, με βάση ζωντανές εικόνες βάθους της κάμερας.</translation>
     </message>
     <message>
         <source>Save a picture of the window to FILE after a few seconds, then quit.</source>
-        <translation type="unfinished"></translation>
+        <translation>Αποθηκεύει μια εικόνα του παραθύρου στο FILE μετά από λίγα δευτερόλεπτα και κλείνει.</translation>
     </message>
     <message>
-        <source>Camera</source>
-        <translation type="unfinished"></translation>
+        <source>Camera to open (default: sim:back).</source>
+        <translation>Κάμερα που θα ανοίξει (προεπιλογή: sim:back).</translation>
     </message>
     <message>
-        <source>The camera could not be opened: %1</source>
-        <translation type="unfinished"></translation>
+        <source>Arm to drive: sim or dds (default: sim).</source>
+        <translation>Βραχίονας που θα οδηγηθεί: sim ή dds (προεπιλογή: sim).</translation>
+    </message>
+    <message>
+        <source>Devices</source>
+        <translation>Συσκευές</translation>
+    </message>
+    <message>
+        <source>Not every device could be opened: %1</source>
+        <translation>Δεν ήταν δυνατό να ανοίξουν όλες οι συσκευές: %1</translation>
+    </message>
+</context>
+<context>
+    <name>bath</name>
+    <message>
+        <source>The area found is too small to wash. Drag a larger box around it.</source>
+        <translation>Η περιοχή που βρέθηκε είναι πολύ μικρή για πλύσιμο. Σύρετε ένα μεγαλύτερο πλαίσιο γύρω της.</translation>
+    </message>
+    <message>
+        <source>The camera picture cannot be used right now.</source>
+        <translation>Η εικόνα της κάμερας δεν μπορεί να χρησιμοποιηθεί αυτή τη στιγμή.</translation>
+    </message>
+    <message>
+        <source>Nobody is in view of the camera in that area. Check the camera, or drag a box around the area.</source>
+        <translation>Η κάμερα δεν βλέπει κανέναν σε αυτή την περιοχή. Ελέγξτε την κάμερα ή σύρετε ένα πλαίσιο γύρω από την περιοχή.</translation>
+    </message>
+    <message>
+        <source>This is not a washing routine file (no schema version).</source>
+        <translation>Αυτό δεν είναι αρχείο ρουτίνας πλυσίματος (λείπει η έκδοση σχήματος).</translation>
+    </message>
+    <message>
+        <source>This routine was saved by a newer version of Bath assistant (format %1; this version reads up to %2). Please update the program to open it.</source>
+        <translation>Αυτή η ρουτίνα αποθηκεύτηκε από νεότερη έκδοση του Βοηθού μπάνιου (μορφή %1, ενώ αυτή η έκδοση διαβάζει έως τη μορφή %2). Ενημερώστε το πρόγραμμα για να την ανοίξετε.</translation>
+    </message>
+    <message>
+        <source>The drawn path has a point outside the square.</source>
+        <translation>Η σχεδιασμένη διαδρομή έχει ένα σημείο έξω από το τετράγωνο.</translation>
+    </message>
+    <message>
+        <source>The drawn path&apos;s timing is incomplete.</source>
+        <translation>Ο χρονισμός της σχεδιασμένης διαδρομής είναι ελλιπής.</translation>
+    </message>
+    <message>
+        <source>A sensitive area in the file is not inside the square.</source>
+        <translation>Μια ευαίσθητη περιοχή στο αρχείο δεν βρίσκεται μέσα στο τετράγωνο.</translation>
+    </message>
+    <message>
+        <source>The speed in the file (%1 cm/s) is outside the safe range of %2 to %3 cm/s.</source>
+        <translation>Η ταχύτητα στο αρχείο (%1 εκ./δ) είναι εκτός του ασφαλούς εύρους %2 έως %3 εκ./δ.</translation>
+    </message>
+    <message>
+        <source>The number of repetitions in the file (%1) must be between 1 and %2.</source>
+        <translation>Ο αριθμός επαναλήψεων στο αρχείο (%1) πρέπει να είναι από 1 έως %2.</translation>
+    </message>
+    <message>
+        <source>The file names no washing path.</source>
+        <translation>Το αρχείο δεν ορίζει καμία διαδρομή πλυσίματος.</translation>
+    </message>
+    <message>
+        <source>Could not save to %1: %2</source>
+        <translation>Δεν ήταν δυνατή η αποθήκευση στο %1: %2</translation>
+    </message>
+    <message>
+        <source>Could not open %1: %2</source>
+        <translation>Δεν ήταν δυνατό το άνοιγμα του %1: %2</translation>
+    </message>
+    <message>
+        <source>%1 is not a readable routine file (%2).</source>
+        <translation>Το %1 δεν είναι αναγνώσιμο αρχείο ρουτίνας (%2).</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>The drawing is too short to learn a washing motion from.</source>
+        <translation>Το σχέδιο είναι πολύ σύντομο για να προκύψει από αυτό μια κίνηση πλυσίματος.</translation>
+    </message>
+    <message>
+        <source>The drawing could not be learned: %1</source>
+        <translation>Δεν ήταν δυνατή η εκμάθηση του σχεδίου: %1</translation>
+    </message>
+    <message>
+        <source>The drawing could not be used: %1</source>
+        <translation>Δεν ήταν δυνατή η χρήση του σχεδίου: %1</translation>
+    </message>
+    <message>
+        <source>Draw your own path first, or choose one of the paths.</source>
+        <translation>Σχεδιάστε πρώτα τη δική σας διαδρομή ή επιλέξτε μία από τις διαδρομές.</translation>
+    </message>
+    <message>
+        <source>Unknown washing path: %1</source>
+        <translation>Άγνωστη διαδρομή πλυσίματος: %1</translation>
+    </message>
+    <message>
+        <source>Two sensitive areas are too close together; remove one and draw them as one larger area.</source>
+        <translation>Δύο ευαίσθητες περιοχές είναι πολύ κοντά η μία στην άλλη. Αφαιρέστε τη μία και σχεδιάστε τες ως μία μεγαλύτερη περιοχή.</translation>
     </message>
 </context>
 <context>
     <name>bath::CloudView</name>
     <message>
         <source>The 3-D view is not available here: this session has no display with OpenGL.</source>
-        <translation type="unfinished"></translation>
+        <translation>Η προβολή 3D δεν είναι διαθέσιμη εδώ: αυτή η συνεδρία δεν έχει οθόνη με OpenGL.</translation>
     </message>
     <message>
         <source>The 3-D view is not available: OpenGL could not be started on this display.</source>
-        <translation type="unfinished"></translation>
+        <translation>Η προβολή 3D δεν είναι διαθέσιμη: δεν ήταν δυνατή η εκκίνηση του OpenGL σε αυτή την οθόνη.</translation>
     </message>
     <message>
         <source>The 3-D view needs OpenGL 3.2; this display offers %1.%2.</source>
-        <translation type="unfinished"></translation>
+        <translation>Η προβολή 3D χρειάζεται OpenGL 3.2, ενώ αυτή η οθόνη προσφέρει %1.%2.</translation>
     </message>
 </context>
 <context>
     <name>bath::DepthImageView</name>
     <message>
         <source>Depth image</source>
-        <translation type="unfinished"></translation>
+        <translation>Εικόνα βάθους</translation>
     </message>
     <message>
         <source>Waiting for the camera…</source>
-        <translation type="unfinished"></translation>
+        <translation>Αναμονή για την κάμερα…</translation>
+    </message>
+    <message>
+        <source>Drag a box around the body area to wash</source>
+        <translation>Σύρετε ένα πλαίσιο γύρω από την περιοχή του σώματος που θα πλυθεί</translation>
+    </message>
+</context>
+<context>
+    <name>bath::Language</name>
+    <message>
+        <source>System language</source>
+        <translation>Γλώσσα συστήματος</translation>
+    </message>
+</context>
+<context>
+    <name>bath::LivePreview</name>
+    <message>
+        <source>Choose a washing path.</source>
+        <translation>Επιλέξτε μια διαδρομή πλυσίματος.</translation>
+    </message>
+    <message>
+        <source>Found the %1: %2 points, %3–%4 m from the camera.</source>
+        <translation>Βρέθηκε η περιοχή «%1»: %2 σημεία, σε απόσταση %3–%4 μ από την κάμερα.</translation>
+    </message>
+    <message>
+        <source>%1 of %2 points of the path cannot be reached safely (shown red).</source>
+        <translation>%1 από τα %2 σημεία της διαδρομής δεν μπορούν να προσεγγιστούν με ασφάλεια (με κόκκινο).</translation>
     </message>
 </context>
 <context>
     <name>bath::MainWindow</name>
     <message>
-        <source>Bath assistant</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>3-D view of the camera</source>
-        <translation type="unfinished"></translation>
+        <translation>Προβολή 3D της κάμερας</translation>
     </message>
     <message>
         <source>Ready. Nothing is moving.</source>
-        <translation type="unfinished"></translation>
+        <translation>Έτοιμο. Τίποτα δεν κινείται.</translation>
     </message>
     <message>
         <source>STOP</source>
-        <translation type="unfinished"></translation>
+        <translation>ΣΤΟΠ</translation>
     </message>
     <message>
         <source>Stop the arm</source>
-        <translation type="unfinished"></translation>
+        <translation>Σταματήστε τον βραχίονα</translation>
     </message>
     <message>
         <source>Stops the arm at once (Space or Esc)</source>
-        <translation type="unfinished"></translation>
+        <translation>Σταματά αμέσως τον βραχίονα (Διάστημα ή Esc)</translation>
     </message>
     <message>
         <source>&amp;File</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Αρχείο</translation>
     </message>
     <message>
         <source>&amp;Quit</source>
-        <translation type="unfinished"></translation>
+        <translation>Έ&amp;ξοδος</translation>
     </message>
     <message>
         <source>&amp;View</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Προβολή</translation>
     </message>
     <message>
         <source>&amp;Reset 3-D view</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Επαναφορά προβολής 3D</translation>
     </message>
     <message>
         <source>&amp;Help</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Βοήθεια</translation>
     </message>
     <message>
         <source>&amp;About</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Σχετικά</translation>
     </message>
     <message>
         <source>About Bath assistant</source>
-        <translation type="unfinished"></translation>
+        <translation>Σχετικά με τον Βοηθό μπάνιου</translation>
     </message>
     <message>
         <source>Bath assistant %1
 Plans washing paths on live depth data for an assistive bath robot.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Stopped by you. Nothing is moving.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>No camera connected</source>
-        <translation type="unfinished"></translation>
+        <translation>Βοηθός μπάνιου %1
+Σχεδιάζει διαδρομές πλυσίματος για ένα ρομπότ υποβοήθησης στο μπάνιο, με βάση ζωντανές εικόνες βάθους της κάμερας.</translation>
     </message>
     <message>
         <source>Camera: %1 · %2 frames/s</source>
-        <translation type="unfinished"></translation>
+        <translation>Κάμερα: %1 · %2 καρέ/δ</translation>
     </message>
     <message>
         <source>Camera: %1 · paused</source>
-        <translation type="unfinished"></translation>
+        <translation>Κάμερα: %1 · σε παύση</translation>
     </message>
     <message>
         <source>Camera: %1 · recording ended</source>
-        <translation type="unfinished"></translation>
+        <translation>Κάμερα: %1 · η εγγραφή τελείωσε</translation>
     </message>
     <message>
         <source>Camera problem: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Πρόβλημα με την κάμερα: %1</translation>
     </message>
     <message>
         <source>Camera: %1 · stopped</source>
-        <translation type="unfinished"></translation>
+        <translation>Κάμερα: %1 · σταματημένη</translation>
+    </message>
+    <message>
+        <source>%p% washed</source>
+        <translation>Πλύθηκε το %p%</translation>
+    </message>
+    <message>
+        <source>Start</source>
+        <translation>Έναρξη</translation>
+    </message>
+    <message>
+        <source>Start washing</source>
+        <translation>Έναρξη πλυσίματος</translation>
+    </message>
+    <message>
+        <source>&amp;New routine</source>
+        <translation>&amp;Νέα ρουτίνα</translation>
+    </message>
+    <message>
+        <source>&amp;Open routine…</source>
+        <translation>Άνοι&amp;γμα ρουτίνας…</translation>
+    </message>
+    <message>
+        <source>Open &amp;recent</source>
+        <translation>&amp;Πρόσφατες ρουτίνες</translation>
+    </message>
+    <message>
+        <source>&amp;Save routine</source>
+        <translation>&amp;Αποθήκευση ρουτίνας</translation>
+    </message>
+    <message>
+        <source>Save routine &amp;as…</source>
+        <translation>Αποθήκευση ρουτίνας &amp;ως…</translation>
+    </message>
+    <message>
+        <source>&amp;Edit</source>
+        <translation>&amp;Επεξεργασία</translation>
+    </message>
+    <message>
+        <source>&amp;Undo</source>
+        <translation>&amp;Αναίρεση</translation>
+    </message>
+    <message>
+        <source>&amp;Redo</source>
+        <translation>&amp;Επανάληψη</translation>
+    </message>
+    <message>
+        <source>&amp;Devices</source>
+        <translation>&amp;Συσκευές</translation>
+    </message>
+    <message>
+        <source>&amp;Language</source>
+        <translation>&amp;Γλώσσα</translation>
+    </message>
+    <message>
+        <source>Draw my own</source>
+        <translation>Σχεδίαση δικής μου</translation>
+    </message>
+    <message>
+        <source>draw own path</source>
+        <translation>σχεδίασης δικής σας διαδρομής</translation>
+    </message>
+    <message>
+        <source>New routine</source>
+        <translation>Νέα ρουτίνα</translation>
+    </message>
+    <message>
+        <source>%1[*] — Bath assistant</source>
+        <translation>%1[*] — Βοηθός μπάνιου</translation>
+    </message>
+    <message>
+        <source>Open routine</source>
+        <translation>Άνοιγμα ρουτίνας</translation>
+    </message>
+    <message>
+        <source>Opened %1</source>
+        <translation>Άνοιξε το %1</translation>
+    </message>
+    <message>
+        <source>Washing routines (*.bathroutine *.json)</source>
+        <translation>Ρουτίνες πλυσίματος (*.bathroutine *.json)</translation>
+    </message>
+    <message>
+        <source>Save routine</source>
+        <translation>Αποθήκευση ρουτίνας</translation>
+    </message>
+    <message>
+        <source>Your routine is still open and nothing was lost.</source>
+        <translation>Η ρουτίνα σας είναι ακόμα ανοιχτή και δεν χάθηκε τίποτα.</translation>
+    </message>
+    <message>
+        <source>Saved %1</source>
+        <translation>Αποθηκεύτηκε το %1</translation>
+    </message>
+    <message>
+        <source>Washing routines (*.bathroutine)</source>
+        <translation>Ρουτίνες πλυσίματος (*.bathroutine)</translation>
+    </message>
+    <message>
+        <source>Unsaved routine</source>
+        <translation>Μη αποθηκευμένη ρουτίνα</translation>
+    </message>
+    <message>
+        <source>The routine has changes that are not saved. Save them?</source>
+        <translation>Η ρουτίνα έχει αλλαγές που δεν έχουν αποθηκευτεί. Να αποθηκευτούν;</translation>
+    </message>
+    <message>
+        <source>Stopped by you. Nothing is moving. Press Start to begin again.</source>
+        <translation>Το σταματήσατε εσείς. Τίποτα δεν κινείται. Πατήστε Έναρξη για να ξεκινήσετε ξανά.</translation>
+    </message>
+    <message>
+        <source>Stopped: the arm is not connected. Check the arm, then press Start.</source>
+        <translation>Σταμάτησε: ο βραχίονας δεν είναι συνδεδεμένος. Ελέγξτε τον βραχίονα και μετά πατήστε Έναρξη.</translation>
+    </message>
+    <message>
+        <source>Holding still: the camera picture stopped coming. It continues when the camera is back.</source>
+        <translation>Ο βραχίονας μένει ακίνητος: η εικόνα της κάμερας σταμάτησε. Θα συνεχίσει μόλις επανέλθει η κάμερα.</translation>
+    </message>
+    <message>
+        <source>Holding still: the computer was too slow for a moment. It continues by itself.</source>
+        <translation>Ο βραχίονας μένει ακίνητος: ο υπολογιστής καθυστέρησε για λίγο. Θα συνεχίσει μόνος του.</translation>
+    </message>
+    <message>
+        <source>Holding still: the camera lost sight of the body area. It continues when it is seen again.</source>
+        <translation>Ο βραχίονας μένει ακίνητος: η κάμερα δεν βλέπει πια την περιοχή του σώματος. Θα συνεχίσει μόλις τη δει ξανά.</translation>
+    </message>
+    <message>
+        <source>Holding still: the body surface could not be followed safely here.</source>
+        <translation>Ο βραχίονας μένει ακίνητος: εδώ δεν μπόρεσε να ακολουθήσει με ασφάλεια την επιφάνεια του σώματος.</translation>
+    </message>
+    <message>
+        <source>Holding still: the next point is outside the arm&apos;s safe working area.</source>
+        <translation>Ο βραχίονας μένει ακίνητος: το επόμενο σημείο είναι έξω από την ασφαλή περιοχή εργασίας του.</translation>
+    </message>
+    <message>
+        <source>Waiting a moment before continuing…</source>
+        <translation>Μικρή αναμονή πριν συνεχίσει…</translation>
+    </message>
+    <message>
+        <source>Holding still.</source>
+        <translation>Ο βραχίονας μένει ακίνητος.</translation>
+    </message>
+    <message>
+        <source>The arm controller is busy; press Start again in a moment.</source>
+        <translation>Ο ελεγκτής του βραχίονα είναι απασχολημένος. Πατήστε ξανά Έναρξη σε λίγο.</translation>
+    </message>
+    <message>
+        <source>Starting…</source>
+        <translation>Εκκίνηση…</translation>
+    </message>
+    <message>
+        <source>Arm not connected — open Devices to connect it.</source>
+        <translation>Ο βραχίονας δεν είναι συνδεδεμένος — ανοίξτε τις Συσκευές για να τον συνδέσετε.</translation>
+    </message>
+    <message>
+        <source>Arm not connected — check the arm or open Devices.</source>
+        <translation>Ο βραχίονας δεν είναι συνδεδεμένος — ελέγξτε τον βραχίονα ή ανοίξτε τις Συσκευές.</translation>
+    </message>
+    <message>
+        <source>Ready. Press Start to begin washing.</source>
+        <translation>Έτοιμο. Πατήστε Έναρξη για να ξεκινήσει το πλύσιμο.</translation>
+    </message>
+    <message>
+        <source>Moving to the start of the path…</source>
+        <translation>Μετακίνηση στην αρχή της διαδρομής…</translation>
+    </message>
+    <message>
+        <source>Washing — %1% done.</source>
+        <translation>Πλύσιμο — ολοκληρώθηκε το %1%.</translation>
+    </message>
+    <message>
+        <source>Stopping…</source>
+        <translation>Σταματά…</translation>
+    </message>
+    <message>
+        <source>Paused. Press Start to continue.</source>
+        <translation>Σε παύση. Πατήστε Έναρξη για να συνεχίσετε.</translation>
+    </message>
+    <message>
+        <source>Finished. The arm is holding still.</source>
+        <translation>Τέλος. Ο βραχίονας μένει ακίνητος.</translation>
+    </message>
+    <message>
+        <source>Arm: not connected</source>
+        <translation>Βραχίονας: μη συνδεδεμένος</translation>
+    </message>
+    <message>
+        <source>Arm: %1 · not connected</source>
+        <translation>Βραχίονας: %1 · μη συνδεδεμένος</translation>
+    </message>
+    <message>
+        <source>Arm: %1 · moving</source>
+        <translation>Βραχίονας: %1 · σε κίνηση</translation>
+    </message>
+    <message>
+        <source>Arm: %1 · still</source>
+        <translation>Βραχίονας: %1 · ακίνητος</translation>
+    </message>
+    <message>
+        <source>Connect the arm first (Devices menu).</source>
+        <translation>Συνδέστε πρώτα τον βραχίονα (μενού Συσκευές).</translation>
+    </message>
+    <message>
+        <source>Waiting for the arm to connect.</source>
+        <translation>Αναμονή για τη σύνδεση του βραχίονα.</translation>
+    </message>
+    <message>
+        <source>Washing is under way.</source>
+        <translation>Το πλύσιμο είναι σε εξέλιξη.</translation>
+    </message>
+    <message>
+        <source>The body area is not found yet.</source>
+        <translation>Η περιοχή του σώματος δεν έχει βρεθεί ακόμα.</translation>
+    </message>
+    <message>
+        <source>Start washing with this routine</source>
+        <translation>Έναρξη πλυσίματος με αυτή τη ρουτίνα</translation>
+    </message>
+    <message>
+        <source>No camera — open Devices to choose one</source>
+        <translation>Καμία κάμερα — ανοίξτε τις Συσκευές για να επιλέξετε μία</translation>
+    </message>
+    <message>
+        <source>adjust body region</source>
+        <translation>προσαρμογής περιοχής σώματος</translation>
+    </message>
+    <message>
+        <source>&amp;Camera</source>
+        <translation>&amp;Κάμερα</translation>
+    </message>
+    <message>
+        <source>Open a recorded sequence…</source>
+        <translation>Άνοιγμα εγγραφής…</translation>
+    </message>
+    <message>
+        <source>Recorded sequence</source>
+        <translation>Εγγραφή</translation>
+    </message>
+    <message>
+        <source>Open a point cloud file…</source>
+        <translation>Άνοιγμα αρχείου νέφους σημείων…</translation>
+    </message>
+    <message>
+        <source>Point cloud</source>
+        <translation>Νέφος σημείων</translation>
+    </message>
+    <message>
+        <source>Point clouds (*.pcd)</source>
+        <translation>Νέφη σημείων (*.pcd)</translation>
+    </message>
+    <message>
+        <source>&amp;Arm</source>
+        <translation>&amp;Βραχίονας</translation>
+    </message>
+    <message>
+        <source>Simulated arm</source>
+        <translation>Προσομοιωμένος βραχίονας</translation>
+    </message>
+    <message>
+        <source>ROS 2 robot (DDS, this computer only)</source>
+        <translation>Ρομπότ ROS 2 (DDS, μόνο σε αυτόν τον υπολογιστή)</translation>
+    </message>
+    <message>
+        <source>Camera</source>
+        <translation>Κάμερα</translation>
+    </message>
+    <message>
+        <source>The camera could not be changed: %1</source>
+        <translation>Δεν ήταν δυνατή η αλλαγή κάμερας: %1</translation>
+    </message>
+    <message>
+        <source>Camera changed.</source>
+        <translation>Η κάμερα άλλαξε.</translation>
+    </message>
+    <message>
+        <source>Arm</source>
+        <translation>Βραχίονας</translation>
+    </message>
+    <message>
+        <source>The arm could not be changed: %1</source>
+        <translation>Δεν ήταν δυνατή η αλλαγή βραχίονα: %1</translation>
+    </message>
+    <message>
+        <source>Arm changed.</source>
+        <translation>Ο βραχίονας άλλαξε.</translation>
+    </message>
+</context>
+<context>
+    <name>bath::PathCanvas</name>
+    <message>
+        <source>Washing path</source>
+        <translation>Διαδρομή πλυσίματος</translation>
+    </message>
+    <message>
+        <source>Draw the washing motion with your finger or the mouse</source>
+        <translation>Σχεδιάστε την κίνηση πλυσίματος με το δάχτυλο ή με το ποντίκι</translation>
+    </message>
+    <message>
+        <source>Press on the sensitive area and drag to its size</source>
+        <translation>Πατήστε πάνω στην ευαίσθητη περιοχή και σύρετε μέχρι το μέγεθός της</translation>
+    </message>
+</context>
+<context>
+    <name>bath::RoutinePanel</name>
+    <message>
+        <source>Waves</source>
+        <translation>Κύματα</translation>
+    </message>
+    <message>
+        <source>Rows</source>
+        <translation>Γραμμές</translation>
+    </message>
+    <message>
+        <source>Spiral</source>
+        <translation>Σπείρα</translation>
+    </message>
+    <message>
+        <source>Circles</source>
+        <translation>Κύκλοι</translation>
+    </message>
+    <message>
+        <source>Up and down</source>
+        <translation>Πάνω-κάτω</translation>
+    </message>
+    <message>
+        <source>Side to side</source>
+        <translation>Δεξιά-αριστερά</translation>
+    </message>
+    <message>
+        <source>Back</source>
+        <translation>Πλάτη</translation>
+    </message>
+    <message>
+        <source>Left upper arm</source>
+        <translation>Αριστερό μπράτσο</translation>
+    </message>
+    <message>
+        <source>Right upper arm</source>
+        <translation>Δεξί μπράτσο</translation>
+    </message>
+    <message>
+        <source>Left lower leg</source>
+        <translation>Αριστερή κνήμη</translation>
+    </message>
+    <message>
+        <source>Right lower leg</source>
+        <translation>Δεξιά κνήμη</translation>
+    </message>
+    <message>
+        <source>Own area</source>
+        <translation>Δική μου περιοχή</translation>
+    </message>
+    <message>
+        <source>1  Body region</source>
+        <translation>1  Περιοχή σώματος</translation>
+    </message>
+    <message>
+        <source>To adjust, drag a box on the depth image.</source>
+        <translation>Για προσαρμογή, σύρετε ένα πλαίσιο στην εικόνα βάθους.</translation>
+    </message>
+    <message>
+        <source>choose body region</source>
+        <translation>επιλογής περιοχής σώματος</translation>
+    </message>
+    <message>
+        <source>2  Washing path</source>
+        <translation>2  Διαδρομή πλυσίματος</translation>
+    </message>
+    <message>
+        <source>My own</source>
+        <translation>Δική μου</translation>
+    </message>
+    <message>
+        <source>My own (draw it first)</source>
+        <translation>Δική μου (σχεδιάστε την πρώτα)</translation>
+    </message>
+    <message>
+        <source>choose washing path</source>
+        <translation>επιλογής διαδρομής πλυσίματος</translation>
+    </message>
+    <message>
+        <source>Draw my own</source>
+        <translation>Σχεδίαση δικής μου</translation>
+    </message>
+    <message>
+        <source>Sensitive area</source>
+        <translation>Ευαίσθητη περιοχή</translation>
+    </message>
+    <message>
+        <source>Mark an injured or sensitive area to keep away from (hold Shift for an oval)</source>
+        <translation>Σημειώστε μια τραυματισμένη ή ευαίσθητη περιοχή που πρέπει να αποφευχθεί (κρατήστε πατημένο το Shift για οβάλ)</translation>
+    </message>
+    <message>
+        <source>Remove areas</source>
+        <translation>Αφαίρεση περιοχών</translation>
+    </message>
+    <message>
+        <source>remove sensitive areas</source>
+        <translation>αφαίρεσης ευαίσθητων περιοχών</translation>
+    </message>
+    <message>
+        <source>add sensitive area</source>
+        <translation>προσθήκης ευαίσθητης περιοχής</translation>
+    </message>
+    <message>
+        <source>3  Speed</source>
+        <translation>3  Ταχύτητα</translation>
+    </message>
+    <message>
+        <source>Speed on the body</source>
+        <translation>Ταχύτητα πάνω στο σώμα</translation>
+    </message>
+    <message>
+        <source>Repeat</source>
+        <translation>Επανάληψη</translation>
+    </message>
+    <message>
+        <source>Number of times</source>
+        <translation>Αριθμός φορών</translation>
+    </message>
+    <message>
+        <source>times</source>
+        <translation>φορές</translation>
+    </message>
+    <message>
+        <source>change speed</source>
+        <translation>αλλαγής ταχύτητας</translation>
+    </message>
+    <message>
+        <source>change repetitions</source>
+        <translation>αλλαγής επαναλήψεων</translation>
+    </message>
+    <message>
+        <source>Chosen: %1</source>
+        <translation>Επιλογή: %1</translation>
+    </message>
+    <message>
+        <source>%1 cm/s</source>
+        <translation>%1 εκ./δ</translation>
+    </message>
+    <message>
+        <source>Time needed: shown once the body region is found</source>
+        <translation>Απαιτούμενος χρόνος: εμφανίζεται μόλις βρεθεί η περιοχή του σώματος</translation>
+    </message>
+    <message>
+        <source>Time needed: about %1 min %2 s</source>
+        <translation>Απαιτούμενος χρόνος: περίπου %1 λεπ. %2 δευτ.</translation>
     </message>
 </context>
 <context>
     <name>bath::VtkGLWidget</name>
     <message>
         <source>The 3-D view needs OpenGL 3.2; this display offers %1.%2.</source>
-        <translation type="unfinished"></translation>
+        <translation>Η προβολή 3D χρειάζεται OpenGL 3.2, ενώ αυτή η οθόνη προσφέρει %1.%2.</translation>
+    </message>
+</context>
+<context>
+    <name>std</name>
+    <message>
+        <source>Drag a box around the area to wash on the depth image.</source>
+        <translation>Σύρετε ένα πλαίσιο στην εικόνα βάθους γύρω από την περιοχή που θα πλυθεί.</translation>
+    </message>
+    <message>
+        <source>Drag a box around the %1 on the depth image.</source>
+        <translation>Σύρετε ένα πλαίσιο στην εικόνα βάθους γύρω από την περιοχή «%1».</translation>
     </message>
 </context>
 </TS>

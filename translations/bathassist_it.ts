@@ -5,144 +5,707 @@
     <name>QObject</name>
     <message>
         <source>Plans washing paths on live depth data for an assistive bath robot.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Camera to open (default: sim:box-static).</source>
-        <translation type="unfinished"></translation>
+        <translation>Pianifica i percorsi di lavaggio per un robot di assistenza al bagno, usando le immagini di profondità in tempo reale.</translation>
     </message>
     <message>
         <source>Save a picture of the window to FILE after a few seconds, then quit.</source>
-        <translation type="unfinished"></translation>
+        <translation>Dopo alcuni secondi salva un&apos;immagine della finestra in FILE, poi chiude il programma.</translation>
     </message>
     <message>
-        <source>Camera</source>
-        <translation type="unfinished"></translation>
+        <source>Camera to open (default: sim:back).</source>
+        <translation>Telecamera da aprire (predefinita: sim:back).</translation>
     </message>
     <message>
-        <source>The camera could not be opened: %1</source>
-        <translation type="unfinished"></translation>
+        <source>Arm to drive: sim or dds (default: sim).</source>
+        <translation>Braccio robotico da comandare: sim o dds (predefinito: sim).</translation>
+    </message>
+    <message>
+        <source>Devices</source>
+        <translation>Dispositivi</translation>
+    </message>
+    <message>
+        <source>Not every device could be opened: %1</source>
+        <translation>Non è stato possibile aprire tutti i dispositivi: %1</translation>
+    </message>
+</context>
+<context>
+    <name>bath</name>
+    <message>
+        <source>The area found is too small to wash. Drag a larger box around it.</source>
+        <translation>La zona trovata è troppo piccola per il lavaggio. Trascina attorno un riquadro più grande.</translation>
+    </message>
+    <message>
+        <source>The camera picture cannot be used right now.</source>
+        <translation>L&apos;immagine della telecamera non si può usare in questo momento.</translation>
+    </message>
+    <message>
+        <source>Nobody is in view of the camera in that area. Check the camera, or drag a box around the area.</source>
+        <translation>In quella zona la telecamera non vede nessuno. Controlla la telecamera o trascina un riquadro attorno alla zona.</translation>
+    </message>
+    <message>
+        <source>This is not a washing routine file (no schema version).</source>
+        <translation>Questo non è un file di routine di lavaggio (manca la versione dello schema).</translation>
+    </message>
+    <message>
+        <source>This routine was saved by a newer version of Bath assistant (format %1; this version reads up to %2). Please update the program to open it.</source>
+        <translation>Questa routine è stata salvata con una versione più recente di Assistente per il bagno (formato %1; questa versione legge fino al formato %2). Aggiorna il programma per aprirla.</translation>
+    </message>
+    <message>
+        <source>The drawn path has a point outside the square.</source>
+        <translation>Il percorso disegnato ha un punto fuori dal quadrato.</translation>
+    </message>
+    <message>
+        <source>The drawn path&apos;s timing is incomplete.</source>
+        <translation>I tempi del percorso disegnato sono incompleti.</translation>
+    </message>
+    <message>
+        <source>A sensitive area in the file is not inside the square.</source>
+        <translation>Una zona sensibile nel file non è dentro il quadrato.</translation>
+    </message>
+    <message>
+        <source>The speed in the file (%1 cm/s) is outside the safe range of %2 to %3 cm/s.</source>
+        <translation>La velocità nel file (%1 cm/s) è fuori dall&apos;intervallo sicuro da %2 a %3 cm/s.</translation>
+    </message>
+    <message>
+        <source>The number of repetitions in the file (%1) must be between 1 and %2.</source>
+        <translation>Il numero di ripetizioni nel file (%1) deve essere tra 1 e %2.</translation>
+    </message>
+    <message>
+        <source>The file names no washing path.</source>
+        <translation>Il file non indica nessun percorso di lavaggio.</translation>
+    </message>
+    <message>
+        <source>Could not save to %1: %2</source>
+        <translation>Impossibile salvare in %1: %2</translation>
+    </message>
+    <message>
+        <source>Could not open %1: %2</source>
+        <translation>Impossibile aprire %1: %2</translation>
+    </message>
+    <message>
+        <source>%1 is not a readable routine file (%2).</source>
+        <translation>%1 non è un file di routine leggibile (%2).</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>The drawing is too short to learn a washing motion from.</source>
+        <translation>Il disegno è troppo breve per ricavarne un movimento di lavaggio.</translation>
+    </message>
+    <message>
+        <source>The drawing could not be learned: %1</source>
+        <translation>Non è stato possibile imparare il disegno: %1</translation>
+    </message>
+    <message>
+        <source>The drawing could not be used: %1</source>
+        <translation>Non è stato possibile usare il disegno: %1</translation>
+    </message>
+    <message>
+        <source>Draw your own path first, or choose one of the paths.</source>
+        <translation>Disegna prima il tuo percorso oppure scegli uno dei percorsi.</translation>
+    </message>
+    <message>
+        <source>Unknown washing path: %1</source>
+        <translation>Percorso di lavaggio sconosciuto: %1</translation>
+    </message>
+    <message>
+        <source>Two sensitive areas are too close together; remove one and draw them as one larger area.</source>
+        <translation>Due zone sensibili sono troppo vicine: rimuovine una e disegnale come un&apos;unica zona più grande.</translation>
     </message>
 </context>
 <context>
     <name>bath::CloudView</name>
     <message>
         <source>The 3-D view is not available here: this session has no display with OpenGL.</source>
-        <translation type="unfinished"></translation>
+        <translation>La vista 3D non è disponibile qui: questa sessione non ha uno schermo con OpenGL.</translation>
     </message>
     <message>
         <source>The 3-D view is not available: OpenGL could not be started on this display.</source>
-        <translation type="unfinished"></translation>
+        <translation>La vista 3D non è disponibile: non è stato possibile avviare OpenGL su questo schermo.</translation>
     </message>
     <message>
         <source>The 3-D view needs OpenGL 3.2; this display offers %1.%2.</source>
-        <translation type="unfinished"></translation>
+        <translation>La vista 3D richiede OpenGL 3.2; questo schermo offre %1.%2.</translation>
     </message>
 </context>
 <context>
     <name>bath::DepthImageView</name>
     <message>
         <source>Depth image</source>
-        <translation type="unfinished"></translation>
+        <translation>Immagine di profondità</translation>
     </message>
     <message>
         <source>Waiting for the camera…</source>
-        <translation type="unfinished"></translation>
+        <translation>In attesa della telecamera…</translation>
+    </message>
+    <message>
+        <source>Drag a box around the body area to wash</source>
+        <translation>Trascina un riquadro attorno alla zona del corpo da lavare</translation>
+    </message>
+</context>
+<context>
+    <name>bath::Language</name>
+    <message>
+        <source>System language</source>
+        <translation>Lingua del sistema</translation>
+    </message>
+</context>
+<context>
+    <name>bath::LivePreview</name>
+    <message>
+        <source>Choose a washing path.</source>
+        <translation>Scegli un percorso di lavaggio.</translation>
+    </message>
+    <message>
+        <source>Found the %1: %2 points, %3–%4 m from the camera.</source>
+        <translation>Trovata la zona «%1»: %2 punti, a %3–%4 m dalla telecamera.</translation>
+    </message>
+    <message>
+        <source>%1 of %2 points of the path cannot be reached safely (shown red).</source>
+        <translation>%1 dei %2 punti del percorso non si possono raggiungere in sicurezza (in rosso).</translation>
     </message>
 </context>
 <context>
     <name>bath::MainWindow</name>
     <message>
-        <source>Bath assistant</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>3-D view of the camera</source>
-        <translation type="unfinished"></translation>
+        <translation>Vista 3D della telecamera</translation>
     </message>
     <message>
         <source>Ready. Nothing is moving.</source>
-        <translation type="unfinished"></translation>
+        <translation>Pronto. Nulla si muove.</translation>
     </message>
     <message>
         <source>STOP</source>
-        <translation type="unfinished"></translation>
+        <translation>STOP</translation>
     </message>
     <message>
         <source>Stop the arm</source>
-        <translation type="unfinished"></translation>
+        <translation>Ferma il braccio robotico</translation>
     </message>
     <message>
         <source>Stops the arm at once (Space or Esc)</source>
-        <translation type="unfinished"></translation>
+        <translation>Ferma subito il braccio robotico (Spazio o Esc)</translation>
     </message>
     <message>
         <source>&amp;File</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;File</translation>
     </message>
     <message>
         <source>&amp;Quit</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Esci</translation>
     </message>
     <message>
         <source>&amp;View</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Visualizza</translation>
     </message>
     <message>
         <source>&amp;Reset 3-D view</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Reimposta vista 3D</translation>
     </message>
     <message>
         <source>&amp;Help</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Aiuto</translation>
     </message>
     <message>
         <source>&amp;About</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Informazioni</translation>
     </message>
     <message>
         <source>About Bath assistant</source>
-        <translation type="unfinished"></translation>
+        <translation>Informazioni su Assistente per il bagno</translation>
     </message>
     <message>
         <source>Bath assistant %1
 Plans washing paths on live depth data for an assistive bath robot.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Stopped by you. Nothing is moving.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>No camera connected</source>
-        <translation type="unfinished"></translation>
+        <translation>Assistente per il bagno %1
+Pianifica i percorsi di lavaggio per un robot di assistenza al bagno, usando le immagini di profondità in tempo reale.</translation>
     </message>
     <message>
         <source>Camera: %1 · %2 frames/s</source>
-        <translation type="unfinished"></translation>
+        <translation>Telecamera: %1 · %2 fotogrammi/s</translation>
     </message>
     <message>
         <source>Camera: %1 · paused</source>
-        <translation type="unfinished"></translation>
+        <translation>Telecamera: %1 · in pausa</translation>
     </message>
     <message>
         <source>Camera: %1 · recording ended</source>
-        <translation type="unfinished"></translation>
+        <translation>Telecamera: %1 · registrazione finita</translation>
     </message>
     <message>
         <source>Camera problem: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Problema con la telecamera: %1</translation>
     </message>
     <message>
         <source>Camera: %1 · stopped</source>
-        <translation type="unfinished"></translation>
+        <translation>Telecamera: %1 · ferma</translation>
+    </message>
+    <message>
+        <source>%p% washed</source>
+        <translation>Lavato il %p%</translation>
+    </message>
+    <message>
+        <source>Start</source>
+        <translation>Avvia</translation>
+    </message>
+    <message>
+        <source>Start washing</source>
+        <translation>Avvia il lavaggio</translation>
+    </message>
+    <message>
+        <source>&amp;New routine</source>
+        <translation>&amp;Nuova routine</translation>
+    </message>
+    <message>
+        <source>&amp;Open routine…</source>
+        <translation>&amp;Apri routine…</translation>
+    </message>
+    <message>
+        <source>Open &amp;recent</source>
+        <translation>Routine &amp;recenti</translation>
+    </message>
+    <message>
+        <source>&amp;Save routine</source>
+        <translation>&amp;Salva routine</translation>
+    </message>
+    <message>
+        <source>Save routine &amp;as…</source>
+        <translation>Salva routine &amp;come…</translation>
+    </message>
+    <message>
+        <source>&amp;Edit</source>
+        <translation>&amp;Modifica</translation>
+    </message>
+    <message>
+        <source>&amp;Undo</source>
+        <translation>&amp;Annulla</translation>
+    </message>
+    <message>
+        <source>&amp;Redo</source>
+        <translation>&amp;Ripeti</translation>
+    </message>
+    <message>
+        <source>&amp;Devices</source>
+        <translation>&amp;Dispositivi</translation>
+    </message>
+    <message>
+        <source>&amp;Language</source>
+        <translation>&amp;Lingua</translation>
+    </message>
+    <message>
+        <source>Draw my own</source>
+        <translation>Disegna il mio</translation>
+    </message>
+    <message>
+        <source>draw own path</source>
+        <translation>disegno del proprio percorso</translation>
+    </message>
+    <message>
+        <source>New routine</source>
+        <translation>Nuova routine</translation>
+    </message>
+    <message>
+        <source>%1[*] — Bath assistant</source>
+        <translation>%1[*] — Assistente per il bagno</translation>
+    </message>
+    <message>
+        <source>Open routine</source>
+        <translation>Apri routine</translation>
+    </message>
+    <message>
+        <source>Opened %1</source>
+        <translation>Aperto %1</translation>
+    </message>
+    <message>
+        <source>Washing routines (*.bathroutine *.json)</source>
+        <translation>Routine di lavaggio (*.bathroutine *.json)</translation>
+    </message>
+    <message>
+        <source>Save routine</source>
+        <translation>Salva routine</translation>
+    </message>
+    <message>
+        <source>Your routine is still open and nothing was lost.</source>
+        <translation>La tua routine è ancora aperta e non è andato perso nulla.</translation>
+    </message>
+    <message>
+        <source>Saved %1</source>
+        <translation>Salvato %1</translation>
+    </message>
+    <message>
+        <source>Washing routines (*.bathroutine)</source>
+        <translation>Routine di lavaggio (*.bathroutine)</translation>
+    </message>
+    <message>
+        <source>Unsaved routine</source>
+        <translation>Routine non salvata</translation>
+    </message>
+    <message>
+        <source>The routine has changes that are not saved. Save them?</source>
+        <translation>La routine ha modifiche non salvate. Vuoi salvarle?</translation>
+    </message>
+    <message>
+        <source>Stopped by you. Nothing is moving. Press Start to begin again.</source>
+        <translation>Fermato da te. Nulla si muove. Premi Avvia per ricominciare.</translation>
+    </message>
+    <message>
+        <source>Stopped: the arm is not connected. Check the arm, then press Start.</source>
+        <translation>Fermato: il braccio robotico non è collegato. Controlla il braccio, poi premi Avvia.</translation>
+    </message>
+    <message>
+        <source>Holding still: the camera picture stopped coming. It continues when the camera is back.</source>
+        <translation>Braccio fermo: l&apos;immagine della telecamera non arriva più. Riprende quando la telecamera torna.</translation>
+    </message>
+    <message>
+        <source>Holding still: the computer was too slow for a moment. It continues by itself.</source>
+        <translation>Braccio fermo: il computer è stato troppo lento per un momento. Riprende da solo.</translation>
+    </message>
+    <message>
+        <source>Holding still: the camera lost sight of the body area. It continues when it is seen again.</source>
+        <translation>Braccio fermo: la telecamera non vede più la zona del corpo. Riprende quando la vede di nuovo.</translation>
+    </message>
+    <message>
+        <source>Holding still: the body surface could not be followed safely here.</source>
+        <translation>Braccio fermo: qui non è stato possibile seguire in sicurezza la superficie del corpo.</translation>
+    </message>
+    <message>
+        <source>Holding still: the next point is outside the arm&apos;s safe working area.</source>
+        <translation>Braccio fermo: il punto successivo è fuori dall&apos;area di lavoro sicura del braccio.</translation>
+    </message>
+    <message>
+        <source>Waiting a moment before continuing…</source>
+        <translation>Un momento di attesa prima di continuare…</translation>
+    </message>
+    <message>
+        <source>Holding still.</source>
+        <translation>Il braccio resta fermo.</translation>
+    </message>
+    <message>
+        <source>The arm controller is busy; press Start again in a moment.</source>
+        <translation>Il controllo del braccio è occupato: premi di nuovo Avvia tra un momento.</translation>
+    </message>
+    <message>
+        <source>Starting…</source>
+        <translation>Avvio in corso…</translation>
+    </message>
+    <message>
+        <source>Arm not connected — open Devices to connect it.</source>
+        <translation>Braccio robotico non collegato — apri Dispositivi per collegarlo.</translation>
+    </message>
+    <message>
+        <source>Arm not connected — check the arm or open Devices.</source>
+        <translation>Braccio robotico non collegato — controlla il braccio o apri Dispositivi.</translation>
+    </message>
+    <message>
+        <source>Ready. Press Start to begin washing.</source>
+        <translation>Pronto. Premi Avvia per iniziare il lavaggio.</translation>
+    </message>
+    <message>
+        <source>Moving to the start of the path…</source>
+        <translation>Spostamento all&apos;inizio del percorso…</translation>
+    </message>
+    <message>
+        <source>Washing — %1% done.</source>
+        <translation>Lavaggio — %1% completato.</translation>
+    </message>
+    <message>
+        <source>Stopping…</source>
+        <translation>Arresto in corso…</translation>
+    </message>
+    <message>
+        <source>Paused. Press Start to continue.</source>
+        <translation>In pausa. Premi Avvia per continuare.</translation>
+    </message>
+    <message>
+        <source>Finished. The arm is holding still.</source>
+        <translation>Finito. Il braccio resta fermo.</translation>
+    </message>
+    <message>
+        <source>Arm: not connected</source>
+        <translation>Braccio robotico: non collegato</translation>
+    </message>
+    <message>
+        <source>Arm: %1 · not connected</source>
+        <translation>Braccio robotico: %1 · non collegato</translation>
+    </message>
+    <message>
+        <source>Arm: %1 · moving</source>
+        <translation>Braccio robotico: %1 · in movimento</translation>
+    </message>
+    <message>
+        <source>Arm: %1 · still</source>
+        <translation>Braccio robotico: %1 · fermo</translation>
+    </message>
+    <message>
+        <source>Connect the arm first (Devices menu).</source>
+        <translation>Collega prima il braccio robotico (menu Dispositivi).</translation>
+    </message>
+    <message>
+        <source>Waiting for the arm to connect.</source>
+        <translation>In attesa del collegamento del braccio robotico.</translation>
+    </message>
+    <message>
+        <source>Washing is under way.</source>
+        <translation>Lavaggio in corso.</translation>
+    </message>
+    <message>
+        <source>The body area is not found yet.</source>
+        <translation>La zona del corpo non è ancora stata trovata.</translation>
+    </message>
+    <message>
+        <source>Start washing with this routine</source>
+        <translation>Avvia il lavaggio con questa routine</translation>
+    </message>
+    <message>
+        <source>No camera — open Devices to choose one</source>
+        <translation>Nessuna telecamera — apri Dispositivi per sceglierne una</translation>
+    </message>
+    <message>
+        <source>adjust body region</source>
+        <translation>regolazione della zona del corpo</translation>
+    </message>
+    <message>
+        <source>&amp;Camera</source>
+        <translation>&amp;Telecamera</translation>
+    </message>
+    <message>
+        <source>Open a recorded sequence…</source>
+        <translation>Apri una registrazione…</translation>
+    </message>
+    <message>
+        <source>Recorded sequence</source>
+        <translation>Registrazione</translation>
+    </message>
+    <message>
+        <source>Open a point cloud file…</source>
+        <translation>Apri un file di nuvola di punti…</translation>
+    </message>
+    <message>
+        <source>Point cloud</source>
+        <translation>Nuvola di punti</translation>
+    </message>
+    <message>
+        <source>Point clouds (*.pcd)</source>
+        <translation>Nuvole di punti (*.pcd)</translation>
+    </message>
+    <message>
+        <source>&amp;Arm</source>
+        <translation>&amp;Braccio robotico</translation>
+    </message>
+    <message>
+        <source>Simulated arm</source>
+        <translation>Braccio simulato</translation>
+    </message>
+    <message>
+        <source>ROS 2 robot (DDS, this computer only)</source>
+        <translation>Robot ROS 2 (DDS, solo su questo computer)</translation>
+    </message>
+    <message>
+        <source>Camera</source>
+        <translation>Telecamera</translation>
+    </message>
+    <message>
+        <source>The camera could not be changed: %1</source>
+        <translation>Non è stato possibile cambiare telecamera: %1</translation>
+    </message>
+    <message>
+        <source>Camera changed.</source>
+        <translation>Telecamera cambiata.</translation>
+    </message>
+    <message>
+        <source>Arm</source>
+        <translation>Braccio robotico</translation>
+    </message>
+    <message>
+        <source>The arm could not be changed: %1</source>
+        <translation>Non è stato possibile cambiare braccio robotico: %1</translation>
+    </message>
+    <message>
+        <source>Arm changed.</source>
+        <translation>Braccio robotico cambiato.</translation>
+    </message>
+</context>
+<context>
+    <name>bath::PathCanvas</name>
+    <message>
+        <source>Washing path</source>
+        <translation>Percorso di lavaggio</translation>
+    </message>
+    <message>
+        <source>Draw the washing motion with your finger or the mouse</source>
+        <translation>Disegna il movimento di lavaggio con il dito o con il mouse</translation>
+    </message>
+    <message>
+        <source>Press on the sensitive area and drag to its size</source>
+        <translation>Premi sulla zona sensibile e trascina fino alla sua grandezza</translation>
+    </message>
+</context>
+<context>
+    <name>bath::RoutinePanel</name>
+    <message>
+        <source>Waves</source>
+        <translation>Onde</translation>
+    </message>
+    <message>
+        <source>Rows</source>
+        <translation>Righe</translation>
+    </message>
+    <message>
+        <source>Spiral</source>
+        <translation>Spirale</translation>
+    </message>
+    <message>
+        <source>Circles</source>
+        <translation>Cerchi</translation>
+    </message>
+    <message>
+        <source>Up and down</source>
+        <translation>Su e giù</translation>
+    </message>
+    <message>
+        <source>Side to side</source>
+        <translation>Da un lato all&apos;altro</translation>
+    </message>
+    <message>
+        <source>Back</source>
+        <translation>Schiena</translation>
+    </message>
+    <message>
+        <source>Left upper arm</source>
+        <translation>Braccio sinistro (parte alta)</translation>
+    </message>
+    <message>
+        <source>Right upper arm</source>
+        <translation>Braccio destro (parte alta)</translation>
+    </message>
+    <message>
+        <source>Left lower leg</source>
+        <translation>Gamba sinistra (parte bassa)</translation>
+    </message>
+    <message>
+        <source>Right lower leg</source>
+        <translation>Gamba destra (parte bassa)</translation>
+    </message>
+    <message>
+        <source>Own area</source>
+        <translation>Zona a scelta</translation>
+    </message>
+    <message>
+        <source>1  Body region</source>
+        <translation>1  Zona del corpo</translation>
+    </message>
+    <message>
+        <source>To adjust, drag a box on the depth image.</source>
+        <translation>Per regolarla, trascina un riquadro sull&apos;immagine di profondità.</translation>
+    </message>
+    <message>
+        <source>choose body region</source>
+        <translation>scelta della zona del corpo</translation>
+    </message>
+    <message>
+        <source>2  Washing path</source>
+        <translation>2  Percorso di lavaggio</translation>
+    </message>
+    <message>
+        <source>My own</source>
+        <translation>Il mio</translation>
+    </message>
+    <message>
+        <source>My own (draw it first)</source>
+        <translation>Il mio (prima disegnalo)</translation>
+    </message>
+    <message>
+        <source>choose washing path</source>
+        <translation>scelta del percorso di lavaggio</translation>
+    </message>
+    <message>
+        <source>Draw my own</source>
+        <translation>Disegna il mio</translation>
+    </message>
+    <message>
+        <source>Sensitive area</source>
+        <translation>Zona sensibile</translation>
+    </message>
+    <message>
+        <source>Mark an injured or sensitive area to keep away from (hold Shift for an oval)</source>
+        <translation>Segna una zona ferita o sensibile da evitare (tieni premuto Maiusc per un ovale)</translation>
+    </message>
+    <message>
+        <source>Remove areas</source>
+        <translation>Rimuovi zone</translation>
+    </message>
+    <message>
+        <source>remove sensitive areas</source>
+        <translation>rimozione delle zone sensibili</translation>
+    </message>
+    <message>
+        <source>add sensitive area</source>
+        <translation>aggiunta di una zona sensibile</translation>
+    </message>
+    <message>
+        <source>3  Speed</source>
+        <translation>3  Velocità</translation>
+    </message>
+    <message>
+        <source>Speed on the body</source>
+        <translation>Velocità sul corpo</translation>
+    </message>
+    <message>
+        <source>Repeat</source>
+        <translation>Ripeti</translation>
+    </message>
+    <message>
+        <source>Number of times</source>
+        <translation>Numero di volte</translation>
+    </message>
+    <message>
+        <source>times</source>
+        <translation>volte</translation>
+    </message>
+    <message>
+        <source>change speed</source>
+        <translation>modifica della velocità</translation>
+    </message>
+    <message>
+        <source>change repetitions</source>
+        <translation>modifica delle ripetizioni</translation>
+    </message>
+    <message>
+        <source>Chosen: %1</source>
+        <translation>Scelto: %1</translation>
+    </message>
+    <message>
+        <source>%1 cm/s</source>
+        <translation>%1 cm/s</translation>
+    </message>
+    <message>
+        <source>Time needed: shown once the body region is found</source>
+        <translation>Tempo necessario: appare quando la zona del corpo viene trovata</translation>
+    </message>
+    <message>
+        <source>Time needed: about %1 min %2 s</source>
+        <translation>Tempo necessario: circa %1 min %2 s</translation>
     </message>
 </context>
 <context>
     <name>bath::VtkGLWidget</name>
     <message>
         <source>The 3-D view needs OpenGL 3.2; this display offers %1.%2.</source>
-        <translation type="unfinished"></translation>
+        <translation>La vista 3D richiede OpenGL 3.2; questo schermo offre %1.%2.</translation>
+    </message>
+</context>
+<context>
+    <name>std</name>
+    <message>
+        <source>Drag a box around the area to wash on the depth image.</source>
+        <translation>Trascina un riquadro attorno alla zona da lavare sull&apos;immagine di profondità.</translation>
+    </message>
+    <message>
+        <source>Drag a box around the %1 on the depth image.</source>
+        <translation>Trascina un riquadro attorno alla zona «%1» sull&apos;immagine di profondità.</translation>
     </message>
 </context>
 </TS>

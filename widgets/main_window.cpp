@@ -120,6 +120,7 @@ void MainWindow::buildUi() {
       " border-radius: 10px; padding: 6px 20px; }"
       "QPushButton:disabled { background: #a5a5a5; color: #eeeeee; }"
       "QPushButton:focus { border: 4px solid #ffd54f; }"));
+  start_button_->setEnabled(false);  // until the first check says the routine can run
   connect(start_button_, &QPushButton::clicked, this, &MainWindow::startRoutine);
   bar->addWidget(start_button_);
   bar->addSpacing(24);

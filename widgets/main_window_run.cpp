@@ -156,6 +156,7 @@ void MainWindow::pollCamera() {
 
 void MainWindow::showPreview(const PreviewResult& preview) {
   preview_ok_ = preview.region_ok && preview.valid_poses > 0;
+  if (qEnvironmentVariableIsSet("BATH_DEBUG_EVENTS")) qInfo("preview ok=%d valid=%d %s", preview.region_ok, preview.valid_poses, qPrintable(preview.region_text.left(50)));
   preview_length_m_ = preview.path_length_m;
   routine_panel_->setRegionSummary(preview.region_text, preview.region_ok);
   depth_view_->setRegionMask(preview.mask, preview.width, preview.height);
@@ -172,6 +173,13 @@ void MainWindow::showPreview(const PreviewResult& preview) {
 }
 
 void MainWindow::pollEngine() {
+  // Engine events: a refused command or a halt goes to the status bar in the engine's words, so a
+  // researcher can see it; the state label says it in plain words.
+  while (auto event = system_.engine().popEvent()) {
+    if (event->kind == EngineEventKind::CommandRefused || event->kind == EngineEventKind::Rejected)
+      statusBar()->showMessage(QString::fromStdString(event->message), 10000);
+    if (qEnvironmentVariableIsSet("BATH_DEBUG_EVENTS")) qInfo("engine: %s", event->message.c_str());
+  }
   EngineSnapshot snap;
   const bool have = system_.engine().snapshot(&snap);
   const bool moving = have && (snap.state == EngineState::Running || snap.state == EngineState::Halting);

@@ -1,0 +1,68 @@
+// The moment that matters: the carer presses Start, poses stream to the (simulated) arm, and Space
+// stops it — the commanded velocity reaches zero and stays there, and the screen says what happened.
+#include "devices/arm.h"
+#include "engine/engine.h"
+#include "widgets/main_window.h"
+#include "widgets/robot_system.h"
+#include "widgets/routine_panel.h"
+
+#include <QLabel>
+#include <QStatusBar>
+#include <QPushButton>
+#include <QToolButton>
+#include <QtTest>
+
+namespace {
+
+double commandedSpeed(const bath::RobotSystem& system) {
+  const bath::ArmCommand c = system.arm()->lastCommand();
+  return c.linear_velocity_m_s.norm() + c.angular_velocity_rad_s.norm();
+}
+
+}  // namespace
+
+class CarerStartStopTest : public QObject {
+  Q_OBJECT
+ private slots:
+  void start_streams_poses_and_space_stops_the_arm() {
+    QCoreApplication::setOrganizationName(QStringLiteral("bathassist-tests"));
+    bath::RobotSystem system("sim:box-static", "sim");
+    QVERIFY2(system.devicesProblem().empty(), system.devicesProblem().c_str());
+    bath::MainWindow window(system);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    window.activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(&window));
+
+    // The carer picks the back and the waves.
+    QTest::mouseClick(window.routinePanel()->findChild<QPushButton*>(QStringLiteral("region_back")), Qt::LeftButton);
+    QTest::mouseClick(window.routinePanel()->findChild<QToolButton*>(QStringLiteral("path_sinusoid")), Qt::LeftButton);
+    QPushButton* start = window.startButton();
+    QTRY_VERIFY2_WITH_TIMEOUT(start->isEnabled(), qPrintable(window.startBlocker()), 15000);
+    QTest::mouseClick(start, Qt::LeftButton);
+
+    // Poses stream: the arm is told to move.
+    QTRY_VERIFY2_WITH_TIMEOUT(commandedSpeed(system) > 1e-4, qPrintable(window.stateText()), 15000);
+    const std::uint64_t sent_before = system.arm()->lastCommand().sequence;
+    QTest::qWait(300);
+    QVERIFY(system.arm()->lastCommand().sequence > sent_before);
+    QVERIFY(!start->isEnabled());  // no second Start while washing
+    QVERIFY(window.stopButton()->isEnabled());
+
+    // Space stops it, from wherever the focus is.
+    QTest::keyClick(&window, Qt::Key_Space);
+    QTRY_VERIFY_WITH_TIMEOUT(commandedSpeed(system) == 0.0, 2000);
+    for (int i = 0; i < 10; ++i) {  // and it stays at zero
+      QTest::qWait(50);
+      QCOMPARE(commandedSpeed(system), 0.0);
+    }
+    auto* state = window.findChild<QLabel*>(QStringLiteral("stateLabel"));
+    QTRY_VERIFY_WITH_TIMEOUT(state->text().contains(QStringLiteral("Stopped by you")), 2000);
+    // The screen says what to do next, and Start is offered again.
+    QVERIFY(state->text().contains(QStringLiteral("Start")));
+    QTRY_VERIFY_WITH_TIMEOUT(start->isEnabled(), 3000);
+  }
+};
+
+QTEST_MAIN(CarerStartStopTest)
+#include "carer_start_stop_test.moc"
