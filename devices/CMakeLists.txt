@@ -18,3 +18,5 @@ target_compile_definitions(bath_devices PUBLIC
 # Where sim:back finds its body mesh by default (the shared third-party data beside the project).
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/back_scene.cpp PROPERTIES
   COMPILE_DEFINITIONS "BATH_DEFAULT_MESH_DIR=\"${PROJECT_SOURCE_DIR}/../shared/data/meshes\"")
+# Sessions database (SessionStore / SessionReader): the SQLite C API, found in cmake/BathDependencies.cmake.
+target_link_libraries(bath_devices PRIVATE SQLite::SQLite3)
