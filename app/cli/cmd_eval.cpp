@@ -25,11 +25,13 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: bathassist-cli eval --experiment static-box|moving-box [--frames N] [--seed S] [--points K]\n"
-    "                           [--record-db FILE]\n"
+    "                           [--map principal-axis|axis-aligned] [--record-db FILE]\n"
     "  --frames N      frames to evaluate (default 600). The moving box's 40 s cycle is sampled evenly\n"
     "                  by N frames (every frame of it from N = 1200 on); the static box uses frames 0..N-1.\n"
     "  --seed S        sensor noise seed (default 1)\n"
     "  --points K      reference poses along the sinusoid per frame (default 16)\n"
+    "  --map M         canonical map: follow the region's principal axis (default) or the paper's\n"
+    "                  axis-aligned bounding box\n"
     "  --record-db F   record the evaluation as a session into the database F (see `report`)\n"
     "Prints Table I (MAE ± std of roll/pitch/yaw in degrees, distance mean ± std in cm) beside the\n"
     "paper's, then one JSON line.\n";
@@ -37,13 +39,16 @@ constexpr const char* kUsage =
 constexpr double kRate_hz = 30.0;
 constexpr double kStandoff_m = 0.20;
 
-PathFitterConfig boxFitterConfig() {
+PathFitterConfig boxFitterConfig(MapRotation rotation) {
   PathFitterConfig config;
   // The paper's Cartesian filter: everything within 0.6 m of the optical axis between 0.5 and 1.5 m,
   // which keeps the box and drops the wall behind it (1.8 m).
   config.region.kind = RegionKind::Box;
   config.region.box_min = {-0.6, -0.6, 0.5};
   config.region.box_max = {0.6, 0.6, 1.5};
+  // The box turned about the optical axis is a tilted rectangle in the image: the map follows its
+  // principal axis (method.md), or the sinusoid's ends would leave the face for the wall behind it.
+  config.rotation = rotation;
   config.pose.standoff_m = kStandoff_m;
   config.preview_points = 0;  // only the reference poses are evaluated
   return config;
@@ -74,6 +79,11 @@ int runEval(const Args& args) {
   if (seed < 0 || seed > 0xffffffffL) return fail("eval", "--seed must be between 0 and 4294967295");
   if (points < 1 || points > 10000) return fail("eval", "--points must be between 1 and 10000");
   const bool record = optionValue(args, "record-db", &db_path);
+  MapRotation rotation = MapRotation::PrincipalAxis;
+  if (optionValue(args, "map", &text)) {
+    if (text == "axis-aligned") rotation = MapRotation::None;
+    else if (text != "principal-axis") return fail("eval", "--map: '" + text + "' is not principal-axis or axis-aligned");
+  }
 
   const char* camera_spec = motion == BoxMotion::Static ? "sim:box-static" : "sim:box-moving";
   std::string error;
@@ -89,8 +99,9 @@ int runEval(const Args& args) {
     char settings[256];
     std::snprintf(settings, sizeof settings,
                   "{\"frames\":%ld,\"seed\":%ld,\"points\":%ld,\"standoff_m\":%.2f,\"noise\":\"kinect-v2\","
-                  "\"path\":\"sinusoid\",\"region\":\"box:-0.6,0.6,-0.6,0.6,0.5,1.5\"}",
-                  frames_n, seed, points, kStandoff_m);
+                  "\"path\":\"sinusoid\",\"region\":\"box:-0.6,0.6,-0.6,0.6,0.5,1.5\",\"map\":\"%s\"}",
+                  frames_n, seed, points, kStandoff_m,
+                  rotation == MapRotation::PrincipalAxis ? "principal-axis" : "axis-aligned");
     info.settings_json = settings;
     info.routine_json = "{\"path\":\"sinusoid\"}";
     session_id = store->beginSession(info, &error);
@@ -102,7 +113,7 @@ int runEval(const Args& args) {
   const Intrinsics k = Intrinsics::kinectV2();
   DepthRenderer renderer(k);
   KinectNoiseModel noise(static_cast<std::uint64_t>(seed));
-  PathFitter fitter(boxFitterConfig(), makeSinusoid({}));
+  PathFitter fitter(boxFitterConfig(rotation), makeSinusoid({}));
   TableOne table;
   // The moving box turns through its whole cycle (y, then z) in 40 s = 1200 frames at 30 Hz; fewer
   // frames sample that cycle evenly rather than only its first seconds.
