@@ -173,6 +173,7 @@ bool SessionStore::endSession(std::int64_t session_id, const std::string& reason
 bool SessionStore::flush(std::string* error) {
   std::unique_lock<std::mutex> lock(queue_mutex_);
   const std::uint64_t target = queued_total_;
+  flush_requested_ = true;
   wake_.notify_all();
   committed_.wait(lock, [&] { return committed_total_ >= target; });
   if (!last_error_.empty()) {
@@ -188,8 +189,12 @@ void SessionStore::writerLoop() {
     bool stopping = false;
     {
       std::unique_lock<std::mutex> lock(queue_mutex_);
-      wake_.wait_for(lock, std::chrono::milliseconds(config_.commit_interval_ms));
+      wake_.wait_for(lock, std::chrono::milliseconds(config_.commit_interval_ms),
+                     [this] { return stop_ || flush_requested_; });
       stopping = stop_;
+      flush_requested_ = false;
+      // The two batches trade places: their vectors keep their capacity, so once warm a push
+      // appends without allocating.
       std::swap(batch, pending_);
     }
     const std::size_t n = batch.size();

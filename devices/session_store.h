@@ -81,6 +81,7 @@ class SessionStore {
   std::uint64_t queued_total_ = 0;     // records ever queued (queue_mutex_)
   std::uint64_t committed_total_ = 0;  // of which committed or failed (queue_mutex_)
   bool stop_ = false;
+  bool flush_requested_ = false;  // wakes the writer before its interval is up
   std::string last_error_;  // queue_mutex_
   std::atomic<std::uint64_t> dropped_{0};
   std::thread writer_;
