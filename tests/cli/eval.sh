@@ -58,6 +58,31 @@ rows=$(($(wc -l < "$csv") - 1))
 [[ $rows -eq 960 ]] || { echo "expected 960 CSV rows, got $rows"; exit 1; }
 [[ $(head -1 "$csv" | tr ',' '\n' | wc -l) -eq 35 ]] || { echo "CSV header has not 35 columns"; exit 1; }
 
+# A recording killed with SIGKILL mid-run: the session is there without an end, with the samples
+# committed up to about the kill, and it still reports.
+"$BATH_CLI" eval --experiment moving-box --frames 100000 --record-db "$db" > /dev/null &
+pid=$!
+# Killed once its first samples are committed (start-up takes a while on a loaded machine), plus a
+# second of recording.
+for _ in $(seq 120); do
+  sleep 0.5
+  n=$("$BATH_CLI" sessions --db "$db" | awk '$1 == 3 { print $7 }')
+  [[ -n "$n" && "$n" -gt 0 ]] && break
+done
+sleep 1
+kill -9 "$pid"
+wait "$pid" 2>/dev/null || true
+list=$("$BATH_CLI" sessions --db "$db")
+echo "$list"
+killed=$(grep -E '^3 ' <<< "$list") || { echo "the killed session 3 is not listed"; exit 1; }
+read -r _ _ ended _ _ _ samples events _ <<< "$killed"
+[[ "$ended" == "-" ]] || { echo "the killed session has an end: $killed"; exit 1; }
+[[ $samples -gt 0 && $events -eq 1 ]] || { echo "the killed session lost its samples or start event: $killed"; exit 1; }
+"$BATH_CLI" report --session 3 --db "$db" | grep -q "ended never" || { echo "report of the killed session"; exit 1; }
+if command -v sqlite3 > /dev/null; then
+  [[ $(sqlite3 "$db" "PRAGMA integrity_check") == ok ]] || { echo "integrity_check failed after kill -9"; exit 1; }
+fi
+
 # Bad input: one line naming the argument, exit code 2.
 expect_fail() {
   local want="$1"; shift
