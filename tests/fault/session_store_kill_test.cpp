@@ -29,12 +29,14 @@ constexpr int kEventPeriod_ms = 10;
   info.experiment = "kill-test";
   const std::int64_t id = store->beginSession(info, &error);
   if (id == 0) _exit(4);
+  // The clock starts before the parent's does, so the parent's "time of the kill" never runs ahead.
+  const auto start = std::chrono::steady_clock::now();
   const char go = 'g';
   if (write(ready_fd, &go, 1) != 1) _exit(5);
-  const auto start = std::chrono::steady_clock::now();
   for (std::int64_t i = 0;; ++i) {
     std::this_thread::sleep_until(start + std::chrono::milliseconds(kEventPeriod_ms * i));
-    const double t_s = 0.001 * kEventPeriod_ms * static_cast<double>(i);
+    // The time actually reached, not the nominal one: on a loaded machine the loop lags.
+    const double t_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     store->pushEvent({id, t_s, i == 0 ? SessionEventKind::Start : SessionEventKind::Note, std::to_string(i)});
     SessionSample s;
     s.session_id = id;
@@ -89,7 +91,7 @@ TEST(SessionStoreKill, AKilledRecorderLosesAtMostTheLastSecondAndLeavesASoundDat
   const double last_t_s = events.back().t_s;
   EXPECT_GT(last_t_s, killed_after_s - 1.0) << "only " << events.size() << " events survived a kill after "
                                             << killed_after_s << " s";
-  EXPECT_LE(last_t_s, killed_after_s + 0.05);
+  EXPECT_LE(last_t_s, killed_after_s + 0.5);  // sanity: the child's clock starts a little earlier
   // Each event's sample is queued right after it, so a commit may fall between the two.
   const auto samples = reader->samples(sessions[0].id, &error);
   EXPECT_LE(samples.size(), events.size() + 1);
