@@ -13,18 +13,18 @@ void CanonicalMap::setAffine(const Eigen::Vector2d& origin, const Eigen::Matrix2
   // A box one pixel thin cannot be inverted meaningfully: the map would not be one-to-one.
   const double det = jacobian.determinant();
   if (!std::isfinite(det) || std::abs(det) < 1e-9 || jacobian.col(0).norm() < 1.0 || jacobian.col(1).norm() < 1.0) {
-    status_ = MapStatus::Degenerate;
+    status_ = CanonicalMapStatus::Degenerate;
     inverse_.setZero();
     return;
   }
   inverse_ = jacobian.inverse();
-  status_ = MapStatus::Valid;
+  status_ = CanonicalMapStatus::Valid;
 }
 
 CanonicalMap CanonicalMap::fromBox(const PixelBox& box) {
   CanonicalMap map;
   if (box.empty()) {
-    map.status_ = MapStatus::Degenerate;
+    map.status_ = CanonicalMapStatus::Degenerate;
     return map;
   }
   Eigen::Matrix2d j = Eigen::Matrix2d::Zero();
@@ -37,7 +37,7 @@ CanonicalMap CanonicalMap::fromBox(const PixelBox& box) {
 void CanonicalMap::fit(const Segmentation& seg, MapRotation rotation) {
   angle_rad_ = 0.0;
   if (!seg.valid() || seg.bbox.empty()) {
-    status_ = MapStatus::Degenerate;
+    status_ = CanonicalMapStatus::Degenerate;
     return;
   }
   if (rotation == MapRotation::None) {

@@ -12,7 +12,7 @@ namespace bath {
 enum class MapRotation { None = 0, PrincipalAxis };
 
 // Zero value = not fitted: a map that was never fitted must not send the arm anywhere.
-enum class MapStatus { Unfitted = 0, Valid, Degenerate };
+enum class CanonicalMapStatus { Unfitted = 0, Valid, Degenerate };
 
 class CanonicalMap {
  public:
@@ -25,8 +25,8 @@ class CanonicalMap {
   // the box is the tight oriented box of the mask; that costs one pass over the bounding box.
   void fit(const Segmentation& segmentation, MapRotation rotation);
 
-  MapStatus status() const { return status_; }
-  bool valid() const { return status_ == MapStatus::Valid; }
+  CanonicalMapStatus status() const { return status_; }
+  bool valid() const { return status_ == CanonicalMapStatus::Valid; }
   // Angle of the canonical x axis in the image, radians (0 without rotation).
   double angle_rad() const { return angle_rad_; }
 
@@ -42,7 +42,7 @@ class CanonicalMap {
  private:
   void setAffine(const Eigen::Vector2d& origin, const Eigen::Matrix2d& jacobian);
 
-  MapStatus status_ = MapStatus::Unfitted;
+  CanonicalMapStatus status_ = CanonicalMapStatus::Unfitted;
   double angle_rad_ = 0.0;
   Eigen::Vector2d origin_px_ = Eigen::Vector2d::Zero();
   Eigen::Matrix2d jacobian_ = Eigen::Matrix2d::Identity();

@@ -73,6 +73,8 @@ void Engine::handleCommands(Clock::time_point now, const ArmFeedback& feedback) 
           emitEvent(EngineEventKind::CommandRefused, HaltReason::None, now, "load refused: pause or stop first");
         } else if (!command->routine || command->routine->path.empty()) {
           emitEvent(EngineEventKind::CommandRefused, HaltReason::None, now, "load refused: the routine has no path");
+        } else if (std::string why; !mapper_->configure(*command->routine, &why)) {
+          emitEvent(EngineEventKind::CommandRefused, HaltReason::None, now, "load refused: " + why);
         } else {
           routine_ = command->routine;
           motion_ = motion_factory_(*routine_);

@@ -92,6 +92,7 @@ TimedTarget PathTiming::at(double t_s) const {
   out.position = path_.at(s);
   out.velocity_per_s = (backwards ? -1.0 : 1.0) * rate * path_.length() * path_.tangentAt(s);
   out.pass = pass;
+  out.along = s;
   out.progress = total_s_ > 0.0 ? t / total_s_ : 1.0;
   return out;
 }

@@ -32,6 +32,7 @@ struct TimedTarget {
   Eigen::Vector2d velocity_per_s = Eigen::Vector2d::Zero();
   double progress = 0.0;  // 0..1 over the whole routine
   int pass = 0;           // 0-based pass index
+  double along = 0.0;     // arc-length fraction of `position` along the path (0..1, backwards passes run 1 -> 0)
 };
 
 class PathTiming {

@@ -1,6 +1,8 @@
 #include "engine/routine.h"
 
+#include "engine/navigation_controller.h"
 #include "engine/path_library.h"
+#include "engine/segmentation.h"
 
 #include <cctype>
 #include <cmath>
@@ -9,14 +11,18 @@
 #include <map>
 #include <sstream>
 #include <variant>
+#include <vector>
 
 namespace bath {
 namespace {
 
-using JsonValue = std::variant<std::string, double>;
+// An array of flat objects of numbers: the routine's obstacles.
+using JsonObjectList = std::vector<std::map<std::string, double>>;
+using JsonValue = std::variant<std::string, double, JsonObjectList>;
 
-// A deliberately small reader for one flat JSON object of string and number values: the routine
-// format needs nothing more, and a precise error beats pulling in a JSON library for six keys.
+// A deliberately small reader for one JSON object of string and number values, plus arrays of flat
+// objects of numbers (the obstacles): the routine format needs nothing more, and a precise error
+// beats pulling in a JSON library for eight keys.
 class FlatJsonReader {
  public:
   explicit FlatJsonReader(const std::string& text) : text_(text) {}
@@ -37,9 +43,13 @@ class FlatJsonReader {
         std::string value;
         if (!readString(&value)) return failAt("unterminated string for \"" + key + "\"", error);
         (*out)[key] = value;
+      } else if (pos_ < text_.size() && text_[pos_] == '[') {
+        JsonObjectList list;
+        if (!readObjectList(key, &list, error)) return false;
+        (*out)[key] = std::move(list);
       } else {
         double value = 0.0;
-        if (!readNumber(&value)) return failAt("expected a string or a number for \"" + key + "\"", error);
+        if (!readNumber(&value)) return failAt("expected a string, a number or an array for \"" + key + "\"", error);
         (*out)[key] = value;
       }
       skipSpace();
@@ -50,6 +60,40 @@ class FlatJsonReader {
   }
 
  private:
+  // [ {"k": number, ...}, ... ]
+  bool readObjectList(const std::string& key, JsonObjectList* out, std::string* error) {
+    consume('[');
+    skipSpace();
+    if (consume(']')) return true;
+    while (true) {
+      skipSpace();
+      if (!consume('{')) return failAt("expected '{' in the array \"" + key + "\"", error);
+      std::map<std::string, double> object;
+      skipSpace();
+      if (!consume('}')) {
+        while (true) {
+          skipSpace();
+          std::string field;
+          if (!readString(&field)) return failAt("expected a quoted key in \"" + key + "\"", error);
+          skipSpace();
+          if (!consume(':')) return failAt("expected ':' after \"" + field + "\" in \"" + key + "\"", error);
+          skipSpace();
+          double value = 0.0;
+          if (!readNumber(&value)) return failAt("\"" + field + "\" in \"" + key + "\" must be a number", error);
+          object[field] = value;
+          skipSpace();
+          if (consume(',')) continue;
+          if (consume('}')) break;
+          return failAt("expected ',' or '}' in \"" + key + "\"", error);
+        }
+      }
+      out->push_back(std::move(object));
+      skipSpace();
+      if (consume(',')) continue;
+      if (consume(']')) return true;
+      return failAt("expected ',' or ']' in \"" + key + "\"", error);
+    }
+  }
   void skipSpace() {
     while (pos_ < text_.size() && std::isspace(static_cast<unsigned char>(text_[pos_]))) ++pos_;
   }
@@ -107,6 +151,45 @@ bool numberField(const std::map<std::string, JsonValue>& fields, const std::stri
   return true;
 }
 
+// One obstacle object: {"cx","cy","r"} is a disk, {"cx","cy","rx","ry","angle_rad"} an ellipse,
+// either with an optional "margin"; canonical units.
+bool obstacleFrom(const std::map<std::string, double>& o, std::size_t index, Obstacle* out, std::string* error) {
+  const std::string where = "\"obstacles\"[" + std::to_string(index) + "]";
+  for (const auto& [k, v] : o) {
+    if (k != "cx" && k != "cy" && k != "r" && k != "rx" && k != "ry" && k != "angle_rad" && k != "margin") {
+      *error = where + ": unknown key \"" + k + "\"";
+      return false;
+    }
+    if (!std::isfinite(v)) {
+      *error = where + ": \"" + k + "\" must be a finite number";
+      return false;
+    }
+  }
+  const auto get = [&](const char* k) { return o.count(k) ? o.at(k) : 0.0; };
+  if (!o.count("cx") || !o.count("cy")) {
+    *error = where + ": \"cx\" and \"cy\" are required";
+    return false;
+  }
+  const Eigen::Vector2d centre(get("cx"), get("cy"));
+  if (o.count("r") && !o.count("rx") && !o.count("ry") && !o.count("angle_rad")) {
+    *out = Obstacle::disk(centre, get("r"), get("margin"));
+  } else if (!o.count("r") && o.count("rx") && o.count("ry")) {
+    *out = Obstacle::ellipse(centre, get("rx"), get("ry"), get("angle_rad"), get("margin"));
+  } else {
+    *error = where + ": give \"r\" (a disk) or \"rx\" and \"ry\" (an ellipse)";
+    return false;
+  }
+  if (const std::string why = out->validate(); !why.empty()) {
+    *error = where + ": " + why;
+    return false;
+  }
+  if (centre.minCoeff() < 0.0 || centre.maxCoeff() > 1.0) {
+    *error = where + ": centre lies outside the canonical square [0,1]^2";
+    return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 std::optional<Routine> routineForPath(const std::string& path_name, std::string* error) {
@@ -125,7 +208,8 @@ std::optional<Routine> parseRoutineJson(const std::string& text, const std::stri
     if (error) *error = what + ": " + why;
     return std::nullopt;
   }
-  static const char* const kKnown[] = {"path", "speed_m_s", "duration_s", "repetitions", "standoff_m", "region"};
+  static const char* const kKnown[] = {"path",       "speed_m_s", "duration_s",  "repetitions",
+                                       "standoff_m", "region",    "region_spec", "obstacles"};
   for (const auto& [key, value] : fields) {
     bool known = false;
     for (const char* k : kKnown) known = known || key == k;
@@ -158,6 +242,38 @@ std::optional<Routine> parseRoutineJson(const std::string& text, const std::stri
       return std::nullopt;
     }
     routine->region = std::get<std::string>(it->second);
+  }
+  if (const auto it = fields.find("region_spec"); it != fields.end()) {
+    if (!std::holds_alternative<std::string>(it->second)) {
+      if (error) *error = what + ": \"region_spec\" must be a string such as \"preset:back\"";
+      return std::nullopt;
+    }
+    std::string spec_error;
+    if (!parseRegionSpec(std::get<std::string>(it->second), &spec_error)) {
+      if (error) *error = what + ": \"region_spec\": " + spec_error;
+      return std::nullopt;
+    }
+    routine->region_spec = std::get<std::string>(it->second);
+  }
+  if (const auto it = fields.find("obstacles"); it != fields.end()) {
+    if (!std::holds_alternative<JsonObjectList>(it->second)) {
+      if (error) *error = what + ": \"obstacles\" must be an array of {\"cx\", \"cy\", \"r\"} objects";
+      return std::nullopt;
+    }
+    const auto& list = std::get<JsonObjectList>(it->second);
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      Obstacle obstacle;
+      if (!obstacleFrom(list[i], i, &obstacle, &why)) {
+        if (error) *error = what + ": " + why;
+        return std::nullopt;
+      }
+      routine->obstacles.push_back(obstacle);
+    }
+    // Overlapping obstacles would make the controller's obstacle product positive inside both.
+    if (!NavigationController().setObstacles(routine->obstacles, &why)) {
+      if (error) *error = what + ": \"obstacles\": " + why;
+      return std::nullopt;
+    }
   }
   if (routine->speed_m_s <= 0.0 || routine->speed_m_s > 1.0) why = "\"speed_m_s\" must be in (0, 1]";
   else if (routine->duration_s < 0.0) why = "\"duration_s\" must not be negative";

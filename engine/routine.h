@@ -3,9 +3,11 @@
 #pragma once
 
 #include "engine/canonical_path.h"
+#include "engine/obstacle.h"
 
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace bath {
 
@@ -16,7 +18,12 @@ namespace bath {
 //     "duration_s": 20,        // seconds per repetition (overrides speed_m_s)
 //     "repetitions": 2,        // passes; even passes run the path backwards, so motion stays continuous
 //     "standoff_m": 0.20,      // tool distance from the skin along the surface normal
-//     "region": "back"         // body region: selects the surface speed cap (engine/safety_filter.h)
+//     "region": "back",        // body region: selects the surface speed cap (engine/safety_filter.h)
+//     "region_spec": "preset:back",  // segmentation, parseRegionSpec spelling (engine/segmentation.h)
+//     "obstacles": [           // areas the tool must go around, canonical units: disks or ellipses
+//       {"cx": 0.5, "cy": 0.5, "r": 0.1},
+//       {"cx": 0.3, "cy": 0.7, "rx": 0.1, "ry": 0.05, "angle_rad": 0.4}
+//     ]
 //   }
 struct Routine {
   std::string path_name;
@@ -26,6 +33,11 @@ struct Routine {
   int repetitions = 1;
   double standoff_m = 0.20;
   std::string region = "back";
+  // How the region is segmented in each frame: "preset:back", "rect:U0,V0,U1,V1" or
+  // "box:XMIN,XMAX,YMIN,YMAX,ZMIN,ZMAX" (parseRegionSpec in engine/segmentation.h).
+  std::string region_spec = "preset:back";
+  // Injuries, a hand, a catheter: the planned motion goes around them (canonical space).
+  std::vector<Obstacle> obstacles;
 };
 
 // Builds a routine around a library path with default settings; nullopt and *error for an unknown name.

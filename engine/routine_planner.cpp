@@ -32,6 +32,7 @@ PlanSample RoutinePlanner::sampleNow() {
   const NavigationField field = controller_.evaluate(s.q, s.target, s.target_velocity_per_s);
   s.phi = field.phi;
   s.progress = target.progress;
+  s.along = target.along;
   s.state = current_.state;
   return s;
 }

@@ -26,6 +26,7 @@ struct PlanSample {
   Eigen::Vector2d u = Eigen::Vector2d::Zero();         // velocity applied over the step that led here
   double phi = 1.0;
   double progress = 0.0;  // 0..1 along the timed path
+  double along = 0.0;     // arc-length fraction of the target along the path (TimedTarget::along)
   PlanState state = PlanState::Idle;
   bool speed_capped = false;
   bool saddle_push = false;
@@ -53,6 +54,8 @@ class RoutinePlanner {
   const PlanSample& current() const { return current_; }
   PlanState state() const { return current_.state; }
   bool finished() const { return current_.state == PlanState::Finished; }
+  // Time along the timed path (scaled by the speed factor); timing().at() of it is the current target.
+  double routineClock_s() const { return routine_clock_s_; }
   const PathTiming& timing() const { return timing_; }
   const NavigationController& controller() const { return controller_; }
 

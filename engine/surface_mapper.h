@@ -12,6 +12,8 @@
 
 namespace bath {
 
+struct Routine;
+
 // Zero value = invalid: a pose is only trusted when a mapper says Ok.
 enum class MapStatus : int {
   Invalid = 0,
@@ -39,6 +41,9 @@ struct MappedPose {
 class SurfaceMapper {
  public:
   virtual ~SurfaceMapper() = default;
+  // Takes what the mapper needs from a routine being loaded (its region spec, its path); called on
+  // the engine thread while the arm is held. false and a one-line *error refuse the load.
+  virtual bool configure(const Routine& /*routine*/, std::string* /*error*/) { return true; }
   // Segments the region and prepares the canonical->task map for this frame.
   // The mapper may keep the frame (shared, immutable) for later map() calls.
   virtual MapResult update(const DepthFramePtr& frame) = 0;

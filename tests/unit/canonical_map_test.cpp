@@ -118,9 +118,9 @@ TEST(CanonicalMap, RotationStaysWithinFortyFiveDegreesOfTheImageAxes) {
 }
 
 TEST(CanonicalMap, DegenerateOrMissingRegionGivesNoMap) {
-  EXPECT_EQ(CanonicalMap::fromBox({10, 10, 0, 100}).status(), MapStatus::Degenerate);
-  EXPECT_EQ(CanonicalMap::fromBox({}).status(), MapStatus::Degenerate);
-  EXPECT_EQ(CanonicalMap().status(), MapStatus::Unfitted);
+  EXPECT_EQ(CanonicalMap::fromBox({10, 10, 0, 100}).status(), CanonicalMapStatus::Degenerate);
+  EXPECT_EQ(CanonicalMap::fromBox({}).status(), CanonicalMapStatus::Degenerate);
+  EXPECT_EQ(CanonicalMap().status(), CanonicalMapStatus::Unfitted);
   Segmentation empty;
   CanonicalMap map;
   map.fit(empty, MapRotation::None);

@@ -1,0 +1,140 @@
+#include "engine/fitter_mapper.h"
+
+#include "engine/routine.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace bath {
+namespace {
+
+MapStatus mapStatusOf(PoseStatus status) {
+  switch (status) {
+    case PoseStatus::Valid: return MapStatus::Ok;
+    case PoseStatus::NoRegion: return MapStatus::RegionLost;
+    case PoseStatus::NoDepth:
+    case PoseStatus::TooFewPoints: return MapStatus::TooFewPixels;
+    case PoseStatus::Invalid:
+    case PoseStatus::OutsideImage:
+    case PoseStatus::NotPlanar: return MapStatus::Invalid;
+  }
+  return MapStatus::Invalid;
+}
+
+// Before a routine is loaded the fitter still needs a path; the map does not depend on it.
+CanonicalPath placeholderPath() { return CanonicalPath("none", {{0.0, 0.5}, {1.0, 0.5}}); }
+
+}  // namespace
+
+FitterMapper::FitterMapper(FitterMapperConfig config) : config_(std::move(config)) {
+  config_.fitter.segmenter.camera_to_base = config_.camera_to_base;
+  config_.fitter.pose.camera_to_base = config_.camera_to_base;
+  config_.fitter.pose.standoff_m = 0.0;  // the engine's stand-off is applied in map()
+  if (config_.fitter.region.kind == RegionKind::None) config_.fitter.region.kind = RegionKind::BackPreset;
+  rebuild(config_.fitter.region, placeholderPath());
+}
+
+void FitterMapper::rebuild(const RegionSpec& region, const CanonicalPath& path) {
+  PathFitterConfig c = config_.fitter;
+  c.region = region;
+  fitter_.emplace(std::move(c), path.empty() ? placeholderPath() : path);
+  status_ = MapStatus::NoFrame;
+  reason_ = "no frame yet";
+  metres_per_unit_ = 0.0;
+}
+
+bool FitterMapper::configure(const Routine& routine, std::string* error) {
+  std::string why;
+  auto region = parseRegionSpec(routine.region_spec, &why);
+  if (!region) {
+    if (error) *error = "region spec \"" + routine.region_spec + "\": " + why;
+    return false;
+  }
+  rebuild(*region, routine.path);
+  return true;
+}
+
+MapResult FitterMapper::update(const DepthFramePtr& frame) {
+  if (!frame || !frame->intrinsics.plausible() ||
+      frame->depth_m.size() != static_cast<std::size_t>(frame->width()) * frame->height()) {
+    fitter_->update(nullptr);
+    status_ = MapStatus::NoFrame;
+    reason_ = "frame missing or with inconsistent size/intrinsics";
+    return {status_, reason_};
+  }
+  fitter_->update(frame, 0.0);
+  const Segmentation& seg = fitter_->segmentation();
+  if (!seg.valid()) {
+    status_ = MapStatus::RegionLost;
+    reason_ = std::string("region lost: ") + seg.reason;
+    return {status_, reason_};
+  }
+  const CanonicalMap& cmap = fitter_->map();
+  if (!cmap.valid()) {
+    status_ = MapStatus::RegionLost;
+    reason_ = "region lost: too thin for the canonical map";
+    return {status_, reason_};
+  }
+  // Metres per canonical unit: the map's pixel extents at the region's mean depth.
+  double z_sum = 0.0;
+  long n = 0;
+  const int w = seg.width;
+  for (int v = seg.bbox.v_min; v <= seg.bbox.v_max; ++v) {
+    const std::uint8_t* mrow = seg.mask.data() + static_cast<std::size_t>(v) * w;
+    const float* drow = frame->depth_m.data() + static_cast<std::size_t>(v) * w;
+    for (int u = seg.bbox.u_min; u <= seg.bbox.u_max; ++u)
+      if (mrow[u] && drow[u] > 0.0f && std::isfinite(drow[u])) {
+        z_sum += drow[u];
+        ++n;
+      }
+  }
+  if (n == 0) {
+    status_ = MapStatus::RegionLost;
+    reason_ = "region lost: no depth in the segmented region";
+    return {status_, reason_};
+  }
+  const double z = z_sum / static_cast<double>(n);
+  const Intrinsics& k = frame->intrinsics;
+  const Eigen::Matrix2d& j = cmap.jacobian();
+  const double width_m = std::hypot(j(0, 0) / k.fx, j(1, 0) / k.fy) * z;
+  const double height_m = std::hypot(j(0, 1) / k.fx, j(1, 1) / k.fy) * z;
+  metres_per_unit_ = 0.5 * (width_m + height_m);
+  status_ = MapStatus::Ok;
+  reason_.clear();
+  return {status_, reason_};
+}
+
+MappedPose FitterMapper::map(const Eigen::Vector2d& point, const Eigen::Vector2d& tangent, double standoff_m) const {
+  MappedPose out;
+  if (status_ != MapStatus::Ok) {
+    out.status = status_;
+    out.reason = reason_;
+    return out;
+  }
+  if (!point.allFinite() || !tangent.allFinite() || !std::isfinite(standoff_m)) {
+    out.status = MapStatus::Invalid;
+    out.reason = "canonical point, tangent or stand-off is not finite";
+    return out;
+  }
+  const Eigen::Vector2d q = point.cwiseMax(0.0).cwiseMin(1.0);
+  const Eigen::Vector2d dir = tangent.norm() > 1e-9 ? tangent : Eigen::Vector2d::UnitX();
+  const SurfacePose p = fitter_->poseAt(q, dir);
+  if (!p.valid()) {
+    out.status = mapStatusOf(p.status);
+    if (out.status == MapStatus::Ok) out.status = MapStatus::Invalid;  // a non-valid pose is never Ok
+    char where[96];
+    std::snprintf(where, sizeof where, " at canonical (%.3f, %.3f), pixel (%.0f, %.0f)", q.x(), q.y(), p.pixel.x(),
+                  p.pixel.y());
+    out.reason = std::string(p.reason) + where;
+    return out;
+  }
+  const Eigen::Matrix3d r_cam = toolFrame(p.normal_cam, p.tangent_cam);
+  const Eigen::Vector3d pos_cam = p.point_cam + standoff_m * p.normal_cam;
+  out.pose.position = config_.camera_to_base * pos_cam;
+  out.pose.orientation = Eigen::Quaterniond(config_.camera_to_base.linear() * r_cam).normalized();
+  out.status = MapStatus::Ok;
+  return out;
+}
+
+}  // namespace bath

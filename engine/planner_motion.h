@@ -1,0 +1,57 @@
+// The method's MotionSource: the routine's path timed by PathTiming and followed by the
+// navigation-function controller (RoutinePlanner), so the commanded canonical point keeps the
+// carer's timing where it can and goes around the routine's obstacles where it must.
+// Surface speed: a routine given in m/s is converted to canonical units with the mapper's
+// metres-per-unit on every step (the region may grow or shrink as the body moves).
+#pragma once
+
+#include "engine/motion_source.h"
+#include "engine/navigation_controller.h"
+#include "engine/routine.h"
+#include "engine/routine_planner.h"
+
+#include <memory>
+#include <optional>
+#include <string>
+
+namespace bath {
+
+struct PlannerMotionConfig {
+  // Smooth start and end of each timed pass, and the time to reach full pace again after a hold.
+  double ramp_s = 1.0;
+  // The speed-paced plan is built for this region size; the pace is rescaled to the real one.
+  double nominal_metres_per_unit = 0.4;
+  NavigationParams navigation;
+};
+
+class PlannerMotion final : public MotionSource {
+ public:
+  explicit PlannerMotion(const Routine& routine, PlannerMotionConfig config = {});
+
+  // Empty when the plan was built; otherwise why it could not be (bad obstacles, empty path), and
+  // the source stays Idle at the routine's start point instead of ignoring the obstacles.
+  const std::string& error() const { return error_; }
+
+  void reset() override;
+  void hold() override { resume_elapsed_s_ = 0.0; }
+  MotionSample step(const MotionStepInput& input) override;
+  MotionSample current() const override;
+  std::vector<Eigen::Vector2d> preview(int max_points) const override;
+
+  // The planner's newest sample (target, q, phi), for tests and diagnostics; null when Idle.
+  const PlanSample* planSample() const { return planner_ ? &planner_->current() : nullptr; }
+
+ private:
+  // Forward direction of the path's chord around arc fraction `along`.
+  Eigen::Vector2d chord(double along) const;
+
+  Routine routine_;
+  PlannerMotionConfig config_;
+  std::optional<RoutinePlanner> planner_;
+  std::string error_;
+  bool speed_paced_ = false;      // true: the routine gives m/s, rescaled by metres-per-unit
+  double resume_elapsed_s_ = 0.0;  // since the last hold; >= ramp_s means full pace
+  double heading_rad_ = 0.0;       // tool heading in canonical space, rate-limited
+};
+
+}  // namespace bath
