@@ -43,7 +43,8 @@ Engine::Engine(EngineConfig config, FrameSource frames, std::unique_ptr<SurfaceM
       mapper_(mapper ? std::move(mapper) : std::make_unique<WindowPcaMapper>()),
       arm_(arm),
       motion_factory_(motion ? std::move(motion) : MotionFactory(&makeDefaultMotion)),
-      safety_(config.safety) {}
+      safety_(config.safety),
+      smoother_(TargetSmootherConfig{config.target_smoothing_s}) {}
 
 Engine::~Engine() { stopThread(); }
 
@@ -79,6 +80,7 @@ void Engine::handleCommands(Clock::time_point now, const ArmFeedback& feedback) 
           routine_ = command->routine;
           motion_ = motion_factory_(*routine_);
           motion_->reset();
+          smoother_.reset();
           safety_.setRegion(routine_->region);
           run_requested_ = paused_ = finished_ = approached_ = false;
           emitEvent(EngineEventKind::Info, HaltReason::None, now, "routine loaded: " + routine_->path_name);
@@ -108,6 +110,7 @@ void Engine::handleCommands(Clock::time_point now, const ArmFeedback& feedback) 
           break;
         }
         if (motion_) motion_->reset();
+        smoother_.reset();
         run_requested_ = paused_ = finished_ = approached_ = false;
         if (feedback.executed_valid) safety_.resetTo(feedback.executed);
         emitEvent(EngineEventKind::Info, HaltReason::None, now, "reset");
@@ -194,7 +197,7 @@ void Engine::runCycleScheduled(Clock::time_point now, Clock::time_point schedule
   in.frame_age_s = have_frame_ ? seconds(now - last_new_frame_time_) : 1e9;
   in.camera_period_s = 1.0 / config_.camera_rate_hz;
   if (routine_ && motion_) {
-    in.target = mapper_->map(sample.point, sample.tangent, routine_->standoff_m);
+    in.target = smoother_.filter(mapper_->map(sample.point, sample.tangent, routine_->standoff_m), routine_->standoff_m, dt_s);
   } else {
     in.target.status = MapStatus::Invalid;
     in.target.reason = "no routine loaded";

@@ -19,6 +19,7 @@
 #include "engine/safety_filter.h"
 #include "engine/spsc_queue.h"
 #include "engine/surface_mapper.h"
+#include "engine/target_smoother.h"
 #include "engine/timing_stats.h"
 #include "engine/triple_buffer.h"
 
@@ -38,6 +39,8 @@ struct EngineConfig {
   int preview_points = 48;
   // The routine's plan starts once the commanded pose is this close to the first target.
   double approach_tolerance_m = 0.01;
+  // Low-pass on the mapped target (engine/target_smoother.h); 0 = off. makeMethodEngine sets it.
+  double target_smoothing_s = 0.0;
   SafetyConfig safety;
 };
 
@@ -119,6 +122,7 @@ class Engine {
 
   // Owned by the cycle (the engine thread, or the test calling runCycle).
   SafetyFilter safety_;
+  TargetSmoother smoother_;
   TimingStats timing_;
   TimingSummary timing_copy_;
   std::uint64_t stops_seen_ = 0;

@@ -6,6 +6,11 @@
 #include "engine/window_pca_mapper.h"
 
 namespace bath {
+namespace {
+
+constexpr double kMethodTargetSmoothing_s = 0.1;
+
+}  // namespace
 
 std::unique_ptr<Engine> makeMethodEngine(EngineConfig config, FrameSource frames, Arm* arm,
                                          const MethodEngineOptions& options) {
@@ -25,6 +30,9 @@ std::unique_ptr<Engine> makeMethodEngine(EngineConfig config, FrameSource frames
   } else {
     motion = [](const Routine& r) -> std::unique_ptr<MotionSource> { return std::make_unique<PlannerMotion>(r); };
   }
+  // The fitter's normals wobble by a few degrees frame to frame on a curved back; at a 0.2 m
+  // stand-off that is a centimetre a cycle unless the target is smoothed.
+  if (config.target_smoothing_s <= 0.0) config.target_smoothing_s = kMethodTargetSmoothing_s;
   return std::make_unique<Engine>(config, std::move(frames), std::move(mapper), arm, std::move(motion));
 }
 

@@ -42,6 +42,36 @@ void FitterMapper::rebuild(const RegionSpec& region, const CanonicalPath& path) 
   status_ = MapStatus::NoFrame;
   reason_ = "no frame yet";
   metres_per_unit_ = 0.0;
+  history_.clear();
+  history_.reserve(static_cast<std::size_t>(std::max(1, config_.map_median_frames)));
+  history_next_ = 0;
+  have_map_ = false;
+}
+
+void FitterMapper::stabiliseMap(const CanonicalMap& fitted) {
+  const Eigen::Vector2d origin = fitted.toImage(Eigen::Vector2d::Zero());
+  const Eigen::Matrix2d& j = fitted.jacobian();
+  MapParams raw;
+  raw << origin.x(), origin.y(), j(0, 0), j(1, 0), j(0, 1), j(1, 1);
+  const auto n = static_cast<std::size_t>(std::max(1, config_.map_median_frames));
+  if (history_.size() < n) history_.push_back(raw);
+  else history_[history_next_] = raw;
+  history_next_ = (history_next_ + 1) % n;
+  MapParams median;
+  for (int k = 0; k < 6; ++k) {
+    scratch_.clear();
+    for (const MapParams& h : history_) scratch_.push_back(h[k]);
+    auto mid = scratch_.begin() + static_cast<std::ptrdiff_t>(scratch_.size() / 2);
+    std::nth_element(scratch_.begin(), mid, scratch_.end());
+    median[k] = *mid;
+  }
+  if (!have_map_) {
+    map_ = median;
+    have_map_ = true;
+    return;
+  }
+  const double step = std::max(0.0, config_.map_max_step_px);
+  for (int k = 0; k < 6; ++k) map_[k] += std::clamp(median[k] - map_[k], -step, step);
 }
 
 bool FitterMapper::configure(const Routine& routine, std::string* error) {
@@ -66,6 +96,9 @@ MapResult FitterMapper::update(const DepthFramePtr& frame) {
   fitter_->update(frame, 0.0);
   const Segmentation& seg = fitter_->segmentation();
   if (!seg.valid()) {
+    // A region found again starts the map afresh rather than sliding from where it was lost.
+    history_.clear();
+    have_map_ = false;
     status_ = MapStatus::RegionLost;
     reason_ = std::string("region lost: ") + seg.reason;
     return {status_, reason_};
@@ -76,6 +109,7 @@ MapResult FitterMapper::update(const DepthFramePtr& frame) {
     reason_ = "region lost: too thin for the canonical map";
     return {status_, reason_};
   }
+  stabiliseMap(cmap);
   // Metres per canonical unit: the map's pixel extents at the region's mean depth.
   double z_sum = 0.0;
   long n = 0;
@@ -96,7 +130,8 @@ MapResult FitterMapper::update(const DepthFramePtr& frame) {
   }
   const double z = z_sum / static_cast<double>(n);
   const Intrinsics& k = frame->intrinsics;
-  const Eigen::Matrix2d& j = cmap.jacobian();
+  Eigen::Matrix2d j;
+  j << map_[2], map_[4], map_[3], map_[5];
   const double width_m = std::hypot(j(0, 0) / k.fx, j(1, 0) / k.fy) * z;
   const double height_m = std::hypot(j(0, 1) / k.fx, j(1, 1) / k.fy) * z;
   metres_per_unit_ = 0.5 * (width_m + height_m);
@@ -119,7 +154,15 @@ MappedPose FitterMapper::map(const Eigen::Vector2d& point, const Eigen::Vector2d
   }
   const Eigen::Vector2d q = point.cwiseMax(0.0).cwiseMin(1.0);
   const Eigen::Vector2d dir = tangent.norm() > 1e-9 ? tangent : Eigen::Vector2d::UnitX();
-  const SurfacePose p = fitter_->poseAt(q, dir);
+  // The stabilised map gives the pixel and the image direction; the fitter's own map of this frame
+  // is affine too, so its inverse turns them back into the canonical point and direction it expects.
+  Eigen::Matrix2d j;
+  j << map_[2], map_[4], map_[3], map_[5];
+  const Eigen::Vector2d pixel = Eigen::Vector2d(map_[0], map_[1]) + j * q;
+  const CanonicalMap& frame_map = fitter_->map();
+  const Eigen::Vector2d q_frame = frame_map.toCanonical(pixel);
+  const Eigen::Vector2d dir_frame = frame_map.toCanonical(pixel + j * dir) - q_frame;
+  const SurfacePose p = fitter_->poseAt(q_frame, dir_frame);
   if (!p.valid()) {
     out.status = mapStatusOf(p.status);
     if (out.status == MapStatus::Ok) out.status = MapStatus::Invalid;  // a non-valid pose is never Ok

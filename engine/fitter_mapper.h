@@ -11,6 +11,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace bath {
 
@@ -20,6 +21,12 @@ struct FitterMapperConfig {
   PathFitterConfig fitter = defaultFitterConfig();
   // Camera pose in the robot base frame (also used for "box:" region specs given in base coordinates).
   Eigen::Isometry3d camera_to_base = Eigen::Isometry3d::Identity();
+  // The canonical map follows the region through a median of this many frames (a segmentation that
+  // flickers for a frame or two, e.g. the hips of a back, does not move it) ...
+  int map_median_frames = 7;
+  // ... and moves by at most this many pixels per frame (origin and each extent), so the target
+  // under a fixed canonical point never jumps by more than the safety filter's step rule allows.
+  double map_max_step_px = 2.0;
 
   static PathFitterConfig defaultFitterConfig() {
     PathFitterConfig c;
@@ -42,6 +49,11 @@ class FitterMapper final : public SurfaceMapper {
 
  private:
   void rebuild(const RegionSpec& region, const CanonicalPath& path);
+  // Median over the recent fits, then a rate limit: the map that map() uses.
+  void stabiliseMap(const CanonicalMap& fitted);
+
+  // Affine canonical -> image map, parameters (origin u, origin v, J00, J10, J01, J11).
+  using MapParams = Eigen::Matrix<double, 6, 1>;
 
   FitterMapperConfig config_;
   // poseAt() reuses the estimator's scratch buffers, so map() (const in the seam) needs it mutable;
@@ -50,6 +62,11 @@ class FitterMapper final : public SurfaceMapper {
   MapStatus status_ = MapStatus::NoFrame;
   std::string reason_ = "no frame yet";
   double metres_per_unit_ = 0.0;
+  std::vector<MapParams> history_;  // ring of the recent fitted maps
+  std::size_t history_next_ = 0;
+  bool have_map_ = false;
+  MapParams map_ = MapParams::Zero();  // the stabilised map
+  std::vector<double> scratch_;
 };
 
 }  // namespace bath

@@ -35,43 +35,6 @@ constexpr const char* kUsage =
     "CSV columns: frame,index,u,v,x,y,z,nx,ny,nz,tx,ty,tz,qx,qy,qz,qw,valid (camera frame, metres;\n"
     "n the unit normal towards the camera, t the unit tangent, q the tool frame z = -n, x = t).\n";
 
-// Frames of a PCL ImageGrabber folder (*_depth.tiff, 16-bit millimetres, Kinect v1 intrinsics), for
-// `seq:DIR` while makeCamera does not know that spec yet; makeCamera is always asked first.
-std::vector<DepthFramePtr> readTiffSequence(const std::string& dir, std::string* error) {
-  std::vector<std::string> files;
-  std::error_code ec;
-  for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
-    const std::string name = entry.path().filename().string();
-    if (name.size() > 11 && name.compare(name.size() - 11, 11, "_depth.tiff") == 0) files.push_back(entry.path().string());
-  }
-  if (ec) {
-    *error = "camera seq:" + dir + ": cannot read the folder (" + ec.message() + ")";
-    return {};
-  }
-  std::sort(files.begin(), files.end());
-  std::vector<DepthFramePtr> frames;
-  for (const auto& file : files) {
-    const cv::Mat mm = cv::imread(file, cv::IMREAD_ANYDEPTH);
-    if (mm.empty() || mm.type() != CV_16UC1 || mm.cols != 640 || mm.rows != 480) {
-      *error = "camera seq:" + dir + ": " + file + " is not a 640x480 16-bit depth image";
-      return {};
-    }
-    auto frame = std::make_shared<DepthFrame>();
-    frame->intrinsics = Intrinsics::kinectV1();
-    frame->sequence = frames.size();
-    frame->stamp = Clock::now();
-    frame->depth_m.resize(static_cast<std::size_t>(mm.cols) * mm.rows);
-    for (int v = 0; v < mm.rows; ++v)
-      for (int u = 0; u < mm.cols; ++u) {
-        const std::uint16_t z = mm.at<std::uint16_t>(v, u);
-        frame->depth_m[static_cast<std::size_t>(v) * mm.cols + u] = z == 0 ? DepthFrame::kNoReturn : z * 0.001f;
-      }
-    frames.push_back(std::move(frame));
-  }
-  if (frames.empty()) *error = "camera seq:" + dir + ": no *_depth.tiff frames in the folder";
-  return frames;
-}
-
 // Collects up to `count` distinct frames from a live/simulated/recorded camera.
 std::vector<DepthFramePtr> grabFrames(Camera& camera, long count, std::string* error) {
   std::vector<DepthFramePtr> frames;
@@ -157,16 +120,10 @@ int runFit(const Args& args) {
   config.pose.max_window_px = 120;
   config.preview_points = static_cast<int>(points);
 
-  std::vector<DepthFramePtr> frames;
   std::string camera_error;
-  if (auto camera = makeCamera(camera_spec, &camera_error)) {
-    frames = grabFrames(*camera, frames_n, &error);
-  } else if (camera_spec.rfind("seq:", 0) == 0) {
-    frames = readTiffSequence(camera_spec.substr(4), &error);
-    if (static_cast<long>(frames.size()) > frames_n) frames.resize(static_cast<std::size_t>(frames_n));
-  } else {
-    return fail("fit", "--camera: " + camera_error);
-  }
+  auto camera = makeCamera(camera_spec, &camera_error);
+  if (!camera) return fail("fit", "--camera: " + camera_error);
+  const std::vector<DepthFramePtr> frames = grabFrames(*camera, frames_n, &error);
   if (frames.empty()) return fail("fit", error.empty() ? "no frame from the camera" : error);
   if (!error.empty()) std::cerr << "bathassist-cli fit: " << error << " (continuing with " << frames.size() << " frames)\n";
 

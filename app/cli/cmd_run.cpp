@@ -4,8 +4,10 @@
 #include "devices/arm.h"
 #include "devices/camera.h"
 #include "engine/engine.h"
+#include "engine/engine_factory.h"
+#include "engine/navigation_controller.h"
 #include "engine/routine.h"
-#include "engine/window_pca_mapper.h"
+#include "engine/segmentation.h"
 
 #include <malloc.h>
 #include <unistd.h>
@@ -17,6 +19,7 @@
 #include <iostream>
 #include <map>
 #include <sstream>
+#include <vector>
 #include <thread>
 
 namespace {
@@ -27,6 +30,8 @@ void printHelp() {
   std::cout <<
       "usage: bathassist-cli run [--routine FILE | --path NAME] [--camera SPEC] [--arm sim|dds]\n"
       "                          [--duration S] [--rate HZ] [--log FILE] [--domain N] [--frame-id ID]\n"
+      "                          [--region SPEC] [--obstacle CX,CY,R[,MARGIN]]... [--mapper fitter|window-pca]\n"
+      "                          [--motion planner|constant]\n"
       "Streams a washing routine headless at the engine rate and prints a summary: poses sent,\n"
       "halts and why, timing (cycle p50/p99, frame-to-pose latency, deadline misses), memory.\n"
       "  --routine FILE  routine JSON: {\"path\": \"sinusoid\", \"speed_m_s\": 0.05 | \"duration_s\": 20,\n"
@@ -38,6 +43,13 @@ void printHelp() {
       "  --rate HZ       engine rate (default 100)\n"
       "  --log FILE      one line per second (state, poses, timing, memory) plus every engine event\n"
       "  --domain N      DDS domain id (default 0); --frame-id ID header frame (default base_link)\n"
+      "  --region SPEC   segmentation (overrides the routine's region_spec, default preset:back):\n"
+      "                  preset:back | rect:U0,V0,U1,V1 | box:XMIN,XMAX,YMIN,YMAX,ZMIN,ZMAX\n"
+      "  --obstacle CX,CY,R[,MARGIN]  a disk the motion goes around, canonical units (repeatable;\n"
+      "                  added to the routine's obstacles)\n"
+      "  --mapper M      fitter (the method, default) or window-pca (the simple baseline)\n"
+      "  --motion M      planner (navigation-function controller, default) or constant (constant speed,\n"
+      "                  ignores obstacles)\n"
       "DDS runs loopback-only with multicast off unless CYCLONEDDS_URI is set.\n";
 }
 
@@ -89,6 +101,39 @@ int runCommand(const bath::cli::Args& args) {
   std::string error;
   auto routine = have_routine ? loadRoutineFile(routine_file, &error) : routineForPath(path_name, &error);
   if (!routine) return cli::fail(kName, (have_routine ? "--routine " : "--path ") + error);
+  if (cli::optionValue(args, "region", &text)) {
+    if (!parseRegionSpec(text, &error)) return cli::fail(kName, "--region " + text + ": " + error);
+    routine->region_spec = text;
+  }
+  for (const auto& o : cli::optionValues(args, "obstacle")) {
+    std::vector<double> v;
+    std::stringstream items(o);
+    for (std::string item; std::getline(items, item, ',');) {
+      double x = 0.0;
+      if (!cli::parseDouble(item, "--obstacle " + o, &x)) return 2;
+      v.push_back(x);
+    }
+    if (v.size() != 3 && v.size() != 4) return cli::fail(kName, "--obstacle expects CX,CY,R[,MARGIN], got \"" + o + "\"");
+    if (!(v[0] >= 0.0 && v[0] <= 1.0 && v[1] >= 0.0 && v[1] <= 1.0))
+      return cli::fail(kName, "--obstacle " + o + ": centre lies outside the canonical square [0,1]^2");
+    if (!(v[2] > 0.0) || v[2] >= 1.0) return cli::fail(kName, "--obstacle " + o + ": radius must be in (0, 1)");
+    const double margin = v.size() == 4 ? v[3] : 0.0;
+    if (!(margin >= 0.0)) return cli::fail(kName, "--obstacle " + o + ": margin must be zero or positive");
+    routine->obstacles.push_back(Obstacle::disk({v[0], v[1]}, v[2], margin));
+  }
+  if (!NavigationController().setObstacles(routine->obstacles, &error)) return cli::fail(kName, "--obstacle: " + error);
+  MethodEngineOptions method;
+  std::string kind;
+  if (cli::optionValue(args, "mapper", &kind)) {
+    if (kind == "fitter") method.mapper = MapperKind::Fitter;
+    else if (kind == "window-pca") method.mapper = MapperKind::WindowPca;
+    else return cli::fail(kName, "--mapper must be fitter or window-pca, got \"" + kind + "\"");
+  }
+  if (cli::optionValue(args, "motion", &kind)) {
+    if (kind == "planner") method.motion = MotionKind::Planner;
+    else if (kind == "constant") method.motion = MotionKind::ConstantSpeed;
+    else return cli::fail(kName, "--motion must be planner or constant, got \"" + kind + "\"");
+  }
 
   std::ofstream log;
   if (!log_file.empty()) {
@@ -111,7 +156,8 @@ int runCommand(const bath::cli::Args& args) {
   EngineConfig config;
   config.rate_hz = rate_hz;
   config.camera_rate_hz = camera->nominalRateHz();
-  Engine engine(config, [cam] { return cam->latest(); }, std::make_unique<WindowPcaMapper>(), arm.get());
+  const auto engine_owner = makeMethodEngine(config, [cam] { return cam->latest(); }, arm.get(), method);
+  Engine& engine = *engine_owner;
   camera->start();
   // Start once the camera delivers, so a slow first frame is not reported as a stale camera.
   for (int i = 0; i < 300 && !camera->latest(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
@@ -132,7 +178,7 @@ int runCommand(const bath::cli::Args& args) {
   auto say = [&](const std::string& line) {
     if (log.is_open()) log << line << "\n";
   };
-  say("run: routine " + routine->path_name + ", camera " + camera_spec + " (" + camera->description() + "), arm " +
+  say("run: routine " + routine->path_name + ", region " + routine->region_spec + ", camera " + camera_spec + " (" + camera->description() + "), arm " +
       arm->description() + fmt(", rate %.0f Hz, duration %.1f s", rate_hz, duration_s));
   std::map<std::string, int> halts;
   auto drain = [&] {
@@ -154,6 +200,8 @@ int runCommand(const bath::cli::Args& args) {
   double rss_1s_mib = 0.0, rss_start_mib = 0.0, rss_last_mib = 0.0, rss_max_mib = 0.0;
   double range_sum_m = 0.0, track_err_sum_m = 0.0;
   long range_n = 0, track_n = 0;
+  double obstacle_clearance = 1e9;
+  bool obstacle_entered = false;
   int second = 0;
   while (true) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
@@ -161,6 +209,15 @@ int runCommand(const bath::cli::Args& args) {
     const double elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     EngineSnapshot snapshot;
     const EngineSnapshot* snap = engine.snapshot(&snapshot) ? &snapshot : nullptr;
+    if (snap && snap->approached) {
+      // Distance of the canonical target outside the nearest inflated obstacle (negative = inside).
+      for (const Obstacle& o : routine->obstacles) {
+        const Eigen::Vector2d local = snap->canonical_target - o.centre;
+        const double outside = local.norm() - o.inflatedSemiAxes().maxCoeff();
+        if (o.contains(snap->canonical_target)) obstacle_entered = true;
+        obstacle_clearance = std::min(obstacle_clearance, outside);
+      }
+    }
     if (snap && snap->state == EngineState::Running && snap->approached) {
       if (std::isfinite(snap->range_m)) {
         range_sum_m += snap->range_m;
@@ -230,6 +287,9 @@ int runCommand(const bath::cli::Args& args) {
       << (track_n ? fmt("mean %.4f m between executed and target while running the plan", track_err_sum_m / track_n)
                   : std::string("n/a"))
       << "\n";
+  if (!routine->obstacles.empty())
+    out << "  obstacles      canonical target " << (obstacle_entered ? "ENTERED an obstacle" : "never inside an obstacle")
+        << fmt(" (closest %.4f canonical units outside an inflated border, sampled at 20 Hz; for ellipses a bound)\n", obstacle_clearance);
   out << "  resident memory " << fmt("%.1f MiB at start (after 2 s warm-up; %.1f MiB at 1 s), ", rss_start_mib, rss_1s_mib)
       << fmt("%.1f MiB at the end of streaming, max %.1f MiB, ", rss_last_mib, rss_max_mib)
       << fmt("%.1f MiB after shutdown\n", rss_end_mib);
