@@ -129,6 +129,8 @@ MapResult FitterMapper::update(const DepthFramePtr& frame) {
     return {status_, reason_};
   }
   const double z = z_sum / static_cast<double>(n);
+  mean_depth_m_ = z;
+  focal_px_ = frame->intrinsics.fx;
   const Intrinsics& k = frame->intrinsics;
   Eigen::Matrix2d j;
   j << map_[2], map_[4], map_[3], map_[5];
@@ -138,6 +140,25 @@ MapResult FitterMapper::update(const DepthFramePtr& frame) {
   status_ = MapStatus::Ok;
   reason_.clear();
   return {status_, reason_};
+}
+
+bool FitterMapper::clampToRow(Eigen::Vector2d* pixel) const {
+  const Segmentation& seg = fitter_->segmentation();
+  if (!seg.valid() || seg.bbox.empty() || !(mean_depth_m_ > 0.0)) return false;
+  const int v = std::clamp(static_cast<int>(std::lround(pixel->y())), seg.bbox.v_min, seg.bbox.v_max);
+  const std::uint8_t* row = seg.mask.data() + static_cast<std::size_t>(v) * seg.width;
+  int first = seg.bbox.u_min, last = seg.bbox.u_max;
+  while (first <= last && !row[first]) ++first;
+  while (last >= first && !row[last]) --last;
+  if (first > last) return false;
+  // Half a window inside the row's edge: the window then lies at least half on the region.
+  const double margin_px = 0.5 * config_.fitter.pose.window_radius_m * focal_px_ / mean_depth_m_;
+  const double lo = first + margin_px, hi = last - margin_px;
+  // Well within the row's extent the failure is a hole or an occlusion: that stays a failure.
+  if (lo > hi || (pixel->x() >= lo && pixel->x() <= hi)) return false;
+  pixel->x() = std::clamp(pixel->x(), lo, hi);
+  pixel->y() = v;
+  return true;
 }
 
 MappedPose FitterMapper::map(const Eigen::Vector2d& point, const Eigen::Vector2d& tangent, double standoff_m) const {
@@ -162,7 +183,15 @@ MappedPose FitterMapper::map(const Eigen::Vector2d& point, const Eigen::Vector2d
   const CanonicalMap& frame_map = fitter_->map();
   const Eigen::Vector2d q_frame = frame_map.toCanonical(pixel);
   const Eigen::Vector2d dir_frame = frame_map.toCanonical(pixel + j * dir) - q_frame;
-  const SurfacePose p = fitter_->poseAt(q_frame, dir_frame);
+  SurfacePose p = fitter_->poseAt(q_frame, dir_frame);
+  if (!p.valid() && p.status != PoseStatus::NoRegion) {
+    Eigen::Vector2d clamped = pixel;
+    if (clampToRow(&clamped)) {
+      const Eigen::Vector2d q_clamped = frame_map.toCanonical(clamped);
+      const SurfacePose retry = fitter_->poseAt(q_clamped, frame_map.toCanonical(clamped + j * dir) - q_clamped);
+      if (retry.valid()) p = retry;
+    }
+  }
   if (!p.valid()) {
     out.status = mapStatusOf(p.status);
     if (out.status == MapStatus::Ok) out.status = MapStatus::Invalid;  // a non-valid pose is never Ok

@@ -49,6 +49,10 @@ class FitterMapper final : public SurfaceMapper {
 
  private:
   void rebuild(const RegionSpec& region, const CanonicalPath& path);
+  // A canonical point whose pixel lies beside the region's extent on its image row (the bounding
+  // box of a body is wider than the body on most rows), moved along the row to just inside it;
+  // false when the pixel is within the row's extent (a hole or an occlusion stays a failure).
+  bool clampToRow(Eigen::Vector2d* pixel) const;
   // Median over the recent fits, then a rate limit: the map that map() uses.
   void stabiliseMap(const CanonicalMap& fitted);
 
@@ -62,6 +66,8 @@ class FitterMapper final : public SurfaceMapper {
   MapStatus status_ = MapStatus::NoFrame;
   std::string reason_ = "no frame yet";
   double metres_per_unit_ = 0.0;
+  double mean_depth_m_ = 0.0;  // of the region in the newest frame
+  double focal_px_ = 0.0;
   std::vector<MapParams> history_;  // ring of the recent fitted maps
   std::size_t history_next_ = 0;
   bool have_map_ = false;
