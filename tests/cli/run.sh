@@ -45,6 +45,20 @@ grep -q "cycle p50" "$work/run.log" || fail "log lacks timing figures"
 grep -q "rss" "$work/run.log" || fail "log lacks resident memory"
 grep -q "stop pressed" "$work/run.log" || fail "log lacks the final controlled halt"
 
+# The method engine's options: bad values are one line naming the option; an obstacle is avoided.
+expect_error "--obstacle" --obstacle 0.5,0.5
+expect_error "--obstacle" --obstacle 1.5,0.5,0.1
+expect_error "overlaps" --obstacle 0.5,0.5,0.1 --obstacle 0.52,0.5,0.1
+expect_error "--mapper" --mapper magic
+expect_error "--motion" --motion teleport
+expect_error "--region" --region rect:1,2
+out=$("$BATH_CLI" run --path sinusoid --camera sim:box-static --arm sim --duration 8 --obstacle 0.72,0.13,0.03 \
+      2>"$work/obstacle.err"); rc=$?
+echo "$out"
+[ "$rc" -eq 0 ] || fail "run --obstacle exited $rc: $(cat "$work/obstacle.err")"
+printf '%s\n' "$out" | grep -q "fitter mapper, planner motion" || fail "run does not use the method engine by default"
+printf '%s\n' "$out" | grep -q "never inside an obstacle" || fail "run --obstacle: the canonical target entered the obstacle"
+
 # DDS: a separate peer process receives the stream; killing the publisher is noticed within 0.5 s.
 peer="$(dirname "$BATH_CLI")/../tests/tools/bath_dds_peer"
 if [ -x "$peer" ]; then
