@@ -260,6 +260,9 @@ int runCommand(const bath::cli::Args& args) {
   out << "run summary\n";
   out << "  routine        " << routine->path_name << fmt(" (standoff %.2f m, region ", routine->standoff_m)
       << routine->region << fmt(", surface speed cap %.2f m/s)\n", engine.safety().speedCap_m_s());
+  out << "  method         " << (method.mapper == MapperKind::Fitter ? "fitter" : "window-pca") << " mapper, "
+      << (method.motion == MotionKind::Planner ? "planner" : "constant-speed") << " motion, region "
+      << routine->region_spec << ", " << routine->obstacles.size() << " obstacle(s)\n";
   out << "  poses sent     " << engine.commandsSent() << fmt(" in %.1f s", duration_s) << "\n";
   out << "  progress       " << fmt("%.3f", final_snap ? final_snap->progress : 0.0) << "\n";
   int halt_total = 0;
