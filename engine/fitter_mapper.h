@@ -1,0 +1,78 @@
+// The method's SurfaceMapper: PathFitter (segmentation of the routine's region spec, the canonical
+// map onto the region, the trimmed window PCA of engine/surface_pose.h) behind the engine's seam.
+// The region spec and the path come from the routine at load (configure()); poses go out in the
+// robot base frame at the stand-off the engine asks for, with a reason whenever none can be trusted.
+#pragma once
+
+#include "engine/path_fit.h"
+#include "engine/surface_mapper.h"
+
+#include <Eigen/Geometry>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace bath {
+
+struct FitterMapperConfig {
+  // Segmenter, canonical map and window settings. Its region is replaced by the routine's
+  // region_spec on configure(); preview_points defaults to 0 because the engine maps its own preview.
+  PathFitterConfig fitter = defaultFitterConfig();
+  // Camera pose in the robot base frame (also used for "box:" region specs given in base coordinates).
+  Eigen::Isometry3d camera_to_base = Eigen::Isometry3d::Identity();
+  // The canonical map follows the region through a median of this many frames (a segmentation that
+  // flickers for a frame or two, e.g. the hips of a back, does not move it) ...
+  int map_median_frames = 7;
+  // ... and moves by at most this many pixels per frame (origin and each extent), so the target
+  // under a fixed canonical point never jumps by more than the safety filter's step rule allows.
+  double map_max_step_px = 2.0;
+
+  static PathFitterConfig defaultFitterConfig() {
+    PathFitterConfig c;
+    c.region.kind = RegionKind::BackPreset;
+    c.preview_points = 0;
+    return c;
+  }
+};
+
+class FitterMapper final : public SurfaceMapper {
+ public:
+  explicit FitterMapper(FitterMapperConfig config = {});
+
+  bool configure(const Routine& routine, std::string* error) override;
+  MapResult update(const DepthFramePtr& frame) override;
+  MappedPose map(const Eigen::Vector2d& point, const Eigen::Vector2d& tangent, double standoff_m) const override;
+  double metresPerUnit() const override { return metres_per_unit_; }
+
+  const PathFitter& fitter() const { return *fitter_; }
+
+ private:
+  void rebuild(const RegionSpec& region, const CanonicalPath& path);
+  // A canonical point whose pixel lies beside the region's extent on its image row (the bounding
+  // box of a body is wider than the body on most rows), moved along the row to just inside it;
+  // false when the pixel is within the row's extent (a hole or an occlusion stays a failure).
+  bool clampToRow(Eigen::Vector2d* pixel) const;
+  // Median over the recent fits, then a rate limit: the map that map() uses.
+  void stabiliseMap(const CanonicalMap& fitted);
+
+  // Affine canonical -> image map, parameters (origin u, origin v, J00, J10, J01, J11).
+  using MapParams = Eigen::Matrix<double, 6, 1>;
+
+  FitterMapperConfig config_;
+  // poseAt() reuses the estimator's scratch buffers, so map() (const in the seam) needs it mutable;
+  // the engine calls update() and map() from its one thread.
+  mutable std::optional<PathFitter> fitter_;
+  MapStatus status_ = MapStatus::NoFrame;
+  std::string reason_ = "no frame yet";
+  double metres_per_unit_ = 0.0;
+  double mean_depth_m_ = 0.0;  // of the region in the newest frame
+  double focal_px_ = 0.0;
+  std::vector<MapParams> history_;  // ring of the recent fitted maps
+  std::size_t history_next_ = 0;
+  bool have_map_ = false;
+  MapParams map_ = MapParams::Zero();  // the stabilised map
+  std::vector<double> scratch_;
+};
+
+}  // namespace bath
