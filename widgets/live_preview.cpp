@@ -1,6 +1,7 @@
 #include "widgets/live_preview.h"
 
-#include "engine/path_fit.h"
+#include "engine/fitter_mapper.h"
+#include "engine/routine.h"
 #include "engine/segmentation.h"
 #include "widgets/routine_panel.h"
 
@@ -53,38 +54,37 @@ std::string regionSpecFor(const RoutineDocument& routine, QString* why) {
 LivePreview::LivePreview() = default;
 LivePreview::~LivePreview() = default;
 
-void LivePreview::configure(const RoutineDocument& routine, const std::optional<CanonicalPath>& path) {
-  fitter_.reset();
+void LivePreview::configure(const RoutineDocument& routine, const std::optional<Routine>& engine_routine) {
+  mapper_.reset();
   not_ready_.clear();
   region_name_ = presetName(routine.region_preset);
   const std::string spec_text = regionSpecFor(routine, &not_ready_);
   if (spec_text.empty()) return;
-  std::string error;
-  auto spec = parseRegionSpec(spec_text, &error);
-  if (!spec) {
-    not_ready_ = QString::fromStdString(error);
-    return;
-  }
-  if (!path) {
+  if (!engine_routine) {
     not_ready_ = tr("Choose a washing path.");
     return;
   }
-  PathFitterConfig config;
-  config.region = *spec;
-  config.preview_points = kPreviewPoses;
-  config.edge_inset_fraction = kRegionEdgeInset;
-  fitter_ = std::make_unique<PathFitter>(config, *path);
+  Routine r = *engine_routine;
+  r.region_spec = spec_text;
+  auto mapper = std::make_unique<FitterMapper>();
+  std::string error;
+  if (!mapper->configure(r, &error)) {
+    not_ready_ = QString::fromStdString(error);
+    return;
+  }
+  path_ = r.path;
+  mapper_ = std::move(mapper);
 }
 
 PreviewResult LivePreview::update(const DepthFramePtr& frame_ptr) {
   PreviewResult out;
-  if (!fitter_ || !frame_ptr) {
+  if (!mapper_ || !frame_ptr) {
     out.region_text = not_ready_;
     return out;
   }
   const DepthFrame& frame = *frame_ptr;
-  fitter_->update(frame_ptr, 0.0);
-  const Segmentation& seg = fitter_->segmentation();
+  mapper_->update(frame_ptr);
+  const Segmentation& seg = mapper_->fitter().segmentation();
   if (!seg.valid()) {
     out.region_text = regionProblem(seg);
     return out;
@@ -104,21 +104,30 @@ PreviewResult LivePreview::update(const DepthFramePtr& frame_ptr) {
     near_m = std::min(near_m, z);
     far_m = std::max(far_m, z);
   }
-  const auto& poses = fitter_->preview();
-  out.path_uv.reserve(static_cast<int>(poses.size()));
+  const Intrinsics& k = frame.intrinsics;
+  const CanonicalMap& map = mapper_->fitter().map();
   Eigen::Vector3d previous = Eigen::Vector3d::Constant(NAN);
-  for (const SurfacePose& p : poses) {
-    out.path_uv.append(QPointF(p.pixel.x(), p.pixel.y()));
-    out.path_valid.append(p.valid());
-    out.path_xyz.push_back(p.valid() ? p.point_cam : Eigen::Vector3d::Constant(NAN));
-    out.path_xyz_valid.push_back(p.valid());
-    if (p.valid()) {
+  for (int i = 0; i < kPreviewPoses; ++i) {
+    const double s = static_cast<double>(i) / (kPreviewPoses - 1);
+    const Eigen::Vector2d q = path_.at(s);
+    // Base frame = camera frame here (no extrinsics configured), so the pose projects straight back.
+    const MappedPose mp = mapper_->map(q, path_.tangentAt(s), 0.0);
+    const bool ok = mp.ok() && mp.pose.position.z() > 0.0;
+    const Eigen::Vector3d p = mp.pose.position;
+    const Eigen::Vector2d uv = ok ? Eigen::Vector2d(k.fx * p.x() / p.z() + k.cx, k.fy * p.y() / p.z() + k.cy)
+                                  : map.toImage(q);
+    out.path_uv.append(QPointF(uv.x(), uv.y()));
+    out.path_valid.append(ok);
+    // Drawn a little in front of the skin, so the line is not hidden among the body's own points.
+    out.path_xyz.push_back(ok ? Eigen::Vector3d(p - 0.012 * p.normalized()) : Eigen::Vector3d::Constant(NAN));
+    out.path_xyz_valid.push_back(ok);
+    if (ok) {
       ++out.valid_poses;
-      if (previous.allFinite()) out.path_length_m += (p.point_cam - previous).norm();
-      previous = p.point_cam;
+      if (previous.allFinite()) out.path_length_m += (p - previous).norm();
+      previous = p;
     }
   }
-  const int invalid = static_cast<int>(poses.size()) - out.valid_poses;
+  const int invalid = kPreviewPoses - out.valid_poses;
   out.region_text = tr("Found the %1: %2 points, %3–%4 m from the camera.")
                         .arg(region_name_)
                         .arg(seg.pixel_count)
@@ -127,7 +136,7 @@ PreviewResult LivePreview::update(const DepthFramePtr& frame_ptr) {
   if (invalid > 0)
     out.region_text += QLatin1Char(' ') + tr("%1 of %2 points of the path cannot be reached safely (shown red).")
                                                .arg(invalid)
-                                               .arg(poses.size());
+                                               .arg(kPreviewPoses);
   return out;
 }
 

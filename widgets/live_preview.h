@@ -1,5 +1,6 @@
-// The carer's live preview, computed on the GUI side at display rate: the body region segmented in the
-// newest frame and the washing path fitted on it (independent of the engine, so it also runs before Start).
+// The carer's live preview, computed on the GUI side at display rate with the engine's own surface mapper:
+// the body region segmented in the newest frame and the washing path fitted on it, exactly as the engine
+// will map it (independent of the engine thread, so it also runs before Start).
 #pragma once
 
 #include "engine/canonical_path.h"
@@ -20,11 +21,8 @@
 
 namespace bath {
 
-class PathFitter;
-
-// How far inside the body region's edge the carer's path stays (fraction of the region's box on each
-// side, about one pose window on a back): at the edge the depth jumps and no pose can be trusted.
-inline constexpr double kRegionEdgeInset = 0.08;
+class FitterMapper;
+struct Routine;
 
 struct PreviewResult {
   bool region_ok = false;
@@ -49,12 +47,14 @@ class LivePreview {
  public:
   LivePreview();
   ~LivePreview();
-  // Takes the routine's region and path; call again after every edit.
-  void configure(const RoutineDocument& routine, const std::optional<CanonicalPath>& path);
+  // Takes the routine's region and path; call again after every edit. `engine_routine` is the routine
+  // as the engine will get it (nullopt when there is none yet: no path).
+  void configure(const RoutineDocument& routine, const std::optional<Routine>& engine_routine);
   PreviewResult update(const DepthFramePtr& frame);
 
  private:
-  std::unique_ptr<PathFitter> fitter_;
+  std::unique_ptr<FitterMapper> mapper_;
+  CanonicalPath path_;
   QString not_ready_;  // why there is no preview (no region chosen, no path)
   QString region_name_;
 };

@@ -90,7 +90,7 @@ class MainWindow : public QMainWindow {
   // Asks whether to save unsaved changes; false when the carer cancels.
   bool maybeSave();
   void showProblem(const QString& title, const QString& text);
-  // The engine's routine for the current document, or nullopt with *why.
+  // The engine's routine for the current document, or nullopt with *why (built from scratch).
   std::optional<Routine> engineRoutine(QString* why) const;
 
   RobotSystem& system_;
@@ -111,6 +111,8 @@ class MainWindow : public QMainWindow {
   RoutineDocument routine_;
   QString routine_path_;
   QString start_blocker_;
+  std::shared_ptr<const Routine> engine_routine_;  // engineRoutine() of the current document, kept
+  QString engine_routine_problem_;                 // why there is none
   std::uint64_t last_sequence_ = 0;
   bool have_frame_ = false;
   bool preview_ok_ = false;

@@ -1,5 +1,6 @@
 // MainWindow: the routine as a document — edits on the undo stack, open/save, recent files, quit prompt.
 #include "engine/path_library.h"
+#include "engine/routine.h"
 #include "widgets/main_window.h"
 #include "widgets/live_preview.h"
 #include "widgets/routine_panel.h"
@@ -45,7 +46,21 @@ void MainWindow::applyRoutine(const RoutineDocument& routine) {
   QVector<QPointF> planned;
   if (path && !routine_.sensitive_areas.isEmpty()) planned = plannedMotion(routine_, *path, &error);
   routine_panel_->setPlannedPoints(planned);
-  preview_->configure(routine_, path);
+  engine_routine_problem_.clear();
+  auto engine_routine = engineRoutine(&engine_routine_problem_);
+  engine_routine_ = engine_routine ? std::make_shared<const Routine>(std::move(*engine_routine)) : nullptr;
+  std::optional<Routine> previewed;
+  if (engine_routine_) {
+    previewed = *engine_routine_;
+    // Around sensitive areas the preview follows the planned motion, as the arm will.
+    if (planned.size() >= 2) {
+      std::vector<Eigen::Vector2d> pts;
+      for (const QPointF& p : planned) pts.emplace_back(p.x(), p.y());
+      const CanonicalPath planned_path("planned", pts);
+      if (!planned_path.empty()) previewed->path = planned_path;
+    }
+  }
+  preview_->configure(routine_, previewed);
   have_frame_ = false;  // refit the preview on the newest frame now
   if (!error.isEmpty()) statusBar()->showMessage(error, 10000);
 }

@@ -72,6 +72,9 @@ std::optional<Routine> MainWindow::engineRoutine(QString* why) const {
   r.speed_m_s = routine_.speed_cm_s / 100.0;
   r.repetitions = routine_.repetitions;
   r.region = engineRegion(routine_.region_preset);
+  r.region_spec = regionSpecFor(routine_, why);
+  if (r.region_spec.empty()) return std::nullopt;
+  r.obstacles = routineObstacles(routine_);
   return r;
 }
 
@@ -81,17 +84,16 @@ void MainWindow::startRoutine() {
     showProblem(tr("Start"), start_blocker_);
     return;
   }
-  QString why;
-  const auto routine = engineRoutine(&why);
-  if (!routine) {
-    showProblem(tr("Start"), why);
+  if (!engine_routine_) {
+    showProblem(tr("Start"), engine_routine_problem_);
     return;
   }
+  const Routine& routine = *engine_routine_;
   Engine& engine = system_.engine();
   // After a stop (latched), a finished routine or a fault, the engine starts over from a reset.
   const EngineState s = engine.state();
   if (s == EngineState::Stopped || s == EngineState::Finished || s == EngineState::Faulted) engine.reset();
-  if (!engine.loadRoutine(*routine) || !engine.start()) {
+  if (!engine.loadRoutine(routine) || !engine.start()) {
     showProblem(tr("Start"), tr("The arm controller is busy; press Start again in a moment."));
     return;
   }
@@ -110,7 +112,7 @@ QString MainWindow::stateText() const {
   switch (snap.state) {
     case EngineState::Stopped:
       if (system_.engine().stopCount() > stops_at_start_) return haltText(HaltReason::StopCommand);
-      return tr("Ready. Nothing is moving.");
+      return start_blocker_.isEmpty() ? tr("Ready. Press Start to begin washing.") : tr("Ready. Nothing is moving.");
     case EngineState::Ready: return tr("Ready. Press Start to begin washing.");
     case EngineState::Running:
       if (!snap.approached) return tr("Moving to the start of the path…");
@@ -222,8 +224,8 @@ void MainWindow::updateStartButton() {
     why = tr("Waiting for the arm to connect.");
   } else if (snap.state == EngineState::Running || snap.state == EngineState::Halting) {
     why = tr("Washing is under way.");
-  } else if (!engineRoutine(&why)) {
-    // why is set
+  } else if (!engine_routine_) {
+    why = engine_routine_problem_;
   } else if (!preview_ok_) {
     why = tr("The body area is not found yet.");
   }

@@ -1,6 +1,6 @@
 #include "widgets/robot_system.h"
 
-#include "engine/window_pca_mapper.h"
+#include "engine/engine_factory.h"
 
 namespace bath {
 namespace {
@@ -56,8 +56,7 @@ void RobotSystem::rebuildEngine() {
   EngineConfig config;
   config.camera_rate_hz = camera_->nominalRateHz();
   Camera* cam = camera_.get();
-  engine_ = std::make_unique<Engine>(config, [cam] { return cam->latest(); }, std::make_unique<WindowPcaMapper>(),
-                                     arm_.get());
+  engine_ = makeMethodEngine(config, [cam] { return cam->latest(); }, arm_.get());
   engine_->startThread();
 }
 
