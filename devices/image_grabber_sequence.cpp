@@ -45,17 +45,29 @@ bool tagValue(const std::string& text, const std::string& tag, double* value) {
   return end != body.c_str();
 }
 
+bool readFileText(const std::string& path, std::string* text) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return false;
+  std::stringstream ss;
+  ss << in.rdbuf();
+  *text = ss.str();
+  return true;
+}
+
 }  // namespace
 
 bool readGrabberXml(const std::string& path, int width, int height, Intrinsics* k, double* z_factor, std::string* error) {
-  std::ifstream in(path);
-  if (!in) {
+  std::string text;
+  if (!readFileText(path, &text)) {
     if (error) *error = path + ": cannot open intrinsics file";
     return false;
   }
-  std::stringstream ss;
-  ss << in.rdbuf();
-  std::string text = ss.str();
+  return parseGrabberXml(text, path, width, height, k, z_factor, error);
+}
+
+bool parseGrabberXml(const std::string& xml_text, const std::string& path, int width, int height, Intrinsics* k,
+                     double* z_factor, std::string* error) {
+  std::string text = xml_text;
   const auto d = text.find("<depth>");
   if (d != std::string::npos) text = text.substr(d);  // the depth camera's block, not the rgb one
   double fx = 0, fy = 0, cx = 0, cy = 0;
@@ -121,25 +133,43 @@ std::unique_ptr<ImageGrabberSequence> ImageGrabberSequence::open(const std::stri
 
 std::shared_ptr<DepthFrame> ImageGrabberSequence::read(std::size_t index, std::string* error) const {
   const Entry& e = frames_.at(index);
+  std::string image, xml;
+  if (!readFileText(e.depth_file, &image)) {
+    if (error) *error = e.depth_file + ": cannot open depth image";
+    return nullptr;
+  }
+  if (!readFileText(e.xml_file, &xml)) {
+    if (error) *error = e.xml_file + ": cannot open intrinsics file";
+    return nullptr;
+  }
+  auto frame = decodeGrabberFrame(image, e.depth_file, xml, e.xml_file, error);
+  if (frame) frame->sequence = index;
+  return frame;
+}
+
+std::shared_ptr<DepthFrame> decodeGrabberFrame(const std::string& image_bytes, const std::string& image_name,
+                                               const std::string& xml_text, const std::string& xml_name,
+                                               std::string* error) {
   cv::Mat raw;
   try {
-    raw = cv::imread(e.depth_file, cv::IMREAD_ANYDEPTH | cv::IMREAD_GRAYSCALE);
+    const cv::Mat buffer(1, static_cast<int>(image_bytes.size()), CV_8UC1,
+                         const_cast<char*>(image_bytes.data()));  // imdecode only reads it
+    if (!image_bytes.empty()) raw = cv::imdecode(buffer, cv::IMREAD_ANYDEPTH | cv::IMREAD_GRAYSCALE);
   } catch (const cv::Exception& ex) {
-    if (error) *error = e.depth_file + ": unreadable image (" + ex.what() + ")";
+    if (error) *error = image_name + ": unreadable image (" + ex.what() + ")";
     return nullptr;
   }
   if (raw.empty()) {
-    if (error) *error = e.depth_file + ": unreadable or truncated depth image";
+    if (error) *error = image_name + ": unreadable or truncated depth image";
     return nullptr;
   }
   if (raw.depth() != CV_16U || raw.channels() != 1) {
-    if (error) *error = e.depth_file + ": expected a 16-bit single-channel depth image";
+    if (error) *error = image_name + ": expected a 16-bit single-channel depth image";
     return nullptr;
   }
   auto frame = std::make_shared<DepthFrame>();
   double z_factor = 0.001;
-  if (!readGrabberXml(e.xml_file, raw.cols, raw.rows, &frame->intrinsics, &z_factor, error)) return nullptr;
-  frame->sequence = index;
+  if (!parseGrabberXml(xml_text, xml_name, raw.cols, raw.rows, &frame->intrinsics, &z_factor, error)) return nullptr;
   frame->depth_m.resize(static_cast<std::size_t>(raw.cols) * raw.rows);
   for (int v = 0; v < raw.rows; ++v) {
     const auto* row = raw.ptr<std::uint16_t>(v);
@@ -147,7 +177,7 @@ std::shared_ptr<DepthFrame> ImageGrabberSequence::read(std::size_t index, std::s
       frame->depth_m[static_cast<std::size_t>(v) * raw.cols + u] =
           row[u] ? static_cast<float>(row[u] * z_factor) : DepthFrame::kNoReturn;
   }
-  if (!checkHasDepth(*frame, e.depth_file, error)) return nullptr;
+  if (!checkHasDepth(*frame, image_name, error)) return nullptr;
   return frame;
 }
 

@@ -37,5 +37,13 @@ class ImageGrabberSequence final : public FrameSequence {
 
 // Reads the <depth> intrinsics of an ImageGrabber XML; z_factor defaults to 0.001.
 bool readGrabberXml(const std::string& path, int width, int height, Intrinsics* k, double* z_factor, std::string* error);
+// The same from the XML text in memory; `what` names the source in the one-line error.
+bool parseGrabberXml(const std::string& text, const std::string& what, int width, int height, Intrinsics* k,
+                     double* z_factor, std::string* error);
+// One frame from memory, as ImageGrabberSequence::read does from files: the encoded 16-bit depth
+// image (TIFF) and its intrinsics XML text, each named in the one-line error.
+std::shared_ptr<DepthFrame> decodeGrabberFrame(const std::string& image_bytes, const std::string& image_name,
+                                               const std::string& xml_text, const std::string& xml_name,
+                                               std::string* error);
 
 }  // namespace bath

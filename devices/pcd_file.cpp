@@ -79,12 +79,22 @@ bool fitIntrinsics(const std::vector<Eigen::Vector3f>& points, int width, int he
 }  // namespace
 
 std::shared_ptr<DepthFrame> readPcdDepth(const std::string& path, std::string* error) {
+  std::ifstream file(path, std::ios::binary);
+  if (!file) {
+    if (error) *error = path + ": cannot open PCD file";
+    return nullptr;
+  }
+  std::ostringstream bytes;
+  bytes << file.rdbuf();
+  return parsePcdDepth(bytes.str(), path, error);
+}
+
+std::shared_ptr<DepthFrame> parsePcdDepth(const std::string& bytes, const std::string& path, std::string* error) {
   auto fail = [&](const std::string& why) -> std::shared_ptr<DepthFrame> {
     if (error) *error = path + ": " + why;
     return nullptr;
   };
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return fail("cannot open PCD file");
+  std::istringstream in(bytes);
   PcdHeader h;
   std::string line;
   std::vector<int> sizes, counts;

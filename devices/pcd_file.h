@@ -14,6 +14,8 @@ enum class PcdEncoding { Ascii = 0, Binary, BinaryCompressed };
 // Reads an organized cloud with at least x y z float fields into a depth frame (z per pixel).
 // Pinhole intrinsics are not stored in PCD: they are fitted to the points (u = fx·x/z + cx).
 std::shared_ptr<DepthFrame> readPcdDepth(const std::string& path, std::string* error);
+// The same from the file's bytes in memory (fuzzing); `what` names the source in the one-line error.
+std::shared_ptr<DepthFrame> parsePcdDepth(const std::string& bytes, const std::string& what, std::string* error);
 // Writes the frame's back-projected points as an organized x y z cloud (NaN for no return).
 bool writePcdDepth(const std::string& path, const DepthFrame& frame, PcdEncoding encoding, std::string* error);
 

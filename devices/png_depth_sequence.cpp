@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 
 namespace fs = std::filesystem;
 
@@ -20,12 +22,31 @@ bool isCalibrationName(const std::string& name) {
   return endsWith(name, ".xml") || endsWith(name, ".yml") || endsWith(name, ".yaml");
 }
 
+bool readFileText(const std::string& path, std::string* text) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return false;
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  *text = ss.str();
+  return true;
+}
+
 }  // namespace
 
 bool readFileStorageCalibration(const std::string& path, int width, int height, Intrinsics* k, double* depth_scale,
                                 std::string* error) {
+  std::string text;
+  if (!readFileText(path, &text)) {
+    if (error) *error = path + ": cannot open calibration file";
+    return false;
+  }
+  return parseFileStorageCalibration(text, path, width, height, k, depth_scale, error);
+}
+
+bool parseFileStorageCalibration(const std::string& text, const std::string& path, int width, int height,
+                                 Intrinsics* k, double* depth_scale, std::string* error) {
   try {
-    cv::FileStorage fs_in(path, cv::FileStorage::READ);
+    cv::FileStorage fs_in(text, cv::FileStorage::READ | cv::FileStorage::MEMORY);
     if (!fs_in.isOpened()) {
       if (error) *error = path + ": cannot open calibration file";
       return false;
@@ -120,25 +141,44 @@ std::unique_ptr<PngDepthSequence> PngDepthSequence::open(const std::string& dir,
 
 std::shared_ptr<DepthFrame> PngDepthSequence::read(std::size_t index, std::string* error) const {
   const Entry& e = frames_.at(index);
+  std::string png, calibration;
+  if (!readFileText(e.depth_file, &png)) {
+    if (error) *error = e.depth_file + ": cannot open depth image";
+    return nullptr;
+  }
+  if (!readFileText(e.calibration_file, &calibration)) {
+    if (error) *error = e.calibration_file + ": cannot open calibration file";
+    return nullptr;
+  }
+  auto frame = decodePngDepthFrame(png, e.depth_file, calibration, e.calibration_file, error);
+  if (frame) frame->sequence = index;
+  return frame;
+}
+
+std::shared_ptr<DepthFrame> decodePngDepthFrame(const std::string& png_bytes, const std::string& png_name,
+                                                const std::string& calibration_text,
+                                                const std::string& calibration_name, std::string* error) {
   cv::Mat raw;
   try {
-    raw = cv::imread(e.depth_file, cv::IMREAD_ANYDEPTH | cv::IMREAD_GRAYSCALE);
+    const cv::Mat buffer(1, static_cast<int>(png_bytes.size()), CV_8UC1,
+                         const_cast<char*>(png_bytes.data()));  // imdecode only reads it
+    if (!png_bytes.empty()) raw = cv::imdecode(buffer, cv::IMREAD_ANYDEPTH | cv::IMREAD_GRAYSCALE);
   } catch (const cv::Exception&) {
     raw.release();
   }
   if (raw.empty()) {
-    if (error) *error = e.depth_file + ": unreadable or truncated depth image";
+    if (error) *error = png_name + ": unreadable or truncated depth image";
     return nullptr;
   }
   if (raw.depth() != CV_16U || raw.channels() != 1) {
-    if (error) *error = e.depth_file + ": expected a 16-bit single-channel depth image";
+    if (error) *error = png_name + ": expected a 16-bit single-channel depth image";
     return nullptr;
   }
   auto frame = std::make_shared<DepthFrame>();
   double scale = 0.001;
-  if (!readFileStorageCalibration(e.calibration_file, raw.cols, raw.rows, &frame->intrinsics, &scale, error))
+  if (!parseFileStorageCalibration(calibration_text, calibration_name, raw.cols, raw.rows, &frame->intrinsics, &scale,
+                                   error))
     return nullptr;
-  frame->sequence = index;
   frame->depth_m.resize(static_cast<std::size_t>(raw.cols) * raw.rows);
   for (int v = 0; v < raw.rows; ++v) {
     const auto* row = raw.ptr<std::uint16_t>(v);
@@ -146,7 +186,7 @@ std::shared_ptr<DepthFrame> PngDepthSequence::read(std::size_t index, std::strin
       frame->depth_m[static_cast<std::size_t>(v) * raw.cols + u] =
           row[u] ? static_cast<float>(row[u] * scale) : DepthFrame::kNoReturn;
   }
-  if (!checkHasDepth(*frame, e.depth_file, error)) return nullptr;
+  if (!checkHasDepth(*frame, png_name, error)) return nullptr;
   return frame;
 }
 

@@ -37,5 +37,14 @@ class PngDepthSequence final : public FrameSequence {
 // Reads the intrinsic matrix (and depth_scale) of a FileStorage calibration file.
 bool readFileStorageCalibration(const std::string& path, int width, int height, Intrinsics* k, double* depth_scale,
                                 std::string* error);
+// The same from the file's text in memory (XML, YAML or JSON, told apart by content); `what` names
+// the source in the one-line error.
+bool parseFileStorageCalibration(const std::string& text, const std::string& what, int width, int height,
+                                 Intrinsics* k, double* depth_scale, std::string* error);
+// One frame from memory, as PngDepthSequence::read does from files: the encoded 16-bit PNG and its
+// calibration text, each named in the one-line error.
+std::shared_ptr<DepthFrame> decodePngDepthFrame(const std::string& png_bytes, const std::string& png_name,
+                                                const std::string& calibration_text,
+                                                const std::string& calibration_name, std::string* error);
 
 }  // namespace bath

@@ -22,11 +22,20 @@ std::string RecordingSequence::description() const {
 
 std::unique_ptr<RecordingSequence> RecordingSequence::open(const std::string& dir, std::string* error) {
   const std::string path = (fs::path(dir) / kRecordingManifest).string();
-  std::ifstream in(path);
-  if (!in) {
+  std::ifstream file(path, std::ios::binary);
+  if (!file) {
     if (error) *error = path + ": cannot open recording manifest";
     return nullptr;
   }
+  std::ostringstream text;
+  text << file.rdbuf();
+  return parseManifest(text.str(), dir, error);
+}
+
+std::unique_ptr<RecordingSequence> RecordingSequence::parseManifest(const std::string& text, const std::string& dir,
+                                                                    std::string* error) {
+  const std::string path = (fs::path(dir) / kRecordingManifest).string();
+  std::istringstream in(text);
   auto fail = [&](long line, const std::string& why) -> std::unique_ptr<RecordingSequence> {
     if (error) *error = path + ":" + std::to_string(line) + ": " + why;
     return nullptr;

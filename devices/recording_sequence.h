@@ -13,6 +13,9 @@ namespace bath {
 class RecordingSequence final : public FrameSequence {
  public:
   static std::unique_ptr<RecordingSequence> open(const std::string& dir, std::string* error);
+  // The same from the manifest's text in memory (fuzzing); frames are then read from `dir`.
+  static std::unique_ptr<RecordingSequence> parseManifest(const std::string& text, const std::string& dir,
+                                                          std::string* error);
   static bool looksLike(const std::string& dir);
 
   std::string description() const override;

@@ -155,8 +155,10 @@ std::optional<CanonicalPath> makeLibraryPath(const std::string& name, const std:
   std::map<std::string, double> v;
   for (const auto& p : info->parameters) v[p.name] = p.default_value;
   for (const auto& [key, value] : values) {
+    // A named reference: clang before 16 cannot capture a structured binding in a lambda.
+    const std::string& wanted = key;
     const auto param = std::find_if(info->parameters.begin(), info->parameters.end(),
-                                    [&](const PathParameter& p) { return p.name == key; });
+                                    [&](const PathParameter& p) { return p.name == wanted; });
     if (param == info->parameters.end()) {
       if (error) *error = "path \"" + name + "\" has no parameter \"" + key + "\"";
       return std::nullopt;

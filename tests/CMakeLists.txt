@@ -75,3 +75,9 @@ if(benchmark_FOUND)
   endforeach()
 endif()
 add_subdirectory(tools)
+
+# libFuzzer targets (clang only): the "fuzz" preset and scripts/fuzz; see tests/fuzz/CMakeLists.txt.
+option(BATH_FUZZ "Build the libFuzzer targets of tests/fuzz (needs clang)" OFF)
+if(BATH_FUZZ)
+  add_subdirectory(fuzz)
+endif()

@@ -3,9 +3,13 @@
 #include "devices/dds/dds_domain.h"
 #include "ros2_msgs.h"
 
+#include <dds/ddsi/ddsi_cdrstream.h>
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
+#include <vector>
 
 namespace bath {
 namespace {
@@ -31,7 +35,51 @@ dds_qos_t* makeQos() {
   return qos;
 }
 
+// An executed pose from a received message; nullopt when the peer sent something unusable (a
+// non-finite value, or a zero quaternion that has no rotation and would normalise to NaN).
+std::optional<Pose> poseFromMessage(const geometry_msgs_msg_dds__PoseStamped_& m) {
+  Pose p;
+  p.position = {m.pose.position.x, m.pose.position.y, m.pose.position.z};
+  p.orientation = Eigen::Quaterniond(m.pose.orientation.w, m.pose.orientation.x, m.pose.orientation.y,
+                                     m.pose.orientation.z);
+  if (!p.isFinite() || !(p.orientation.squaredNorm() > 0.0) || !std::isfinite(p.orientation.squaredNorm()))
+    return std::nullopt;
+  return p;
+}
+
 }  // namespace
+
+std::optional<Pose> decodeExecutedPose(const std::uint8_t* data, std::size_t size, std::string* error) {
+  auto fail = [&](const char* why) -> std::optional<Pose> {
+    if (error) *error = std::string("executed pose: ") + why;
+    return std::nullopt;
+  };
+  // Encapsulation identifier (big-endian on the wire): 0x0000 CDR_BE, 0x0001 CDR_LE; then 2 option bytes.
+  if (size < 4) return fail("shorter than the 4-byte encapsulation header");
+  if (size - 4 > 0xffffffffu) return fail("implausibly large message");
+  const unsigned id = (static_cast<unsigned>(data[0]) << 8) | data[1];
+  if (id != 0x0000 && id != 0x0001) return fail("not XCDR1 (unknown encapsulation identifier)");
+  const bool little_endian = id == 0x0001;
+  const bool bswap = little_endian != (DDSRT_ENDIAN == DDSRT_LITTLE_ENDIAN);
+  // normalize() byte-swaps in place and reads 8-byte values: a private, aligned copy.
+  std::vector<std::uint64_t> aligned((size - 4 + 7) / 8 + 1, 0);
+  std::memcpy(aligned.data(), data + 4, size - 4);
+  auto* payload = reinterpret_cast<char*>(aligned.data());
+  const auto payload_size = static_cast<std::uint32_t>(size - 4);
+  const std::uint32_t* ops = geometry_msgs_msg_dds__PoseStamped__desc.m_ops;
+  std::uint32_t offset = 0;
+  if (!dds_stream_normalize_data(payload, &offset, payload_size, bswap, DDS_DATA_REPRESENTATION_XCDR1, ops))
+    return fail("malformed geometry_msgs/PoseStamped");
+  dds_istream_t is;
+  dds_istream_init(&is, payload_size, payload, DDS_DATA_REPRESENTATION_XCDR1);
+  geometry_msgs_msg_dds__PoseStamped_ msg{};
+  dds_stream_read(&is, reinterpret_cast<char*>(&msg), ops);
+  dds_istream_fini(&is);
+  const std::optional<Pose> pose = poseFromMessage(msg);
+  dds_stream_free_sample(&msg, ops);
+  if (!pose) return fail("not a finite pose with a non-zero quaternion");
+  return pose;
+}
 
 DdsArm::DdsArm(const ArmOptions& options) : options_(options) {}
 
@@ -140,13 +188,10 @@ ArmFeedback DdsArm::feedback(Clock::time_point /*now*/) {
     if (n <= 0) break;
     for (int i = 0; i < n; ++i) {
       if (!infos[i].valid_data) continue;
-      const auto* m = static_cast<const geometry_msgs_msg_dds__PoseStamped_*>(samples[i]);
-      Pose p;
-      p.position = {m->pose.position.x, m->pose.position.y, m->pose.position.z};
-      p.orientation = Eigen::Quaterniond(m->pose.orientation.w, m->pose.orientation.x, m->pose.orientation.y,
-                                         m->pose.orientation.z);
-      if (!p.isFinite()) continue;
-      executed_ = p;
+      const std::optional<Pose> p =
+          poseFromMessage(*static_cast<const geometry_msgs_msg_dds__PoseStamped_*>(samples[i]));
+      if (!p) continue;
+      executed_ = *p;
       have_executed_ = true;
       executed_time_ = Clock::now();
     }

@@ -14,7 +14,11 @@
 
 #include <dds/dds.h>
 
+#include <cstddef>
+#include <cstdint>
 #include <mutex>
+#include <optional>
+#include <string>
 
 namespace bath {
 
@@ -48,5 +52,11 @@ class DdsArm final : public Arm {
   Clock::time_point executed_time_{};
   Clock::time_point started_time_{};
 };
+
+// Decodes one executed pose as it arrives on the wire: a serialized geometry_msgs/PoseStamped
+// (4-byte encapsulation header, then XCDR1 little- or big-endian), validated the way the Cyclone
+// reader validates incoming data, then converted as feedback() converts taken samples. nullopt and
+// a one-line *error for malformed data or a pose that is not finite or has a zero quaternion.
+std::optional<Pose> decodeExecutedPose(const std::uint8_t* data, std::size_t size, std::string* error);
 
 }  // namespace bath
