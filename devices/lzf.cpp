@@ -7,6 +7,9 @@ namespace bath {
 
 bool lzfDecompress(const std::uint8_t* in, std::size_t in_size, std::size_t expected_size,
                    std::vector<std::uint8_t>* out) {
+  // No stream expands more than 88-fold (a 3-byte back-reference yields at most 264 bytes): refuse a
+  // claimed size it cannot reach before allocating it.
+  if (expected_size / 88 > in_size) return false;
   out->assign(expected_size, 0);
   std::uint8_t* op = out->data();
   std::size_t o = 0;

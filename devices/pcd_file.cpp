@@ -5,6 +5,7 @@
 
 #include <Eigen/Dense>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -124,11 +125,17 @@ std::shared_ptr<DepthFrame> parsePcdDepth(const std::string& bytes, const std::s
   if (h.points != static_cast<std::size_t>(h.width) * h.height) return fail("POINTS is not WIDTH x HEIGHT");
   if (h.width > 8192 || h.height > 8192) return fail("implausibly large cloud for a depth camera");
   std::size_t point_step = 0;
+  std::size_t values_per_point = 0;
   for (std::size_t i = 0; i < names.size(); ++i) {
     if (sizes[i] <= 0 || counts[i] <= 0) return fail("bad SIZE or COUNT");
+    // Bounded so that point_step x POINTS cannot overflow (PCL's own fields are at most 8 bytes x a
+    // few hundred, e.g. a 308-value feature histogram).
+    if (sizes[i] > 8 || counts[i] > 65536) return fail("implausible SIZE or COUNT of field \"" + names[i] + "\"");
+    values_per_point += static_cast<std::size_t>(counts[i]);
     h.fields.push_back({names[i], sizes[i], types[i], counts[i]});
     point_step += static_cast<std::size_t>(sizes[i]) * counts[i];
   }
+  if (point_step > (std::size_t{1} << 20)) return fail("implausibly many fields per point");
   int fx = -1, fy = -1, fz = -1;
   std::vector<std::size_t> offset(h.fields.size());
   std::size_t acc = 0;
@@ -142,6 +149,15 @@ std::shared_ptr<DepthFrame> parsePcdDepth(const std::string& bytes, const std::s
   if (fx < 0 || fy < 0 || fz < 0) return fail("needs x, y and z fields");
   const int xyz[3] = {fx, fy, fz};
 
+  // Whether the data can be there at all is checked before the points are allocated: a header may
+  // claim 8192 x 8192 points in a file of a few bytes.
+  const auto data_start = static_cast<std::size_t>(std::max<std::streamoff>(0, in.tellg()));
+  const std::size_t data_bytes = bytes.size() - std::min(bytes.size(), data_start);
+  // ascii: at least one character and a separator per value (the very last needs no separator).
+  if (h.data == "ascii" && (data_bytes + 1) / 2 / values_per_point < h.points)
+    return fail("truncated: " + std::to_string(data_bytes) + " data bytes cannot hold " + std::to_string(h.points) + " points");
+  if (h.data == "binary" && data_bytes / point_step < h.points)
+    return fail("truncated: " + std::to_string(data_bytes) + " of " + std::to_string(point_step * h.points) + " data bytes");
   std::vector<Eigen::Vector3f> points(h.points);
   if (h.data == "ascii") {
     std::vector<double> values;

@@ -77,6 +77,10 @@ std::unique_ptr<RecordingSequence> RecordingSequence::parseManifest(const std::s
       std::size_t index = 0;
       ok = static_cast<bool>(s >> index >> e.sequence >> e.time_ns >> e.file);
       if (ok && index != seq->frames_.size()) return fail(number, "frames out of order");
+      // Times count from the first frame on a monotonic clock; this also keeps recordedTime_s's
+      // difference from overflowing.
+      if (ok && (e.time_ns < 0 || (!seq->frames_.empty() && e.time_ns < seq->frames_.back().time_ns)))
+        return fail(number, "frame time is negative or goes backwards");
       std::string tag;
       if (ok && (s >> tag)) {
         double qw, qx, qy, qz, tx, ty, tz;
