@@ -55,6 +55,12 @@ bool parseFileStorageCalibration(const std::string& text, const std::string& pat
     for (const char* key : {"camera_matrix", "K", "intrinsic", "intrinsics", "cameraMatrix", "depth_camera_matrix"}) {
       const cv::FileNode node = fs_in[key];
       if (node.empty()) continue;
+      // The size is checked before OpenCV allocates the matrix: "rows: 2000000000" would otherwise
+      // ask for gigabytes (found by tests/fuzz/png_fuzz).
+      if (!node.isMap() || static_cast<int>(node["rows"]) != 3 || static_cast<int>(node["cols"]) != 3) {
+        if (error) *error = path + ": the intrinsic matrix \"" + key + "\" is not a 3x3 opencv-matrix";
+        return false;
+      }
       node >> m;
       if (!m.empty()) break;
     }
@@ -62,7 +68,7 @@ bool parseFileStorageCalibration(const std::string& text, const std::string& pat
       if (error) *error = path + ": no intrinsic matrix (camera_matrix, K or intrinsic)";
       return false;
     }
-    if (m.rows != 3 || m.cols != 3) {
+    if (m.rows != 3 || m.cols != 3 || m.channels() != 1) {
       if (error) *error = path + ": the intrinsic matrix is not 3x3";
       return false;
     }

@@ -65,13 +65,25 @@ std::map<std::string, Parser> parsers() {
     if (!ok) *error = "corrupt LZF stream";
     return !ok;
   };
+  // The two-file readers: the text on its own (at a real frame's size) and the whole frame, as the
+  // fuzz targets feed them; both must refuse.
   p["grabber"] = [](const std::string& bytes, std::string* error) {
     const auto [xml, tiff] = splitAtNul(bytes);
-    return bath::decodeGrabberFrame(tiff, "input_depth.tiff", xml, "input.xml", error) == nullptr;
+    bath::Intrinsics k;
+    double z_factor = 0.0;
+    std::string frame_error;
+    const bool xml_refused = !bath::parseGrabberXml(xml, "input.xml", 640, 480, &k, &z_factor, error);
+    return xml_refused && bath::decodeGrabberFrame(tiff, "input_depth.tiff", xml, "input.xml", &frame_error) == nullptr;
   };
   p["png"] = [](const std::string& bytes, std::string* error) {
     const auto [calibration, png] = splitAtNul(bytes);
-    return bath::decodePngDepthFrame(png, "input_depth.png", calibration, "input_camera.xml", error) == nullptr;
+    bath::Intrinsics k;
+    double scale = 0.0;
+    std::string frame_error;
+    const bool calibration_refused =
+        !bath::parseFileStorageCalibration(calibration, "input_camera.xml", 640, 480, &k, &scale, error);
+    return calibration_refused &&
+           bath::decodePngDepthFrame(png, "input_depth.png", calibration, "input_camera.xml", &frame_error) == nullptr;
   };
   p["recording"] = [](const std::string& bytes, std::string* error) {
     return bath::RecordingSequence::parseManifest(bytes, "/nonexistent-recording", error) == nullptr;
@@ -141,6 +153,15 @@ TEST(FuzzRegressions, PcdRefusalsSayWhatIsWrongWithTheHeader) {
   EXPECT_EQ(bath::parsePcdDepth(readBytes(kDir / "pcd-field-sizes-overflow-point-step.pcd"), "b.pcd", &error),
             nullptr);
   EXPECT_NE(error.find("b.pcd: implausible SIZE or COUNT"), std::string::npos) << error;
+}
+
+TEST(FuzzRegressions, CalibrationWithAHugeMatrixIsRefusedBeforeOpenCvAllocatesIt) {
+  const auto [calibration, png] = splitAtNul(readBytes(kDir / "png-camera-matrix-rows-ask-for-gigabytes.bin"));
+  bath::Intrinsics k;
+  double scale = 0.0;
+  std::string error;
+  EXPECT_FALSE(bath::parseFileStorageCalibration(calibration, "c.yml", 640, 480, &k, &scale, &error));
+  EXPECT_EQ(error, "c.yml: the intrinsic matrix \"K\" is not a 3x3 opencv-matrix");
 }
 
 TEST(FuzzRegressions, RecordingWithBackwardsFrameTimesNamesTheLine) {
