@@ -158,6 +158,10 @@ std::shared_ptr<DepthFrame> parsePcdDepth(const std::string& bytes, const std::s
     return fail("truncated: " + std::to_string(data_bytes) + " data bytes cannot hold " + std::to_string(h.points) + " points");
   if (h.data == "binary" && data_bytes / point_step < h.points)
     return fail("truncated: " + std::to_string(data_bytes) + " of " + std::to_string(point_step * h.points) + " data bytes");
+  // LZF expands at most 88-fold (see lzfDecompress).
+  if (h.data == "binary_compressed" && point_step * h.points / 88 > data_bytes)
+    return fail("truncated: " + std::to_string(data_bytes) + " compressed bytes cannot hold " +
+                std::to_string(point_step * h.points) + " data bytes");
   std::vector<Eigen::Vector3f> points(h.points);
   if (h.data == "ascii") {
     std::vector<double> values;
