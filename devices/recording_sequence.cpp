@@ -22,11 +22,20 @@ std::string RecordingSequence::description() const {
 
 std::unique_ptr<RecordingSequence> RecordingSequence::open(const std::string& dir, std::string* error) {
   const std::string path = (fs::path(dir) / kRecordingManifest).string();
-  std::ifstream in(path);
-  if (!in) {
+  std::ifstream file(path, std::ios::binary);
+  if (!file) {
     if (error) *error = path + ": cannot open recording manifest";
     return nullptr;
   }
+  std::ostringstream text;
+  text << file.rdbuf();
+  return parseManifest(text.str(), dir, error);
+}
+
+std::unique_ptr<RecordingSequence> RecordingSequence::parseManifest(const std::string& text, const std::string& dir,
+                                                                    std::string* error) {
+  const std::string path = (fs::path(dir) / kRecordingManifest).string();
+  std::istringstream in(text);
   auto fail = [&](long line, const std::string& why) -> std::unique_ptr<RecordingSequence> {
     if (error) *error = path + ":" + std::to_string(line) + ": " + why;
     return nullptr;
@@ -68,6 +77,10 @@ std::unique_ptr<RecordingSequence> RecordingSequence::open(const std::string& di
       std::size_t index = 0;
       ok = static_cast<bool>(s >> index >> e.sequence >> e.time_ns >> e.file);
       if (ok && index != seq->frames_.size()) return fail(number, "frames out of order");
+      // Times count from the first frame on a monotonic clock; this also keeps recordedTime_s's
+      // difference from overflowing.
+      if (ok && (e.time_ns < 0 || (!seq->frames_.empty() && e.time_ns < seq->frames_.back().time_ns)))
+        return fail(number, "frame time is negative or goes backwards");
       std::string tag;
       if (ok && (s >> tag)) {
         double qw, qx, qy, qz, tx, ty, tz;
