@@ -13,7 +13,6 @@ qt_add_executable(bathassist ${BATH_GUI_SOURCES} ${PROJECT_SOURCE_DIR}/resources
 set_target_properties(bathassist PROPERTIES AUTOMOC ON AUTORCC ON)
 target_link_libraries(bathassist PRIVATE bath::widgets bath::options)
 target_compile_definitions(bathassist PRIVATE BATH_VERSION="${PROJECT_VERSION}")
-bath_attach_translations(bathassist)
 install(TARGETS bathassist RUNTIME DESTINATION bin)
 endif()
 

@@ -10,3 +10,5 @@ target_link_libraries(bath_widgets
   PRIVATE bath::options)
 # Register VTK's object-factory overrides (OpenGL2 renderer, interaction styles, fonts).
 vtk_module_autoinit(TARGETS bath_widgets MODULES ${BATH_VTK_TARGETS})
+# The .qm translations live in the library's resources (:/i18n), so the app and the GUI tests have them.
+bath_attach_translations(bath_widgets)

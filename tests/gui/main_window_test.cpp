@@ -5,7 +5,9 @@
 #include "widgets/depth_image_view.h"
 #include "widgets/main_window.h"
 
+#include <QAction>
 #include <QLabel>
+#include <QMenuBar>
 #include <QPushButton>
 #include <QtTest>
 
@@ -71,10 +73,23 @@ class MainWindowTest : public QObject {
     QVERIFY(camera_label->text().contains(QStringLiteral("frames/s")));
   }
 
+  void language_menu_switches_every_text_at_once() {
+    auto* german = window_->findChild<QAction*>(QStringLiteral("language_de"));
+    QVERIFY(german);
+    german->trigger();
+    QTRY_COMPARE(window_->menuBar()->actions().front()->text(), QStringLiteral("&Datei"));
+    QTRY_VERIFY(window_->stopButton()->isVisible());  // rebuilt, and still there
+    auto* english = window_->findChild<QAction*>(QStringLiteral("language_en"));
+    QVERIFY(english);
+    english->trigger();
+    QTRY_COMPARE(window_->menuBar()->actions().front()->text(), QStringLiteral("&File"));
+    QCOMPARE(window_->stopButton()->text(), QStringLiteral("STOP"));
+  }
+
   void cloud_view_explains_itself_without_opengl() {
     bath::CloudView* view = window_->cloudView();
     QVERIFY(!view->showsCloud());
-    QVERIFY(view->messageText().contains(QStringLiteral("not available")));
+    QVERIFY2(view->messageText().contains(QStringLiteral("not available")), qPrintable(view->messageText()));
     view->resetView();  // must be harmless without OpenGL
     view->setFrame(nullptr);
   }
