@@ -114,6 +114,14 @@
         <source>Two sensitive areas are too close together; remove one and draw them as one larger area.</source>
         <translation>Zwei empfindliche Stellen liegen zu nah beieinander. Entfernen Sie eine und zeichnen Sie beide als eine größere Stelle.</translation>
     </message>
+    <message>
+        <source>Drag a box around the area to wash on the depth image.</source>
+        <translation>Ziehen Sie im Tiefenbild einen Rahmen um den Bereich, der gewaschen werden soll.</translation>
+    </message>
+    <message>
+        <source>Drag a box around the %1 on the depth image.</source>
+        <translation>Ziehen Sie im Tiefenbild einen Rahmen um den Bereich „%1“.</translation>
+    </message>
 </context>
 <context>
     <name>bath::CloudView</name>
@@ -695,17 +703,6 @@ Plant Waschbahnen für einen Bade-Assistenzroboter anhand aktueller Tiefenbilder
     <message>
         <source>The 3-D view needs OpenGL 3.2; this display offers %1.%2.</source>
         <translation>Die 3D-Ansicht benötigt OpenGL 3.2; diese Anzeige bietet %1.%2.</translation>
-    </message>
-</context>
-<context>
-    <name>std</name>
-    <message>
-        <source>Drag a box around the area to wash on the depth image.</source>
-        <translation>Ziehen Sie im Tiefenbild einen Rahmen um den Bereich, der gewaschen werden soll.</translation>
-    </message>
-    <message>
-        <source>Drag a box around the %1 on the depth image.</source>
-        <translation>Ziehen Sie im Tiefenbild einen Rahmen um den Bereich „%1“.</translation>
     </message>
 </context>
 </TS>

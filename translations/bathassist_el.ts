@@ -114,6 +114,14 @@
         <source>Two sensitive areas are too close together; remove one and draw them as one larger area.</source>
         <translation>Δύο ευαίσθητες περιοχές είναι πολύ κοντά η μία στην άλλη. Αφαιρέστε τη μία και σχεδιάστε τες ως μία μεγαλύτερη περιοχή.</translation>
     </message>
+    <message>
+        <source>Drag a box around the area to wash on the depth image.</source>
+        <translation>Σύρετε ένα πλαίσιο στην εικόνα βάθους γύρω από την περιοχή που θα πλυθεί.</translation>
+    </message>
+    <message>
+        <source>Drag a box around the %1 on the depth image.</source>
+        <translation>Σύρετε ένα πλαίσιο στην εικόνα βάθους γύρω από την περιοχή «%1».</translation>
+    </message>
 </context>
 <context>
     <name>bath::CloudView</name>
@@ -695,17 +703,6 @@ Plans washing paths on live depth data for an assistive bath robot.</source>
     <message>
         <source>The 3-D view needs OpenGL 3.2; this display offers %1.%2.</source>
         <translation>Η προβολή 3D χρειάζεται OpenGL 3.2, ενώ αυτή η οθόνη προσφέρει %1.%2.</translation>
-    </message>
-</context>
-<context>
-    <name>std</name>
-    <message>
-        <source>Drag a box around the area to wash on the depth image.</source>
-        <translation>Σύρετε ένα πλαίσιο στην εικόνα βάθους γύρω από την περιοχή που θα πλυθεί.</translation>
-    </message>
-    <message>
-        <source>Drag a box around the %1 on the depth image.</source>
-        <translation>Σύρετε ένα πλαίσιο στην εικόνα βάθους γύρω από την περιοχή «%1».</translation>
     </message>
 </context>
 </TS>

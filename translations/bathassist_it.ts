@@ -114,6 +114,14 @@
         <source>Two sensitive areas are too close together; remove one and draw them as one larger area.</source>
         <translation>Due zone sensibili sono troppo vicine: rimuovine una e disegnale come un&apos;unica zona più grande.</translation>
     </message>
+    <message>
+        <source>Drag a box around the area to wash on the depth image.</source>
+        <translation>Trascina un riquadro attorno alla zona da lavare sull&apos;immagine di profondità.</translation>
+    </message>
+    <message>
+        <source>Drag a box around the %1 on the depth image.</source>
+        <translation>Trascina un riquadro attorno alla zona «%1» sull&apos;immagine di profondità.</translation>
+    </message>
 </context>
 <context>
     <name>bath::CloudView</name>
@@ -695,17 +703,6 @@ Pianifica i percorsi di lavaggio per un robot di assistenza al bagno, usando le 
     <message>
         <source>The 3-D view needs OpenGL 3.2; this display offers %1.%2.</source>
         <translation>La vista 3D richiede OpenGL 3.2; questo schermo offre %1.%2.</translation>
-    </message>
-</context>
-<context>
-    <name>std</name>
-    <message>
-        <source>Drag a box around the area to wash on the depth image.</source>
-        <translation>Trascina un riquadro attorno alla zona da lavare sull&apos;immagine di profondità.</translation>
-    </message>
-    <message>
-        <source>Drag a box around the %1 on the depth image.</source>
-        <translation>Trascina un riquadro attorno alla zona «%1» sull&apos;immagine di profondità.</translation>
     </message>
 </context>
 </TS>

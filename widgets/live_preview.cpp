@@ -13,7 +13,7 @@
 namespace bath {
 namespace {
 
-QString tr(const char* text) { return QCoreApplication::translate("bath::LivePreview", text); }
+QString tr(const char* text) { return QCoreApplication::translate("bath", text); }
 
 constexpr int kPreviewPoses = 128;
 
@@ -34,6 +34,12 @@ QString regionProblem(const Segmentation& s) {
   return tr("Nobody is in view of the camera in that area. Check the camera, or drag a box around the area.");
 }
 
+// What the carer still has to do when the region is not a preset the program finds by itself.
+QString dragBoxHint(const QString& preset) {
+  return preset == QLatin1String("custom") ? tr("Drag a box around the area to wash on the depth image.")
+                                           : tr("Drag a box around the %1 on the depth image.").arg(presetName(preset));
+}
+
 }  // namespace
 
 std::string regionSpecFor(const RoutineDocument& routine, QString* why) {
@@ -43,11 +49,7 @@ std::string regionSpecFor(const RoutineDocument& routine, QString* why) {
            "," + std::to_string(r.bottom());
   }
   if (routine.region_preset == QLatin1String("back")) return "preset:back";
-  if (why) {
-    *why = routine.region_preset == QLatin1String("custom")
-               ? tr("Drag a box around the area to wash on the depth image.")
-               : tr("Drag a box around the %1 on the depth image.").arg(presetName(routine.region_preset));
-  }
+  if (why) *why = dragBoxHint(routine.region_preset);
   return {};
 }
 

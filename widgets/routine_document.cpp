@@ -11,7 +11,7 @@
 namespace bath {
 namespace {
 
-QString tr(const char* text) { return QCoreApplication::translate("bath::RoutineDocument", text); }
+QString tr(const char* text) { return QCoreApplication::translate("bath", text); }
 
 QJsonArray pointsToJson(const QVector<QPointF>& points) {
   QJsonArray array;

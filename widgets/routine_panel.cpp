@@ -85,9 +85,7 @@ RoutinePanel::RoutinePanel(QWidget* parent) : QWidget(parent) {
     region_grid->addWidget(b, i / 3, i % 3);
   }
   region_layout->addLayout(region_grid);
-  auto* region_hint = new QLabel(tr("To adjust, drag a box on the depth image."), region_box);
-  region_hint->setWordWrap(true);
-  region_layout->addWidget(region_hint);
+  region_box->setToolTip(tr("To adjust, drag a box on the depth image."));
   region_summary_ = new QLabel(region_box);
   region_summary_->setObjectName(QStringLiteral("regionSummary"));
   region_summary_->setWordWrap(true);
@@ -166,7 +164,7 @@ RoutinePanel::RoutinePanel(QWidget* parent) : QWidget(parent) {
   auto* canvas_row = new QHBoxLayout();
   canvas_row->addLayout(gallery);
   canvas_ = new PathCanvas(path_box);
-  canvas_->setFixedSize(210, 210);
+  canvas_->setFixedSize(196, 196);
   canvas_row->addWidget(canvas_, 1);
   path_layout->addLayout(canvas_row);
   auto* canvas_buttons = new QHBoxLayout();

@@ -10,7 +10,7 @@
 namespace bath {
 namespace {
 
-QString tr(const char* text) { return QCoreApplication::translate("bath::RoutinePreview", text); }
+QString tr(const char* text) { return QCoreApplication::translate("bath", text); }
 
 constexpr int kDmpBasisFunctions = 40;
 constexpr double kPreviewStep_s = 0.02;
