@@ -36,6 +36,7 @@ QString savedLanguage() { return QSettings().value(kLanguageKey).toString(); }
 QString applyLanguage(const QString& code, bool remember) {
   if (remember) QSettings().setValue(kLanguageKey, code);
   const QLocale locale = code.isEmpty() ? QLocale::system() : QLocale(code);
+  QLocale::setDefault(locale);
   QCoreApplication::removeTranslator(&appTranslator());
   QCoreApplication::removeTranslator(&qtTranslator());
   QString used = QStringLiteral("en");

@@ -6,6 +6,7 @@
 #include "widgets/routine_panel.h"
 
 #include <QCoreApplication>
+#include <QLocale>
 
 #include <algorithm>
 #include <cmath>
@@ -18,8 +19,10 @@ QString tr(const char* text) { return QCoreApplication::translate("bath", text);
 constexpr int kPreviewPoses = 128;
 
 QString presetName(const QString& preset) {
+  // Inside a sentence the name is lower case, except in German, where nouns keep their capital.
+  const bool keep_case = QLocale().language() == QLocale::German;
   for (const auto& p : RoutinePanel::regionPresets())
-    if (p.first == preset) return p.second.toLower();
+    if (p.first == preset) return keep_case ? p.second : p.second.toLower();
   return preset;
 }
 
