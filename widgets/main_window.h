@@ -84,6 +84,9 @@ class MainWindow : public QMainWindow {
   void showPreview(const PreviewResult& preview);
   void updateCameraStatus();
   void updateStartButton();
+  // The same, from a snapshot the caller already read (null: none yet).
+  void updateStartButtonFor(const EngineSnapshot* newest);
+  QString stateTextFor(const EngineSnapshot* newest) const;
   void updateTitle();
   void rememberRecent(const QString& path);
   void rebuildRecentMenu();
@@ -118,7 +121,6 @@ class MainWindow : public QMainWindow {
   bool preview_ok_ = false;
   double preview_length_m_ = 0.0;
   std::uint64_t stops_at_start_ = 0;  // stop count when Start was last pressed
-  bool started_once_ = false;
   std::deque<Clock::time_point> frame_times_;
   double fps_ = 0.0;
 };

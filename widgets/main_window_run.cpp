@@ -98,16 +98,19 @@ void MainWindow::startRoutine() {
     return;
   }
   stops_at_start_ = engine.stopCount();
-  started_once_ = true;
   routine_panel_->setEditable(false);
   state_label_->setText(tr("Starting…"));
 }
 
 QString MainWindow::stateText() const {
-  if (!system_.arm()) return tr("Arm not connected — open Devices to connect it.");
   EngineSnapshot snap;
-  const bool have = system_.engine().snapshot(&snap);
-  if (!have) return tr("Ready. Nothing is moving.");
+  return stateTextFor(system_.engine().snapshot(&snap) ? &snap : nullptr);
+}
+
+QString MainWindow::stateTextFor(const EngineSnapshot* newest) const {
+  if (!system_.arm()) return tr("Arm not connected — open Devices to connect it.");
+  if (!newest) return tr("Ready. Nothing is moving.");
+  const EngineSnapshot& snap = *newest;
   if (snap.arm != ArmConnection::Connected) return tr("Arm not connected — check the arm or open Devices.");
   switch (snap.state) {
     case EngineState::Stopped:
@@ -201,7 +204,8 @@ void MainWindow::pollEngine() {
     depth_view_->setTarget(QPointF(-1.0, -1.0));
   }
   progress_->setValue(have ? static_cast<int>(std::lround(snap.progress * 100.0)) : 0);
-  state_label_->setText(stateText());
+  updateStartButtonFor(have ? &snap : nullptr);
+  state_label_->setText(stateTextFor(have ? &snap : nullptr));
   if (!system_.arm()) {
     arm_label_->setText(tr("Arm: not connected"));
   } else {
@@ -211,12 +215,17 @@ void MainWindow::pollEngine() {
                         : moving   ? tr("Arm: %1 · moving").arg(name)
                                    : tr("Arm: %1 · still").arg(name));
   }
-  updateStartButton();
 }
 
 void MainWindow::updateStartButton() {
   EngineSnapshot snap;
-  const bool have = system_.engine().snapshot(&snap);
+  updateStartButtonFor(system_.engine().snapshot(&snap) ? &snap : nullptr);
+}
+
+void MainWindow::updateStartButtonFor(const EngineSnapshot* newest) {
+  const bool have = newest != nullptr;
+  static const EngineSnapshot kNone;
+  const EngineSnapshot& snap = have ? *newest : kNone;
   QString why;
   if (!system_.arm()) {
     why = tr("Connect the arm first (Devices menu).");

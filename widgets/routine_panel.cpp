@@ -2,6 +2,7 @@
 
 #include "engine/path_library.h"
 #include "widgets/path_canvas.h"
+#include "widgets/routine_preview.h"
 
 #include <QButtonGroup>
 #include <QCoreApplication>
@@ -35,13 +36,6 @@ QString pathLabel(const QString& name) {
   };
   const auto it = labels.find(name);
   return it == labels.end() ? name : QCoreApplication::translate("bath::RoutinePanel", it.value());
-}
-
-QVector<QPointF> toQt(const std::vector<Eigen::Vector2d>& points) {
-  QVector<QPointF> out;
-  out.reserve(static_cast<int>(points.size()));
-  for (const auto& p : points) out.append(QPointF(p.x(), p.y()));
-  return out;
 }
 
 QGroupBox* stepBox(const QString& title, QWidget* parent) {
@@ -116,7 +110,7 @@ RoutinePanel::RoutinePanel(QWidget* parent) : QWidget(parent) {
     b->setObjectName(QStringLiteral("path_") + name);
     b->setCheckable(true);
     b->setToolButtonStyle(Qt::ToolButtonIconOnly);
-    b->setIcon(QIcon(pathThumbnail(toQt(path->points()), kThumbSize)));
+    b->setIcon(QIcon(pathThumbnail(toQPoints(path->points()), kThumbSize)));
     b->setIconSize(kThumbSize);
     b->setText(pathLabel(name));
     b->setAccessibleName(pathLabel(name));
