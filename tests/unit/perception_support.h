@@ -1,5 +1,5 @@
-// Helpers shared by the perception tests: per-axis orientation error of a tool frame, a small RANSAC
-// plane fit for ground truth, and the real PCL grabber frames.
+// Helpers shared by the perception tests: hand-built depth frames, projection, per-axis orientation
+// error of a tool frame and a small RANSAC plane fit for ground truth.
 #pragma once
 
 #include "engine/depth_frame.h"
@@ -18,6 +18,25 @@
 namespace bath::test {
 
 inline double deg(double rad) { return rad * 180.0 / std::numbers::pi; }
+
+// A w x h frame at constant depth z (NaN = all holes), principal point at the centre, f = 365 px.
+inline DepthFrame flatFrame(int w, int h, float z) {
+  DepthFrame f;
+  f.intrinsics = {w, h, 365.0, 365.0, w / 2.0, h / 2.0};
+  f.depth_m.assign(static_cast<std::size_t>(w) * h, z);
+  return f;
+}
+
+// Sets the inclusive pixel rectangle [u0,u1] x [v0,v1] to depth z (kNoReturn punches a hole).
+inline void fillRect(DepthFrame* f, int u0, int v0, int u1, int v1, float z) {
+  for (int v = v0; v <= v1; ++v)
+    for (int u = u0; u <= u1; ++u) f->depth_m[static_cast<std::size_t>(v) * f->width() + u] = z;
+}
+
+// Image point of a 3-D point in the camera frame.
+inline Eigen::Vector2d project(const Intrinsics& k, const Eigen::Vector3d& p) {
+  return {k.fx * p.x() / p.z() + k.cx, k.fy * p.y() / p.z() + k.cy};
+}
 
 // Angle between two unit vectors, degrees.
 inline double angleDeg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {

@@ -2,6 +2,7 @@
 // back preset, and the reasons given when a region is empty or implausible.
 #include "engine/segmentation.h"
 #include "engine/synthetic_box_scene.h"
+#include "unit/perception_support.h"
 
 #include <gtest/gtest.h>
 
@@ -11,28 +12,19 @@
 namespace bath {
 namespace {
 
-DepthFrame flatFrame(int w, int h, float z) {
-  DepthFrame f;
-  f.intrinsics = {w, h, 365.0, 365.0, w / 2.0, h / 2.0};
-  f.depth_m.assign(static_cast<std::size_t>(w) * h, z);
-  return f;
-}
-
-void fillRect(DepthFrame* f, int u0, int v0, int u1, int v1, float z) {
-  for (int v = v0; v <= v1; ++v)
-    for (int u = u0; u <= u1; ++u) f->depth_m[static_cast<std::size_t>(v) * f->width() + u] = z;
-}
+using test::fillRect;
+using test::flatFrame;
 
 // Pixel box of the synthetic box's front face, computed from its corners.
 PixelBox faceBox(const SyntheticBoxScene& s) {
-  const Intrinsics& k = s.intrinsics;
   const Eigen::Vector3d c = s.frontFaceCentre();
-  const double hx = s.half_extents_m.x(), hy = s.half_extents_m.y();
+  const Eigen::Vector3d half(s.half_extents_m.x(), s.half_extents_m.y(), 0.0);
+  const Eigen::Vector2d lo = test::project(s.intrinsics, c - half), hi = test::project(s.intrinsics, c + half);
   PixelBox b;
-  b.u_min = static_cast<int>(std::ceil(k.fx * (c.x() - hx) / c.z() + k.cx));
-  b.u_max = static_cast<int>(std::floor(k.fx * (c.x() + hx) / c.z() + k.cx));
-  b.v_min = static_cast<int>(std::ceil(k.fy * (c.y() - hy) / c.z() + k.cy));
-  b.v_max = static_cast<int>(std::floor(k.fy * (c.y() + hy) / c.z() + k.cy));
+  b.u_min = static_cast<int>(std::ceil(lo.x()));
+  b.u_max = static_cast<int>(std::floor(hi.x()));
+  b.v_min = static_cast<int>(std::ceil(lo.y()));
+  b.v_max = static_cast<int>(std::floor(hi.y()));
   return b;
 }
 

@@ -13,10 +13,7 @@ namespace {
 
 using test::angleDeg;
 
-// Image point of a 3-D point in the camera frame.
-Eigen::Vector2d project(const Intrinsics& k, const Eigen::Vector3d& p) {
-  return {k.fx * p.x() / p.z() + k.cx, k.fy * p.y() / p.z() + k.cy};
-}
+using test::project;
 
 struct ErrorStats {
   Eigen::Vector3d sum_deg = Eigen::Vector3d::Zero();
@@ -153,8 +150,7 @@ TEST(SurfacePose, WindowOverAHoleIsInvalidWithAReasonInsteadOfAMadeUpPose) {
   std::mt19937 rng(6);
   DepthFrame frame = renderSyntheticBoxScene(scene, rng);
   // A 40 x 40 pixel hole (an arm occluding, a black towel) around (256, 212).
-  for (int v = 192; v < 232; ++v)
-    for (int u = 236; u < 276; ++u) frame.depth_m[static_cast<std::size_t>(v) * frame.width() + u] = DepthFrame::kNoReturn;
+  test::fillRect(&frame, 236, 192, 275, 231, DepthFrame::kNoReturn);
   SurfacePoseEstimator est;
   const SurfacePose pose = est.estimate(frame, nullptr, {256.0, 212.0}, {1.0, 0.0});
   EXPECT_FALSE(pose.valid());
