@@ -170,6 +170,8 @@ std::shared_ptr<DepthFrame> decodeGrabberFrame(const std::string& image_bytes, c
   auto frame = std::make_shared<DepthFrame>();
   double z_factor = 0.001;
   if (!parseGrabberXml(xml_text, xml_name, raw.cols, raw.rows, &frame->intrinsics, &z_factor, error)) return nullptr;
+  // PCL's ImageGrabber records OpenNI devices: Kinect v1 / PrimeSense depth steps.
+  frame->depth_step_per_m2 = kStructuredLightDepthStepPerM2;
   frame->depth_m.resize(static_cast<std::size_t>(raw.cols) * raw.rows);
   for (int v = 0; v < raw.rows; ++v) {
     const auto* row = raw.ptr<std::uint16_t>(v);

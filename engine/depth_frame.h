@@ -52,6 +52,11 @@ struct FrameTruth {
 
 using Clock = std::chrono::steady_clock;
 
+// Depth resolution of structured-light sensors of the Kinect v1 / PrimeSense class: disparity in
+// 1/8 pixel over f·b ≈ 580 px · 7.5 cm gives steps of about 2.85e-3 · z² (z in metres). Measured
+// on the PCL grabber boxes: 1.9 mm steps at 0.82 m (2.8e-3 · z²).
+inline constexpr float kStructuredLightDepthStepPerM2 = 2.85e-3f;
+
 struct DepthFrame {
   Intrinsics intrinsics;
   // Row-major depth in metres; NaN where the sensor gave no return.
@@ -59,6 +64,9 @@ struct DepthFrame {
   Clock::time_point stamp{};   // monotonic time of capture
   std::uint64_t sequence = 0;  // increases by one per produced frame of a source
   std::shared_ptr<const FrameTruth> truth;  // null when the source has no ground truth
+  // Step between neighbouring depth values the sensor can report at depth z: depth_step_per_m2 · z²
+  // (metres). 0 = steps too fine to matter (time of flight, simulation). Set by the camera readers.
+  float depth_step_per_m2 = 0.0f;
 
   int width() const { return intrinsics.width; }
   int height() const { return intrinsics.height; }

@@ -2,6 +2,10 @@
 
 #include "engine/simd_lanes.h"
 
+#if defined(__x86_64__)
+#include <immintrin.h>
+#endif
+
 #include <algorithm>
 #include <bit>
 #include <cstring>
@@ -126,6 +130,32 @@ const Segmentation& Segmenter::run(const DepthFrame& frame) {
   return out_;
 }
 
+#if defined(__x86_64__)
+namespace {
+// One row of the camera-frame box filter, eight pixels per step from u = 0; returns where the
+// portable loop goes on. The same products and comparisons as that loop, so the same mask.
+__attribute__((target("avx2,fma"))) int boxRowAvx2(const float* row, const float* ray_u, float rv, int w,
+                                                  const float* lo, const float* hi, std::uint8_t* mrow) {
+  const __m256 x0 = _mm256_set1_ps(lo[0]), y0 = _mm256_set1_ps(lo[1]), z0 = _mm256_set1_ps(lo[2]);
+  const __m256 x1 = _mm256_set1_ps(hi[0]), y1 = _mm256_set1_ps(hi[1]), z1 = _mm256_set1_ps(hi[2]);
+  const __m256 vrv = _mm256_set1_ps(rv);
+  int u = 0;
+  for (; u + 8 <= w; u += 8) {
+    const __m256 z = _mm256_loadu_ps(row + u);
+    const __m256 x = _mm256_mul_ps(_mm256_loadu_ps(ray_u + u), z);
+    const __m256 y = _mm256_mul_ps(vrv, z);
+    const __m256 in_z = _mm256_and_ps(_mm256_cmp_ps(z, z0, _CMP_GE_OQ), _mm256_cmp_ps(z, z1, _CMP_LE_OQ));
+    const __m256 in_x = _mm256_and_ps(_mm256_cmp_ps(x, x0, _CMP_GE_OQ), _mm256_cmp_ps(x, x1, _CMP_LE_OQ));
+    const __m256 in_y = _mm256_and_ps(_mm256_cmp_ps(y, y0, _CMP_GE_OQ), _mm256_cmp_ps(y, y1, _CMP_LE_OQ));
+    const std::uint64_t bytes =
+        simd::bitsToBytes(static_cast<unsigned>(_mm256_movemask_ps(_mm256_and_ps(in_z, _mm256_and_ps(in_x, in_y)))));
+    std::memcpy(mrow + u, &bytes, sizeof bytes);
+  }
+  return u;
+}
+}  // namespace
+#endif
+
 void Segmenter::runBox(const DepthFrame& frame) {
   const int w = frame.width();
   const int h = frame.height();
@@ -143,12 +173,19 @@ void Segmenter::runBox(const DepthFrame& frame) {
   const FV zpos = splat(0.0f);
   if (spec_.box_frame == BoxFrame::Camera) {
     // Camera-frame box: x = ru z and y = rv z, two multiplications per pixel.
+#if defined(__x86_64__)
+    const bool wide = config_.use_avx2 && cpuHasAvx2Fma();
+    const float lo[3] = {x0, y0, z0}, hi[3] = {x1, y1, z1};
+#endif
     for (int v = 0; v < h; ++v) {
       const float rv = ray_v_[static_cast<std::size_t>(v)];
       const FV vrv = splat(rv);
       const float* row = depth + static_cast<std::size_t>(v) * w;
       std::uint8_t* mrow = mask + static_cast<std::size_t>(v) * w;
       int u = 0;
+#if defined(__x86_64__)
+      if (wide) u = boxRowAvx2(row, ray_u, rv, w, lo, hi, mrow);
+#endif
       // Comparisons with NaN are false, so holes drop out without a separate test.
       for (; u + kLanes <= w; u += kLanes) {
         const FV z = load(row + u);

@@ -83,6 +83,9 @@ struct SegmenterConfig {
   // Back preset: rows narrower than this fraction of the torso's median width are head, neck or
   // below the hips, and are dropped.
   double torso_min_width_fraction = 0.6;
+  // The camera-frame box filter runs eight pixels at a time with AVX2 when the CPU has it (the same
+  // mask); false forces the portable four-lane loop.
+  bool use_avx2 = true;
 };
 
 class Segmenter {

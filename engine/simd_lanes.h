@@ -85,6 +85,26 @@ inline void storeIntsAsBytes(std::uint8_t* p, IV v) {
   storeBytes(p, __builtin_convertvector(v, U8V));
 #endif
 }
+// Eight comparison results as a bit mask (bit i = lane i, e.g. from _mm256_movemask_ps) spread to
+// eight bytes of 0 or 1, byte i for lane i. Multiplying the low seven bits by 2^(7i) for i = 0..6
+// puts copies of them at bits 7i..7i+6 without overlap, so bit i lands on bit 8i; bit 7 is shifted.
+inline std::uint64_t bitsToBytes(unsigned bits) {
+  constexpr std::uint64_t kSpread = 0x40810204081ull;  // sum of 2^(7i), i = 0..6
+  return (((bits & 0x7full) * kSpread) & 0x0101010101010101ull) | (static_cast<std::uint64_t>(bits & 0x80u) << 49);
+}
+
+#if defined(__x86_64__)
+// Whether this CPU runs the AVX2/FMA variants of the hot loops (compiled with target attributes, so
+// the binary itself still runs on any x86-64).
+inline bool cpuHasAvx2Fma() {
+  static const bool has = [] {
+    __builtin_cpu_init();
+    return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+  }();
+  return has;
+}
+#endif
+
 inline float sum(FV v) {
   float s = 0.0f;
   for (int i = 0; i < kLanes; ++i) s += v[i];

@@ -4,9 +4,14 @@
 
 #include <Eigen/Eigenvalues>
 
+#if defined(__x86_64__)
+#include <immintrin.h>
+#endif
+
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <numbers>
 
@@ -67,9 +72,172 @@ bool rayPlane(const Intrinsics& k, double u, double v, const Eigen::Vector3d& m,
   return true;
 }
 
+// Smallest eigenvalue and its unit eigenvector (the plane normal, either sign) of a covariance.
+// Power iteration on the adjugate, whose eigenvectors are those of C with eigenvalues l2*l3 >= l1*l3
+// >= l1*l2: the normal dominates by l2/l1, in the hundreds for a surface patch, so a few 3x3
+// products converge with no trigonometry (Eigen's closed-form solver spends most of its time in
+// acos/atan2/sincos). A set whose two smallest eigenvalues are close (a line, a thin strip) does not
+// converge quickly and goes to the closed-form solver.
+void smallestEigen(const Eigen::Matrix3d& c, Eigen::Vector3d* normal, double* lambda_min) {
+  Eigen::Matrix3d adj;
+  adj(0, 0) = c(1, 1) * c(2, 2) - c(1, 2) * c(1, 2);
+  adj(0, 1) = c(0, 2) * c(1, 2) - c(0, 1) * c(2, 2);
+  adj(0, 2) = c(0, 1) * c(1, 2) - c(0, 2) * c(1, 1);
+  adj(1, 1) = c(0, 0) * c(2, 2) - c(0, 2) * c(0, 2);
+  adj(1, 2) = c(0, 1) * c(0, 2) - c(0, 0) * c(1, 2);
+  adj(2, 2) = c(0, 0) * c(1, 1) - c(0, 1) * c(0, 1);
+  adj(1, 0) = adj(0, 1);
+  adj(2, 0) = adj(0, 2);
+  adj(2, 1) = adj(1, 2);
+  Eigen::Index start = 0;
+  const double start_norm2 = adj.colwise().squaredNorm().maxCoeff(&start);
+  if (start_norm2 > 0.0 && std::isfinite(start_norm2)) {
+    Eigen::Vector3d x = adj.col(start) / std::sqrt(start_norm2);
+    for (int it = 0; it < 8; ++it) {
+      Eigen::Vector3d y = adj * x;
+      const double ny = y.norm();
+      if (!(ny > 0.0) || !std::isfinite(ny)) break;
+      y /= ny;
+      const double change2 = (y - x).squaredNorm();
+      x = y;
+      if (change2 < 1e-16) {  // direction settled to 1e-8 rad
+        *normal = x;
+        *lambda_min = std::max(0.0, x.dot(c * x));
+        return;
+      }
+    }
+  }
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver;
+  solver.computeDirect(c);
+  *normal = solver.eigenvectors().col(0).normalized();
+  *lambda_min = std::max(0.0, solver.eigenvalues()(0));
+}
+
+// Columns of row v that a window ball can reach: the disk of radius span_px around (pu, pv), cut to
+// [u0, u1]. False when the row is outside the disk.
+bool rowSpanOf(double span_px, int pu, int pv, int u0, int u1, int v, int* ua, int* ub) {
+  const double dv = v - pv;
+  const double h2 = span_px * span_px - dv * dv;
+  if (h2 < 0.0) return false;
+  const int half = static_cast<int>(std::ceil(std::sqrt(h2)));
+  *ua = std::max(u0, pu - half);
+  *ub = std::min(u1, pu + half);
+  return *ua <= *ub;
+}
+
+// A window over a region whose edge pixels are already masked out (the path fitter's case).
+struct MaskedWindow {
+  const float* depth;
+  const std::uint8_t* mask;
+  const float* ray_u;
+  int width;
+  int u0, u1, v0, v1, pu, pv, row_step;
+  double span_px;
+  float rx, ry, rz, r2, cy, inv_fy;
+};
+
+#if defined(__x86_64__)
+// The masked window's sums (n, x, y, z, xx, xy, xz, yy, yz, zz) eight pixels per step with AVX2 and
+// FMA; the same sums as the portable four-lane loop up to float rounding. Called only when the CPU
+// has both (see hasAvx2Fma()), so the binary still runs on any x86-64.
+__attribute__((target("avx2,fma"))) void maskedWindowSumsAvx2(const MaskedWindow& w, double* out) {
+  const __m256 rx = _mm256_set1_ps(w.rx), ry = _mm256_set1_ps(w.ry), rz = _mm256_set1_ps(w.rz);
+  const __m256 r2 = _mm256_set1_ps(w.r2), one = _mm256_set1_ps(1.0f);
+  const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7), zero_i = _mm256_setzero_si256();
+  __m256 n = _mm256_setzero_ps(), sx = n, sy = n, sz = n, sxx = n, sxy = n, sxz = n, syy = n, syz = n, szz = n;
+  double tail[10] = {};
+  const int v_first = w.v0 + ((w.pv - w.v0) % w.row_step);
+  for (int v = v_first; v <= w.v1; v += w.row_step) {
+    int ua = 0, ub = -1;
+    if (!rowSpanOf(w.span_px, w.pu, w.pv, w.u0, w.u1, v, &ua, &ub)) continue;
+    const float* drow = w.depth + static_cast<std::size_t>(v) * w.width;
+    const std::uint8_t* mrow = w.mask + static_cast<std::size_t>(v) * w.width;
+    const float ray_v = (static_cast<float>(v) - w.cy) * w.inv_fy;
+    const __m256 vrv = _mm256_set1_ps(ray_v);
+    const __m256i end = _mm256_set1_epi32(ub + 1);
+    int u = ua;
+    for (; u <= ub && u + 8 <= w.width; u += 8) {
+      const __m256 z = _mm256_loadu_ps(drow + u);
+      std::int64_t bytes;
+      std::memcpy(&bytes, mrow + u, sizeof bytes);
+      const __m256i m = _mm256_cvtepu8_epi32(_mm_cvtsi64_si128(bytes));
+      const __m256i in = _mm256_and_si256(_mm256_cmpgt_epi32(end, _mm256_add_epi32(_mm256_set1_epi32(u), lane)),
+                                          _mm256_cmpgt_epi32(m, zero_i));
+      const __m256 dx = _mm256_fmsub_ps(_mm256_loadu_ps(w.ray_u + u), z, rx);
+      const __m256 dy = _mm256_fmsub_ps(vrv, z, ry);
+      const __m256 dz = _mm256_sub_ps(z, rz);
+      const __m256 d2 = _mm256_fmadd_ps(dx, dx, _mm256_fmadd_ps(dy, dy, _mm256_mul_ps(dz, dz)));
+      // Lanes off the row span, off the mask or outside the ball are zeroed (NaN included).
+      const __m256 ok = _mm256_and_ps(_mm256_castsi256_ps(in), _mm256_cmp_ps(d2, r2, _CMP_LE_OQ));
+      const __m256 mx = _mm256_and_ps(ok, dx), my = _mm256_and_ps(ok, dy), mz = _mm256_and_ps(ok, dz);
+      n = _mm256_add_ps(n, _mm256_and_ps(ok, one));
+      sx = _mm256_add_ps(sx, mx);
+      sy = _mm256_add_ps(sy, my);
+      sz = _mm256_add_ps(sz, mz);
+      sxx = _mm256_fmadd_ps(mx, mx, sxx);
+      sxy = _mm256_fmadd_ps(mx, my, sxy);
+      sxz = _mm256_fmadd_ps(mx, mz, sxz);
+      syy = _mm256_fmadd_ps(my, my, syy);
+      syz = _mm256_fmadd_ps(my, mz, syz);
+      szz = _mm256_fmadd_ps(mz, mz, szz);
+    }
+    for (; u <= ub; ++u) {
+      if (mrow[u] == 0) continue;
+      const float z = drow[u];
+      const float dx = w.ray_u[u] * z - w.rx, dy = ray_v * z - w.ry, dz = z - w.rz;
+      if (!(dx * dx + dy * dy + dz * dz <= w.r2)) continue;
+      const double p[10] = {1.0, dx, dy, dz, dx * dx, dx * dy, dx * dz, dy * dy, dy * dz, dz * dz};
+      for (int i = 0; i < 10; ++i) tail[i] += p[i];
+    }
+  }
+  const __m256 sums[10] = {n, sx, sy, sz, sxx, sxy, sxz, syy, syz, szz};
+  for (int i = 0; i < 10; ++i) {
+    alignas(32) float lanes[8];
+    _mm256_store_ps(lanes, sums[i]);
+    double s = tail[i];
+    for (float l : lanes) s += l;
+    out[i] = s;
+  }
+}
+
+// maskEdges() for one row, eight pixels per step from u while the right neighbours stay in the row
+// and the step inside u_max; returns where the portable loop goes on. The same comparisons as the
+// four-lane loop, so the same mask.
+__attribute__((target("avx2,fma"))) int edgeRowAvx2(const float* drow, const float* up, const float* down,
+                                                   const std::uint8_t* in, std::uint8_t* out, int u, int u_max,
+                                                   int width, float edge_step) {
+  const __m256 edge = _mm256_set1_ps(edge_step);
+  const __m256 sign = _mm256_set1_ps(-0.0f);
+  for (; u + 8 < width && u + 7 <= u_max; u += 8) {
+    const __m256 z = _mm256_loadu_ps(drow + u);
+    const __m256 step = _mm256_mul_ps(edge, z);
+    // |neighbour - z| <= step; NaN fails.
+#define BATH_NEAR(p) _mm256_cmp_ps(_mm256_andnot_ps(sign, _mm256_sub_ps(_mm256_loadu_ps(p), z)), step, _CMP_LE_OQ)
+    std::int64_t region_bytes;
+    std::memcpy(&region_bytes, in + u, sizeof region_bytes);
+    const __m256i in_region = _mm256_cmpgt_epi32(_mm256_cvtepu8_epi32(_mm_cvtsi64_si128(region_bytes)),
+                                                 _mm256_setzero_si256());
+    const __m256 ok = _mm256_and_ps(_mm256_and_ps(_mm256_and_ps(BATH_NEAR(drow + u - 1), BATH_NEAR(drow + u + 1)),
+                                                  _mm256_and_ps(BATH_NEAR(up + u), BATH_NEAR(down + u))),
+                                    _mm256_castsi256_ps(in_region));
+#undef BATH_NEAR
+    const std::uint64_t bytes = simd::bitsToBytes(static_cast<unsigned>(_mm256_movemask_ps(ok)));
+    std::memcpy(out + u, &bytes, sizeof bytes);
+  }
+  return u;
+}
+#endif
+
 }  // namespace
 
 SurfacePoseEstimator::SurfacePoseEstimator(SurfacePoseConfig config) { setConfig(config); }
+
+double SurfacePoseEstimator::windowRadius(const DepthFrame& frame, double z_m) const {
+  const double step_m = static_cast<double>(frame.depth_step_per_m2) * z_m * z_m;
+  if (!(step_m > 0.0)) return config_.window_radius_m;
+  const double cap = std::max(config_.window_radius_m, config_.max_resolution_radius_m);
+  return std::clamp(config_.min_radius_in_depth_steps * step_m, config_.window_radius_m, cap);
+}
 
 void SurfacePoseEstimator::setConfig(const SurfacePoseConfig& config) {
   config_ = config;
@@ -111,13 +279,8 @@ void SurfacePoseEstimator::fitPlane(int n, Eigen::Vector3d* mean, Eigen::Vector3
   c(1, 0) = c(0, 1);
   c(2, 0) = c(0, 2);
   c(2, 1) = c(1, 2);
-  // Closed-form 3x3 solver: a plane's smallest eigenvalue is well separated from the other two,
-  // which is where computeDirect is accurate, and it is several times faster than the iterative one.
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver;
-  solver.computeDirect(c);
   *mean = m;
-  *normal = solver.eigenvectors().col(0).normalized();
-  *lambda_min = std::max(0.0, solver.eigenvalues()(0));
+  smallestEigen(c, normal, lambda_min);
 }
 
 // Sums of a point set for its mean and covariance.
@@ -135,11 +298,8 @@ struct SurfacePoseEstimator::Moments {
     c << xx / n - m.x() * m.x(), xy / n - m.x() * m.y(), xz / n - m.x() * m.z(),
          xy / n - m.x() * m.y(), yy / n - m.y() * m.y(), yz / n - m.y() * m.z(),
          xz / n - m.x() * m.z(), yz / n - m.y() * m.z(), zz / n - m.z() * m.z();
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver;
-    solver.computeDirect(c);
     *mean = m;
-    *normal = solver.eigenvectors().col(0).normalized();
-    *lambda_min = std::max(0.0, solver.eigenvalues()(0));
+    smallestEigen(c, normal, lambda_min);
     return normal->allFinite();
   }
 };
@@ -156,15 +316,7 @@ struct SurfacePoseEstimator::WindowGeometry {
 
   // Columns of row v that the ball can reach: the disk of radius span_px around the centre, cut to
   // the window. False when the row is outside the disk.
-  bool rowSpan(int v, int* ua, int* ub) const {
-    const double dv = v - pv;
-    const double h2 = span_px * span_px - dv * dv;
-    if (h2 < 0.0) return false;
-    const int half = static_cast<int>(std::ceil(std::sqrt(h2)));
-    *ua = std::max(u0, pu - half);
-    *ub = std::min(u1, pu + half);
-    return *ua <= *ub;
-  }
+  bool rowSpan(int v, int* ua, int* ub) const { return rowSpanOf(span_px, pu, pv, u0, u1, v, ua, ub); }
 };
 
 void SurfacePoseEstimator::robustRestart(int n, Eigen::Vector3d* mean, Eigen::Vector3d* normal,
@@ -223,6 +375,18 @@ SurfacePoseEstimator::Moments SurfacePoseEstimator::windowMoments(const DepthFra
   const float cy = static_cast<float>(k.cy);
   const float* depth = frame.depth_m.data();
   const float* ray_u = ray_u_.data();
+#if defined(__x86_64__)
+  if (!kTestEdges && region && config_.use_avx2 && simd::cpuHasAvx2Fma()) {
+    const MaskedWindow w{depth, region->mask.data(), ray_u, k.width, g.u0, g.u1, g.v0, g.v1, g.pu, g.pv,
+                         g.row_step, g.span_px, g.rx, g.ry, g.rz, g.r2, cy, inv_fy};
+    double s[10];
+    maskedWindowSumsAvx2(w, s);
+    Moments m;
+    m.n = s[0]; m.x = s[1]; m.y = s[2]; m.z = s[3];
+    m.xx = s[4]; m.xy = s[5]; m.xz = s[6]; m.yy = s[7]; m.yz = s[8]; m.zz = s[9];
+    return m;
+  }
+#endif
   const FV rx = splat(g.rx), ry = splat(g.ry), rz = splat(g.rz), r2 = splat(g.r2), edge = splat(g.edge_step);
   const FV zero = splat(0.0f);
   // Per-lane partial sums (see simd_lanes.h); folded into doubles once per window.
@@ -350,6 +514,9 @@ void SurfacePoseEstimator::maskEdges(const DepthFrame& frame, const Segmentation
   const float* depth = frame.depth_m.data();
   const FV edge = splat(static_cast<float>(config_.edge_step_per_m));
   const float edge_s = static_cast<float>(config_.edge_step_per_m);
+#if defined(__x86_64__)
+  const bool wide = config_.use_avx2 && cpuHasAvx2Fma();
+#endif
   for (int v = region.bbox.v_min; v <= region.bbox.v_max; ++v) {
     const float* drow = depth + static_cast<std::size_t>(v) * w;
     const float* up = depth + static_cast<std::size_t>(std::max(v - 1, 0)) * w;
@@ -357,6 +524,9 @@ void SurfacePoseEstimator::maskEdges(const DepthFrame& frame, const Segmentation
     const std::uint8_t* in = region.mask.data() + static_cast<std::size_t>(v) * w;
     std::uint8_t* o = out->mask.data() + static_cast<std::size_t>(v) * w;
     int u = region.bbox.u_min;
+#if defined(__x86_64__)
+    if (u > 0 && wide) u = edgeRowAvx2(drow, up, down, in, o, u, region.bbox.u_max, w, edge_s);
+#endif
     if (u > 0) {
       for (; u + kLanes < w && u + kLanes - 1 <= region.bbox.u_max; u += kLanes) {
         const FV z = load(drow + u);
@@ -405,7 +575,7 @@ SurfacePose SurfacePoseEstimator::estimate(const DepthFrame& frame, const Segmen
   if (!std::isfinite(z_ref)) z_ref = patchMedianDepth(frame, region, pu, pv, 4);
   if (!std::isfinite(z_ref)) return invalid(pose, PoseStatus::NoDepth, "no valid depth at the image point");
 
-  const double radius_m = config_.window_radius_m;
+  const double radius_m = windowRadius(frame, z_ref);
   const Eigen::Vector3d ref = k.backProject(pixel.x(), pixel.y(), z_ref);
   const double radius_px_exact = radius_m * std::max(k.fx, k.fy) / z_ref;
   const int r_px = std::clamp(static_cast<int>(std::ceil(radius_px_exact)), 1, config_.max_window_px);

@@ -2,7 +2,8 @@
 // The valid pixels within a ball of a few centimetres around the point are back-projected, their
 // mean and covariance give the plane, the smallest eigenvector the normal. Outliers (the other side
 // of a depth edge, a side face) are trimmed, and a window without enough support is invalid with a
-// reason: no pose is ever made up.
+// reason: no pose is ever made up. On sensors with coarse depth steps the window grows with the step
+// at its depth (SurfacePoseConfig::min_radius_in_depth_steps).
 #pragma once
 
 #include "engine/depth_frame.h"
@@ -42,6 +43,16 @@ struct SurfacePose {
 struct SurfacePoseConfig {
   // Radius of the window on the surface: the same patch of skin at any distance (paper: a few cm).
   double window_radius_m = 0.03;
+  // On a sensor with coarse depth steps (frame.depth_step_per_m2 > 0: structured light, Kinect v1
+  // class) the window grows to at least this many depth steps at its depth, capped at
+  // `max_resolution_radius_m`. A depth step across a disk of radius R tilts its plane by up to
+  // (8/3π)·step/R, about 1.5° at 32 steps. On the PCL grabber boxes (face at 0.82 m, 1.9 mm steps)
+  // a 3 cm window is up to 5.3° off the face's RANSAC plane: a quarter of that is the terraces, the
+  // rest a static relief of the measured face (the same in all frames; averaging frames does not
+  // remove it) that falls off with the window size. 32 steps (6.1 cm there) keeps every window
+  // within 2°. Time-of-flight and simulated frames (step 0) keep `window_radius_m`.
+  double min_radius_in_depth_steps = 32.0;
+  double max_resolution_radius_m = 0.08;
   // Fewer points than this, or less than `min_fill_fraction` of the pixels the window should hold,
   // is not enough support for a trustworthy plane.
   int min_points = 24;
@@ -60,6 +71,9 @@ struct SurfacePoseConfig {
   double clean_residual_m = 0.002;
   // After trimming the RMS residual must be below this for the patch to count as a surface.
   double max_residual_m = 0.01;
+  // Windows over an edge-masked region are summed eight pixels at a time with AVX2/FMA when the CPU
+  // has them (same sums up to float rounding); false forces the portable four-lane loop.
+  bool use_avx2 = true;
   // Distance the tool keeps from the surface along the normal (paper's experiments: about 0.20 m).
   double standoff_m = 0.0;
   Eigen::Isometry3d camera_to_base = Eigen::Isometry3d::Identity();
@@ -83,6 +97,10 @@ class SurfacePoseEstimator {
   // windows would otherwise repeat for every overlapping window), within the region's bounding box.
   // `out` keeps its buffer between calls: no allocation once warm.
   void maskEdges(const DepthFrame& frame, const Segmentation& region, Segmentation* out) const;
+
+  // Radius of the window at depth z_m in this frame: window_radius_m, grown on sensors with coarse
+  // depth steps (see SurfacePoseConfig::min_radius_in_depth_steps).
+  double windowRadius(const DepthFrame& frame, double z_m) const;
 
  private:
   struct Moments;

@@ -4,6 +4,7 @@
 #include "cli/pcl_baseline.h"
 #include "engine/path_fit.h"
 #include "engine/path_library.h"
+#include "engine/simd_lanes.h"
 #include "engine/synthetic_box_scene.h"
 
 #include <algorithm>
@@ -209,22 +210,24 @@ int runBench(const Args& args) {
   CanonicalMap map;
   std::vector<double> seg_samples, pose_samples;
   SurfacePoseEstimator estimator(config.pose);
+  Segmentation fit_region;
   for (long i = 0; i < frames_n; ++i) {
     const DepthFrame& frame = *frames[static_cast<std::size_t>(i) % frames.size()];
     const auto t0 = std::chrono::steady_clock::now();
     const Segmentation& seg = segmenter.run(frame);
     map.fit(seg, MapRotation::None);
+    estimator.maskEdges(frame, seg, &fit_region);
     const auto t1 = std::chrono::steady_clock::now();
     for (int k = 0; k < 257; ++k) {
       const double s = k / 256.0;
-      estimator.estimate(frame, &seg, map.toImage(path->at(s)), map.directionToImage(path->tangentAt(s)),
-                         EdgePixels::TestInWindow, k < 256 ? config.preview_row_step : 1);
+      estimator.estimate(frame, &fit_region, map.toImage(path->at(s)), map.directionToImage(path->tangentAt(s)),
+                         EdgePixels::AlreadyMasked, k < 256 ? config.preview_row_step : 1);
     }
     const auto t2 = std::chrono::steady_clock::now();
     seg_samples.push_back(Ms(t1 - t0).count());
     pose_samples.push_back(Ms(t2 - t1).count());
   }
-  Timing seg_t{"  stage: segmentation + bbox + canonical map"};
+  Timing seg_t{"  stage: segmentation + bbox + canonical map + edge mask"};
   summarise(seg_samples, {}, &seg_t);
   Timing pose_t{"  stage: 257 surface poses (256 preview + current)"};
   summarise(pose_samples, {}, &pose_t);
@@ -266,10 +269,16 @@ int runBench(const Args& args) {
   for (const Timing& t : pcl)
     if (t.median_ms < best->median_ms) best = &t;
 
+#if defined(__x86_64__)
+  const bool wide = simd::cpuHasAvx2Fma();
+#else
+  const bool wide = false;
+#endif
   std::printf("frames: 512x424 synthetic Kinect v2 (moving box, 0.5 x 0.6 m face at ~1 m, Kinect v2 noise); "
               "window radius %.3f m; preview windows sample every %d rows, the current pose every row; "
-              "pipeline %ld frames, PCL %ld frames each; one thread\n\n",
-              radius_m, config.preview_row_step, frames_n, pcl_frames_n);
+              "pipeline %ld frames, PCL %ld frames each; one thread; hot loops %s\n\n",
+              radius_m, config.preview_row_step, frames_n, pcl_frames_n,
+              wide ? "AVX2/FMA (8 lanes)" : "portable (4 lanes)");
   std::printf("%-72s %10s %8s %10s %11s %9s\n", "job", "median ms", "p99 ms", "cpu ms", "normal err", "valid");
   auto row = [](const Timing& t) {
     char cpu[32] = "";
@@ -288,15 +297,19 @@ int runBench(const Args& args) {
   const double bytes_per_frame = static_cast<double>(alloc_bytes) / static_cast<double>(frames_n);
   const double allocs_per_frame = static_cast<double>(alloc_count) / static_cast<double>(frames_n);
   const double ratio = best->median_ms / pipeline.median_ms;
+  const bool met = pipeline.median_ms <= 0.5;
+  std::printf("\ntarget: the first row's wall-clock median (%.3f ms) against 0.5 ms: %s; its CPU-time median %.3f ms "
+              "leaves out the time the thread waited for a core\n",
+              pipeline.median_ms, met ? "met" : "NOT met", pipeline.cpu_median_ms);
   std::printf("\nheap: %.1f bytes and %.3f allocations per frame in the warm pipeline (operator new count)\n",
               bytes_per_frame, allocs_per_frame);
   std::printf("speed-up over the best PCL variant: %.1fx (%.1fx with full-density preview windows)\n\n", ratio,
               best->median_ms / full.median_ms);
   std::printf("{\"pipeline_median_ms\": %.4f, \"pipeline_p99_ms\": %.4f, \"pcl_best_median_ms\": %.4f, \"ratio\": %.2f, "
               "\"pipeline_cpu_median_ms\": %.4f, \"full_density_median_ms\": %.4f, \"bytes_allocated_per_frame\": %.1f, "
-              "\"allocations_per_frame\": %.3f, \"frames\": %ld}\n",
+              "\"allocations_per_frame\": %.3f, \"frames\": %ld, \"avx2\": %s}\n",
               pipeline.median_ms, pipeline.p99_ms, best->median_ms, ratio, pipeline.cpu_median_ms, full.median_ms,
-              bytes_per_frame, allocs_per_frame, frames_n);
+              bytes_per_frame, allocs_per_frame, frames_n, wide ? "true" : "false");
   return 0;
 }
 

@@ -29,7 +29,7 @@ constexpr const char* kUsage =
     "           rect:U0,V0,U1,V1                     nearest connected surface in that rectangle\n"
     "           preset:back                          a torso seen from behind\n"
     "  --frames N      frames to fit (default 1)     --points K   poses along the path (default 256)\n"
-    "  --radius-m R    surface window radius (default 0.03)\n"
+    "  --radius-m R    surface window radius (default 0.03; larger on sensors with coarse depth steps)\n"
     "  --standoff-m D  tool distance along the normal (default 0)\n"
     "  --rotate        rotate the canonical square to the region's principal axis\n"
     "CSV columns: frame,index,u,v,x,y,z,nx,ny,nz,tx,ty,tz,qx,qy,qz,qw,valid (camera frame, metres;\n"

@@ -99,6 +99,7 @@ DepthFramePtr OpenNi2Camera::produce(std::uint64_t sequence) {
   const double unit_m = ref.getVideoMode().getPixelFormat() == openni::PIXEL_FORMAT_DEPTH_100_UM ? 1e-4 : 1e-3;
   auto frame = std::make_shared<DepthFrame>();
   frame->intrinsics = intrinsics_;
+  frame->depth_step_per_m2 = kStructuredLightDepthStepPerM2;  // OpenNI 2 devices are structured light
   frame->intrinsics.width = w;
   frame->intrinsics.height = h;
   frame->sequence = sequence;

@@ -8,7 +8,7 @@ out="$BATH_WORK_DIR/fit_boxes.csv"
 boxes="$BATH_SHARED_DATA_DIR/pcl_grabber_boxes"
 
 "$BATH_CLI" fit --camera "seq:$boxes" --region rect:165,175,355,290 --path sinusoid --frames 3 \
-  --radius-m 0.06 --out "$out"
+  --out "$out"
 
 header=$(head -1 "$out")
 [[ "$header" == "frame,index,u,v,x,y,z,nx,ny,nz,tx,ty,tz,qx,qy,qz,qw,valid" ]] || { echo "bad header: $header"; exit 1; }

@@ -1,12 +1,12 @@
 // Accuracy on real depth: the three PCL grabber frames of cardboard boxes (Kinect v1 class, 640x480).
 // Ground truth, as in the paper, is a plane fitted to the whole front face of the big box (RANSAC,
 // then least squares on its inliers); every pose fitted along the path must agree with it.
+#include "devices/image_grabber_sequence.h"
 #include "engine/path_fit.h"
 #include "engine/path_library.h"
 #include "unit/perception_support.h"
 
 #include <gtest/gtest.h>
-#include <opencv2/imgcodecs.hpp>
 
 #include <algorithm>
 #include <cstdio>
@@ -32,19 +32,12 @@ std::vector<std::string> depthFiles() {
   return files;
 }
 
-// 16-bit depth in millimetres, 0 = no return; intrinsics from the frames' XML (fx=fy=525, c=(320,240)).
-std::shared_ptr<DepthFrame> loadFrame(const std::string& path) {
-  const cv::Mat mm = cv::imread(path, cv::IMREAD_ANYDEPTH);
-  if (mm.empty() || mm.type() != CV_16UC1) return nullptr;
-  auto frame = std::make_shared<DepthFrame>();
-  frame->intrinsics = Intrinsics::kinectV1();
-  frame->depth_m.resize(static_cast<std::size_t>(mm.cols) * mm.rows);
-  for (int v = 0; v < mm.rows; ++v)
-    for (int u = 0; u < mm.cols; ++u) {
-      const std::uint16_t z = mm.at<std::uint16_t>(v, u);
-      frame->depth_m[static_cast<std::size_t>(v) * mm.cols + u] = z == 0 ? DepthFrame::kNoReturn : z * 0.001f;
-    }
-  return frame;
+// Frame `index` of the folder, read as the `seq:` camera reads it: intrinsics from the frames' XML,
+// the sensor's depth steps.
+std::shared_ptr<DepthFrame> loadFrame(std::size_t index) {
+  auto sequence = ImageGrabberSequence::open(kBoxesDir, nullptr);
+  if (!sequence || index >= sequence->size()) return nullptr;
+  return sequence->read(index, nullptr);
 }
 
 RegionSpec rect(int u0, int v0, int u1, int v1) {
@@ -72,7 +65,11 @@ test::Plane faceTruth(const DepthFrame& frame) {
 TEST(RealBoxes, TheThreeGrabberFramesAreThere) {
   const auto files = depthFiles();
   ASSERT_EQ(files.size(), 3u) << "expected three *_depth.tiff files in " << kBoxesDir;
-  for (const auto& f : files) ASSERT_TRUE(loadFrame(f)) << "cannot read " << f;
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    auto frame = loadFrame(i);
+    ASSERT_TRUE(frame) << "cannot read " << files[i];
+    EXPECT_EQ(frame->width(), 640);
+  }
 }
 
 struct FaceErrors {
@@ -82,19 +79,21 @@ struct FaceErrors {
 };
 
 // Fits the sinusoid on the box face of every frame and compares each preview pose with the face.
-void fitOnFace(double window_radius_m, const std::function<void(const FaceErrors&)>& check) {
+// `config` holds everything but the region; `sensor_steps` false fits as if the depth were not
+// quantised (the window then keeps its configured radius).
+void fitOnFace(PathFitterConfig config, bool sensor_steps, const std::function<void(const FaceErrors&)>& check) {
   auto path = makeLibraryPath("sinusoid", nullptr);
   ASSERT_TRUE(path);
-  PathFitterConfig config;
   config.region = rect(165, 175, 355, 290);
-  config.pose.window_radius_m = window_radius_m;
-  config.pose.max_window_px = 80;
   PathFitter fitter(config, *path);
   const auto files = depthFiles();
   ASSERT_EQ(files.size(), 3u);
-  for (const auto& file : files) {
-    auto frame = loadFrame(file);
-    ASSERT_TRUE(frame);
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    const std::string& file = files[i];
+    auto frame = loadFrame(i);
+    ASSERT_TRUE(frame) << file;
+    ASSERT_GT(frame->depth_step_per_m2, 0.0f) << "the grabber reader knows the sensor's depth steps";
+    if (!sensor_steps) frame->depth_step_per_m2 = 0.0f;
     const test::Plane truth = faceTruth(*frame);
     ASSERT_GT(truth.inliers, 20000) << "the face plane should hold most of the rectangle";
     fitter.update(frame, 0.5);
@@ -112,38 +111,53 @@ void fitOnFace(double window_radius_m, const std::function<void(const FaceErrors
       EXPECT_LT(std::abs(truth.normal.dot(pose.point_cam - truth.point)), 0.006);
     }
     e.mean_normal_deg = test::angleDeg(normal_sum.normalized(), truth.normal);
-    std::printf("%s, %.0f cm window: normal vs RANSAC face plane: mean %.2f deg, worst %.2f deg, "
+    const double z = truth.point.z();
+    std::printf("%s, window %.1f cm at the face's %.2f m: normal vs RANSAC face plane: mean %.2f deg, worst %.2f deg, "
                 "average normal %.2f deg off, %zu poses\n",
-                std::filesystem::path(file).filename().c_str(), window_radius_m * 100, e.mean_deg, e.worst_deg,
-                e.mean_normal_deg, fitter.preview().size());
+                std::filesystem::path(file).filename().c_str(), 100 * SurfacePoseEstimator(config.pose).windowRadius(*frame, z),
+                z, e.mean_deg, e.worst_deg, e.mean_normal_deg, fitter.preview().size());
     EXPECT_TRUE(fitter.current().valid());
     check(e);
   }
 }
 
-// The cardboard face is not flat at the scale of a 3 cm window (it bows by a few millimetres), so
-// the truth of the whole face is met by windows the size of a palm.
-TEST(RealBoxes, SinusoidOnTheBoxFaceWithSixCentimetreWindowsIsWithinTwoDegreesOfTheRansacPlane) {
-  fitOnFace(0.06, [](const FaceErrors& e) {
+// What `bathassist-cli fit` does with its defaults: on this Kinect-v1-class data the window grows
+// with the sensor's depth steps (6.1 cm at the face's 0.82 m), and every normal along the path is
+// within 2 degrees of the face's RANSAC plane.
+TEST(RealBoxes, SinusoidOnTheBoxFaceWithDefaultSettingsIsWithinTwoDegreesOfTheRansacPlane) {
+  fitOnFace(PathFitterConfig{}, true, [](const FaceErrors& e) {
     EXPECT_LT(e.worst_deg, 2.0);
     EXPECT_LT(e.mean_deg, 1.0);
   });
 }
 
-// With the default 3 cm window the local normals scatter about the face plane without bias: their
-// average agrees with it, so the scatter is the surface, not the estimator.
+// A fixed 3 cm window, depth steps ignored: the local normals scatter about the face plane (the
+// face's cm-scale relief and the depth terraces) without bias, so their average still agrees.
 TEST(RealBoxes, ThreeCentimetreWindowsScatterAboutTheFacePlaneWithoutBias) {
-  fitOnFace(0.03, [](const FaceErrors& e) {
+  PathFitterConfig config;
+  config.pose.window_radius_m = 0.03;
+  fitOnFace(config, false, [](const FaceErrors& e) {
     EXPECT_LT(e.mean_normal_deg, 0.5);
     EXPECT_LT(e.mean_deg, 1.6);
     EXPECT_LT(e.worst_deg, 6.0);
+    EXPECT_GT(e.worst_deg, 2.0) << "if this holds, the larger default window on this sensor is no longer needed";
   });
+}
+
+TEST(RealBoxes, TheWindowGrowsWithTheSensorsDepthStepsOnlyUpToItsCap) {
+  DepthFrame frame;
+  SurfacePoseEstimator est;
+  EXPECT_DOUBLE_EQ(est.windowRadius(frame, 1.0), 0.03);  // no depth steps: the configured radius
+  frame.depth_step_per_m2 = kStructuredLightDepthStepPerM2;
+  EXPECT_DOUBLE_EQ(est.windowRadius(frame, 0.5), 0.03);  // 0.7 mm steps: 3 cm is already 32 steps
+  EXPECT_NEAR(est.windowRadius(frame, 0.82), 32 * 2.85e-3 * 0.82 * 0.82, 1e-6);
+  EXPECT_DOUBLE_EQ(est.windowRadius(frame, 2.0), 0.08);  // capped
 }
 
 TEST(RealBoxes, HolesInRealDepthGiveInvalidPosesNotMadeUpOnes) {
   const auto files = depthFiles();
   ASSERT_FALSE(files.empty());
-  auto frame = loadFrame(files.front());
+  auto frame = loadFrame(0);
   ASSERT_TRUE(frame);
   // Punch a hole the size of a hand into the face, as an occluding arm would.
   for (int v = 200; v < 260; ++v)
