@@ -102,7 +102,13 @@ void ThreadedCamera::run() {
     if (!paused_ || stepping) {
       DepthFramePtr frame = produce(sequence);
       if (!frame) return;  // ended or failed; status already says why
-      slot_.publish(frame);
+      {
+        // A frame finished after setPaused(true) returned is dropped: once paused, nothing new
+        // appears (setPaused takes the same mutex).
+        std::lock_guard lock(wake_mutex_);
+        if (paused_ && !stepping) continue;
+        slot_.publish(frame);
+      }
       frames_produced_.fetch_add(1, std::memory_order_relaxed);
       {
         std::lock_guard lock(listener_mutex_);

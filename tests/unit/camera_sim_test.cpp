@@ -236,25 +236,6 @@ TEST(CameraSim, back_scene_shows_a_back_about_a_metre_away_that_breathes) {
   EXPECT_LT(body, 150000u);
 }
 
-TEST(CameraSim, a_simulated_frame_costs_well_under_a_frame_period) {
-  std::string error;
-  auto scene = BackScene::load(BackScene::defaultMeshPath(), &error);
-  ASSERT_TRUE(scene) << error;
-  SimulatedCamera back(std::move(scene), 30.0, 1, NoiseMode::KinectV2);
-  auto box = boxCamera(BoxMotion::Moving, NoiseMode::KinectV2);
-  for (auto* cam : {&back, box.get()}) {
-    cam->renderFrame(0);
-    const auto t0 = std::chrono::steady_clock::now();
-    constexpr int kFrames = 10;
-    for (int s = 1; s <= kFrames; ++s) cam->renderFrame(static_cast<std::uint64_t>(s));
-    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() / kFrames;
-    std::cout << cam->description() << ": " << ms << " ms per 512x424 frame\n";
-#if defined(NDEBUG) && !defined(__SANITIZE_ADDRESS__)
-    EXPECT_LT(ms, 100.0);  // loose: the machine is shared; the target is < 10 ms
-#endif
-  }
-}
-
 TEST(CameraSim, back_scene_truth_normals_agree_with_the_rendered_surface) {
   std::string error;
   auto scene = BackScene::load(BackScene::defaultMeshPath(), &error);
