@@ -8,6 +8,7 @@
 #include <QOffscreenSurface>
 #include <QOpenGLContext>
 #include <QStackedLayout>
+#include <QCoreApplication>
 
 #include <vtkActor.h>
 #include <vtkCamera.h>
@@ -22,8 +23,12 @@
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
+#include <vtkTextActor.h>
+#include <vtkTextProperty.h>
 #include <vtkUnsignedCharArray.h>
 
+#include <algorithm>
+#include <cmath>
 #include <numeric>
 
 namespace bath {
@@ -58,7 +63,116 @@ bool CloudView::openGLAvailable(QString* why) {
   return true;
 }
 
+namespace {
+
+using Rgb = std::array<unsigned char, 3>;
+
+// Arrow colours: tangent x red, tangent y green, normal blue (the paper's figures 3 and 4).
+constexpr Rgb kRed{229, 57, 53};
+constexpr Rgb kGreen{67, 160, 71};
+constexpr Rgb kBlue{30, 136, 229};
+// The arm's own frame: the same hues, lighter, so it reads apart from the target it follows.
+constexpr Rgb kLightRed{255, 171, 171};
+constexpr Rgb kLightGreen{178, 235, 180};
+constexpr Rgb kLightBlue{150, 210, 255};
+constexpr Rgb kCyan{0, 229, 255};
+constexpr Rgb kPathRed{255, 23, 68};
+constexpr Rgb kAmber{255, 193, 7};
+constexpr Rgb kBoxWhite{240, 240, 240};
+constexpr Rgb kFrustumGrey{150, 164, 172};
+constexpr Rgb kBackground{36, 39, 45};  // between the two background gradient colours
+
+constexpr std::size_t kTrailCapacity = 512;  // about 17 s at the 30 Hz display rate
+constexpr double kMaxTrail_s = 15.0;
+constexpr double kFrustumNear_m = 0.5;
+
+// Empties a line set without giving its memory back, so refilling it each frame does not allocate.
+void resetLines(vtkPolyData* data) {
+  data->GetPoints()->Reset();
+  data->GetLines()->Reset();
+  vtkUnsignedCharArray::SafeDownCast(data->GetCellData()->GetScalars())->Reset();
+}
+
+void addSegment(vtkPolyData* data, const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Rgb& rgb) {
+  vtkPoints* pts = data->GetPoints();
+  const vtkIdType ids[2] = {pts->InsertNextPoint(a.data()), pts->InsertNextPoint(b.data())};
+  data->GetLines()->InsertNextCell(2, ids);
+  vtkUnsignedCharArray::SafeDownCast(data->GetCellData()->GetScalars())->InsertNextTypedTuple(rgb.data());
+}
+
+void finishLines(vtkPolyData* data) {
+  data->GetPoints()->Modified();
+  data->GetLines()->Modified();
+  data->GetCellData()->GetScalars()->Modified();
+  data->Modified();
+}
+
+// Three arrows at a pose: x (red), y (green) and the normal -z (blue), `length_m` long.
+void addFrame(vtkPolyData* data, const Pose& pose, double length_m, const Eigen::Vector3d& lift,
+              const std::array<Rgb, 3>& colours) {
+  const Eigen::Matrix3d r = pose.rotation();
+  const Eigen::Vector3d o = pose.position + lift;
+  addSegment(data, o, o + length_m * r.col(0), colours[0]);
+  addSegment(data, o, o + length_m * r.col(1), colours[1]);
+  addSegment(data, o, o - length_m * r.col(2), colours[2]);
+}
+
+QColor toQColor(const Rgb& c) { return QColor(c[0], c[1], c[2]); }
+
+}  // namespace
+
+bool CloudView::layerOnByDefault(Layer layer) {
+  return layer == Layer::Cloud || layer == Layer::PathLine || layer == Layer::Target;
+}
+
+QString CloudView::layerKey(Layer layer) {
+  switch (layer) {
+    case Layer::Cloud: return QStringLiteral("cloud");
+    case Layer::RegionBox: return QStringLiteral("regionBox");
+    case Layer::PathLine: return QStringLiteral("pathLine");
+    case Layer::PreviewArrows: return QStringLiteral("previewArrows");
+    case Layer::Target: return QStringLiteral("target");
+    case Layer::Executed: return QStringLiteral("executed");
+    case Layer::Trail: return QStringLiteral("trail");
+    case Layer::Frustum: return QStringLiteral("frustum");
+    case Layer::Legend: return QStringLiteral("legend");
+  }
+  return {};
+}
+
+QString CloudView::layerName(Layer layer) {
+  switch (layer) {
+    case Layer::Cloud: return tr("Camera points");
+    case Layer::RegionBox: return tr("Box around the body region");
+    case Layer::PathLine: return tr("Washing path");
+    case Layer::PreviewArrows: return tr("Pose arrows along the path");
+    case Layer::Target: return tr("Current target");
+    case Layer::Executed: return tr("Arm's pose now");
+    case Layer::Trail: return tr("Arm's trail");
+    case Layer::Frustum: return tr("Camera's field of view");
+    case Layer::Legend: return tr("Legend in the view");
+  }
+  return {};
+}
+
+QColor CloudView::layerColour(Layer layer) {
+  switch (layer) {
+    case Layer::Cloud: return QColor(255, 152, 0);
+    case Layer::RegionBox: return toQColor(kBoxWhite);
+    case Layer::PathLine: return toQColor(kCyan);
+    case Layer::PreviewArrows:
+    case Layer::Target: return toQColor(kBlue);
+    case Layer::Executed: return toQColor(kLightBlue);
+    case Layer::Trail: return toQColor(kAmber);
+    case Layer::Frustum: return toQColor(kFrustumGrey);
+    case Layer::Legend: return QColor(232, 232, 232);
+  }
+  return {};
+}
+
 CloudView::CloudView(QWidget* parent) : QWidget(parent) {
+  for (Layer layer : allLayers()) layers_[static_cast<std::size_t>(layer)] = layerOnByDefault(layer);
+  trail_ring_.resize(kTrailCapacity);
   stack_ = new QStackedLayout(this);
   stack_->setContentsMargins(0, 0, 0, 0);
   message_ = new QLabel(this);
@@ -98,6 +212,7 @@ CloudView::CloudView(QWidget* parent) : QWidget(parent) {
   cloud_actor_->SetMapper(mapper);
   cloud_actor_->GetProperty()->SetPointSize(2.0f);
   cloud_actor_->GetProperty()->SetLighting(false);
+  cloud_actor_->SetVisibility(false);
   vtkRenderer* renderer = gl_->renderer();
   renderer->AddActor(cloud_actor_);
 
@@ -116,14 +231,22 @@ CloudView::CloudView(QWidget* parent) : QWidget(parent) {
     actor->SetMapper(line_mapper);
     actor->GetProperty()->SetLineWidth(width);
     actor->GetProperty()->SetLighting(false);
+    actor->GetProperty()->SetRenderLinesAsTubes(true);
     actor->SetVisibility(false);
     renderer->AddActor(actor);
   };
+  makeLines(frustum_, frustum_actor_, 1.5f);
+  makeLines(box_, box_actor_, 2.0f);
   makeLines(preview_, preview_actor_, 5.0f);
+  makeLines(arrows_, arrows_actor_, 2.5f);
+  makeLines(trail_, trail_actor_, 3.0f);
   makeLines(target_, target_actor_, 6.0f);
+  // Drawn after the target, thinner: where the arm is on target its light core sits inside the target.
+  makeLines(executed_lines_, executed_actor_, 3.0f);
   renderer->SetBackground(0.12, 0.13, 0.15);
   renderer->SetBackground2(0.22, 0.24, 0.28);
   renderer->GradientBackgroundOn();
+  buildLegend();
 }
 
 CloudView::~CloudView() = default;
@@ -135,6 +258,103 @@ QString CloudView::messageText() const { return message_->text(); }
 void CloudView::showMessage(const QString& text) {
   message_->setText(text);
   stack_->setCurrentWidget(message_);
+}
+
+void CloudView::setLayerVisible(Layer layer, bool visible) {
+  bool& on = layers_[static_cast<std::size_t>(layer)];
+  if (on == visible) return;
+  on = visible;
+  applyVisibility();
+  emit layersChanged();
+}
+
+void CloudView::setArrowSize_cm(double size_cm) {
+  const double clamped = std::clamp(size_cm, 0.5, 30.0);
+  if (!std::isfinite(size_cm) || clamped == arrow_size_cm_) return;
+  arrow_size_cm_ = clamped;
+  rebuildPreviewArrows();
+  rebuildTarget();
+  rebuildExecuted();
+  emit layersChanged();
+}
+
+void CloudView::setArrowStride(int every_kth) {
+  const int clamped = std::clamp(every_kth, 1, 64);
+  if (clamped == arrow_stride_) return;
+  arrow_stride_ = clamped;
+  rebuildPreviewArrows();
+  emit layersChanged();
+}
+
+void CloudView::setTrailSeconds(double seconds) {
+  if (!std::isfinite(seconds)) return;
+  trail_s_ = std::clamp(seconds, 0.5, kMaxTrail_s);
+  rebuildTrail();
+}
+
+void CloudView::applyVisibility() {
+  if (!gl_) return;
+  const std::pair<Layer, vtkActor*> actors[] = {
+      {Layer::Cloud, cloud_actor_},          {Layer::RegionBox, box_actor_}, {Layer::PathLine, preview_actor_},
+      {Layer::PreviewArrows, arrows_actor_}, {Layer::Target, target_actor_}, {Layer::Executed, executed_actor_},
+      {Layer::Trail, trail_actor_},          {Layer::Frustum, frustum_actor_}};
+  for (const auto& [layer, actor] : actors) {
+    const auto i = static_cast<std::size_t>(layer);
+    actor->SetVisibility(layers_[i] && has_content_[i]);
+  }
+  // The legend lists only what is on.
+  const bool any_frame = layerVisible(Layer::PreviewArrows) || layerVisible(Layer::Target);
+  const bool legend = layerVisible(Layer::Legend);
+  const bool shown[] = {any_frame || layerVisible(Layer::Executed),
+                        any_frame || layerVisible(Layer::Executed),
+                        any_frame || layerVisible(Layer::Executed),
+                        layerVisible(Layer::Target),
+                        layerVisible(Layer::PreviewArrows),
+                        layerVisible(Layer::Executed),
+                        layerVisible(Layer::Trail),
+                        layerVisible(Layer::PathLine),
+                        layerVisible(Layer::RegionBox),
+                        layerVisible(Layer::Frustum)};
+  // Stacked from the bottom-left corner upwards, in the order above read top to bottom.
+  int row = 0;
+  for (std::size_t i = legend_.size(); i-- > 0;) {
+    const bool on = legend && i < std::size(shown) && shown[i];
+    legend_[i]->SetVisibility(on);
+    if (on) legend_[i]->SetDisplayPosition(10, 8 + 20 * row++);
+  }
+  gl_->update();
+}
+
+void CloudView::buildLegend() {
+  struct Entry {
+    QString text;
+    Rgb colour;
+  };
+  const Entry entries[] = {
+      {tr("Blue arrow: surface normal"), kBlue},
+      {tr("Red arrow: tangent along the path"), kRed},
+      {tr("Green arrow: second tangent"), kGreen},
+      {tr("Thick arrows: current target"), {232, 232, 232}},
+      {tr("Thin arrows: poses along the path"), {232, 232, 232}},
+      {tr("Light arrows: the arm's pose now"), kLightBlue},
+      {tr("Yellow line: where the arm has been"), kAmber},
+      {tr("Cyan line: the path (red: cannot be reached)"), kCyan},
+      {tr("White box: the body region"), kBoxWhite},
+      {tr("Grey lines: what the camera sees"), kFrustumGrey},
+  };
+  vtkRenderer* renderer = gl_->renderer();
+  for (const Entry& e : entries) {
+    auto text = vtkSmartPointer<vtkTextActor>::New();
+    text->SetInput(e.text.toUtf8().constData());
+    vtkTextProperty* p = text->GetTextProperty();
+    p->SetFontSize(15);
+    p->SetColor(e.colour[0] / 255.0, e.colour[1] / 255.0, e.colour[2] / 255.0);
+    p->SetBackgroundColor(0.08, 0.08, 0.1);
+    p->SetBackgroundOpacity(0.6);
+    text->SetVisibility(false);
+    renderer->AddActor2D(text);
+    legend_.push_back(text);
+  }
 }
 
 void CloudView::setFrame(const DepthFramePtr& frame) {
@@ -149,6 +369,10 @@ void CloudView::setFrame(const DepthFramePtr& frame) {
   rgb->SetNumberOfTuples(capacity);
   float* p = xyz->GetPointer(0);
   unsigned char* c = rgb->GetPointer(0);
+  const bool masked = !region_mask_.empty() && mask_width_ == k.width &&
+                      region_mask_.size() == static_cast<std::size_t>(k.width) * k.height;
+  float lo[3] = {INFINITY, INFINITY, INFINITY};
+  float hi[3] = {-INFINITY, -INFINITY, -INFINITY};
   vtkIdType n = 0;
   for (int v = 0; v < k.height; v += stride_) {
     for (int u = 0; u < k.width; u += stride_) {
@@ -158,10 +382,16 @@ void CloudView::setFrame(const DepthFramePtr& frame) {
       p[3 * n + 1] = static_cast<float>((v - k.cy) * z / k.fy);
       p[3 * n + 2] = z;
       auto colour = depthColour(z, range);
-      if (!region_mask_.empty() && mask_width_ == k.width) {
-        // Outside the region: dimmed towards grey, so the region stands out.
-        if (!region_mask_[static_cast<std::size_t>(v) * k.width + u])
+      if (masked) {
+        if (region_mask_[static_cast<std::size_t>(v) * k.width + u]) {
+          for (int a = 0; a < 3; ++a) {
+            lo[a] = std::min(lo[a], p[3 * n + a]);
+            hi[a] = std::max(hi[a], p[3 * n + a]);
+          }
+        } else {
+          // Outside the region: dimmed towards grey, so the region stands out.
           for (auto& ch : colour) ch = static_cast<std::uint8_t>(50 + ch / 4);
+        }
       }
       c[3 * n + 0] = colour[0];
       c[3 * n + 1] = colour[1];
@@ -186,11 +416,57 @@ void CloudView::setFrame(const DepthFramePtr& frame) {
   rgb->Modified();
   cloud_->Modified();
   points_shown_ = static_cast<std::size_t>(n);
+  has_content_[static_cast<std::size_t>(Layer::Cloud)] = n > 0;
+
+  const bool have_box = masked && lo[0] <= hi[0];
+  if (have_box) region_box_ = {lo[0], hi[0], lo[1], hi[1], lo[2], hi[2]};
+  updateRegionBox(have_box);
+  const double far_m = std::max(static_cast<double>(range.far_m), kFrustumNear_m + 0.1);
+  const bool same_camera = k.width == frustum_k_.width && k.height == frustum_k_.height && k.fx == frustum_k_.fx &&
+                           k.fy == frustum_k_.fy && k.cx == frustum_k_.cx && k.cy == frustum_k_.cy;
+  if (!same_camera || std::abs(far_m - frustum_far_m_) > 0.05) rebuildFrustum(k, far_m);
+
   if (!view_initialised_ && n > 0) {
     resetView();
     view_initialised_ = true;
   }
-  gl_->update();
+  applyVisibility();
+}
+
+void CloudView::updateRegionBox(bool have_box) {
+  has_content_[static_cast<std::size_t>(Layer::RegionBox)] = have_box;
+  if (!have_box) {
+    region_box_valid_ = false;
+    return;
+  }
+  region_box_valid_ = true;
+  resetLines(box_);
+  const std::array<double, 6>& b = region_box_;
+  auto corner = [&b](int i) { return Eigen::Vector3d(b[(i & 1) ? 1 : 0], b[(i & 2) ? 3 : 2], b[(i & 4) ? 5 : 4]); };
+  // The 12 edges join corners that differ in one coordinate.
+  for (int i = 0; i < 8; ++i)
+    for (int bit = 1; bit < 8; bit <<= 1)
+      if (!(i & bit)) addSegment(box_, corner(i), corner(i | bit), kBoxWhite);
+  finishLines(box_);
+}
+
+void CloudView::rebuildFrustum(const Intrinsics& k, double far_m) {
+  frustum_k_ = k;
+  frustum_far_m_ = far_m;
+  resetLines(frustum_);
+  const Eigen::Vector3d origin = Eigen::Vector3d::Zero();
+  const double us[4] = {0.0, static_cast<double>(k.width), static_cast<double>(k.width), 0.0};
+  const double vs[4] = {0.0, 0.0, static_cast<double>(k.height), static_cast<double>(k.height)};
+  for (int i = 0; i < 4; ++i) {
+    const int j = (i + 1) % 4;
+    const Eigen::Vector3d far_i = k.backProject(us[i], vs[i], far_m);
+    addSegment(frustum_, origin, far_i, kFrustumGrey);
+    addSegment(frustum_, far_i, k.backProject(us[j], vs[j], far_m), kFrustumGrey);
+    addSegment(frustum_, k.backProject(us[i], vs[i], kFrustumNear_m), k.backProject(us[j], vs[j], kFrustumNear_m),
+               kFrustumGrey);
+  }
+  finishLines(frustum_);
+  has_content_[static_cast<std::size_t>(Layer::Frustum)] = true;
 }
 
 void CloudView::setRegionMask(const std::vector<std::uint8_t>& mask, int width, int height) {
@@ -206,13 +482,10 @@ void CloudView::setRegionMask(const std::vector<std::uint8_t>& mask, int width, 
 void CloudView::setPreviewPath(const std::vector<Eigen::Vector3d>& points, const std::vector<bool>& valid) {
   if (!gl_) return;
   // Only finite points go into VTK (a NaN would poison the bounds); a gap breaks the line.
+  resetLines(preview_);
   vtkPoints* pts = preview_->GetPoints();
-  pts->SetNumberOfPoints(0);
-  auto lines = vtkSmartPointer<vtkCellArray>::New();
+  vtkCellArray* lines = preview_->GetLines();
   auto* colours = vtkUnsignedCharArray::SafeDownCast(preview_->GetCellData()->GetScalars());
-  colours->SetNumberOfTuples(0);
-  const unsigned char white[3] = {0, 229, 255};  // cyan: stands out on the warm colours of a near body
-  const unsigned char red[3] = {255, 23, 68};
   vtkIdType previous = -1;
   bool previous_valid = false;
   for (std::size_t i = 0; i < points.size(); ++i) {
@@ -225,16 +498,14 @@ void CloudView::setPreviewPath(const std::vector<Eigen::Vector3d>& points, const
     if (previous >= 0) {
       const vtkIdType ids[2] = {previous, id};
       lines->InsertNextCell(2, ids);
-      colours->InsertNextTypedTuple(ok && previous_valid ? white : red);
+      colours->InsertNextTypedTuple(ok && previous_valid ? kCyan.data() : kPathRed.data());
     }
     previous = id;
     previous_valid = ok;
   }
-  preview_->SetLines(lines);
-  pts->Modified();
-  preview_->Modified();
+  finishLines(preview_);
   const vtkIdType shown = lines->GetNumberOfCells();
-  preview_actor_->SetVisibility(shown > 0);
+  has_content_[static_cast<std::size_t>(Layer::PathLine)] = shown > 0;
   preview_points_shown_ = shown > 0 ? static_cast<std::size_t>(pts->GetNumberOfPoints()) : 0;
   if (shown > 0 && !focused_on_region_) {
     // Once the region is known, look at it rather than at the whole room.
@@ -249,39 +520,130 @@ void CloudView::setPreviewPath(const std::vector<Eigen::Vector3d>& points, const
     focused_on_region_ = true;
     resetView();
   }
-  gl_->update();
+  applyVisibility();
+}
+
+void CloudView::setPreviewPoses(const std::vector<Pose>& poses, const std::vector<bool>& valid) {
+  preview_poses_ = poses;
+  preview_pose_valid_ = valid;
+  rebuildPreviewArrows();
+}
+
+void CloudView::rebuildPreviewArrows() {
+  const double length_m = arrow_size_cm_ / 100.0;
+  std::size_t count = 0;
+  if (gl_) resetLines(arrows_);
+  for (std::size_t i = 0; i < preview_poses_.size(); i += static_cast<std::size_t>(arrow_stride_)) {
+    const Pose& pose = preview_poses_[i];
+    if (i >= preview_pose_valid_.size() || !preview_pose_valid_[i] || !pose.isFinite()) continue;
+    ++count;
+    if (!gl_) continue;
+    // 5 mm off the skin along the normal, so the tangents are not hidden among the body's points.
+    const Eigen::Vector3d lift = -0.005 * pose.rotation().col(2);
+    addFrame(arrows_, pose, length_m, lift, {kRed, kGreen, kBlue});
+  }
+  preview_arrow_count_ = count;
+  has_content_[static_cast<std::size_t>(Layer::PreviewArrows)] = count > 0;
+  if (!gl_) return;
+  finishLines(arrows_);
+  applyVisibility();
 }
 
 void CloudView::setTargetPose(const std::optional<Pose>& pose) {
+  target_pose_ = pose && pose->isFinite() ? pose : std::nullopt;
+  rebuildTarget();
+}
+
+void CloudView::rebuildTarget() {
+  has_content_[static_cast<std::size_t>(Layer::Target)] = target_pose_.has_value();
   if (!gl_) return;
-  if (!pose || !pose->isFinite()) {
-    target_actor_->SetVisibility(false);
-    gl_->update();
-    return;
+  resetLines(target_);
+  if (target_pose_) addFrame(target_, *target_pose_, arrow_size_cm_ / 100.0, Eigen::Vector3d::Zero(), {kRed, kGreen, kBlue});
+  finishLines(target_);
+  applyVisibility();
+}
+
+void CloudView::setExecutedPose(const std::optional<Pose>& pose, double time_s) {
+  executed_ = pose && pose->isFinite() ? pose : std::nullopt;
+  if (executed_ && std::isfinite(time_s)) {
+    // A sample per new time; a clock that jumps back (a new run) starts a new trail.
+    if (trail_count_ > 0 && time_s < trail_newest_s_) clearTrail();
+    if (trail_count_ == 0 || time_s > trail_newest_s_) {
+      trail_ring_[trail_next_] = {executed_->position, time_s};
+      trail_next_ = (trail_next_ + 1) % trail_ring_.size();
+      trail_count_ = std::min(trail_count_ + 1, trail_ring_.size());
+      trail_newest_s_ = time_s;
+    }
   }
-  constexpr double kArrow_m = 0.08;
-  const Eigen::Matrix3d r = pose->rotation();
-  const Eigen::Vector3d o = pose->position;
-  // Tool frame: x = tangent (red), y (green), z = -normal; the normal (towards the camera) is blue.
-  const Eigen::Vector3d ends[3] = {o + kArrow_m * r.col(0), o + kArrow_m * r.col(1), o - kArrow_m * r.col(2)};
-  vtkPoints* pts = target_->GetPoints();
-  pts->SetNumberOfPoints(4);
-  pts->SetPoint(0, o.data());
-  for (int i = 0; i < 3; ++i) pts->SetPoint(i + 1, ends[i].data());
-  auto lines = vtkSmartPointer<vtkCellArray>::New();
-  auto* colours = vtkUnsignedCharArray::SafeDownCast(target_->GetCellData()->GetScalars());
-  colours->SetNumberOfTuples(0);
-  const unsigned char rgb[3][3] = {{229, 57, 53}, {67, 160, 71}, {30, 136, 229}};
-  for (int i = 0; i < 3; ++i) {
-    const vtkIdType ids[2] = {0, i + 1};
-    lines->InsertNextCell(2, ids);
-    colours->InsertNextTypedTuple(rgb[i]);
+  rebuildExecuted();
+  rebuildTrail();
+}
+
+void CloudView::clearTrail() {
+  trail_count_ = 0;
+  trail_next_ = 0;
+  rebuildTrail();
+}
+
+void CloudView::rebuildExecuted() {
+  has_content_[static_cast<std::size_t>(Layer::Executed)] = executed_.has_value();
+  if (!gl_) return;
+  resetLines(executed_lines_);
+  if (executed_)
+    addFrame(executed_lines_, *executed_, arrow_size_cm_ / 100.0, Eigen::Vector3d::Zero(),
+             {kLightRed, kLightGreen, kLightBlue});
+  finishLines(executed_lines_);
+  applyVisibility();
+}
+
+void CloudView::rebuildTrail() {
+  // Samples older than the trail's length drop out; the rest fade from amber to the background.
+  const std::size_t cap = trail_ring_.size();
+  std::size_t kept = 0;
+  while (kept < trail_count_) {
+    const TrailSample& s = trail_ring_[(trail_next_ + cap - 1 - kept) % cap];
+    if (trail_newest_s_ - s.time_s > trail_s_) break;
+    ++kept;
   }
-  target_->SetLines(lines);
-  pts->Modified();
-  target_->Modified();
-  target_actor_->SetVisibility(true);
-  gl_->update();
+  trail_count_ = kept;
+  has_content_[static_cast<std::size_t>(Layer::Trail)] = kept >= 2;
+  if (!gl_) return;
+  resetLines(trail_);
+  for (std::size_t i = 0; i + 1 < kept; ++i) {
+    const TrailSample& newer = trail_ring_[(trail_next_ + cap - 1 - i) % cap];
+    const TrailSample& older = trail_ring_[(trail_next_ + cap - 2 - i) % cap];
+    const double age = std::clamp((trail_newest_s_ - older.time_s) / trail_s_, 0.0, 1.0);
+    Rgb c;
+    for (int ch = 0; ch < 3; ++ch)
+      c[ch] = static_cast<unsigned char>(std::lround((1.0 - age) * kAmber[ch] + age * kBackground[ch]));
+    addSegment(trail_, older.position, newer.position, c);
+  }
+  finishLines(trail_);
+  applyVisibility();
+}
+
+QImage CloudView::picture() {
+  if (!showsCloud()) return {};
+  QImage image = gl_->grabFramebuffer();
+  if (!gl_->glUsable()) return {};
+  return image;
+}
+
+bool CloudView::savePicture(const QString& path, QString* error) {
+  if (!showsCloud()) {
+    if (error) *error = messageText();
+    return false;
+  }
+  const QImage image = picture();
+  if (image.isNull()) {
+    if (error) *error = tr("The 3-D view has not been drawn yet, so there is no picture to save.");
+    return false;
+  }
+  if (!image.save(path, "PNG")) {
+    if (error) *error = tr("The picture could not be saved to %1. Choose another folder.").arg(path);
+    return false;
+  }
+  return true;
 }
 
 void CloudView::resetView() {

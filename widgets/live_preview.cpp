@@ -126,6 +126,7 @@ PreviewResult LivePreview::update(const DepthFramePtr& frame_ptr) {
     // Drawn a little in front of the skin, so the line is not hidden among the body's own points.
     out.path_xyz.push_back(ok ? Eigen::Vector3d(p - 0.012 * p.normalized()) : Eigen::Vector3d::Constant(NAN));
     out.path_xyz_valid.push_back(ok);
+    out.path_poses.push_back(mp.pose);
     if (ok) {
       ++out.valid_poses;
       if (previous.allFinite()) out.path_length_m += (p - previous).norm();

@@ -5,6 +5,7 @@
 
 #include "engine/canonical_path.h"
 #include "engine/depth_frame.h"
+#include "engine/pose.h"
 #include "widgets/routine_document.h"
 
 #include <QPointF>
@@ -35,6 +36,7 @@ struct PreviewResult {
   QVector<bool> path_valid;                // a trustworthy pose exists there
   std::vector<Eigen::Vector3d> path_xyz;   // fitted path on the body, camera frame (m)
   std::vector<bool> path_xyz_valid;
+  std::vector<Pose> path_poses;            // the pose at each path point, on the skin (valid as above)
   double path_length_m = 0.0;              // length of one pass on the body
   int valid_poses = 0;
 };

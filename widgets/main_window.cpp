@@ -6,10 +6,12 @@
 #include "widgets/live_preview.h"
 #include "widgets/robot_system.h"
 #include "widgets/routine_panel.h"
+#include "widgets/view_layers_panel.h"
 
 #include <QAction>
 #include <QActionGroup>
 #include <QApplication>
+#include <QDockWidget>
 #include <QEvent>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -18,6 +20,7 @@
 #include <QProgressBar>
 #include <QPushButton>
 #include <QScrollArea>
+#include <QSettings>
 #include <QShortcut>
 #include <QSplitter>
 #include <QStatusBar>
@@ -148,6 +151,7 @@ void MainWindow::buildUi() {
   camera_label_ = new QLabel(this);
   camera_label_->setObjectName(QStringLiteral("cameraLabel"));
   statusBar()->addPermanentWidget(camera_label_);
+  buildViewLayersDock();
   buildMenus();
   state_label_->setText(stateText());
 }
@@ -156,6 +160,8 @@ void MainWindow::changeEvent(QEvent* event) {
   if (event->type() == QEvent::LanguageChange && centralWidget()) {
     // Every text is set where the widgets are built: build them again in the new language.
     menuBar()->clear();
+    delete layers_dock_;  // it controls the cloud view that is rebuilt below
+    layers_dock_ = nullptr;
     delete takeCentralWidget();
     for (QLabel* label : {camera_label_, arm_label_}) {
       statusBar()->removeWidget(label);
@@ -176,6 +182,22 @@ void MainWindow::showProblem(const QString& title, const QString& text) {
   QMessageBox::warning(this, title, text);
 }
 
+void MainWindow::buildViewLayersDock() {
+  layers_dock_ = new QDockWidget(tr("3-D view layers"), this);
+  layers_dock_->setObjectName(QStringLiteral("viewLayersDock"));
+  layers_panel_ = new ViewLayersPanel(cloud_view_, layers_dock_);
+  auto* scroll = new QScrollArea(layers_dock_);
+  scroll->setWidgetResizable(true);
+  scroll->setFrameShape(QFrame::NoFrame);
+  scroll->setWidget(layers_panel_);
+  layers_dock_->setWidget(scroll);
+  addDockWidget(Qt::RightDockWidgetArea, layers_dock_);
+  // Off by default so the carer's window stays as it is; a researcher's choice is remembered.
+  layers_dock_->setVisible(QSettings().value(QStringLiteral("view3d/panelVisible"), false).toBool());
+  connect(layers_dock_, &QDockWidget::visibilityChanged, this,
+          [](bool visible) { QSettings().setValue(QStringLiteral("view3d/panelVisible"), visible); });
+}
+
 void MainWindow::buildMenus() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
   QAction* new_action = file->addAction(tr("&New routine"), this, &MainWindow::newRoutine);
@@ -188,6 +210,13 @@ void MainWindow::buildMenus() {
   save->setShortcut(QKeySequence::Save);
   QAction* save_as = file->addAction(tr("Save routine &as…"), this, &MainWindow::saveRoutineAsDialog);
   save_as->setShortcut(QKeySequence::SaveAs);
+  file->addSeparator();
+  QAction* picture = file->addAction(tr("Save &picture of the 3-D view…"), layers_panel_,
+                                     &ViewLayersPanel::savePictureDialog);
+  picture->setObjectName(QStringLiteral("savePictureAction"));
+  QString no_picture;
+  picture->setEnabled(layers_panel_->canSavePicture(&no_picture));
+  picture->setToolTip(no_picture);
   file->addSeparator();
   QAction* quit = file->addAction(tr("&Quit"));
   quit->setShortcut(QKeySequence::Quit);
@@ -208,6 +237,9 @@ void MainWindow::buildMenus() {
   reset->setObjectName(QStringLiteral("resetViewAction"));
   reset->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_R));
   connect(reset, &QAction::triggered, cloud_view_, &CloudView::resetView);
+  QAction* layers = layers_dock_->toggleViewAction();
+  layers->setObjectName(QStringLiteral("viewLayersAction"));
+  view->addAction(layers);
 
   QMenu* language = menuBar()->addMenu(tr("&Language"));
   auto* language_group = new QActionGroup(language);

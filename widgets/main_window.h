@@ -13,6 +13,7 @@
 #include <optional>
 
 class QLabel;
+class QDockWidget;
 class QMenu;
 class QProgressBar;
 class QPushButton;
@@ -26,6 +27,7 @@ class DepthImageView;
 class LivePreview;
 class RobotSystem;
 class RoutinePanel;
+class ViewLayersPanel;
 struct EngineSnapshot;
 struct PreviewResult;
 struct Routine;
@@ -41,6 +43,9 @@ class MainWindow : public QMainWindow {
   QPushButton* stopButton() const { return stop_button_; }
   QPushButton* startButton() const { return start_button_; }
   RoutinePanel* routinePanel() const { return routine_panel_; }
+  // The researcher's 3-D view layers (View menu), hidden by default.
+  QDockWidget* viewLayersDock() const { return layers_dock_; }
+  ViewLayersPanel* viewLayersPanel() const { return layers_panel_; }
   QUndoStack* undoStack() const { return undo_stack_; }
   double framesPerSecond() const { return fps_; }
   RobotSystem& system() { return system_; }
@@ -76,6 +81,7 @@ class MainWindow : public QMainWindow {
  private:
   void buildUi();
   void buildMenus();
+  void buildViewLayersDock();
   void buildDevicesMenu(QMenu* menu);
   void chooseCamera(const QString& spec);
   void chooseArm(const QString& spec);
@@ -99,6 +105,8 @@ class MainWindow : public QMainWindow {
   RobotSystem& system_;
   std::unique_ptr<LivePreview> preview_;
   CloudView* cloud_view_ = nullptr;
+  QDockWidget* layers_dock_ = nullptr;
+  ViewLayersPanel* layers_panel_ = nullptr;
   DepthImageView* depth_view_ = nullptr;
   QPushButton* stop_button_ = nullptr;
   QPushButton* start_button_ = nullptr;

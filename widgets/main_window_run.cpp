@@ -169,6 +169,7 @@ void MainWindow::showPreview(const PreviewResult& preview) {
   depth_view_->setPathOverlay(preview.path_uv, preview.path_valid);
   cloud_view_->setRegionMask(preview.mask, preview.width, preview.height);
   cloud_view_->setPreviewPath(preview.path_xyz, preview.path_xyz_valid);
+  cloud_view_->setPreviewPoses(preview.path_poses, preview.path_xyz_valid);
   if (preview_ok_ && preview_length_m_ > 0.0) {
     const double cap_m_s = std::min(routine_.speed_cm_s / 100.0, 0.10);
     routine_panel_->setExpectedDuration(preview_length_m_ * routine_.repetitions / cap_m_s);
@@ -203,6 +204,10 @@ void MainWindow::pollEngine() {
     cloud_view_->setTargetPose(std::nullopt);
     depth_view_->setTarget(QPointF(-1.0, -1.0));
   }
+  if (have && snap.executed_valid)
+    cloud_view_->setExecutedPose(snap.executed, std::chrono::duration<double>(snap.time.time_since_epoch()).count());
+  else
+    cloud_view_->setExecutedPose(std::nullopt, 0.0);
   progress_->setValue(have ? static_cast<int>(std::lround(snap.progress * 100.0)) : 0);
   updateStartButtonFor(have ? &snap : nullptr);
   state_label_->setText(stateTextFor(have ? &snap : nullptr));
