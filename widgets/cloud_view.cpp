@@ -77,7 +77,7 @@ constexpr Rgb kLightGreen{178, 235, 180};
 constexpr Rgb kLightBlue{150, 210, 255};
 constexpr Rgb kCyan{0, 229, 255};
 constexpr Rgb kPathRed{255, 23, 68};
-constexpr Rgb kAmber{255, 193, 7};
+constexpr Rgb kViolet{206, 70, 255};  // apart from the warm colours of a near body
 constexpr Rgb kBoxWhite{240, 240, 240};
 constexpr Rgb kFrustumGrey{150, 164, 172};
 constexpr Rgb kBackground{36, 39, 45};  // between the two background gradient colours
@@ -108,16 +108,24 @@ void finishLines(vtkPolyData* data) {
 }
 
 // Three arrows at a pose: x (red), y (green) and the normal -z (blue), `length_m` long.
-void addFrame(vtkPolyData* data, const Pose& pose, double length_m, const Eigen::Vector3d& lift,
-              const std::array<Rgb, 3>& colours) {
+Eigen::Vector3d lifted(const Pose& pose) {
+  return pose.position - CloudView::kArrowLift_m * pose.orientation.toRotationMatrix().col(2);
+}
+
+void addFrame(vtkPolyData* data, const Pose& pose, double length_m, const std::array<Rgb, 3>& colours) {
   const Eigen::Matrix3d r = pose.rotation();
-  const Eigen::Vector3d o = pose.position + lift;
+  const Eigen::Vector3d o = lifted(pose);
   addSegment(data, o, o + length_m * r.col(0), colours[0]);
   addSegment(data, o, o + length_m * r.col(1), colours[1]);
   addSegment(data, o, o - length_m * r.col(2), colours[2]);
 }
 
 QColor toQColor(const Rgb& c) { return QColor(c[0], c[1], c[2]); }
+
+bool samePose(const std::optional<Pose>& a, const std::optional<Pose>& b) {
+  if (a.has_value() != b.has_value()) return false;
+  return !a || (a->position == b->position && a->orientation.coeffs() == b->orientation.coeffs());
+}
 
 }  // namespace
 
@@ -163,7 +171,7 @@ QColor CloudView::layerColour(Layer layer) {
     case Layer::PreviewArrows:
     case Layer::Target: return toQColor(kBlue);
     case Layer::Executed: return toQColor(kLightBlue);
-    case Layer::Trail: return toQColor(kAmber);
+    case Layer::Trail: return toQColor(kViolet);
     case Layer::Frustum: return toQColor(kFrustumGrey);
     case Layer::Legend: return QColor(232, 232, 232);
   }
@@ -320,7 +328,7 @@ void CloudView::applyVisibility() {
   for (std::size_t i = legend_.size(); i-- > 0;) {
     const bool on = legend && i < std::size(shown) && shown[i];
     legend_[i]->SetVisibility(on);
-    if (on) legend_[i]->SetDisplayPosition(10, 8 + 20 * row++);
+    if (on) legend_[i]->SetDisplayPosition(8, 6 + 17 * row++);
   }
   gl_->update();
 }
@@ -337,7 +345,7 @@ void CloudView::buildLegend() {
       {tr("Thick arrows: current target"), {232, 232, 232}},
       {tr("Thin arrows: poses along the path"), {232, 232, 232}},
       {tr("Light arrows: the arm's pose now"), kLightBlue},
-      {tr("Yellow line: where the arm has been"), kAmber},
+      {tr("Violet line: where the arm has been"), kViolet},
       {tr("Cyan line: the path (red: cannot be reached)"), kCyan},
       {tr("White box: the body region"), kBoxWhite},
       {tr("Grey lines: what the camera sees"), kFrustumGrey},
@@ -347,7 +355,7 @@ void CloudView::buildLegend() {
     auto text = vtkSmartPointer<vtkTextActor>::New();
     text->SetInput(e.text.toUtf8().constData());
     vtkTextProperty* p = text->GetTextProperty();
-    p->SetFontSize(15);
+    p->SetFontSize(13);
     p->SetColor(e.colour[0] / 255.0, e.colour[1] / 255.0, e.colour[2] / 255.0);
     p->SetBackgroundColor(0.08, 0.08, 0.1);
     p->SetBackgroundOpacity(0.6);
@@ -538,9 +546,7 @@ void CloudView::rebuildPreviewArrows() {
     if (i >= preview_pose_valid_.size() || !preview_pose_valid_[i] || !pose.isFinite()) continue;
     ++count;
     if (!gl_) continue;
-    // 5 mm off the skin along the normal, so the tangents are not hidden among the body's points.
-    const Eigen::Vector3d lift = -0.005 * pose.rotation().col(2);
-    addFrame(arrows_, pose, length_m, lift, {kRed, kGreen, kBlue});
+    addFrame(arrows_, pose, length_m, {kRed, kGreen, kBlue});
   }
   preview_arrow_count_ = count;
   has_content_[static_cast<std::size_t>(Layer::PreviewArrows)] = count > 0;
@@ -550,7 +556,9 @@ void CloudView::rebuildPreviewArrows() {
 }
 
 void CloudView::setTargetPose(const std::optional<Pose>& pose) {
-  target_pose_ = pose && pose->isFinite() ? pose : std::nullopt;
+  const std::optional<Pose> next = pose && pose->isFinite() ? pose : std::nullopt;
+  if (samePose(next, target_pose_)) return;  // held targets arrive every tick: nothing to redraw
+  target_pose_ = next;
   rebuildTarget();
 }
 
@@ -558,25 +566,29 @@ void CloudView::rebuildTarget() {
   has_content_[static_cast<std::size_t>(Layer::Target)] = target_pose_.has_value();
   if (!gl_) return;
   resetLines(target_);
-  if (target_pose_) addFrame(target_, *target_pose_, arrow_size_cm_ / 100.0, Eigen::Vector3d::Zero(), {kRed, kGreen, kBlue});
+  if (target_pose_) addFrame(target_, *target_pose_, arrow_size_cm_ / 100.0, {kRed, kGreen, kBlue});
   finishLines(target_);
   applyVisibility();
 }
 
 void CloudView::setExecutedPose(const std::optional<Pose>& pose, double time_s) {
-  executed_ = pose && pose->isFinite() ? pose : std::nullopt;
+  const std::optional<Pose> next = pose && pose->isFinite() ? pose : std::nullopt;
+  const bool moved = !samePose(next, executed_);
+  executed_ = next;
+  bool sampled = false;
   if (executed_ && std::isfinite(time_s)) {
     // A sample per new time; a clock that jumps back (a new run) starts a new trail.
     if (trail_count_ > 0 && time_s < trail_newest_s_) clearTrail();
     if (trail_count_ == 0 || time_s > trail_newest_s_) {
-      trail_ring_[trail_next_] = {executed_->position, time_s};
+      trail_ring_[trail_next_] = {lifted(*executed_), time_s};
       trail_next_ = (trail_next_ + 1) % trail_ring_.size();
       trail_count_ = std::min(trail_count_ + 1, trail_ring_.size());
       trail_newest_s_ = time_s;
+      sampled = true;
     }
   }
-  rebuildExecuted();
-  rebuildTrail();
+  if (moved) rebuildExecuted();
+  if (sampled) rebuildTrail();
 }
 
 void CloudView::clearTrail() {
@@ -590,14 +602,13 @@ void CloudView::rebuildExecuted() {
   if (!gl_) return;
   resetLines(executed_lines_);
   if (executed_)
-    addFrame(executed_lines_, *executed_, arrow_size_cm_ / 100.0, Eigen::Vector3d::Zero(),
-             {kLightRed, kLightGreen, kLightBlue});
+    addFrame(executed_lines_, *executed_, arrow_size_cm_ / 100.0, {kLightRed, kLightGreen, kLightBlue});
   finishLines(executed_lines_);
   applyVisibility();
 }
 
 void CloudView::rebuildTrail() {
-  // Samples older than the trail's length drop out; the rest fade from amber to the background.
+  // Samples older than the trail's length drop out; the rest fade from violet to the background.
   const std::size_t cap = trail_ring_.size();
   std::size_t kept = 0;
   while (kept < trail_count_) {
@@ -615,7 +626,7 @@ void CloudView::rebuildTrail() {
     const double age = std::clamp((trail_newest_s_ - older.time_s) / trail_s_, 0.0, 1.0);
     Rgb c;
     for (int ch = 0; ch < 3; ++ch)
-      c[ch] = static_cast<unsigned char>(std::lround((1.0 - age) * kAmber[ch] + age * kBackground[ch]));
+      c[ch] = static_cast<unsigned char>(std::lround((1.0 - age) * kViolet[ch] + age * kBackground[ch]));
     addSegment(trail_, older.position, newer.position, c);
   }
   finishLines(trail_);

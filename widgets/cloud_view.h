@@ -73,6 +73,9 @@ class CloudView : public QWidget {
   void setRegionMask(const std::vector<std::uint8_t>& mask, int width, int height);
   // The fitted path on the body (camera frame, metres); invalid stretches are drawn red.
   void setPreviewPath(const std::vector<Eigen::Vector3d>& points, const std::vector<bool>& valid);
+  // Every pose frame and the trail are drawn this far off the skin along the pose's normal, in front of
+  // the body's points and of the path line (1.2 cm).
+  static constexpr double kArrowLift_m = 0.015;
   // The poses along the fitted path (on the skin, camera frame); a frame is drawn at every k-th valid one.
   void setPreviewPoses(const std::vector<Pose>& poses, const std::vector<bool>& valid);
   // The current target pose as a frame of arrows: normal blue, tangents red (x) and green (y).
@@ -147,7 +150,7 @@ class CloudView : public QWidget {
 
   std::array<bool, kLayerCount> layers_{};
   std::array<bool, kLayerCount> has_content_{};  // the layer has something to draw
-  double arrow_size_cm_ = 4.0;
+  double arrow_size_cm_ = 5.0;
   int arrow_stride_ = 8;
   double trail_s_ = 5.0;
 

@@ -17,7 +17,7 @@ namespace {
 
 using Layer = bath::CloudView::Layer;
 
-enum class Hue { Other, Red, Green, Blue, LightRed, LightGreen, LightBlue, Amber, White, Grey };
+enum class Hue { Other, Red, Green, Blue, LightRed, LightGreen, LightBlue, Violet, White, Grey };
 
 // The colour classes of the view's palette (cloud_view.cpp), with room for blending at line edges.
 Hue hueOf(const QColor& c) {
@@ -28,7 +28,7 @@ Hue hueOf(const QColor& c) {
   if (r > 235 && g > 145 && g < 200 && b > 145 && b < 200) return Hue::LightRed;
   if (g > 215 && r > 155 && r < 200 && b > 155 && b < 200) return Hue::LightGreen;
   if (b > 235 && g > 190 && g < 230 && r > 125 && r < 175) return Hue::LightBlue;
-  if (r > 230 && g > 170 && g < 215 && b < 60) return Hue::Amber;
+  if (r > 180 && r < 230 && g < 100 && b > 225) return Hue::Violet;
   if (r > 225 && g > 225 && b > 225) return Hue::White;
   if (r > 130 && r < 170 && g > 145 && g < 185 && b > 150 && b < 195 && b - r > 10) return Hue::Grey;
   return Hue::Other;
@@ -67,6 +67,11 @@ bath::Pose knownPose() {
   p.position = Eigen::Vector3d(0.0, 0.0, 1.0);
   p.orientation = Eigen::Quaterniond(bath::toolFrame(Eigen::Vector3d(0, 0, -1), Eigen::Vector3d(1, 0, 0)));
   return p;
+}
+
+// Where the view draws a pose's frame: a little off the skin along the normal.
+Eigen::Vector3d drawnAt(const bath::Pose& p) {
+  return p.position - bath::CloudView::kArrowLift_m * p.rotation().col(2);
 }
 
 void saveArtifact(const QImage& image, const QString& name) {
@@ -128,7 +133,7 @@ class PoseArrowsRenderTest : public QObject {
 
     const bath::Pose pose = knownPose();
     const Eigen::Matrix3d r = pose.rotation();
-    const Eigen::Vector3d o = pose.position;
+    const Eigen::Vector3d o = drawnAt(pose);
     const QPointF origin = f.project(o, image);
     struct Axis {
       const char* name;
@@ -158,7 +163,7 @@ class PoseArrowsRenderTest : public QObject {
                  qPrintable(QStringLiteral("%1 drawn at t = %2").arg(axis.name).arg(t)));
     }
     // Nothing of the other layers: no arm, no trail, no box, no frustum.
-    for (Hue hue : {Hue::LightRed, Hue::LightGreen, Hue::LightBlue, Hue::Amber, Hue::White})
+    for (Hue hue : {Hue::LightRed, Hue::LightGreen, Hue::LightBlue, Hue::Violet, Hue::White})
       QCOMPARE(count(image, hue), 0);
 
     f.view.setLayerVisible(Layer::Target, false);
@@ -196,7 +201,7 @@ class PoseArrowsRenderTest : public QObject {
     QVERIFY2(dense_blue > 3 * sparse_blue, qPrintable(QStringLiteral("%1 vs %2").arg(dense_blue).arg(sparse_blue)));
     // Each of the three sparse frames (poses 0, 8, 16) has its blue normal where it projects.
     for (int i : {0, 8, 16}) {
-      const Eigen::Vector3d o = poses[i].position - 0.005 * poses[i].rotation().col(2);
+      const Eigen::Vector3d o = drawnAt(poses[i]);
       const QPointF a = f.project(o, sparse);
       const QPointF b = f.project(o - 0.03 * poses[i].rotation().col(2), sparse);
       QVERIFY2(near(sparse, a + 0.7 * (b - a), Hue::Blue), qPrintable(QStringLiteral("pose %1").arg(i)));
@@ -222,24 +227,24 @@ class PoseArrowsRenderTest : public QObject {
     saveArtifact(image, QStringLiteral("pose_arrows_arm.png"));
     for (Hue hue : {Hue::LightRed, Hue::LightGreen, Hue::LightBlue})
       QVERIFY2(count(image, hue) > 20, qPrintable(QString::number(count(image, hue))));
-    for (Hue hue : {Hue::Red, Hue::Green, Hue::Blue, Hue::Amber}) QCOMPARE(count(image, hue), 0);
+    for (Hue hue : {Hue::Red, Hue::Green, Hue::Blue, Hue::Violet}) QCOMPARE(count(image, hue), 0);
     // The light normal points along the pose's normal.
-    const QPointF o = f.project(arm.position, image);
-    const QPointF tip = f.project(arm.position - 0.1 * arm.rotation().col(2), image);
+    const QPointF o = f.project(drawnAt(arm), image);
+    const QPointF tip = f.project(drawnAt(arm) - 0.1 * arm.rotation().col(2), image);
     QVERIFY(near(image, o + 0.6 * (tip - o), Hue::LightBlue));
 
     f.view.setLayerVisible(Layer::Trail, true);
     image = f.render();
     saveArtifact(image, QStringLiteral("pose_arrows_trail.png"));
-    QVERIFY2(count(image, Hue::Amber) > 10, qPrintable(QString::number(count(image, Hue::Amber))));
-    // The newest end (0.4 s old) is bright amber, the oldest (1.7 s of 5 s) faded towards the background.
-    QVERIFY(near(image, f.project(knownPose().position + 0.017 * diagonal, image), Hue::Amber, 3));
-    QVERIFY(!near(image, f.project(knownPose().position + 0.08 * diagonal, image), Hue::Amber, 3));
+    QVERIFY2(count(image, Hue::Violet) > 10, qPrintable(QString::number(count(image, Hue::Violet))));
+    // The newest end (0.4 s old) is bright violet, the oldest (1.7 s of 5 s) faded towards the background.
+    QVERIFY(near(image, f.project(drawnAt(knownPose()) + 0.017 * diagonal, image), Hue::Violet, 3));
+    QVERIFY(!near(image, f.project(drawnAt(knownPose()) + 0.08 * diagonal, image), Hue::Violet, 3));
 
     f.view.setLayerVisible(Layer::Executed, false);
     f.view.setLayerVisible(Layer::Trail, false);
     image = f.render();
-    for (Hue hue : {Hue::LightRed, Hue::LightGreen, Hue::LightBlue, Hue::Amber}) QCOMPARE(count(image, hue), 0);
+    for (Hue hue : {Hue::LightRed, Hue::LightGreen, Hue::LightBlue, Hue::Violet}) QCOMPARE(count(image, hue), 0);
   }
 
   void region_box_frustum_and_legend_appear_only_when_switched_on() {
