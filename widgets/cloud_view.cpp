@@ -434,11 +434,11 @@ void CloudView::setFrame(const DepthFramePtr& frame) {
                            k.fy == frustum_k_.fy && k.cx == frustum_k_.cx && k.cy == frustum_k_.cy;
   if (!same_camera || std::abs(far_m - frustum_far_m_) > 0.05) rebuildFrustum(k, far_m);
 
+  applyVisibility();  // before the first resetView(): it frames what is visible
   if (!view_initialised_ && n > 0) {
     resetView();
     view_initialised_ = true;
   }
-  applyVisibility();
 }
 
 void CloudView::updateRegionBox(bool have_box) {

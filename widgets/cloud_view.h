@@ -150,7 +150,7 @@ class CloudView : public QWidget {
 
   std::array<bool, kLayerCount> layers_{};
   std::array<bool, kLayerCount> has_content_{};  // the layer has something to draw
-  double arrow_size_cm_ = 5.0;
+  double arrow_size_cm_ = 8.0;  // the carer's target frame as it always was
   int arrow_stride_ = 8;
   double trail_s_ = 5.0;
 
