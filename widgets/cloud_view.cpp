@@ -669,10 +669,17 @@ void CloudView::resetView() {
   camera->Azimuth(25.0);
   camera->Elevation(-15.0);
   camera->OrthogonalizeViewUp();
+  double visible[6];
+  renderer->ComputeVisiblePropBounds(visible);
   if (focused_on_region_) {
     renderer->ResetCamera(focus_bounds_.data());
-  } else {
+  } else if (visible[0] <= visible[1]) {
     renderer->ResetCamera();
+  } else {
+    // Every layer off: frame the cloud's place all the same, so turning a layer on shows it in view.
+    double bounds[6] = {-0.5, 0.5, -0.5, 0.5, 0.5, 1.5};
+    if (points_shown_ > 0) cloud_->GetBounds(bounds);
+    renderer->ResetCamera(bounds);
   }
   renderer->ResetCameraClippingRange();
   gl_->update();
