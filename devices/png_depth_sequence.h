@@ -1,9 +1,11 @@
-// 16-bit PNG depth images (millimetres) with an OpenCV FileStorage calibration (XML or YAML):
+// 16-bit PNG depth images (millimetres) with an OpenCV FileStorage calibration (XML or YAML, read
+// by devices/filestorage_calibration.h):
 // either NAME_depth.png beside NAME_camera.xml/.yml per frame, or one calibration file for the
 // folder. The 3×3 matrix is looked for under camera_matrix, K, intrinsic(s) or cameraMatrix;
 // an optional depth_scale gives metres per unit (default 0.001).
 #pragma once
 
+#include "devices/filestorage_calibration.h"
 #include "devices/frame_sequence.h"
 
 #include <vector>
@@ -34,13 +36,6 @@ class PngDepthSequence final : public FrameSequence {
   Intrinsics first_intrinsics_;
 };
 
-// Reads the intrinsic matrix (and depth_scale) of a FileStorage calibration file.
-bool readFileStorageCalibration(const std::string& path, int width, int height, Intrinsics* k, double* depth_scale,
-                                std::string* error);
-// The same from the file's text in memory (XML, YAML or JSON, told apart by content); `what` names
-// the source in the one-line error.
-bool parseFileStorageCalibration(const std::string& text, const std::string& what, int width, int height,
-                                 Intrinsics* k, double* depth_scale, std::string* error);
 // One frame from memory, as PngDepthSequence::read does from files: the encoded 16-bit PNG and its
 // calibration text, each named in the one-line error.
 std::shared_ptr<DepthFrame> decodePngDepthFrame(const std::string& png_bytes, const std::string& png_name,
