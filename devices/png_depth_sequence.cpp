@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -31,62 +32,51 @@ bool readFileText(const std::string& path, std::string* text) {
   return true;
 }
 
+std::uint32_t bigEndian32(const std::string& s, std::size_t at) {
+  return static_cast<std::uint32_t>(static_cast<unsigned char>(s[at])) << 24 |
+         static_cast<std::uint32_t>(static_cast<unsigned char>(s[at + 1])) << 16 |
+         static_cast<std::uint32_t>(static_cast<unsigned char>(s[at + 2])) << 8 |
+         static_cast<std::uint32_t>(static_cast<unsigned char>(s[at + 3]));
+}
+
+// Checks the PNG's chunk layout before libpng sees it: a 16-bit greyscale image of at most
+// 8192 x 8192 pixels whose chunks all lie inside the data, up to IEND, with enough compressed
+// data for its size. libpng otherwise spends seconds on a few hundred bytes that claim a huge
+// chunk or image (found by tests/fuzz/png_fuzz). Empty when it may be decoded, else the reason.
+std::string pngLayoutProblem(const std::string& png) {
+  static const char kSignature[] = "\x89PNG\r\n\x1a\n";
+  if (png.size() < 8 || png.compare(0, 8, kSignature, 8) != 0) return "not a PNG image";
+  std::size_t at = 8;
+  std::uint64_t idat_bytes = 0, raw_bytes = 0;
+  bool first = true;
+  for (;;) {
+    if (png.size() - at < 12) return "truncated PNG image (no IEND chunk)";
+    const std::uint32_t length = bigEndian32(png, at);
+    const std::string type = png.substr(at + 4, 4);
+    if (length > png.size() - at - 12) return "truncated or corrupt PNG image (a chunk runs past the end)";
+    if (first) {
+      if (type != "IHDR" || length != 13) return "corrupt PNG image (no IHDR chunk first)";
+      const std::uint32_t width = bigEndian32(png, at + 8), height = bigEndian32(png, at + 12);
+      const int bit_depth = static_cast<unsigned char>(png[at + 16]);
+      const int colour_type = static_cast<unsigned char>(png[at + 17]);
+      if (width == 0 || height == 0 || width > 8192 || height > 8192)
+        return "implausible PNG size " + std::to_string(width) + "x" + std::to_string(height);
+      if (bit_depth != 16 || colour_type != 0) return "expected a 16-bit single-channel depth image";
+      raw_bytes = static_cast<std::uint64_t>(height) * (1 + 2 * static_cast<std::uint64_t>(width));
+      first = false;
+    } else if (type == "IDAT") {
+      idat_bytes += length;
+    } else if (type == "IEND") {
+      break;
+    }
+    at += 12 + static_cast<std::size_t>(length);
+  }
+  // Deflate packs at most about 1032 bytes into one; less data than that cannot hold the image.
+  if (idat_bytes * 1032 + 1024 < raw_bytes) return "truncated PNG image (too little image data for its size)";
+  return {};
+}
+
 }  // namespace
-
-bool readFileStorageCalibration(const std::string& path, int width, int height, Intrinsics* k, double* depth_scale,
-                                std::string* error) {
-  std::string text;
-  if (!readFileText(path, &text)) {
-    if (error) *error = path + ": cannot open calibration file";
-    return false;
-  }
-  return parseFileStorageCalibration(text, path, width, height, k, depth_scale, error);
-}
-
-bool parseFileStorageCalibration(const std::string& text, const std::string& path, int width, int height,
-                                 Intrinsics* k, double* depth_scale, std::string* error) {
-  try {
-    cv::FileStorage fs_in(text, cv::FileStorage::READ | cv::FileStorage::MEMORY);
-    if (!fs_in.isOpened()) {
-      if (error) *error = path + ": cannot open calibration file";
-      return false;
-    }
-    cv::Mat m;
-    for (const char* key : {"camera_matrix", "K", "intrinsic", "intrinsics", "cameraMatrix", "depth_camera_matrix"}) {
-      const cv::FileNode node = fs_in[key];
-      if (node.empty()) continue;
-      // The size is checked before OpenCV allocates the matrix: "rows: 2000000000" would otherwise
-      // ask for gigabytes (found by tests/fuzz/png_fuzz).
-      if (!node.isMap() || static_cast<int>(node["rows"]) != 3 || static_cast<int>(node["cols"]) != 3) {
-        if (error) *error = path + ": the intrinsic matrix \"" + key + "\" is not a 3x3 opencv-matrix";
-        return false;
-      }
-      node >> m;
-      if (!m.empty()) break;
-    }
-    if (m.empty()) {
-      if (error) *error = path + ": no intrinsic matrix (camera_matrix, K or intrinsic)";
-      return false;
-    }
-    if (m.rows != 3 || m.cols != 3 || m.channels() != 1) {
-      if (error) *error = path + ": the intrinsic matrix is not 3x3";
-      return false;
-    }
-    m.convertTo(m, CV_64F);
-    *k = {width, height, m.at<double>(0, 0), m.at<double>(1, 1), m.at<double>(0, 2), m.at<double>(1, 2)};
-    *depth_scale = 0.001;
-    const cv::FileNode scale = fs_in["depth_scale"];
-    if (!scale.empty() && scale.isReal()) *depth_scale = static_cast<double>(scale);
-  } catch (const cv::Exception&) {
-    if (error) *error = path + ": malformed calibration file";
-    return false;
-  }
-  if (!k->plausible() || !(*depth_scale > 0.0)) {
-    if (error) *error = path + ": implausible intrinsic matrix";
-    return false;
-  }
-  return true;
-}
 
 bool PngDepthSequence::looksLike(const std::string& dir) {
   std::error_code ec;
@@ -164,6 +154,10 @@ std::shared_ptr<DepthFrame> PngDepthSequence::read(std::size_t index, std::strin
 std::shared_ptr<DepthFrame> decodePngDepthFrame(const std::string& png_bytes, const std::string& png_name,
                                                 const std::string& calibration_text,
                                                 const std::string& calibration_name, std::string* error) {
+  if (const std::string problem = pngLayoutProblem(png_bytes); !problem.empty()) {
+    if (error) *error = png_name + ": " + problem;
+    return nullptr;
+  }
   cv::Mat raw;
   try {
     const cv::Mat buffer(1, static_cast<int>(png_bytes.size()), CV_8UC1,

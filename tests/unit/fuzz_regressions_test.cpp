@@ -164,6 +164,23 @@ TEST(FuzzRegressions, CalibrationWithAHugeMatrixIsRefusedBeforeOpenCvAllocatesIt
   EXPECT_EQ(error, "c.yml: the intrinsic matrix \"K\" is not a 3x3 opencv-matrix");
 }
 
+TEST(FuzzRegressions, CalibrationCutShortInsideTheXmlDeclarationIsRefusedByTheOwnReader) {
+  const auto [calibration, png] =
+      splitAtNul(readBytes(kDir / "png-xml-declaration-cut-short-null-read-in-opencv.bin"));
+  bath::Intrinsics k;
+  double scale = 0.0;
+  std::string error;
+  EXPECT_FALSE(bath::parseFileStorageCalibration(calibration, "d.xml", 640, 480, &k, &scale, &error));
+  EXPECT_EQ(error, "d.xml:1: unterminated <?...?> declaration");
+}
+
+TEST(FuzzRegressions, PngWithAChunkClaimingHundredsOfMegabytesIsRefusedBeforeLibpngReadsIt) {
+  const auto [calibration, png] = splitAtNul(readBytes(kDir / "png-text-chunk-claims-872-MB-libpng-spins.bin"));
+  std::string error;
+  EXPECT_EQ(bath::decodePngDepthFrame(png, "e.png", calibration, "e.xml", &error), nullptr);
+  EXPECT_EQ(error, "e.png: truncated or corrupt PNG image (a chunk runs past the end)");
+}
+
 TEST(FuzzRegressions, RecordingWithBackwardsFrameTimesNamesTheLine) {
   std::string error;
   EXPECT_EQ(bath::RecordingSequence::parseManifest(readBytes(kDir / "recording-times-overflow-int64.txt"), "/rec",
