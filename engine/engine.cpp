@@ -82,6 +82,9 @@ void Engine::handleCommands(Clock::time_point now, const ArmFeedback& feedback) 
           motion_->reset();
           smoother_.reset();
           safety_.setRegion(routine_->region);
+          preview_q_.clear();
+          preview_next_ = 0;
+          preview_pending_ = true;
           run_requested_ = paused_ = finished_ = approached_ = false;
           emitEvent(EngineEventKind::Info, HaltReason::None, now, "routine loaded: " + routine_->path_name);
         }
@@ -111,6 +114,9 @@ void Engine::handleCommands(Clock::time_point now, const ArmFeedback& feedback) 
         }
         if (motion_) motion_->reset();
         smoother_.reset();
+        preview_q_.clear();
+        preview_next_ = 0;
+        preview_pending_ = true;
         run_requested_ = paused_ = finished_ = approached_ = false;
         if (feedback.executed_valid) safety_.resetTo(feedback.executed);
         emitEvent(EngineEventKind::Info, HaltReason::None, now, "reset");
@@ -119,17 +125,52 @@ void Engine::handleCommands(Clock::time_point now, const ArmFeedback& feedback) 
   }
 }
 
-void Engine::refreshPreview() {
+void Engine::advancePreview(Clock::time_point now, bool new_frame) {
   if (!motion_ || !routine_) {
     preview_.reset();
+    preview_q_.clear();
+    preview_next_ = 0;
     return;
   }
-  auto points = std::make_shared<std::vector<Eigen::Vector3d>>();
-  for (const auto& q : motion_->preview(config_.preview_points)) {
-    const MappedPose p = mapper_->map(q, Eigen::Vector2d::UnitX(), 0.0);
-    if (p.ok()) points->push_back(p.pose.position);
+  preview_pending_ = preview_pending_ || new_frame;
+  if (preview_next_ >= preview_q_.size()) {
+    if (!preview_pending_) return;
+    preview_pending_ = false;
+    preview_q_ = motion_->preview(config_.preview_points);
+    preview_ok_.assign(preview_q_.size(), false);
+    preview_next_ = 0;
+    preview_frame_failed_ = false;
+    preview_building_.reset();
+    for (const auto& b : preview_pool_)
+      if (b.use_count() == 1) {
+        preview_building_ = b;
+        break;
+      }
+    if (!preview_building_) {
+      preview_building_ = std::make_shared<std::vector<Eigen::Vector3d>>();
+      // Bounded: the snapshot slots, the published preview and a GUI copy hold a few at most.
+      if (preview_pool_.size() < 8) preview_pool_.push_back(preview_building_);
+    }
+    preview_building_->clear();
+    preview_building_->reserve(preview_q_.size());
   }
-  preview_ = std::move(points);
+  const std::size_t end =
+      std::min(preview_q_.size(), preview_next_ + static_cast<std::size_t>(std::max(1, config_.preview_points_per_cycle)));
+  for (; preview_next_ < end; ++preview_next_) {
+    const MappedPose p = mapper_->map(preview_q_[preview_next_], Eigen::Vector2d::UnitX(), 0.0);
+    preview_ok_[preview_next_] = p.ok();
+    // Region lost or no frame: the whole frame failed, which says nothing about a stretch of the path.
+    preview_frame_failed_ = preview_frame_failed_ || p.status == MapStatus::RegionLost || p.status == MapStatus::NoFrame;
+    if (p.ok()) preview_building_->push_back(p.pose.position);
+  }
+  if (preview_next_ < preview_q_.size()) return;
+  preview_ = std::move(preview_building_);
+  if (preview_frame_failed_ || !map_result_.ok()) return;
+  const std::string change = motion_->avoidUnmappable(preview_q_, preview_ok_, mapper_->metresPerUnit());
+  if (!change.empty()) {
+    ++unmappable_avoided_;
+    emitEvent(EngineEventKind::Info, HaltReason::None, now, change);
+  }
 }
 
 EngineState Engine::deriveState(const SafetyOutput& out) const {
@@ -186,7 +227,6 @@ void Engine::runCycleScheduled(Clock::time_point now, Clock::time_point schedule
       if (prev_mode_ == SafetyMode::Tracking) motion_->hold();
       sample = motion_->current();
     }
-    if (new_frame) refreshPreview();
   }
 
   SafetyInput in;
@@ -220,6 +260,11 @@ void Engine::runCycleScheduled(Clock::time_point now, Clock::time_point schedule
   }
   const auto real_sent = Clock::now();
   if (new_frame) timing_.recordFrameToPose(micros(real_sent - frame_pickup), micros(real_sent - frame->stamp));
+  // After the command: the rest of the frame's perception, the preview and what the motion makes
+  // of it never delay the pose.
+  if (new_frame)
+    if (auto finished = mapper_->finishFrame()) map_result_ = std::move(*finished);
+  advancePreview(now, new_frame);
 
   if (out.new_fault) {
     emitEvent(out.target_rejected ? EngineEventKind::Rejected : EngineEventKind::Halt, out.reason, now, out.message);

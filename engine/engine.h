@@ -37,6 +37,9 @@ struct EngineConfig {
   double rate_hz = 100.0;
   double camera_rate_hz = 30.0;  // nominal, for the stale-camera rule
   int preview_points = 48;
+  // The preview is mapped after the cycle's command went to the arm, at most this many points a
+  // cycle, so the frame-to-pose path carries only the segmentation and the one current pose.
+  int preview_points_per_cycle = 16;
   // The routine's plan starts once the commanded pose is this close to the first target.
   double approach_tolerance_m = 0.01;
   // Low-pass on the mapped target (engine/target_smoother.h); 0 = off. makeMethodEngine sets it.
@@ -96,12 +99,15 @@ class Engine {
   TimingSummary timingSummary() const { return timing_.summary(); }
   const SafetyFilter& safety() const { return safety_; }
   std::uint64_t commandsSent() const { return commands_sent_; }
+  // Stretches of the path ahead the motion planned around because the preview could not map them.
+  std::uint64_t unmappableAvoided() const { return unmappable_avoided_; }
 
  private:
   void runCycleScheduled(Clock::time_point now, Clock::time_point scheduled);
   void handleCommands(Clock::time_point now, const ArmFeedback& feedback);
   void emitEvent(EngineEventKind kind, HaltReason reason, Clock::time_point now, std::string message);
-  void refreshPreview();
+  // Maps up to preview_points_per_cycle points of the preview; starts a new pass on a new frame.
+  void advancePreview(Clock::time_point now, bool new_frame);
   EngineState deriveState(const SafetyOutput& out) const;
   void threadMain();
 
@@ -144,6 +150,16 @@ class Engine {
   std::uint64_t commands_sent_ = 0;
   std::uint64_t frames_seen_ = 0;
   std::shared_ptr<const std::vector<Eigen::Vector3d>> preview_;
+  // The preview pass in progress: canonical points, which of them mapped, their poses. Finished
+  // passes go out through a small pool of buffers that is reused once the GUI has let go of one.
+  std::vector<Eigen::Vector2d> preview_q_;
+  std::vector<bool> preview_ok_;
+  std::size_t preview_next_ = 0;
+  bool preview_pending_ = false;       // a new frame arrived: a pass is due
+  bool preview_frame_failed_ = false;  // this pass met a lost region or no frame
+  std::vector<std::shared_ptr<std::vector<Eigen::Vector3d>>> preview_pool_;
+  std::shared_ptr<std::vector<Eigen::Vector3d>> preview_building_;
+  std::uint64_t unmappable_avoided_ = 0;
 };
 
 }  // namespace bath

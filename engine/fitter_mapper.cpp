@@ -22,6 +22,10 @@ MapStatus mapStatusOf(PoseStatus status) {
   return MapStatus::Invalid;
 }
 
+// A window fitted on a frame not yet segmented must lie this close (depth) to the region's mean
+// depth in the last segmented frame: a back spans less, a wall behind the person lies farther.
+constexpr double kMaxDepthFromRegion_m = 0.25;
+
 // Before a routine is loaded the fitter still needs a path; the map does not depend on it.
 CanonicalPath placeholderPath() { return CanonicalPath("none", {{0.0, 0.5}, {1.0, 0.5}}); }
 
@@ -38,7 +42,10 @@ FitterMapper::FitterMapper(FitterMapperConfig config) : config_(std::move(config
 void FitterMapper::rebuild(const RegionSpec& region, const CanonicalPath& path) {
   PathFitterConfig c = config_.fitter;
   c.region = region;
+  estimator_.emplace(c.pose);
   fitter_.emplace(std::move(c), path.empty() ? placeholderPath() : path);
+  frame_.reset();
+  segmented_ = false;
   status_ = MapStatus::NoFrame;
   reason_ = "no frame yet";
   metres_per_unit_ = 0.0;
@@ -89,10 +96,32 @@ MapResult FitterMapper::update(const DepthFramePtr& frame) {
   if (!frame || !frame->intrinsics.plausible() ||
       frame->depth_m.size() != static_cast<std::size_t>(frame->width()) * frame->height()) {
     fitter_->update(nullptr);
+    frame_.reset();
+    segmented_ = true;
     status_ = MapStatus::NoFrame;
     reason_ = "frame missing or with inconsistent size/intrinsics";
     return {status_, reason_};
   }
+  const Segmentation& seg = fitter_->segmentation();
+  if (status_ != MapStatus::Ok || !seg.valid() || seg.width != frame->width() || seg.height != frame->height()) {
+    segmented_ = true;
+    return segment(frame);
+  }
+  // The current pose needs only the new depth: edges masked inside the last segmentation.
+  frame_ = frame;
+  segmented_ = false;
+  estimator_->maskEdges(*frame, seg, &fresh_region_);
+  return {status_, reason_};
+}
+
+std::optional<MapResult> FitterMapper::finishFrame() {
+  if (segmented_) return std::nullopt;
+  segmented_ = true;
+  return segment(frame_);
+}
+
+MapResult FitterMapper::segment(const DepthFramePtr& frame) {
+  frame_ = frame;
   fitter_->update(frame, 0.0);
   const Segmentation& seg = fitter_->segmentation();
   if (!seg.valid()) {
@@ -142,6 +171,24 @@ MapResult FitterMapper::update(const DepthFramePtr& frame) {
   return {status_, reason_};
 }
 
+SurfacePose FitterMapper::poseAtPixel(const Eigen::Vector2d& pixel, const Eigen::Vector2d& image_direction) const {
+  if (segmented_) {
+    // The fitter's own map of this frame is affine, so its inverse gives the canonical point and
+    // direction it expects.
+    const CanonicalMap& frame_map = fitter_->map();
+    const Eigen::Vector2d q_frame = frame_map.toCanonical(pixel);
+    return fitter_->poseAt(q_frame, frame_map.toCanonical(pixel + image_direction) - q_frame);
+  }
+  SurfacePose p = estimator_->estimate(*frame_, &fresh_region_, pixel, image_direction, EdgePixels::AlreadyMasked, 1);
+  p.pixel = pixel;
+  // The region may have moved since it was segmented: a window far off its depth is not trusted.
+  if (p.valid() && std::abs(p.point_cam.z() - mean_depth_m_) > kMaxDepthFromRegion_m) {
+    p.status = PoseStatus::NoRegion;
+    p.reason = "region moved: the window's depth is far from the last segmented region";
+  }
+  return p;
+}
+
 bool FitterMapper::clampToRow(Eigen::Vector2d* pixel) const {
   const Segmentation& seg = fitter_->segmentation();
   if (!seg.valid() || seg.bbox.empty() || !(mean_depth_m_ > 0.0)) return false;
@@ -180,15 +227,11 @@ MappedPose FitterMapper::map(const Eigen::Vector2d& point, const Eigen::Vector2d
   Eigen::Matrix2d j;
   j << map_[2], map_[4], map_[3], map_[5];
   const Eigen::Vector2d pixel = Eigen::Vector2d(map_[0], map_[1]) + j * q;
-  const CanonicalMap& frame_map = fitter_->map();
-  const Eigen::Vector2d q_frame = frame_map.toCanonical(pixel);
-  const Eigen::Vector2d dir_frame = frame_map.toCanonical(pixel + j * dir) - q_frame;
-  SurfacePose p = fitter_->poseAt(q_frame, dir_frame);
+  SurfacePose p = poseAtPixel(pixel, j * dir);
   if (!p.valid() && p.status != PoseStatus::NoRegion) {
     Eigen::Vector2d clamped = pixel;
     if (clampToRow(&clamped)) {
-      const Eigen::Vector2d q_clamped = frame_map.toCanonical(clamped);
-      const SurfacePose retry = fitter_->poseAt(q_clamped, frame_map.toCanonical(clamped + j * dir) - q_clamped);
+      const SurfacePose retry = poseAtPixel(clamped, j * dir);
       if (retry.valid()) p = retry;
     }
   }

@@ -2,6 +2,13 @@
 // map onto the region, the trimmed window PCA of engine/surface_pose.h) behind the engine's seam.
 // The region spec and the path come from the routine at load (configure()); poses go out in the
 // robot base frame at the stand-off the engine asks for, with a reason whenever none can be trusted.
+//
+// Latency: segmenting the whole image is most of a frame's cost, so a new frame is handled in two
+// steps. update() keeps the newest segmentation (one frame old) and canonical map, masks the depth
+// edges of the new frame inside it, and map() fits the window on the new depth; finishFrame(),
+// which the engine calls after the pose went to the arm, segments the new frame and moves the map.
+// A window whose depth is far from the last segmented region is refused ("region moved"), and a
+// first frame, a size change or a lost region is segmented at once in update().
 #pragma once
 
 #include "engine/path_fit.h"
@@ -42,6 +49,7 @@ class FitterMapper final : public SurfaceMapper {
 
   bool configure(const Routine& routine, std::string* error) override;
   MapResult update(const DepthFramePtr& frame) override;
+  std::optional<MapResult> finishFrame() override;
   MappedPose map(const Eigen::Vector2d& point, const Eigen::Vector2d& tangent, double standoff_m) const override;
   double metresPerUnit() const override { return metres_per_unit_; }
 
@@ -55,6 +63,11 @@ class FitterMapper final : public SurfaceMapper {
   bool clampToRow(Eigen::Vector2d* pixel) const;
   // Median over the recent fits, then a rate limit: the map that map() uses.
   void stabiliseMap(const CanonicalMap& fitted);
+  // Segmentation, canonical map and metres per unit of `frame` (the full per-frame work).
+  MapResult segment(const DepthFramePtr& frame);
+  // Window fit at `pixel` on the newest frame: the fitter's own when it has segmented that frame,
+  // otherwise on the new depth inside the previous segmentation.
+  SurfacePose poseAtPixel(const Eigen::Vector2d& pixel, const Eigen::Vector2d& image_direction) const;
 
   // Affine canonical -> image map, parameters (origin u, origin v, J00, J10, J01, J11).
   using MapParams = Eigen::Matrix<double, 6, 1>;
@@ -73,6 +86,13 @@ class FitterMapper final : public SurfaceMapper {
   bool have_map_ = false;
   MapParams map_ = MapParams::Zero();  // the stabilised map
   std::vector<double> scratch_;
+  // The newest frame, and whether the fitter has segmented it yet (finishFrame()).
+  DepthFramePtr frame_;
+  bool segmented_ = false;
+  // For the frame not yet segmented: its depth edges masked inside the previous segmentation, and
+  // the estimator that fits windows on it (mutable for its scratch buffers, as the fitter).
+  Segmentation fresh_region_;
+  mutable std::optional<SurfacePoseEstimator> estimator_;
 };
 
 }  // namespace bath

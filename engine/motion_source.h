@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 
+#include <string>
 #include <vector>
 
 namespace bath {
@@ -40,6 +41,14 @@ class MotionSource {
   virtual MotionSample current() const = 0;
   // The remaining planned path in canonical space, for the GUI preview (a few dozen points).
   virtual std::vector<Eigen::Vector2d> preview(int max_points) const = 0;
+  // The engine mapped the newest preview() on the newest frame; mappable[i] is false where no pose
+  // could be fitted (a hole, too few valid pixels, an edge). A source may plan around such a
+  // stretch before the target gets there. Returns one line for the carer when it changed its plan,
+  // empty otherwise. Called on the engine thread after the cycle's command went to the arm.
+  virtual std::string avoidUnmappable(const std::vector<Eigen::Vector2d>& /*points*/,
+                                      const std::vector<bool>& /*mappable*/, double /*metres_per_unit*/) {
+    return {};
+  }
 };
 
 }  // namespace bath

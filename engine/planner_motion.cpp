@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 namespace bath {
@@ -14,6 +15,19 @@ constexpr double kHeadingHalfSpan = 0.06;
 constexpr double kMaxHeadingRate_rad_s = 1.0;
 // RoutinePlanner ignores non-positive speed factors; the resume ramp starts from this crawl.
 constexpr double kMinPace = 0.02;
+// Temporary obstacles around unseen stretches: clearance beyond the unmappable points (canonical
+// units, at least this, or 60 % of the preview's point spacing) and the largest radius tried.
+constexpr double kUnseenClearance = 0.03;
+constexpr double kUnseenMaxRadius = 0.2;
+// New unmappable points this close to an existing temporary obstacle grow it instead.
+constexpr double kUnseenMergeDistance = 0.1;
+
+double distanceToSegment(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  const Eigen::Vector2d ab = b - a;
+  const double len2 = ab.squaredNorm();
+  const double t = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return (a + t * ab - p).norm();
+}
 
 double angleOf(const Eigen::Vector2d& v) { return std::atan2(v.y(), v.x()); }
 
@@ -45,6 +59,7 @@ PlannerMotion::PlannerMotion(const Routine& routine, PlannerMotionConfig config)
 void PlannerMotion::reset() {
   resume_elapsed_s_ = config_.ramp_s;  // the timed path ramps up by itself at the start
   if (!planner_) return;
+  if (unseen_) applyObstacles(std::nullopt);
   planner_->setSpeedFactor(1.0);
   const PlanSample s = planner_->start();
   heading_rad_ = angleOf(chord(s.along));
@@ -66,6 +81,10 @@ MotionSample PlannerMotion::step(const MotionStepInput& input) {
   }
   planner_->setSpeedFactor(pace);
   const PlanSample s = planner_->step(input.dt_s);
+  // The unseen stretch is behind: drop its obstacle once q can head straight for the target.
+  if (unseen_ && planner_->routineClock_s() > unseen_until_s_ &&
+      distanceToSegment(unseen_->centre, s.q, s.target) > unseen_->inflatedSemiAxes().maxCoeff())
+    applyObstacles(std::nullopt);
   const double wanted = angleOf(chord(s.along));
   const double turn = std::remainder(wanted - heading_rad_, 2.0 * std::numbers::pi);
   const double max_turn = kMaxHeadingRate_rad_s * input.dt_s;
@@ -113,6 +132,7 @@ std::vector<Eigen::Vector2d> PlannerMotion::preview(int max_points) const {
   end_s = std::min(end_s, total_s);
   points.reserve(static_cast<std::size_t>(max_points));
   points.push_back(planner_->current().q);
+  preview_times_s_.assign(1, now_s);
   const auto& obstacles = planner_->controller().obstacles();
   for (int i = 1; i < max_points; ++i) {
     Eigen::Vector2d p = timing.at(now_s + (end_s - now_s) * i / (max_points - 1)).position;
@@ -120,8 +140,73 @@ std::vector<Eigen::Vector2d> PlannerMotion::preview(int max_points) const {
     for (const Obstacle& o : obstacles)
       if (o.contains(p)) p = o.pushedOutside(p, 0.05);
     points.push_back(p);
+    preview_times_s_.push_back(now_s + (end_s - now_s) * i / (max_points - 1));
   }
   return points;
+}
+
+bool PlannerMotion::applyObstacles(const std::optional<Obstacle>& extra) {
+  std::vector<Obstacle> all = routine_.obstacles;
+  if (extra) all.push_back(*extra);
+  std::string why;
+  if (!planner_->setObstacles(std::move(all), &why)) return false;
+  unseen_ = extra;
+  return true;
+}
+
+std::string PlannerMotion::avoidUnmappable(const std::vector<Eigen::Vector2d>& points,
+                                           const std::vector<bool>& mappable, double metres_per_unit) {
+  const std::size_t n = points.size();
+  if (!planner_ || planner_->finished() || n < 3 || mappable.size() != n || preview_times_s_.size() != n) return {};
+  // The first unmappable run ahead of the commanded point (index 0).
+  std::size_t first = 1;
+  while (first < n && mappable[first]) ++first;
+  if (first >= n) return {};
+  std::size_t after = first;  // first mappable point after the run, or n
+  while (after < n && !mappable[after]) ++after;
+  Eigen::Vector2d lo = points[first], hi = points[first];
+  double spacing = (points[first] - points[first - 1]).norm();
+  double length = 0.5 * spacing;
+  for (std::size_t i = first; i < after; ++i) {
+    lo = lo.cwiseMin(points[i]);
+    hi = hi.cwiseMax(points[i]);
+    if (i > first) length += (points[i] - points[i - 1]).norm();
+  }
+  if (after < n) {
+    spacing = std::max(spacing, (points[after] - points[after - 1]).norm());
+    length += 0.5 * (points[after] - points[after - 1]).norm();
+  }
+  const Eigen::Vector2d q = planner_->current().q;
+  if (unseen_) {
+    // One temporary obstacle at a time: points on its detour that cannot be seen either grow it.
+    const double reach = unseen_->inflatedSemiAxes().maxCoeff() + kUnseenMergeDistance;
+    if ((lo - unseen_->centre).norm() > reach || (hi - unseen_->centre).norm() > reach) return {};
+    const Eigen::Vector2d r = Eigen::Vector2d::Constant(unseen_->inflatedSemiAxes().maxCoeff());
+    lo = lo.cwiseMin(unseen_->centre - r);
+    hi = hi.cwiseMax(unseen_->centre + r);
+  }
+  const Eigen::Vector2d centre = 0.5 * (lo + hi);
+  double radius = 0.0;
+  for (std::size_t i = first; i < after; ++i) radius = std::max(radius, (points[i] - centre).norm());
+  if (unseen_) radius = std::max(radius, 0.5 * (hi - lo).maxCoeff());
+  radius += std::max(kUnseenClearance, 0.6 * spacing);
+  // Too large to go round, or q already that close: the safety filter's halt stays the answer.
+  if (radius > kUnseenMaxRadius || !(centre.minCoeff() >= 0.0 && centre.maxCoeff() <= 1.0) ||
+      (q - centre).norm() <= radius + 0.01)
+    return {};
+  const bool grew = unseen_.has_value();
+  if (!applyObstacles(Obstacle::disk(centre, radius))) return {};
+  unseen_until_s_ = std::max(grew ? unseen_until_s_ : 0.0, preview_times_s_[std::min(after, n - 1)]);
+  if (grew) return {};
+  char text[200];
+  if (metres_per_unit > 0.0)
+    std::snprintf(text, sizeof text,
+                  "going round %.0f cm of the path the camera cannot see (near canonical (%.2f, %.2f))",
+                  std::max(1.0, 100.0 * length * metres_per_unit), centre.x(), centre.y());
+  else
+    std::snprintf(text, sizeof text, "going round a stretch of the path the camera cannot see (near canonical (%.2f, %.2f))",
+                  centre.x(), centre.y());
+  return text;
 }
 
 }  // namespace bath

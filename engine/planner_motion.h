@@ -37,6 +37,13 @@ class PlannerMotion final : public MotionSource {
   MotionSample step(const MotionStepInput& input) override;
   MotionSample current() const override;
   std::vector<Eigen::Vector2d> preview(int max_points) const override;
+  // A stretch of the path ahead that the camera cannot see becomes a temporary obstacle (a disk
+  // around the unmappable preview points), so the controller steers round it as round an injury;
+  // it is removed once the target is past it and the way from q to the target is clear of it.
+  std::string avoidUnmappable(const std::vector<Eigen::Vector2d>& points, const std::vector<bool>& mappable,
+                              double metres_per_unit) override;
+  // The temporary obstacle around an unseen stretch, if one is in place.
+  const std::optional<Obstacle>& unseenObstacle() const { return unseen_; }
 
   // The planner's newest sample (target, q, phi), for tests and diagnostics; null when Idle.
   const PlanSample* planSample() const { return planner_ ? &planner_->current() : nullptr; }
@@ -44,6 +51,8 @@ class PlannerMotion final : public MotionSource {
  private:
   // Forward direction of the path's chord around arc fraction `along`.
   Eigen::Vector2d chord(double along) const;
+  // The routine's obstacles plus `extra`; false (nothing changed) when the controller refuses them.
+  bool applyObstacles(const std::optional<Obstacle>& extra);
 
   Routine routine_;
   PlannerMotionConfig config_;
@@ -52,6 +61,9 @@ class PlannerMotion final : public MotionSource {
   bool speed_paced_ = false;      // true: the routine gives m/s, rescaled by metres-per-unit
   double resume_elapsed_s_ = 0.0;  // since the last hold; >= ramp_s means full pace
   double heading_rad_ = 0.0;       // tool heading in canonical space, rate-limited
+  mutable std::vector<double> preview_times_s_;  // routine clock of each point of the last preview()
+  std::optional<Obstacle> unseen_;               // around a stretch the camera cannot see
+  double unseen_until_s_ = 0.0;                  // routine clock by which the target is past it
 };
 
 }  // namespace bath

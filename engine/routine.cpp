@@ -1,5 +1,6 @@
 #include "engine/routine.h"
 
+#include "engine/dmp_discrete.h"
 #include "engine/navigation_controller.h"
 #include "engine/path_library.h"
 #include "engine/segmentation.h"
@@ -10,89 +11,120 @@
 #include <fstream>
 #include <map>
 #include <sstream>
-#include <variant>
 #include <vector>
 
 namespace bath {
 namespace {
 
-// An array of flat objects of numbers: the routine's obstacles.
-using JsonObjectList = std::vector<std::map<std::string, double>>;
-using JsonValue = std::variant<std::string, double, JsonObjectList>;
+// As the GUI learns a carer's drawing (widgets/routine_preview.cpp).
+constexpr int kDrawnPathBasisFunctions = 40;
+// A drawing of a minute at 60 points a second is 3600 points.
+constexpr std::size_t kMaxDrawnPoints = 20000;
 
-// A deliberately small reader for one JSON object of string and number values, plus arrays of flat
-// objects of numbers (the obstacles): the routine format needs nothing more, and a precise error
-// beats pulling in a JSON library for eight keys.
-class FlatJsonReader {
+// A small JSON reader for the two routine formats: objects, arrays, strings, numbers, true, false
+// and null. Nesting is limited so that hostile input cannot exhaust the stack.
+struct JsonValue {
+  enum class Type : int { Null = 0, Bool, Number, String, Array, Object };
+  Type type = Type::Null;
+  bool boolean = false;
+  double number = 0.0;
+  std::string text;
+  std::vector<JsonValue> items;   // array elements, or object values (in file order)
+  std::vector<std::string> keys;  // object keys, parallel to items
+
+  const JsonValue* find(const std::string& key) const {
+    for (std::size_t i = 0; i < keys.size(); ++i)
+      if (keys[i] == key) return &items[i];
+    return nullptr;
+  }
+  bool isNumber() const { return type == Type::Number; }
+  bool isString() const { return type == Type::String; }
+  bool isArray() const { return type == Type::Array; }
+  bool isObject() const { return type == Type::Object; }
+};
+
+class JsonReader {
  public:
-  explicit FlatJsonReader(const std::string& text) : text_(text) {}
+  explicit JsonReader(const std::string& text) : text_(text) {}
 
-  bool read(std::map<std::string, JsonValue>* out, std::string* error) {
+  // One top-level object and nothing after it.
+  bool readObject(JsonValue* out, std::string* error) {
     skipSpace();
-    if (!consume('{')) return failAt("expected '{'", error);
+    if (pos_ >= text_.size() || text_[pos_] != '{') return failAt("expected '{'", error);
+    if (!readValue(out, 0, error)) return false;
     skipSpace();
-    if (consume('}')) return trailing(error);
+    return pos_ == text_.size() || failAt("unexpected text after the object", error);
+  }
+
+ private:
+  static constexpr int kMaxDepth = 16;
+
+  bool readValue(JsonValue* out, int depth, std::string* error) {
+    if (depth > kMaxDepth) return failAt("nested too deeply", error);
+    skipSpace();
+    if (pos_ >= text_.size()) return failAt("unexpected end of the text", error);
+    const char c = text_[pos_];
+    if (c == '{') return readObjectBody(out, depth, error);
+    if (c == '[') return readArrayBody(out, depth, error);
+    if (c == '"') {
+      out->type = JsonValue::Type::String;
+      return readString(&out->text) || failAt("unterminated string", error);
+    }
+    if (word("true")) {
+      out->type = JsonValue::Type::Bool;
+      out->boolean = true;
+      return true;
+    }
+    if (word("false")) {
+      out->type = JsonValue::Type::Bool;
+      return true;
+    }
+    if (word("null")) return true;
+    out->type = JsonValue::Type::Number;
+    return readNumber(&out->number) || failAt("expected a value", error);
+  }
+  bool readObjectBody(JsonValue* out, int depth, std::string* error) {
+    out->type = JsonValue::Type::Object;
+    consume('{');
+    skipSpace();
+    if (consume('}')) return true;
     while (true) {
       skipSpace();
       std::string key;
       if (!readString(&key)) return failAt("expected a quoted key", error);
+      if (out->find(key)) return failAt("\"" + key + "\" appears twice", error);
       skipSpace();
       if (!consume(':')) return failAt("expected ':' after \"" + key + "\"", error);
-      skipSpace();
-      if (pos_ < text_.size() && text_[pos_] == '"') {
-        std::string value;
-        if (!readString(&value)) return failAt("unterminated string for \"" + key + "\"", error);
-        (*out)[key] = value;
-      } else if (pos_ < text_.size() && text_[pos_] == '[') {
-        JsonObjectList list;
-        if (!readObjectList(key, &list, error)) return false;
-        (*out)[key] = std::move(list);
-      } else {
-        double value = 0.0;
-        if (!readNumber(&value)) return failAt("expected a string, a number or an array for \"" + key + "\"", error);
-        (*out)[key] = value;
-      }
+      JsonValue value;
+      if (!readValue(&value, depth + 1, error)) return false;
+      out->keys.push_back(std::move(key));
+      out->items.push_back(std::move(value));
       skipSpace();
       if (consume(',')) continue;
-      if (consume('}')) return trailing(error);
+      if (consume('}')) return true;
       return failAt("expected ',' or '}'", error);
     }
   }
-
- private:
-  // [ {"k": number, ...}, ... ]
-  bool readObjectList(const std::string& key, JsonObjectList* out, std::string* error) {
+  bool readArrayBody(JsonValue* out, int depth, std::string* error) {
+    out->type = JsonValue::Type::Array;
     consume('[');
     skipSpace();
     if (consume(']')) return true;
     while (true) {
-      skipSpace();
-      if (!consume('{')) return failAt("expected '{' in the array \"" + key + "\"", error);
-      std::map<std::string, double> object;
-      skipSpace();
-      if (!consume('}')) {
-        while (true) {
-          skipSpace();
-          std::string field;
-          if (!readString(&field)) return failAt("expected a quoted key in \"" + key + "\"", error);
-          skipSpace();
-          if (!consume(':')) return failAt("expected ':' after \"" + field + "\" in \"" + key + "\"", error);
-          skipSpace();
-          double value = 0.0;
-          if (!readNumber(&value)) return failAt("\"" + field + "\" in \"" + key + "\" must be a number", error);
-          object[field] = value;
-          skipSpace();
-          if (consume(',')) continue;
-          if (consume('}')) break;
-          return failAt("expected ',' or '}' in \"" + key + "\"", error);
-        }
-      }
-      out->push_back(std::move(object));
+      JsonValue value;
+      if (!readValue(&value, depth + 1, error)) return false;
+      out->items.push_back(std::move(value));
       skipSpace();
       if (consume(',')) continue;
       if (consume(']')) return true;
-      return failAt("expected ',' or ']' in \"" + key + "\"", error);
+      return failAt("expected ',' or ']'", error);
     }
+  }
+  bool word(const char* w) {
+    const std::size_t n = std::char_traits<char>::length(w);
+    if (text_.compare(pos_, n, w) != 0) return false;
+    pos_ += n;
+    return true;
   }
   void skipSpace() {
     while (pos_ < text_.size() && std::isspace(static_cast<unsigned char>(text_[pos_]))) ++pos_;
@@ -124,10 +156,6 @@ class FlatJsonReader {
     pos_ += static_cast<std::size_t>(end - begin);
     return true;
   }
-  bool trailing(std::string* error) {
-    skipSpace();
-    return pos_ == text_.size() || failAt("unexpected text after the object", error);
-  }
   bool failAt(const std::string& message, std::string* error) {
     int line = 1;
     for (std::size_t i = 0; i < pos_ && i < text_.size(); ++i) line += text_[i] == '\n' ? 1 : 0;
@@ -139,41 +167,79 @@ class FlatJsonReader {
   std::size_t pos_ = 0;
 };
 
-bool numberField(const std::map<std::string, JsonValue>& fields, const std::string& key, double* out,
-                 std::string* error) {
-  const auto it = fields.find(key);
-  if (it == fields.end()) return true;
-  if (!std::holds_alternative<double>(it->second) || !std::isfinite(std::get<double>(it->second))) {
+// An optional number; absent leaves *out unchanged.
+bool numberField(const JsonValue& object, const std::string& key, double* out, std::string* error) {
+  const JsonValue* v = object.find(key);
+  if (!v) return true;
+  if (!v->isNumber() || !std::isfinite(v->number)) {
     *error = "\"" + key + "\" must be a finite number";
     return false;
   }
-  *out = std::get<double>(it->second);
+  *out = v->number;
   return true;
 }
 
-// One obstacle object: {"cx","cy","r"} is a disk, {"cx","cy","rx","ry","angle_rad"} an ellipse,
-// either with an optional "margin"; canonical units.
-bool obstacleFrom(const std::map<std::string, double>& o, std::size_t index, Obstacle* out, std::string* error) {
-  const std::string where = "\"obstacles\"[" + std::to_string(index) + "]";
-  for (const auto& [k, v] : o) {
-    if (k != "cx" && k != "cy" && k != "r" && k != "rx" && k != "ry" && k != "angle_rad" && k != "margin") {
-      *error = where + ": unknown key \"" + k + "\"";
-      return false;
-    }
-    if (!std::isfinite(v)) {
-      *error = where + ": \"" + k + "\" must be a finite number";
+// An optional string; absent leaves *out unchanged.
+bool stringField(const JsonValue& object, const std::string& key, std::string* out, std::string* error,
+                 const char* what = "a string") {
+  const JsonValue* v = object.find(key);
+  if (!v) return true;
+  if (!v->isString()) {
+    *error = "\"" + key + "\" must be " + what;
+    return false;
+  }
+  *out = v->text;
+  return true;
+}
+
+bool onlyKnownKeys(const JsonValue& object, std::initializer_list<const char*> known, const std::string& where,
+                   std::string* error) {
+  for (const std::string& key : object.keys) {
+    bool ok = false;
+    for (const char* k : known) ok = ok || key == k;
+    if (!ok) {
+      *error = where + "unknown key \"" + key + "\"";
       return false;
     }
   }
-  const auto get = [&](const char* k) { return o.count(k) ? o.at(k) : 0.0; };
-  if (!o.count("cx") || !o.count("cy")) {
+  return true;
+}
+
+// [x, y] with finite numbers.
+bool pointFrom(const JsonValue* v, Eigen::Vector2d* out) {
+  if (!v || !v->isArray() || v->items.size() != 2 || !v->items[0].isNumber() || !v->items[1].isNumber()) return false;
+  *out = Eigen::Vector2d(v->items[0].number, v->items[1].number);
+  return out->allFinite();
+}
+
+bool insideUnitSquare(const Eigen::Vector2d& p) { return p.minCoeff() >= 0.0 && p.maxCoeff() <= 1.0; }
+
+// Version 1 obstacle object: {"cx","cy","r"} is a disk, {"cx","cy","rx","ry","angle_rad"} an
+// ellipse, either with an optional "margin"; canonical units.
+bool obstacleFrom(const JsonValue& o, std::size_t index, Obstacle* out, std::string* error) {
+  const std::string where = "\"obstacles\"[" + std::to_string(index) + "]";
+  if (!o.isObject()) {
+    *error = where + ": must be an object such as {\"cx\": 0.5, \"cy\": 0.5, \"r\": 0.1}";
+    return false;
+  }
+  if (!onlyKnownKeys(o, {"cx", "cy", "r", "rx", "ry", "angle_rad", "margin"}, where + ": ", error)) return false;
+  std::map<std::string, double> v;
+  for (std::size_t i = 0; i < o.keys.size(); ++i) {
+    if (!o.items[i].isNumber() || !std::isfinite(o.items[i].number)) {
+      *error = where + ": \"" + o.keys[i] + "\" must be a finite number";
+      return false;
+    }
+    v[o.keys[i]] = o.items[i].number;
+  }
+  const auto get = [&](const char* k) { return v.count(k) ? v.at(k) : 0.0; };
+  if (!v.count("cx") || !v.count("cy")) {
     *error = where + ": \"cx\" and \"cy\" are required";
     return false;
   }
   const Eigen::Vector2d centre(get("cx"), get("cy"));
-  if (o.count("r") && !o.count("rx") && !o.count("ry") && !o.count("angle_rad")) {
+  if (v.count("r") && !v.count("rx") && !v.count("ry") && !v.count("angle_rad")) {
     *out = Obstacle::disk(centre, get("r"), get("margin"));
-  } else if (!o.count("r") && o.count("rx") && o.count("ry")) {
+  } else if (!v.count("r") && v.count("rx") && v.count("ry")) {
     *out = Obstacle::ellipse(centre, get("rx"), get("ry"), get("angle_rad"), get("margin"));
   } else {
     *error = where + ": give \"r\" (a disk) or \"rx\" and \"ry\" (an ellipse)";
@@ -183,14 +249,225 @@ bool obstacleFrom(const std::map<std::string, double>& o, std::size_t index, Obs
     *error = where + ": " + why;
     return false;
   }
-  if (centre.minCoeff() < 0.0 || centre.maxCoeff() > 1.0) {
+  if (!insideUnitSquare(centre)) {
     *error = where + ": centre lies outside the canonical square [0,1]^2";
     return false;
   }
   return true;
 }
 
+// The flat file of `bathassist-cli run --routine` (version 1).
+bool routineFromV1(const JsonValue& json, Routine* routine, double* repetitions, std::string* error) {
+  if (!onlyKnownKeys(json, {"path", "speed_m_s", "duration_s", "repetitions", "standoff_m", "region", "region_spec",
+                            "obstacles"},
+                     "", error))
+    return false;
+  const JsonValue* path = json.find("path");
+  if (!path || !path->isString()) {
+    *error = "\"path\" (a path library name) is required";
+    return false;
+  }
+  auto r = routineForPath(path->text, error);
+  if (!r) return false;
+  *routine = std::move(*r);
+  if (!numberField(json, "speed_m_s", &routine->speed_m_s, error) ||
+      !numberField(json, "duration_s", &routine->duration_s, error) ||
+      !numberField(json, "repetitions", repetitions, error) ||
+      !numberField(json, "standoff_m", &routine->standoff_m, error) ||
+      !stringField(json, "region", &routine->region, error))
+    return false;
+  std::string spec = routine->region_spec;
+  if (!stringField(json, "region_spec", &spec, error, "a string such as \"preset:back\"")) return false;
+  std::string spec_error;
+  if (!parseRegionSpec(spec, &spec_error)) {
+    *error = "\"region_spec\": " + spec_error;
+    return false;
+  }
+  routine->region_spec = spec;
+  if (const JsonValue* list = json.find("obstacles")) {
+    if (!list->isArray()) {
+      *error = "\"obstacles\" must be an array of {\"cx\", \"cy\", \"r\"} objects";
+      return false;
+    }
+    for (std::size_t i = 0; i < list->items.size(); ++i) {
+      Obstacle obstacle;
+      if (!obstacleFrom(list->items[i], i, &obstacle, error)) return false;
+      routine->obstacles.push_back(obstacle);
+    }
+  }
+  return true;
+}
+
+// The body region that sets the surface speed cap, for a GUI region preset ("left-upper-arm" -> "arm").
+std::string regionOfPreset(const std::string& preset) {
+  const auto ends = [&](const std::string& tail) {
+    return preset.size() >= tail.size() && preset.compare(preset.size() - tail.size(), tail.size(), tail) == 0;
+  };
+  if (ends("arm")) return "arm";
+  if (ends("leg")) return "leg";
+  return preset;
+}
+
+// The GUI's routine document (widgets/routine_document.cpp, schema version 2).
+bool routineFromV2(const JsonValue& json, Routine* routine, double* repetitions, std::string* error) {
+  if (!onlyKnownKeys(json, {"format", "schema_version", "region", "path", "sensitive_areas", "speed_cm_s", "repetitions"},
+                     "", error))
+    return false;
+  std::string preset = "back";
+  std::string spec;
+  if (const JsonValue* region = json.find("region")) {
+    if (!region->isObject() || !onlyKnownKeys(*region, {"preset", "rect"}, "\"region\": ", error) ||
+        !stringField(*region, "preset", &preset, error)) {
+      if (error->empty()) *error = "\"region\" must be an object such as {\"preset\": \"back\"}";
+      return false;
+    }
+    if (const JsonValue* rect = region->find("rect")) {
+      bool ok = rect->isArray() && rect->items.size() == 4;
+      for (std::size_t i = 0; ok && i < 4; ++i)
+        ok = rect->items[i].isNumber() && std::isfinite(rect->items[i].number) && std::abs(rect->items[i].number) < 1e6;
+      if (!ok) {
+        *error = "\"region\": \"rect\" must be four pixel numbers [left, top, right, bottom]";
+        return false;
+      }
+      spec = "rect:";
+      for (std::size_t i = 0; i < 4; ++i)
+        spec += (i ? "," : "") + std::to_string(static_cast<long>(rect->items[i].number));
+    }
+  }
+  if (spec.empty()) {
+    if (preset != "back") {
+      *error = "\"region\": the " + preset + " has no automatic segmentation; the file needs a \"rect\" (a box drawn in the GUI)";
+      return false;
+    }
+    spec = "preset:back";
+  }
+  std::string spec_error;
+  if (!parseRegionSpec(spec, &spec_error)) {
+    *error = "\"region\": " + spec_error;
+    return false;
+  }
+  const JsonValue* path = json.find("path");
+  if (!path || !path->isObject()) {
+    *error = "\"path\" must be an object such as {\"name\": \"sinusoid\"}";
+    return false;
+  }
+  std::string name;
+  if (!onlyKnownKeys(*path, {"name", "drawn_points", "drawn_times_s"}, "\"path\": ", error) ||
+      !stringField(*path, "name", &name, error))
+    return false;
+  if (name.empty()) {
+    *error = "\"path\": \"name\" names no washing path";
+    return false;
+  }
+  if (name == "custom") {
+    const JsonValue* points = path->find("drawn_points");
+    const JsonValue* times = path->find("drawn_times_s");
+    if (!points || !times || !points->isArray() || !times->isArray() || points->items.size() != times->items.size()) {
+      *error = "\"path\": a custom path needs \"drawn_points\" and \"drawn_times_s\" of the same length";
+      return false;
+    }
+    if (points->items.size() > kMaxDrawnPoints) {
+      *error = "\"path\": more than " + std::to_string(kMaxDrawnPoints) + " drawn points";
+      return false;
+    }
+    std::vector<Eigen::Vector2d> drawn;
+    std::vector<double> drawn_times;
+    for (std::size_t i = 0; i < points->items.size(); ++i) {
+      Eigen::Vector2d p;
+      if (!pointFrom(&points->items[i], &p) || !insideUnitSquare(p)) {
+        *error = "\"path\": drawn point " + std::to_string(i) + " is not a point [x, y] inside [0,1]^2";
+        return false;
+      }
+      if (!times->items[i].isNumber() || !std::isfinite(times->items[i].number)) {
+        *error = "\"path\": drawn time " + std::to_string(i) + " must be a finite number";
+        return false;
+      }
+      drawn.push_back(p);
+      drawn_times.push_back(times->items[i].number);
+    }
+    auto learned = learnDrawnPath(drawn, drawn_times, error);
+    if (!learned) return false;
+    routine->path = std::move(*learned);
+    routine->path_name = name;
+  } else {
+    auto r = routineForPath(name, error);
+    if (!r) return false;
+    routine->path = std::move(r->path);
+    routine->path_name = name;
+  }
+  double speed_cm_s = 5.0;
+  if (!numberField(json, "speed_cm_s", &speed_cm_s, error) || !numberField(json, "repetitions", repetitions, error))
+    return false;
+  if (!(speed_cm_s >= 1.0 && speed_cm_s <= 10.0)) {
+    *error = "\"speed_cm_s\" must be from 1 to 10 cm/s";
+    return false;
+  }
+  if (*repetitions < 1.0 || *repetitions > 20.0) {
+    *error = "\"repetitions\" must be a whole number from 1 to 20";
+    return false;
+  }
+  routine->speed_m_s = speed_cm_s / 100.0;
+  routine->region = regionOfPreset(preset);
+  routine->region_spec = spec;
+  if (const JsonValue* areas = json.find("sensitive_areas")) {
+    if (!areas->isArray()) {
+      *error = "\"sensitive_areas\" must be an array";
+      return false;
+    }
+    for (std::size_t i = 0; i < areas->items.size(); ++i) {
+      const JsonValue& a = areas->items[i];
+      const std::string where = "\"sensitive_areas\"[" + std::to_string(i) + "]: ";
+      Eigen::Vector2d centre;
+      double rx = std::nan(""), ry = std::nan(""), angle = 0.0;
+      if (!a.isObject() || !onlyKnownKeys(a, {"centre", "radius_x", "radius_y", "angle_rad"}, where, error) ||
+          !numberField(a, "radius_x", &rx, error) || !numberField(a, "angle_rad", &angle, error)) {
+        if (error->empty()) *error = where + "must be an object";
+        return false;
+      }
+      ry = rx;
+      if (!numberField(a, "radius_y", &ry, error)) return false;
+      if (!pointFrom(a.find("centre"), &centre) || !insideUnitSquare(centre) || !(rx > 0.0 && rx < 1.0) ||
+          !(ry > 0.0 && ry < 1.0)) {
+        *error = where + "needs a \"centre\" inside [0,1]^2 and radii between 0 and 1";
+        return false;
+      }
+      routine->obstacles.push_back(rx == ry ? Obstacle::disk(centre, rx, Routine::kSensitiveAreaMargin)
+                                            : Obstacle::ellipse(centre, rx, ry, angle, Routine::kSensitiveAreaMargin));
+    }
+  }
+  return true;
+}
+
 }  // namespace
+
+std::optional<CanonicalPath> learnDrawnPath(const std::vector<Eigen::Vector2d>& points,
+                                            const std::vector<double>& times_s, std::string* error) {
+  std::string why;
+  if (points.size() < 5 || points.size() != times_s.size()) {
+    if (error) *error = "the drawing is too short to learn a washing motion from";
+    return std::nullopt;
+  }
+  std::vector<TimedPoint> demo;
+  demo.reserve(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    // Strictly increasing times: points drawn within the same clock tick are spread out a little.
+    double t = times_s[i];
+    if (!demo.empty() && t <= demo.back().t_s) t = demo.back().t_s + 1e-3;
+    demo.push_back({t, points[i]});
+  }
+  auto dmp = DiscreteDmp::learnFromDemonstration(demo, kDrawnPathBasisFunctions, &why);
+  if (!dmp) {
+    if (error) *error = "the drawing could not be learned: " + why;
+    return std::nullopt;
+  }
+  dmp->reset();
+  const double duration = demo.back().t_s - demo.front().t_s;
+  std::vector<Eigen::Vector2d> smooth;
+  for (const TimedPoint& p : dmp->rollout(duration / 200.0, duration)) smooth.push_back(p.p.cwiseMax(0.0).cwiseMin(1.0));
+  auto path = makeCustomPath("custom", smooth, &why);
+  if (!path && error) *error = "the drawing could not be used: " + why;
+  return path;
+}
 
 std::optional<Routine> routineForPath(const std::string& path_name, std::string* error) {
   auto path = makeLibraryPath(path_name, error);
@@ -202,89 +479,46 @@ std::optional<Routine> routineForPath(const std::string& path_name, std::string*
 }
 
 std::optional<Routine> parseRoutineJson(const std::string& text, const std::string& what, std::string* error) {
-  std::map<std::string, JsonValue> fields;
+  JsonValue json;
   std::string why;
-  if (!FlatJsonReader(text).read(&fields, &why)) {
+  const auto fail = [&]() -> std::optional<Routine> {
     if (error) *error = what + ": " + why;
     return std::nullopt;
-  }
-  static const char* const kKnown[] = {"path",       "speed_m_s", "duration_s",  "repetitions",
-                                       "standoff_m", "region",    "region_spec", "obstacles"};
-  for (const auto& [key, value] : fields) {
-    bool known = false;
-    for (const char* k : kKnown) known = known || key == k;
-    if (!known) {
-      if (error) *error = what + ": unknown key \"" + key + "\"";
-      return std::nullopt;
-    }
-  }
-  const auto path_it = fields.find("path");
-  if (path_it == fields.end() || !std::holds_alternative<std::string>(path_it->second)) {
-    if (error) *error = what + ": \"path\" (a path library name) is required";
-    return std::nullopt;
-  }
-  auto routine = routineForPath(std::get<std::string>(path_it->second), &why);
-  if (!routine) {
-    if (error) *error = what + ": " + why;
-    return std::nullopt;
-  }
+  };
+  if (!JsonReader(text).readObject(&json, &why)) return fail();
+  // Version 2 carries "schema_version"; the flat version 1 has none and a string "path".
+  Routine routine;
   double repetitions = 1.0;
-  if (!numberField(fields, "speed_m_s", &routine->speed_m_s, &why) ||
-      !numberField(fields, "duration_s", &routine->duration_s, &why) ||
-      !numberField(fields, "repetitions", &repetitions, &why) ||
-      !numberField(fields, "standoff_m", &routine->standoff_m, &why)) {
-    if (error) *error = what + ": " + why;
-    return std::nullopt;
+  if (const JsonValue* version = json.find("schema_version")) {
+    if (!version->isNumber() || version->number != 2.0) {
+      why = version->isNumber() && version->number > 2.0
+                ? "saved by a newer version of Bath assistant (schema version " + std::to_string(version->number) +
+                      "; this version reads up to 2)"
+                : std::string("\"schema_version\" must be 2 (or absent for the flat format)");
+      return fail();
+    }
+    std::string format;
+    if (!stringField(json, "format", &format, &why)) return fail();
+    if (format != "bathassist-routine") {
+      why = "\"format\" must be \"bathassist-routine\"";
+      return fail();
+    }
+    if (!routineFromV2(json, &routine, &repetitions, &why)) return fail();
+  } else if (!routineFromV1(json, &routine, &repetitions, &why)) {
+    return fail();
   }
-  if (const auto it = fields.find("region"); it != fields.end()) {
-    if (!std::holds_alternative<std::string>(it->second)) {
-      if (error) *error = what + ": \"region\" must be a string";
-      return std::nullopt;
-    }
-    routine->region = std::get<std::string>(it->second);
+  // Overlapping obstacles would make the controller's obstacle product positive inside both.
+  if (!routine.obstacles.empty() && !NavigationController().setObstacles(routine.obstacles, &why)) {
+    why = "\"obstacles\": " + why;
+    return fail();
   }
-  if (const auto it = fields.find("region_spec"); it != fields.end()) {
-    if (!std::holds_alternative<std::string>(it->second)) {
-      if (error) *error = what + ": \"region_spec\" must be a string such as \"preset:back\"";
-      return std::nullopt;
-    }
-    std::string spec_error;
-    if (!parseRegionSpec(std::get<std::string>(it->second), &spec_error)) {
-      if (error) *error = what + ": \"region_spec\": " + spec_error;
-      return std::nullopt;
-    }
-    routine->region_spec = std::get<std::string>(it->second);
-  }
-  if (const auto it = fields.find("obstacles"); it != fields.end()) {
-    if (!std::holds_alternative<JsonObjectList>(it->second)) {
-      if (error) *error = what + ": \"obstacles\" must be an array of {\"cx\", \"cy\", \"r\"} objects";
-      return std::nullopt;
-    }
-    const auto& list = std::get<JsonObjectList>(it->second);
-    for (std::size_t i = 0; i < list.size(); ++i) {
-      Obstacle obstacle;
-      if (!obstacleFrom(list[i], i, &obstacle, &why)) {
-        if (error) *error = what + ": " + why;
-        return std::nullopt;
-      }
-      routine->obstacles.push_back(obstacle);
-    }
-    // Overlapping obstacles would make the controller's obstacle product positive inside both.
-    if (!NavigationController().setObstacles(routine->obstacles, &why)) {
-      if (error) *error = what + ": \"obstacles\": " + why;
-      return std::nullopt;
-    }
-  }
-  if (routine->speed_m_s <= 0.0 || routine->speed_m_s > 1.0) why = "\"speed_m_s\" must be in (0, 1]";
-  else if (routine->duration_s < 0.0) why = "\"duration_s\" must not be negative";
+  if (routine.speed_m_s <= 0.0 || routine.speed_m_s > 1.0) why = "\"speed_m_s\" must be in (0, 1]";
+  else if (routine.duration_s < 0.0) why = "\"duration_s\" must not be negative";
   else if (repetitions < 1.0 || repetitions > 1000.0 || repetitions != std::floor(repetitions))
     why = "\"repetitions\" must be a whole number from 1 to 1000";
-  else if (routine->standoff_m < 0.0 || routine->standoff_m > 1.0) why = "\"standoff_m\" must be in [0, 1]";
-  if (!why.empty()) {
-    if (error) *error = what + ": " + why;
-    return std::nullopt;
-  }
-  routine->repetitions = static_cast<int>(repetitions);
+  else if (routine.standoff_m < 0.0 || routine.standoff_m > 1.0) why = "\"standoff_m\" must be in [0, 1]";
+  if (!why.empty()) return fail();
+  routine.repetitions = static_cast<int>(repetitions);
   return routine;
 }
 

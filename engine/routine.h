@@ -25,7 +25,14 @@ namespace bath {
 //       {"cx": 0.3, "cy": 0.7, "rx": 0.1, "ry": 0.05, "angle_rad": 0.4}
 //     ]
 //   }
+// The same entry point also reads the GUI's routine document (widgets/routine_document.cpp,
+// "schema_version": 2): region {"preset", "rect"}, path {"name", "drawn_points", "drawn_times_s"},
+// "sensitive_areas" [{"centre", "radius_x", "radius_y", "angle_rad"}], "speed_cm_s", "repetitions";
+// it becomes the same Routine the GUI hands the engine.
 struct Routine {
+  // Margin the GUI adds around every sensitive area, canonical units (about 2 cm on a 50 cm back).
+  static constexpr double kSensitiveAreaMargin = 0.04;
+
   std::string path_name;
   CanonicalPath path;
   double speed_m_s = 0.05;
@@ -43,7 +50,12 @@ struct Routine {
 // Builds a routine around a library path with default settings; nullopt and *error for an unknown name.
 std::optional<Routine> routineForPath(const std::string& path_name, std::string* error);
 
-// Parses the routine JSON text. `what` names the source (a file name) in the one-line error.
+// A carer's drawing (canonical points and when each was drawn) learned as a discrete movement
+// primitive and replayed smoothly, as the GUI does; nullopt and a one-line *error otherwise.
+std::optional<CanonicalPath> learnDrawnPath(const std::vector<Eigen::Vector2d>& points,
+                                            const std::vector<double>& times_s, std::string* error);
+
+// Parses the routine JSON text (either format above). `what` names the source (a file name) in the one-line error.
 std::optional<Routine> parseRoutineJson(const std::string& text, const std::string& what, std::string* error);
 
 // Reads and parses a routine file.

@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 
+#include <optional>
 #include <string>
 
 namespace bath {
@@ -45,8 +46,12 @@ class SurfaceMapper {
   // the engine thread while the arm is held. false and a one-line *error refuse the load.
   virtual bool configure(const Routine& /*routine*/, std::string* /*error*/) { return true; }
   // Segments the region and prepares the canonical->task map for this frame.
-  // The mapper may keep the frame (shared, immutable) for later map() calls.
+  // The mapper may keep the frame (shared, immutable) for later map() calls. A mapper may leave
+  // work the current pose does not need (e.g. a full re-segmentation) to finishFrame().
   virtual MapResult update(const DepthFramePtr& frame) = 0;
+  // The rest of the newest frame's work; the engine calls it after the cycle's command went to
+  // the arm. Returns the map status after it, or nullopt when update() already did everything.
+  virtual std::optional<MapResult> finishFrame() { return std::nullopt; }
   // Maps a canonical point and unit canonical tangent to a pose at the given stand-off (metres
   // along the surface normal, towards the camera).
   virtual MappedPose map(const Eigen::Vector2d& point, const Eigen::Vector2d& tangent, double standoff_m) const = 0;
