@@ -301,8 +301,9 @@ void Engine::runCycleScheduled(Clock::time_point now, Clock::time_point schedule
   snap->preview_path = preview_;
   snap->frames = frames_seen_;
   const auto real_end = Clock::now();
-  const bool missed = real_end - scheduled > std::chrono::duration<double>(1.0 / config_.rate_hz);
-  timing_.recordCycle(micros(real_sent - real_start), micros(real_start - scheduled), missed);
+  const double end_late_us = micros(real_end - scheduled) - 1e6 / config_.rate_hz;
+  timing_.recordCycle(micros(real_sent - real_start), micros(real_start - scheduled), end_late_us);
+  timing_.recordWork(micros(real_end - real_start));
   if (cycle_ % static_cast<std::uint64_t>(std::max(1.0, config_.rate_hz / 10.0)) == 1) timing_copy_ = timing_.summary();
   snap->timing = timing_copy_;
   snapshot_.publish();

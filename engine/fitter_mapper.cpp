@@ -103,7 +103,8 @@ MapResult FitterMapper::update(const DepthFramePtr& frame) {
     return {status_, reason_};
   }
   const Segmentation& seg = fitter_->segmentation();
-  if (status_ != MapStatus::Ok || !seg.valid() || seg.width != frame->width() || seg.height != frame->height()) {
+  if (!config_.defer_segmentation || status_ != MapStatus::Ok || !seg.valid() || seg.width != frame->width() ||
+      seg.height != frame->height()) {
     segmented_ = true;
     return segment(frame);
   }

@@ -3,8 +3,8 @@
 // The region spec and the path come from the routine at load (configure()); poses go out in the
 // robot base frame at the stand-off the engine asks for, with a reason whenever none can be trusted.
 //
-// Latency: segmenting the whole image is most of a frame's cost, so a new frame is handled in two
-// steps. update() keeps the newest segmentation (one frame old) and canonical map, masks the depth
+// Latency: segmenting the whole image is most of a frame's cost, so with defer_segmentation (the
+// streaming engine) a new frame is handled in two steps. update() keeps the newest segmentation (one frame old) and canonical map, masks the depth
 // edges of the new frame inside it, and map() fits the window on the new depth; finishFrame(),
 // which the engine calls after the pose went to the arm, segments the new frame and moves the map.
 // A window whose depth is far from the last segmented region is refused ("region moved"), and a
@@ -34,6 +34,9 @@ struct FitterMapperConfig {
   // ... and moves by at most this many pixels per frame (origin and each extent), so the target
   // under a fixed canonical point never jumps by more than the safety filter's step rule allows.
   double map_max_step_px = 2.0;
+  // true: update() leaves the segmentation of a new frame to finishFrame() (see the top of this
+  // file); the streaming engine sets it. false: update() does everything, as a one-shot user wants.
+  bool defer_segmentation = false;
 
   static PathFitterConfig defaultFitterConfig() {
     PathFitterConfig c;

@@ -19,6 +19,13 @@ constexpr double kMinPace = 0.02;
 // units, at least this, or 60 % of the preview's point spacing) and the largest radius tried.
 constexpr double kUnseenClearance = 0.03;
 constexpr double kUnseenMaxRadius = 0.2;
+// An unseen stretch ends where this many mappable preview points follow in a row.
+constexpr std::size_t kStableAfter = 3;
+// A skip moves q straight to the first mappable point after the stretch only when that is this
+// close (canonical units); otherwise the pass ends before the stretch.
+constexpr double kMaxTransfer = 0.1;
+// Longer unseen stretches (canonical units) are skipped rather than gone round.
+constexpr double kUnseenMaxDetourLength = 0.25;
 // New unmappable points this close to an existing temporary obstacle grow it instead.
 constexpr double kUnseenMergeDistance = 0.1;
 
@@ -60,13 +67,15 @@ void PlannerMotion::reset() {
   resume_elapsed_s_ = config_.ramp_s;  // the timed path ramps up by itself at the start
   if (!planner_) return;
   if (unseen_) applyObstacles(std::nullopt);
+  skip_.reset();
+  finished_early_ = false;
   planner_->setSpeedFactor(1.0);
   const PlanSample s = planner_->start();
   heading_rad_ = angleOf(chord(s.along));
 }
 
 MotionSample PlannerMotion::step(const MotionStepInput& input) {
-  if (!planner_ || planner_->finished() || !(input.dt_s > 0.0)) return current();
+  if (!planner_ || planner_->finished() || finished_early_ || !(input.dt_s > 0.0)) return current();
   // m/s -> canonical units/s: the plan was timed for the nominal region size.
   double pace = 1.0;
   if (speed_paced_) {
@@ -85,6 +94,11 @@ MotionSample PlannerMotion::step(const MotionStepInput& input) {
   if (unseen_ && planner_->routineClock_s() > unseen_until_s_ &&
       distanceToSegment(unseen_->centre, s.q, s.target) > unseen_->inflatedSemiAxes().maxCoeff())
     applyObstacles(std::nullopt);
+  if (skip_ && planner_->routineClock_s() >= skip_->from_s) {
+    if (skip_->finish) finished_early_ = true;
+    else planner_->skipClockTo(skip_->to_s);
+    skip_.reset();
+  }
   const double wanted = angleOf(chord(s.along));
   const double turn = std::remainder(wanted - heading_rad_, 2.0 * std::numbers::pi);
   const double max_turn = kMaxHeadingRate_rad_s * input.dt_s;
@@ -109,8 +123,8 @@ MotionSample PlannerMotion::current() const {
   }
   const PlanSample& s = planner_->current();
   sample.point = s.q;
-  sample.progress = std::clamp(s.progress, 0.0, 1.0);
-  sample.status = s.state == PlanState::Finished ? MotionStatus::Finished
+  sample.progress = finished_early_ ? 1.0 : std::clamp(s.progress, 0.0, 1.0);
+  sample.status = s.state == PlanState::Finished || finished_early_ ? MotionStatus::Finished
                   : s.state == PlanState::Idle   ? MotionStatus::Idle
                                                  : MotionStatus::Moving;
   return sample;
@@ -157,56 +171,99 @@ bool PlannerMotion::applyObstacles(const std::optional<Obstacle>& extra) {
 std::string PlannerMotion::avoidUnmappable(const std::vector<Eigen::Vector2d>& points,
                                            const std::vector<bool>& mappable, double metres_per_unit) {
   const std::size_t n = points.size();
-  if (!planner_ || planner_->finished() || n < 3 || mappable.size() != n || preview_times_s_.size() != n) return {};
-  // The first unmappable run ahead of the commanded point (index 0).
+  if (!planner_ || planner_->finished() || finished_early_ || n < 3 || mappable.size() != n ||
+      preview_times_s_.size() != n)
+    return {};
+  // The first unmappable run ahead of the commanded point (index 0). A mappable point or two
+  // between unmappable ones is taken for a flicker of the fit, not a way through.
   std::size_t first = 1;
   while (first < n && mappable[first]) ++first;
   if (first >= n) return {};
+  // The stretch ends where kStableAfter mappable points follow in a row (or at the end).
   std::size_t after = first;  // first mappable point after the run, or n
-  while (after < n && !mappable[after]) ++after;
-  Eigen::Vector2d lo = points[first], hi = points[first];
-  double spacing = (points[first] - points[first - 1]).norm();
-  double length = 0.5 * spacing;
-  for (std::size_t i = first; i < after; ++i) {
-    lo = lo.cwiseMin(points[i]);
-    hi = hi.cwiseMax(points[i]);
-    if (i > first) length += (points[i] - points[i - 1]).norm();
-  }
-  if (after < n) {
-    spacing = std::max(spacing, (points[after] - points[after - 1]).norm());
-    length += 0.5 * (points[after] - points[after - 1]).norm();
+  const auto stable = [&](std::size_t i) {
+    for (std::size_t k = i; k < std::min(n, i + kStableAfter); ++k)
+      if (!mappable[k]) return false;
+    return true;
+  };
+  while (after < n && !stable(after)) ++after;
+  // The stretch's extent and length up to `stop` (the first point kept after it, or n).
+  Eigen::Vector2d lo, hi;
+  double spacing = 0.0, length = 0.0;
+  const auto measure = [&](std::size_t stop) {
+    lo = hi = points[first];
+    spacing = (points[first] - points[first - 1]).norm();
+    length = 0.5 * spacing;
+    for (std::size_t i = first; i < stop; ++i) {
+      lo = lo.cwiseMin(points[i]);
+      hi = hi.cwiseMax(points[i]);
+      if (i > first) length += (points[i] - points[i - 1]).norm();
+    }
+    if (stop < n) {
+      spacing = std::max(spacing, (points[stop] - points[stop - 1]).norm());
+      length += 0.5 * (points[stop] - points[stop - 1]).norm();
+    }
+  };
+  measure(after);
+  const auto say = [&](const char* what, const Eigen::Vector2d& where) {
+    char text[200];
+    if (metres_per_unit > 0.0)
+      std::snprintf(text, sizeof text, "%s %.0f cm of the path the camera cannot see (near canonical (%.2f, %.2f))", what,
+                    std::max(1.0, 100.0 * length * metres_per_unit), where.x(), where.y());
+    else
+      std::snprintf(text, sizeof text, "%s a stretch of the path the camera cannot see (near canonical (%.2f, %.2f))",
+                    what, where.x(), where.y());
+    return std::string(text);
+  };
+  if (skip_) {
+    // Already skipping: only an earlier start of the unseen stretch changes the plan.
+    skip_->from_s = std::min(skip_->from_s, preview_times_s_[first - 1]);
+    return {};
   }
   const Eigen::Vector2d q = planner_->current().q;
-  if (unseen_) {
-    // One temporary obstacle at a time: points on its detour that cannot be seen either grow it.
-    const double reach = unseen_->inflatedSemiAxes().maxCoeff() + kUnseenMergeDistance;
-    if ((lo - unseen_->centre).norm() > reach || (hi - unseen_->centre).norm() > reach) return {};
-    const Eigen::Vector2d r = Eigen::Vector2d::Constant(unseen_->inflatedSemiAxes().maxCoeff());
-    lo = lo.cwiseMin(unseen_->centre - r);
-    hi = hi.cwiseMax(unseen_->centre + r);
+  if (after < n && length <= kUnseenMaxDetourLength) {
+    if (unseen_) {
+      // One temporary obstacle at a time: points on its detour that cannot be seen either grow it.
+      const double reach = unseen_->inflatedSemiAxes().maxCoeff() + kUnseenMergeDistance;
+      if ((lo - unseen_->centre).norm() > reach || (hi - unseen_->centre).norm() > reach) return {};
+      const Eigen::Vector2d r = Eigen::Vector2d::Constant(unseen_->inflatedSemiAxes().maxCoeff());
+      lo = lo.cwiseMin(unseen_->centre - r);
+      hi = hi.cwiseMax(unseen_->centre + r);
+    }
+    const Eigen::Vector2d centre = 0.5 * (lo + hi);
+    double radius = 0.0;
+    for (std::size_t i = first; i < after; ++i) radius = std::max(radius, (points[i] - centre).norm());
+    if (unseen_) radius = std::max(radius, 0.5 * (hi - lo).maxCoeff());
+    radius += std::max(kUnseenClearance, 0.6 * spacing);
+    // Not too large, inside the square, clear of q and of the routine's own obstacles.
+    const bool grew = unseen_.has_value();
+    if (radius <= kUnseenMaxRadius && centre.minCoeff() >= 0.0 && centre.maxCoeff() <= 1.0 &&
+        (q - centre).norm() > radius + 0.01 && applyObstacles(Obstacle::disk(centre, radius))) {
+      unseen_until_s_ = std::max(grew ? unseen_until_s_ : 0.0, preview_times_s_[after]);
+      return grew ? std::string() : say("going round", centre);
+    }
+    if (grew) return {};
   }
-  const Eigen::Vector2d centre = 0.5 * (lo + hi);
-  double radius = 0.0;
-  for (std::size_t i = first; i < after; ++i) radius = std::max(radius, (points[i] - centre).norm());
-  if (unseen_) radius = std::max(radius, 0.5 * (hi - lo).maxCoeff());
-  radius += std::max(kUnseenClearance, 0.6 * spacing);
-  // Too large to go round, or q already that close: the safety filter's halt stays the answer.
-  if (radius > kUnseenMaxRadius || !(centre.minCoeff() >= 0.0 && centre.maxCoeff() <= 1.0) ||
-      (q - centre).norm() <= radius + 0.01)
-    return {};
-  const bool grew = unseen_.has_value();
-  if (!applyObstacles(Obstacle::disk(centre, radius))) return {};
-  unseen_until_s_ = std::max(grew ? unseen_until_s_ : 0.0, preview_times_s_[std::min(after, n - 1)]);
-  if (grew) return {};
-  char text[200];
-  if (metres_per_unit > 0.0)
-    std::snprintf(text, sizeof text,
-                  "going round %.0f cm of the path the camera cannot see (near canonical (%.2f, %.2f))",
-                  std::max(1.0, 100.0 * length * metres_per_unit), centre.x(), centre.y());
-  else
-    std::snprintf(text, sizeof text, "going round a stretch of the path the camera cannot see (near canonical (%.2f, %.2f))",
-                  centre.x(), centre.y());
-  return text;
+  // Skip it: from the last mappable point before the stretch to the first one after it.
+  Skip skip;
+  skip.from_s = preview_times_s_[first - 1];
+  if (after < n && (points[after] - points[first - 1]).norm() <= kMaxTransfer) {
+    skip.to_s = preview_times_s_[after];
+  } else {
+    // The stretch runs to the end of this pass, or too far from where it began to cross over.
+    measure(n);
+    const PathTiming& timing = planner_->timing();
+    const double total_s = timing.totalDuration_s();
+    const int reps = std::max(1, timing.spec().repetitions);
+    const double pass_s = total_s / reps;
+    const double pass_end_s = pass_s > 0.0 ? (std::floor(skip.from_s / pass_s + 1e-9) + 1.0) * pass_s : total_s;
+    if (pass_end_s >= total_s - 1e-9) skip.finish = true;
+    // A back-and-forth pass retraces this one: the same point comes back at the mirrored time.
+    else if (timing.order() == RepetitionOrder::BackAndForth) skip.to_s = 2.0 * pass_end_s - skip.from_s;
+    else skip.to_s = pass_end_s;
+  }
+  skip_ = skip;
+  return say(skip.finish ? "the routine ends early: skipping the last" : "skipping", 0.5 * (lo + hi));
 }
 
 }  // namespace bath

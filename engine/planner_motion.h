@@ -37,9 +37,13 @@ class PlannerMotion final : public MotionSource {
   MotionSample step(const MotionStepInput& input) override;
   MotionSample current() const override;
   std::vector<Eigen::Vector2d> preview(int max_points) const override;
-  // A stretch of the path ahead that the camera cannot see becomes a temporary obstacle (a disk
-  // around the unmappable preview points), so the controller steers round it as round an injury;
-  // it is removed once the target is past it and the way from q to the target is clear of it.
+  // A stretch of the path ahead that the camera cannot see: a short one becomes a temporary
+  // obstacle (a disk around the unmappable preview points), so the controller steers round it as
+  // round an injury, removed once the target is past it and the way from q to the target is clear;
+  // a long one (or one that cannot be gone round) is skipped: when the target reaches the last
+  // mappable point before it, the routine clock moves on to the first mappable point after it (q
+  // follows under the controller's speed cap), or the pass ends there (the next back-and-forth
+  // pass resumes at the same point; after the last pass the routine has finished).
   std::string avoidUnmappable(const std::vector<Eigen::Vector2d>& points, const std::vector<bool>& mappable,
                               double metres_per_unit) override;
   // The temporary obstacle around an unseen stretch, if one is in place.
@@ -64,6 +68,13 @@ class PlannerMotion final : public MotionSource {
   mutable std::vector<double> preview_times_s_;  // routine clock of each point of the last preview()
   std::optional<Obstacle> unseen_;               // around a stretch the camera cannot see
   double unseen_until_s_ = 0.0;                  // routine clock by which the target is past it
+  struct Skip {
+    double from_s = 0.0;  // routine clock of the last mappable point before the stretch
+    double to_s = 0.0;    // where the clock resumes
+    bool finish = false;  // the stretch runs to the end of the routine
+  };
+  std::optional<Skip> skip_;
+  bool finished_early_ = false;  // the rest of the routine could not be seen
 };
 
 }  // namespace bath

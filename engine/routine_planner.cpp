@@ -37,6 +37,15 @@ PlanSample RoutinePlanner::sampleNow() {
   return s;
 }
 
+void RoutinePlanner::skipClockTo(double clock_s) {
+  if (current_.state != PlanState::Running || !(clock_s > routine_clock_s_)) return;
+  routine_clock_s_ = std::min(clock_s, timing_.totalDuration_s());
+  const PlanSample previous = current_;
+  current_ = sampleNow();
+  current_.u = previous.u;
+  current_.state = previous.state;
+}
+
 PlanSample RoutinePlanner::step(double dt_s) {
   if (current_.state == PlanState::Idle || current_.state == PlanState::Finished || !(dt_s > 0.0)) return current_;
   const NavigationStep st = controller_.step(current_.target, current_.target_velocity_per_s, dt_s);

@@ -46,6 +46,9 @@ class RoutinePlanner {
   // How long the planner keeps closing on the final point after the timed path ends.
   void setSettleTimeout(double seconds) { settle_timeout_s_ = seconds; }
 
+  // Moves the routine clock forward to `clock_s` (a stretch of the timed path is left out); q then
+  // closes on the new target under the controller's speed cap. Earlier times are ignored.
+  void skipClockTo(double clock_s);
   // Starts at the path's first point (moved out of any obstacle). Returns the first sample (t = 0).
   PlanSample start();
   // Advances by dt and returns the sample at the new time. Finished once the timed path has ended and q is

@@ -273,15 +273,26 @@ int runCommand(const bath::cli::Args& args) {
   }
   out << "  halts          " << halt_total << (halt_text.empty() ? "" : " (" + halt_text + ")") << "\n";
   out << "  rejected poses " << engine.safety().rejectedTargets() << "\n";
+  out << "  unseen path    " << engine.unmappableAvoided()
+      << " stretch(es) the camera could not see, gone round or skipped before the tool got there\n";
   out << "  cycle time     " << fmt("p50 %.3f ms, p99 %.3f ms, max %.3f ms", timing.cycle_p50_us / 1e3,
                                     timing.cycle_p99_us / 1e3, timing.cycle_max_us / 1e3)
-      << " over " << timing.cycles << " cycles\n";
-  out << "  deadline misses " << timing.deadline_misses
-      << fmt(" (cycle finished later than start + period; start lateness p99 %.3f ms, max %.3f ms)\n",
-             timing.start_late_p99_us / 1e3, timing.start_late_max_us / 1e3);
+      << " over " << timing.cycles << " cycles (start to the command handed to the arm)\n";
+  out << "  whole cycle    " << fmt("p50 %.3f ms, p99 %.3f ms, max %.3f ms", timing.work_p50_us / 1e3,
+                                    timing.work_p99_us / 1e3, timing.work_max_us / 1e3)
+      << " (including the work after the command: segmentation of a new frame, preview)\n";
+  out << "  deadline misses " << timing.deadline_misses << " of " << timing.cycles
+      << fmt(" cycles (%.3f %%; a miss = a cycle that finished later than its scheduled start + one period; worst %.3f ms late)\n",
+             100.0 * timing.deadlineMissFraction(), timing.deadline_miss_max_us / 1e3);
+  out << "  deadline verdict " << (timing.deadlineMissesWithinTolerance() ? "WITHIN" : "OVER")
+      << fmt(" the tolerance of %.1f %% of cycles (timing only: a gap over 3 periods is a halt, counted above; "
+             "start lateness p99 %.3f ms, max %.3f ms)\n",
+             100.0 * TimingSummary::kDeadlineMissTolerance, timing.start_late_p99_us / 1e3, timing.start_late_max_us / 1e3);
   out << "  frame-to-pose  " << fmt("p50 %.3f ms, p99 %.3f ms, max %.3f ms", timing.frame_to_pose_p50_us / 1e3,
                                     timing.frame_to_pose_p99_us / 1e3, timing.frame_to_pose_max_us / 1e3)
-      << " over " << timing.frames << fmt(" frames (capture-to-command age p99 %.1f ms)\n", timing.frame_age_p99_us / 1e3);
+      << " over " << timing.frames << " frames (new frame picked up to its pose handed to the arm; p99 "
+      << (timing.frame_to_pose_p99_us <= 2000.0 ? "within" : "OVER") << " the 2 ms target; "
+      << fmt("capture-to-command age p99 %.1f ms)\n", timing.frame_age_p99_us / 1e3);
   out << "  range finder   "
       << (range_n ? fmt("mean %.4f m while running the plan (standoff %.2f m)", range_sum_m / range_n, routine->standoff_m)
                   : std::string("no reading"))

@@ -1,6 +1,6 @@
-// What a new sim:back frame costs the engine thread with the method's FitterMapper: the update
-// (segmentation, canonical map, edge mask), the one pose the current target needs, and the
-// engine's 48-point preview. Frames are rendered once up front, so only the engine side is timed.
+// What a new sim:back frame costs the engine thread with the method's FitterMapper: the whole
+// update (segmentation, canonical map, edge mask), the part before the command, the one pose the
+// current target needs, and 48 preview points. Frames are rendered once up front, so only the engine side is timed.
 #include "devices/back_scene.h"
 #include "devices/simulated_camera.h"
 #include "engine/fitter_mapper.h"
@@ -41,10 +41,14 @@ bool configured(bath::FitterMapper* mapper, benchmark::State& state) {
     state.SkipWithError(error.c_str());
     return false;
   }
-  for (const auto& frame : f.frames) mapper->update(frame);
+  for (const auto& frame : f.frames) {
+    mapper->update(frame);
+    mapper->finishFrame();
+  }
   return true;
 }
 
+// The whole per-frame perception in one step (segmentation included).
 void BM_FitterUpdateSimBack(benchmark::State& state) {
   bath::FitterMapper mapper;
   if (!configured(&mapper, state)) return;
@@ -53,6 +57,29 @@ void BM_FitterUpdateSimBack(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(mapper.update(frames[i++ % frames.size()]));
 }
 BENCHMARK(BM_FitterUpdateSimBack)->Unit(benchmark::kMicrosecond);
+
+// What the engine does before the command (edge mask of the new depth inside the previous
+// segmentation, then the current pose) and after it (finishFrame: the segmentation).
+bath::FitterMapperConfig deferred() {
+  bath::FitterMapperConfig c;
+  c.defer_segmentation = true;
+  return c;
+}
+
+void BM_FitterBeforeCommandSimBack(benchmark::State& state) {
+  bath::FitterMapper mapper(deferred());
+  if (!configured(&mapper, state)) return;
+  const auto& frames = backFrames().frames;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    mapper.update(frames[i++ % frames.size()]);
+    benchmark::DoNotOptimize(mapper.map({0.3, 0.5}, {1.0, 0.0}, 0.2));
+    state.PauseTiming();
+    mapper.finishFrame();
+    state.ResumeTiming();
+  }
+}
+BENCHMARK(BM_FitterBeforeCommandSimBack)->Unit(benchmark::kMicrosecond);
 
 void BM_FitterCurrentPoseSimBack(benchmark::State& state) {
   bath::FitterMapper mapper;

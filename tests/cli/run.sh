@@ -52,10 +52,18 @@ expect_error "overlaps" --obstacle 0.5,0.5,0.1 --obstacle 0.52,0.5,0.1
 expect_error "--mapper" --mapper magic
 expect_error "--motion" --motion teleport
 expect_error "--region" --region rect:1,2
-out=$("$BATH_CLI" run --path sinusoid --camera sim:box-static --arm sim --duration 8 --obstacle 0.72,0.13,0.03 \
+# A routine file as the GUI saves it (schema version 2) with a sensitive area, plus one --obstacle.
+cat > "$work/gui.json" <<'JSON'
+{ "format": "bathassist-routine", "schema_version": 2, "region": {"preset": "back"},
+  "path": {"name": "sinusoid"}, "sensitive_areas": [{"centre": [0.3, 0.87], "radius_x": 0.03, "radius_y": 0.03, "angle_rad": 0}],
+  "speed_cm_s": 5, "repetitions": 1 }
+JSON
+out=$("$BATH_CLI" run --routine "$work/gui.json" --camera sim:box-static --arm sim --duration 8 --obstacle 0.72,0.13,0.03 \
       2>"$work/obstacle.err"); rc=$?
 echo "$out"
 [ "$rc" -eq 0 ] || fail "run --obstacle exited $rc: $(cat "$work/obstacle.err")"
+printf '%s\n' "$out" | grep -q "2 obstacle(s)" || fail "run --routine GUI file: its sensitive area did not become an obstacle"
+printf '%s\n' "$out" | grep -Eq "deadline verdict (WITHIN|OVER) the tolerance" || fail "run summary lacks the deadline verdict"
 printf '%s\n' "$out" | grep -q "fitter mapper, planner motion" || fail "run does not use the method engine by default"
 printf '%s\n' "$out" | grep -q "never inside an obstacle" || fail "run --obstacle: the canonical target entered the obstacle"
 

@@ -1,7 +1,10 @@
 // The routine file of `bathassist-cli run --routine FILE`.
+#include "engine/path_library.h"
 #include "engine/routine.h"
 
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 namespace bath {
 namespace {
@@ -45,6 +48,131 @@ TEST(RoutineJson, BadInputGivesOneLineNamingTheFile) {
     std::string error;
     EXPECT_FALSE(parseRoutineJson(c[0], "my.json", &error)) << c[0];
     EXPECT_EQ(error.rfind("my.json: ", 0), 0u) << error;
+    EXPECT_NE(error.find(c[1]), std::string::npos) << error;
+    EXPECT_EQ(error.find('\n'), std::string::npos) << error;
+  }
+}
+
+// Written by hand as widgets/routine_document.cpp's routineToJson() writes it (QJsonDocument
+// indented output: keys sorted, integers without a decimal point).
+constexpr const char* kGuiRoutine = R"({
+    "format": "bathassist-routine",
+    "path": {
+        "name": "raster"
+    },
+    "region": {
+        "preset": "back",
+        "rect": [
+            40,
+            30,
+            400,
+            380
+        ]
+    },
+    "repetitions": 3,
+    "schema_version": 2,
+    "sensitive_areas": [
+        {
+            "angle_rad": 0,
+            "centre": [
+                0.3,
+                0.4
+            ],
+            "radius_x": 0.08,
+            "radius_y": 0.08
+        },
+        {
+            "angle_rad": 0.5,
+            "centre": [
+                0.7,
+                0.7
+            ],
+            "radius_x": 0.1,
+            "radius_y": 0.05
+        }
+    ],
+    "speed_cm_s": 4.5
+}
+)";
+
+TEST(RoutineJson, ReadsTheGuiRoutineDocument) {
+  std::string error;
+  auto r = parseRoutineJson(kGuiRoutine, "gui.json", &error);
+  ASSERT_TRUE(r) << error;
+  // What MainWindow::engineRoutine() hands the engine for the same document.
+  auto raster = makeLibraryPath("raster", &error);
+  ASSERT_TRUE(raster) << error;
+  EXPECT_EQ(r->path_name, "raster");
+  ASSERT_EQ(r->path.points().size(), raster->points().size());
+  for (std::size_t i = 0; i < raster->points().size(); ++i) EXPECT_EQ(r->path.points()[i], raster->points()[i]) << i;
+  EXPECT_DOUBLE_EQ(r->speed_m_s, 0.045);
+  EXPECT_DOUBLE_EQ(r->duration_s, 0.0);
+  EXPECT_EQ(r->repetitions, 3);
+  EXPECT_EQ(r->region, "back");
+  EXPECT_EQ(r->region_spec, "rect:40,30,400,380");
+  ASSERT_EQ(r->obstacles.size(), 2u);
+  EXPECT_EQ(r->obstacles[0].shape, ObstacleShape::Disk);
+  EXPECT_EQ(r->obstacles[0].centre, Eigen::Vector2d(0.3, 0.4));
+  EXPECT_DOUBLE_EQ(r->obstacles[0].semi_axes.x(), 0.08);
+  EXPECT_DOUBLE_EQ(r->obstacles[0].margin, Routine::kSensitiveAreaMargin);
+  EXPECT_EQ(r->obstacles[1].shape, ObstacleShape::Ellipse);
+  EXPECT_DOUBLE_EQ(r->obstacles[1].semi_axes.x(), 0.1);
+  EXPECT_DOUBLE_EQ(r->obstacles[1].semi_axes.y(), 0.05);
+  EXPECT_DOUBLE_EQ(r->obstacles[1].angle_rad, 0.5);
+  EXPECT_DOUBLE_EQ(r->obstacles[1].margin, Routine::kSensitiveAreaMargin);
+}
+
+TEST(RoutineJson, ReadsAGuiDrawingAndAnArmRegion) {
+  // A drawn stroke across the square, 40 points over 2 s; the arm preset needs the carer's box.
+  std::string points, times;
+  for (int i = 0; i < 40; ++i) {
+    const double x = 0.1 + 0.8 * i / 39.0;
+    points += (i ? ", " : "") + std::string("[") + std::to_string(x) + ", " + std::to_string(0.5 + 0.2 * std::sin(6.0 * x)) + "]";
+    times += (i ? ", " : "") + std::to_string(0.05 * i);
+  }
+  const std::string text = R"({"format": "bathassist-routine", "schema_version": 2,
+      "region": {"preset": "left-upper-arm", "rect": [10, 20, 200, 300]},
+      "path": {"name": "custom", "drawn_points": [)" + points + R"(], "drawn_times_s": [)" + times + R"(]},
+      "sensitive_areas": [], "speed_cm_s": 3, "repetitions": 1})";
+  std::string error;
+  auto r = parseRoutineJson(text, "drawn.json", &error);
+  ASSERT_TRUE(r) << error;
+  EXPECT_EQ(r->path_name, "custom");
+  EXPECT_GT(r->path.points().size(), 10u);
+  EXPECT_NEAR(r->path.at(0.0).x(), 0.1, 0.02);
+  EXPECT_NEAR(r->path.at(1.0).x(), 0.9, 0.02);
+  EXPECT_EQ(r->region, "arm");
+  EXPECT_EQ(r->region_spec, "rect:10,20,200,300");
+  EXPECT_DOUBLE_EQ(r->speed_m_s, 0.03);
+  EXPECT_TRUE(r->obstacles.empty());
+}
+
+TEST(RoutineJson, BadGuiDocumentsGiveOneLineNamingTheFile) {
+  const char* cases[][2] = {
+      {R"({"schema_version": 3, "format": "bathassist-routine"})", "newer version"},
+      {R"({"schema_version": 2, "format": "other", "path": {"name": "sinusoid"}})", "\"format\""},
+      {R"({"schema_version": 2, "format": "bathassist-routine"})", "\"path\""},
+      {R"({"schema_version": 2, "format": "bathassist-routine", "path": {"name": "sinusoid"}, "speed_cm_s": 40})",
+       "speed_cm_s"},
+      {R"({"schema_version": 2, "format": "bathassist-routine", "path": {"name": "sinusoid"}, "region": {"preset": "face"}})",
+       "rect"},
+      {R"({"schema_version": 2, "format": "bathassist-routine", "path": {"name": "custom", "drawn_points": [[0.1, 0.2]]}})",
+       "drawn"},
+      {R"({"schema_version": 2, "format": "bathassist-routine", "path": {"name": "sinusoid"},
+           "sensitive_areas": [{"centre": [0.5, 0.5], "radius_x": 0.1}, {"centre": [0.52, 0.5], "radius_x": 0.1}]})",
+       "overlap"},
+      {R"({"schema_version": 2, "format": "bathassist-routine", "path": {"name": "sinusoid"},
+           "sensitive_areas": [{"centre": [1.5, 0.5], "radius_x": 0.1}]})",
+       "sensitive_areas"},
+      {R"({"schema_version": 2, "format": "bathassist-routine", "path": {"name": "sinusoid"}, "repetitions": 2.5})",
+       "repetitions"},
+      {"{\"a\": [[[[[[[[[[[[[[[[[[[[1]]]]]]]]]]]]]]]]]]]}", "nested too deeply"},
+      {R"({"path": "sinusoid", "path": "raster"})", "twice"},
+  };
+  for (const auto& c : cases) {
+    std::string error;
+    EXPECT_FALSE(parseRoutineJson(c[0], "gui.json", &error)) << c[0];
+    EXPECT_EQ(error.rfind("gui.json: ", 0), 0u) << error;
     EXPECT_NE(error.find(c[1]), std::string::npos) << error;
     EXPECT_EQ(error.find('\n'), std::string::npos) << error;
   }

@@ -39,6 +39,45 @@ Routine boxRoutine() {
   return *r;
 }
 
+// Deferred segmentation (the streaming engine): before finishFrame() the pose is fitted on the new
+// frame's depth inside the previous segmentation, so a hole that appears in the new frame is seen
+// at once, and finishFrame() then segments the new frame.
+TEST(FitterMapper, DeferredSegmentationFitsTheNewDepthBeforeSegmenting) {
+  auto cam = boxCamera(BoxMotion::Static);
+  FitterMapperConfig config;
+  config.defer_segmentation = true;
+  FitterMapper mapper(config);
+  std::string error;
+  ASSERT_TRUE(mapper.configure(boxRoutine(), &error)) << error;
+  ASSERT_TRUE(mapper.update(cam->renderFrame(0)).ok());  // the first frame is segmented at once
+  EXPECT_FALSE(mapper.finishFrame());
+  const MappedPose before = mapper.map({0.5, 0.5}, {1.0, 0.0}, 0.2);
+  ASSERT_TRUE(before.ok()) << before.reason;
+
+  // The next frame with a hole under canonical (0.5, 0.5).
+  auto holed = std::const_pointer_cast<DepthFrame>(cam->renderFrame(1));
+  const Eigen::Vector2d centre = mapper.fitter().map().toImage({0.5, 0.5});
+  for (int v = 0; v < holed->height(); ++v)
+    for (int u = 0; u < holed->width(); ++u)
+      if (std::hypot(u - centre.x(), v - centre.y()) < 30.0)
+        holed->depth_m[static_cast<std::size_t>(v) * holed->width() + u] = DepthFrame::kNoReturn;
+  ASSERT_TRUE(mapper.update(holed).ok());
+  const MappedPose in_hole = mapper.map({0.5, 0.5}, {1.0, 0.0}, 0.2);
+  EXPECT_FALSE(in_hole.ok()) << "the pose must come from the new depth";
+  EXPECT_EQ(in_hole.status, MapStatus::TooFewPixels) << in_hole.reason;
+  const MappedPose beside = mapper.map({0.2, 0.5}, {1.0, 0.0}, 0.2);
+  ASSERT_TRUE(beside.ok()) << beside.reason;
+  const auto finished = mapper.finishFrame();
+  ASSERT_TRUE(finished);
+  EXPECT_TRUE(finished->ok()) << finished->reason;
+  EXPECT_FALSE(mapper.finishFrame()) << "one segmentation per frame";
+  EXPECT_FALSE(mapper.map({0.5, 0.5}, {1.0, 0.0}, 0.2).ok());
+  // Both ways give the same pose where the depth is the same.
+  const MappedPose after = mapper.map({0.2, 0.5}, {1.0, 0.0}, 0.2);
+  ASSERT_TRUE(after.ok()) << after.reason;
+  EXPECT_LT((after.pose.position - beside.pose.position).norm(), 1e-3);
+}
+
 TEST(FitterMapper, MapsTheBoxFaceWithItsTrueNormalAndTheStandoff) {
   auto cam = boxCamera(BoxMotion::Static);
   FitterMapper mapper;
