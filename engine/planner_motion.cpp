@@ -66,7 +66,7 @@ PlannerMotion::PlannerMotion(const Routine& routine, PlannerMotionConfig config)
 void PlannerMotion::reset() {
   resume_elapsed_s_ = config_.ramp_s;  // the timed path ramps up by itself at the start
   if (!planner_) return;
-  if (unseen_) applyObstacles(std::nullopt);
+  if (!unseen_.empty()) applyObstacles({});
   skip_.reset();
   finished_early_ = false;
   planner_->setSpeedFactor(1.0);
@@ -91,9 +91,12 @@ MotionSample PlannerMotion::step(const MotionStepInput& input) {
   planner_->setSpeedFactor(pace);
   const PlanSample s = planner_->step(input.dt_s);
   // The unseen stretch is behind: drop its obstacle once q can head straight for the target.
-  if (unseen_ && planner_->routineClock_s() > unseen_until_s_ &&
-      distanceToSegment(unseen_->centre, s.q, s.target) > unseen_->inflatedSemiAxes().maxCoeff())
-    applyObstacles(std::nullopt);
+  std::vector<Unseen> kept;
+  for (const Unseen& u : unseen_)
+    if (planner_->routineClock_s() <= u.until_s ||
+        distanceToSegment(u.disk.centre, s.q, s.target) <= u.disk.inflatedSemiAxes().maxCoeff())
+      kept.push_back(u);
+  if (kept.size() != unseen_.size()) applyObstacles(std::move(kept));
   if (skip_ && planner_->routineClock_s() >= skip_->from_s) {
     if (skip_->finish) finished_early_ = true;
     else planner_->skipClockTo(skip_->to_s);
@@ -159,12 +162,12 @@ std::vector<Eigen::Vector2d> PlannerMotion::preview(int max_points) const {
   return points;
 }
 
-bool PlannerMotion::applyObstacles(const std::optional<Obstacle>& extra) {
+bool PlannerMotion::applyObstacles(std::vector<Unseen> unseen) {
   std::vector<Obstacle> all = routine_.obstacles;
-  if (extra) all.push_back(*extra);
+  for (const Unseen& u : unseen) all.push_back(u.disk);
   std::string why;
   if (!planner_->setObstacles(std::move(all), &why)) return false;
-  unseen_ = extra;
+  unseen_ = std::move(unseen);
   return true;
 }
 
@@ -222,25 +225,31 @@ std::string PlannerMotion::avoidUnmappable(const std::vector<Eigen::Vector2d>& p
   }
   const Eigen::Vector2d q = planner_->current().q;
   if (after < n && length <= kUnseenMaxDetourLength) {
-    if (unseen_) {
-      // One temporary obstacle at a time: points on its detour that cannot be seen either grow it.
-      const double reach = unseen_->inflatedSemiAxes().maxCoeff() + kUnseenMergeDistance;
-      if ((lo - unseen_->centre).norm() > reach || (hi - unseen_->centre).norm() > reach) return {};
-      const Eigen::Vector2d r = Eigen::Vector2d::Constant(unseen_->inflatedSemiAxes().maxCoeff());
-      lo = lo.cwiseMin(unseen_->centre - r);
-      hi = hi.cwiseMax(unseen_->centre + r);
+    // Unseen points on the detour round an earlier temporary obstacle grow that one.
+    std::vector<Unseen> next = unseen_;
+    std::size_t index = next.size();
+    for (std::size_t k = 0; k < next.size(); ++k) {
+      const double reach = next[k].disk.inflatedSemiAxes().maxCoeff() + kUnseenMergeDistance;
+      if ((lo - next[k].disk.centre).norm() <= reach && (hi - next[k].disk.centre).norm() <= reach) index = k;
+    }
+    const bool grew = index < next.size();
+    if (grew) {
+      const Eigen::Vector2d r = Eigen::Vector2d::Constant(next[index].disk.inflatedSemiAxes().maxCoeff());
+      lo = lo.cwiseMin(next[index].disk.centre - r);
+      hi = hi.cwiseMax(next[index].disk.centre + r);
     }
     const Eigen::Vector2d centre = 0.5 * (lo + hi);
     double radius = 0.0;
     for (std::size_t i = first; i < after; ++i) radius = std::max(radius, (points[i] - centre).norm());
-    if (unseen_) radius = std::max(radius, 0.5 * (hi - lo).maxCoeff());
+    if (grew) radius = std::max(radius, 0.5 * (hi - lo).maxCoeff());
     radius += std::max(kUnseenClearance, 0.6 * spacing);
-    // Not too large, inside the square, clear of q and of the routine's own obstacles.
-    const bool grew = unseen_.has_value();
+    // Not too large, inside the square, clear of q and of the other obstacles.
     if (radius <= kUnseenMaxRadius && centre.minCoeff() >= 0.0 && centre.maxCoeff() <= 1.0 &&
-        (q - centre).norm() > radius + 0.01 && applyObstacles(Obstacle::disk(centre, radius))) {
-      unseen_until_s_ = std::max(grew ? unseen_until_s_ : 0.0, preview_times_s_[after]);
-      return grew ? std::string() : say("going round", centre);
+        (q - centre).norm() > radius + 0.01) {
+      const Unseen u{Obstacle::disk(centre, radius), std::max(grew ? next[index].until_s : 0.0, preview_times_s_[after])};
+      if (grew) next[index] = u;
+      else next.push_back(u);
+      if (applyObstacles(std::move(next))) return grew ? std::string() : say("going round", centre);
     }
     if (grew) return {};
   }

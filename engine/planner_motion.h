@@ -46,8 +46,8 @@ class PlannerMotion final : public MotionSource {
   // pass resumes at the same point; after the last pass the routine has finished).
   std::string avoidUnmappable(const std::vector<Eigen::Vector2d>& points, const std::vector<bool>& mappable,
                               double metres_per_unit) override;
-  // The temporary obstacle around an unseen stretch, if one is in place.
-  const std::optional<Obstacle>& unseenObstacle() const { return unseen_; }
+  // Temporary obstacles around unseen stretches now in place.
+  std::size_t unseenObstacles() const { return unseen_.size(); }
 
   // The planner's newest sample (target, q, phi), for tests and diagnostics; null when Idle.
   const PlanSample* planSample() const { return planner_ ? &planner_->current() : nullptr; }
@@ -55,8 +55,12 @@ class PlannerMotion final : public MotionSource {
  private:
   // Forward direction of the path's chord around arc fraction `along`.
   Eigen::Vector2d chord(double along) const;
-  // The routine's obstacles plus `extra`; false (nothing changed) when the controller refuses them.
-  bool applyObstacles(const std::optional<Obstacle>& extra);
+  struct Unseen {
+    Obstacle disk;
+    double until_s = 0.0;  // routine clock by which the target is past it
+  };
+  // The routine's obstacles plus `unseen`; false (nothing changed) when the controller refuses them.
+  bool applyObstacles(std::vector<Unseen> unseen);
 
   Routine routine_;
   PlannerMotionConfig config_;
@@ -66,8 +70,7 @@ class PlannerMotion final : public MotionSource {
   double resume_elapsed_s_ = 0.0;  // since the last hold; >= ramp_s means full pace
   double heading_rad_ = 0.0;       // tool heading in canonical space, rate-limited
   mutable std::vector<double> preview_times_s_;  // routine clock of each point of the last preview()
-  std::optional<Obstacle> unseen_;               // around a stretch the camera cannot see
-  double unseen_until_s_ = 0.0;                  // routine clock by which the target is past it
+  std::vector<Unseen> unseen_;                   // around stretches the camera cannot see
   struct Skip {
     double from_s = 0.0;  // routine clock of the last mappable point before the stretch
     double to_s = 0.0;    // where the clock resumes

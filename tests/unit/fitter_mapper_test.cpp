@@ -48,7 +48,14 @@ TEST(FitterMapper, DeferredSegmentationFitsTheNewDepthBeforeSegmenting) {
   config.defer_segmentation = true;
   FitterMapper mapper(config);
   std::string error;
-  ASSERT_TRUE(mapper.configure(boxRoutine(), &error)) << error;
+  // The box face as a drawn rectangle (the back preset would read a hole as the gap between arms).
+  Routine routine = boxRoutine();
+  ASSERT_TRUE(mapper.configure(routine, &error)) << error;
+  ASSERT_TRUE(mapper.update(cam->renderFrame(0)).ok());
+  const PixelBox box = mapper.fitter().segmentation().bbox;
+  routine.region_spec = "rect:" + std::to_string(box.u_min - 5) + "," + std::to_string(box.v_min - 5) + "," +
+                        std::to_string(box.u_max + 5) + "," + std::to_string(box.v_max + 5);
+  ASSERT_TRUE(mapper.configure(routine, &error)) << error;
   ASSERT_TRUE(mapper.update(cam->renderFrame(0)).ok());  // the first frame is segmented at once
   EXPECT_FALSE(mapper.finishFrame());
   const MappedPose before = mapper.map({0.5, 0.5}, {1.0, 0.0}, 0.2);
