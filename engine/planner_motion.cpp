@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 namespace bath {
@@ -14,6 +15,26 @@ constexpr double kHeadingHalfSpan = 0.06;
 constexpr double kMaxHeadingRate_rad_s = 1.0;
 // RoutinePlanner ignores non-positive speed factors; the resume ramp starts from this crawl.
 constexpr double kMinPace = 0.02;
+// Temporary obstacles around unseen stretches: clearance beyond the unmappable points (canonical
+// units, at least this, or 60 % of the preview's point spacing) and the largest radius tried.
+constexpr double kUnseenClearance = 0.03;
+constexpr double kUnseenMaxRadius = 0.2;
+// An unseen stretch ends where this many mappable preview points follow in a row.
+constexpr std::size_t kStableAfter = 3;
+// A skip moves q straight to the first mappable point after the stretch only when that is this
+// close (canonical units); otherwise the pass ends before the stretch.
+constexpr double kMaxTransfer = 0.1;
+// Longer unseen stretches (canonical units) are skipped rather than gone round.
+constexpr double kUnseenMaxDetourLength = 0.25;
+// New unmappable points this close to an existing temporary obstacle grow it instead.
+constexpr double kUnseenMergeDistance = 0.1;
+
+double distanceToSegment(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  const Eigen::Vector2d ab = b - a;
+  const double len2 = ab.squaredNorm();
+  const double t = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return (a + t * ab - p).norm();
+}
 
 double angleOf(const Eigen::Vector2d& v) { return std::atan2(v.y(), v.x()); }
 
@@ -45,13 +66,16 @@ PlannerMotion::PlannerMotion(const Routine& routine, PlannerMotionConfig config)
 void PlannerMotion::reset() {
   resume_elapsed_s_ = config_.ramp_s;  // the timed path ramps up by itself at the start
   if (!planner_) return;
+  if (!unseen_.empty()) applyObstacles({});
+  skip_.reset();
+  finished_early_ = false;
   planner_->setSpeedFactor(1.0);
   const PlanSample s = planner_->start();
   heading_rad_ = angleOf(chord(s.along));
 }
 
 MotionSample PlannerMotion::step(const MotionStepInput& input) {
-  if (!planner_ || planner_->finished() || !(input.dt_s > 0.0)) return current();
+  if (!planner_ || planner_->finished() || finished_early_ || !(input.dt_s > 0.0)) return current();
   // m/s -> canonical units/s: the plan was timed for the nominal region size.
   double pace = 1.0;
   if (speed_paced_) {
@@ -66,6 +90,18 @@ MotionSample PlannerMotion::step(const MotionStepInput& input) {
   }
   planner_->setSpeedFactor(pace);
   const PlanSample s = planner_->step(input.dt_s);
+  // The unseen stretch is behind: drop its obstacle once q can head straight for the target.
+  std::vector<Unseen> kept;
+  for (const Unseen& u : unseen_)
+    if (planner_->routineClock_s() <= u.until_s ||
+        distanceToSegment(u.disk.centre, s.q, s.target) <= u.disk.inflatedSemiAxes().maxCoeff())
+      kept.push_back(u);
+  if (kept.size() != unseen_.size()) applyObstacles(std::move(kept));
+  if (skip_ && planner_->routineClock_s() >= skip_->from_s) {
+    if (skip_->finish) finished_early_ = true;
+    else planner_->skipClockTo(skip_->to_s);
+    skip_.reset();
+  }
   const double wanted = angleOf(chord(s.along));
   const double turn = std::remainder(wanted - heading_rad_, 2.0 * std::numbers::pi);
   const double max_turn = kMaxHeadingRate_rad_s * input.dt_s;
@@ -90,8 +126,8 @@ MotionSample PlannerMotion::current() const {
   }
   const PlanSample& s = planner_->current();
   sample.point = s.q;
-  sample.progress = std::clamp(s.progress, 0.0, 1.0);
-  sample.status = s.state == PlanState::Finished ? MotionStatus::Finished
+  sample.progress = finished_early_ ? 1.0 : std::clamp(s.progress, 0.0, 1.0);
+  sample.status = s.state == PlanState::Finished || finished_early_ ? MotionStatus::Finished
                   : s.state == PlanState::Idle   ? MotionStatus::Idle
                                                  : MotionStatus::Moving;
   return sample;
@@ -113,6 +149,7 @@ std::vector<Eigen::Vector2d> PlannerMotion::preview(int max_points) const {
   end_s = std::min(end_s, total_s);
   points.reserve(static_cast<std::size_t>(max_points));
   points.push_back(planner_->current().q);
+  preview_times_s_.assign(1, now_s);
   const auto& obstacles = planner_->controller().obstacles();
   for (int i = 1; i < max_points; ++i) {
     Eigen::Vector2d p = timing.at(now_s + (end_s - now_s) * i / (max_points - 1)).position;
@@ -120,8 +157,122 @@ std::vector<Eigen::Vector2d> PlannerMotion::preview(int max_points) const {
     for (const Obstacle& o : obstacles)
       if (o.contains(p)) p = o.pushedOutside(p, 0.05);
     points.push_back(p);
+    preview_times_s_.push_back(now_s + (end_s - now_s) * i / (max_points - 1));
   }
   return points;
+}
+
+bool PlannerMotion::applyObstacles(std::vector<Unseen> unseen) {
+  std::vector<Obstacle> all = routine_.obstacles;
+  for (const Unseen& u : unseen) all.push_back(u.disk);
+  std::string why;
+  if (!planner_->setObstacles(std::move(all), &why)) return false;
+  unseen_ = std::move(unseen);
+  return true;
+}
+
+std::string PlannerMotion::avoidUnmappable(const std::vector<Eigen::Vector2d>& points,
+                                           const std::vector<bool>& mappable, double metres_per_unit) {
+  const std::size_t n = points.size();
+  if (!planner_ || planner_->finished() || finished_early_ || n < 3 || mappable.size() != n ||
+      preview_times_s_.size() != n)
+    return {};
+  // The first unmappable run ahead of the commanded point (index 0). A mappable point or two
+  // between unmappable ones is taken for a flicker of the fit, not a way through.
+  std::size_t first = 1;
+  while (first < n && mappable[first]) ++first;
+  if (first >= n) return {};
+  // The stretch ends where kStableAfter mappable points follow in a row (or at the end).
+  std::size_t after = first;  // first mappable point after the run, or n
+  const auto stable = [&](std::size_t i) {
+    for (std::size_t k = i; k < std::min(n, i + kStableAfter); ++k)
+      if (!mappable[k]) return false;
+    return true;
+  };
+  while (after < n && !stable(after)) ++after;
+  // The stretch's extent and length up to `stop` (the first point kept after it, or n).
+  Eigen::Vector2d lo, hi;
+  double spacing = 0.0, length = 0.0;
+  const auto measure = [&](std::size_t stop) {
+    lo = hi = points[first];
+    spacing = (points[first] - points[first - 1]).norm();
+    length = 0.5 * spacing;
+    for (std::size_t i = first; i < stop; ++i) {
+      lo = lo.cwiseMin(points[i]);
+      hi = hi.cwiseMax(points[i]);
+      if (i > first) length += (points[i] - points[i - 1]).norm();
+    }
+    if (stop < n) {
+      spacing = std::max(spacing, (points[stop] - points[stop - 1]).norm());
+      length += 0.5 * (points[stop] - points[stop - 1]).norm();
+    }
+  };
+  measure(after);
+  const auto say = [&](const char* what, const Eigen::Vector2d& where) {
+    char text[200];
+    if (metres_per_unit > 0.0)
+      std::snprintf(text, sizeof text, "%s %.0f cm of the path the camera cannot see (near canonical (%.2f, %.2f))", what,
+                    std::max(1.0, 100.0 * length * metres_per_unit), where.x(), where.y());
+    else
+      std::snprintf(text, sizeof text, "%s a stretch of the path the camera cannot see (near canonical (%.2f, %.2f))",
+                    what, where.x(), where.y());
+    return std::string(text);
+  };
+  if (skip_) {
+    // Already skipping: only an earlier start of the unseen stretch changes the plan.
+    skip_->from_s = std::min(skip_->from_s, preview_times_s_[first - 1]);
+    return {};
+  }
+  const Eigen::Vector2d q = planner_->current().q;
+  if (after < n && length <= kUnseenMaxDetourLength) {
+    // Unseen points on the detour round an earlier temporary obstacle grow that one.
+    std::vector<Unseen> next = unseen_;
+    std::size_t index = next.size();
+    for (std::size_t k = 0; k < next.size(); ++k) {
+      const double reach = next[k].disk.inflatedSemiAxes().maxCoeff() + kUnseenMergeDistance;
+      if ((lo - next[k].disk.centre).norm() <= reach && (hi - next[k].disk.centre).norm() <= reach) index = k;
+    }
+    const bool grew = index < next.size();
+    if (grew) {
+      const Eigen::Vector2d r = Eigen::Vector2d::Constant(next[index].disk.inflatedSemiAxes().maxCoeff());
+      lo = lo.cwiseMin(next[index].disk.centre - r);
+      hi = hi.cwiseMax(next[index].disk.centre + r);
+    }
+    const Eigen::Vector2d centre = 0.5 * (lo + hi);
+    double radius = 0.0;
+    for (std::size_t i = first; i < after; ++i) radius = std::max(radius, (points[i] - centre).norm());
+    if (grew) radius = std::max(radius, 0.5 * (hi - lo).maxCoeff());
+    radius += std::max(kUnseenClearance, 0.6 * spacing);
+    // Not too large, inside the square, clear of q and of the other obstacles.
+    if (radius <= kUnseenMaxRadius && centre.minCoeff() >= 0.0 && centre.maxCoeff() <= 1.0 &&
+        (q - centre).norm() > radius + 0.01) {
+      const Unseen u{Obstacle::disk(centre, radius), std::max(grew ? next[index].until_s : 0.0, preview_times_s_[after])};
+      if (grew) next[index] = u;
+      else next.push_back(u);
+      if (applyObstacles(std::move(next))) return grew ? std::string() : say("going round", centre);
+    }
+    if (grew) return {};
+  }
+  // Skip it: from the last mappable point before the stretch to the first one after it.
+  Skip skip;
+  skip.from_s = preview_times_s_[first - 1];
+  if (after < n && (points[after] - points[first - 1]).norm() <= kMaxTransfer) {
+    skip.to_s = preview_times_s_[after];
+  } else {
+    // The stretch runs to the end of this pass, or too far from where it began to cross over.
+    measure(n);
+    const PathTiming& timing = planner_->timing();
+    const double total_s = timing.totalDuration_s();
+    const int reps = std::max(1, timing.spec().repetitions);
+    const double pass_s = total_s / reps;
+    const double pass_end_s = pass_s > 0.0 ? (std::floor(skip.from_s / pass_s + 1e-9) + 1.0) * pass_s : total_s;
+    if (pass_end_s >= total_s - 1e-9) skip.finish = true;
+    // A back-and-forth pass retraces this one: the same point comes back at the mirrored time.
+    else if (timing.order() == RepetitionOrder::BackAndForth) skip.to_s = 2.0 * pass_end_s - skip.from_s;
+    else skip.to_s = pass_end_s;
+  }
+  skip_ = skip;
+  return say(skip.finish ? "the routine ends early: skipping the last" : "skipping", 0.5 * (lo + hi));
 }
 
 }  // namespace bath

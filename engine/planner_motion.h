@@ -37,6 +37,17 @@ class PlannerMotion final : public MotionSource {
   MotionSample step(const MotionStepInput& input) override;
   MotionSample current() const override;
   std::vector<Eigen::Vector2d> preview(int max_points) const override;
+  // A stretch of the path ahead that the camera cannot see: a short one becomes a temporary
+  // obstacle (a disk around the unmappable preview points), so the controller steers round it as
+  // round an injury, removed once the target is past it and the way from q to the target is clear;
+  // a long one (or one that cannot be gone round) is skipped: when the target reaches the last
+  // mappable point before it, the routine clock moves on to the first mappable point after it (q
+  // follows under the controller's speed cap), or the pass ends there (the next back-and-forth
+  // pass resumes at the same point; after the last pass the routine has finished).
+  std::string avoidUnmappable(const std::vector<Eigen::Vector2d>& points, const std::vector<bool>& mappable,
+                              double metres_per_unit) override;
+  // Temporary obstacles around unseen stretches now in place.
+  std::size_t unseenObstacles() const { return unseen_.size(); }
 
   // The planner's newest sample (target, q, phi), for tests and diagnostics; null when Idle.
   const PlanSample* planSample() const { return planner_ ? &planner_->current() : nullptr; }
@@ -44,6 +55,12 @@ class PlannerMotion final : public MotionSource {
  private:
   // Forward direction of the path's chord around arc fraction `along`.
   Eigen::Vector2d chord(double along) const;
+  struct Unseen {
+    Obstacle disk;
+    double until_s = 0.0;  // routine clock by which the target is past it
+  };
+  // The routine's obstacles plus `unseen`; false (nothing changed) when the controller refuses them.
+  bool applyObstacles(std::vector<Unseen> unseen);
 
   Routine routine_;
   PlannerMotionConfig config_;
@@ -52,6 +69,15 @@ class PlannerMotion final : public MotionSource {
   bool speed_paced_ = false;      // true: the routine gives m/s, rescaled by metres-per-unit
   double resume_elapsed_s_ = 0.0;  // since the last hold; >= ramp_s means full pace
   double heading_rad_ = 0.0;       // tool heading in canonical space, rate-limited
+  mutable std::vector<double> preview_times_s_;  // routine clock of each point of the last preview()
+  std::vector<Unseen> unseen_;                   // around stretches the camera cannot see
+  struct Skip {
+    double from_s = 0.0;  // routine clock of the last mappable point before the stretch
+    double to_s = 0.0;    // where the clock resumes
+    bool finish = false;  // the stretch runs to the end of the routine
+  };
+  std::optional<Skip> skip_;
+  bool finished_early_ = false;  // the rest of the routine could not be seen
 };
 
 }  // namespace bath
