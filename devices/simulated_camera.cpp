@@ -27,6 +27,7 @@ DepthFramePtr SimulatedCamera::renderFrame(std::uint64_t sequence) {
   else
     frame->depth_m = renderer_.depth_m();
   truth->normals = renderer_.normals();
+  truth->depth_m = renderer_.depth_m();
   frame->truth = std::move(truth);
   return frame;
 }

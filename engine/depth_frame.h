@@ -45,6 +45,8 @@ struct FrameTruth {
   // Per-pixel unit surface normal in the camera frame, pointing towards the camera;
   // NaN where the pixel sees nothing. Empty when not known.
   std::vector<Eigen::Vector3f> normals;
+  // Per-pixel noise-free depth in metres (same layout as DepthFrame::depth_m); empty when not known.
+  std::vector<float> depth_m;
   // Pose of the scene's rigid object (camera frame), when there is one (the box scenes).
   std::optional<Eigen::Isometry3d> object_pose;
   std::string description;

@@ -55,6 +55,8 @@ bool Engine::loadRoutine(const Routine& routine) {
 }
 
 void Engine::emitEvent(EngineEventKind kind, HaltReason reason, Clock::time_point now, std::string message) {
+  if (record_sink_ && !record_sink_->events.push(EngineEvent{kind, reason, now, message}))
+    record_sink_->events_dropped.fetch_add(1, std::memory_order_relaxed);
   if (!events_.push(EngineEvent{kind, reason, now, std::move(message)}))
     events_dropped_.fetch_add(1, std::memory_order_relaxed);
 }
@@ -261,6 +263,27 @@ void Engine::runCycleScheduled(Clock::time_point now, Clock::time_point schedule
   if (cycle_ % static_cast<std::uint64_t>(std::max(1.0, config_.rate_hz / 10.0)) == 1) timing_copy_ = timing_.summary();
   snap->timing = timing_copy_;
   snapshot_.publish();
+  if (record_sink_) recordCycle(*snap, micros(real_sent - real_start), new_frame ? micros(real_sent - frame_pickup) : std::nan(""));
+}
+
+void Engine::recordCycle(const EngineSnapshot& snap, double cycle_us, double frame_to_pose_us) {
+  CycleRecord r;
+  r.cycle = snap.cycle;
+  r.time = snap.time;
+  r.state = snap.state;
+  r.safety_mode = snap.safety_mode;
+  r.halt_reason = snap.halt_reason;
+  r.target = snap.target;
+  r.target_valid = snap.target_valid;
+  r.executed = snap.executed;
+  r.executed_valid = snap.executed_valid;
+  r.range_m = snap.range_m;
+  r.progress = snap.progress;
+  r.standoff_m = routine_ ? routine_->standoff_m : 0.0;
+  r.cycle_us = cycle_us;
+  r.frame_to_pose_us = frame_to_pose_us;
+  r.frame = last_frame_;
+  if (!record_sink_->cycles.push(std::move(r))) record_sink_->cycles_dropped.fetch_add(1, std::memory_order_relaxed);
 }
 
 void Engine::startThread() {

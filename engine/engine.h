@@ -11,6 +11,7 @@
 #pragma once
 
 #include "devices/arm.h"
+#include "engine/cycle_record.h"
 #include "engine/engine_command.h"
 #include "engine/engine_event.h"
 #include "engine/engine_snapshot.h"
@@ -77,6 +78,10 @@ class Engine {
   bool pause() { return post({EngineCommandType::Pause, nullptr}); }
   bool reset() { return post({EngineCommandType::Reset, nullptr}); }
 
+  // Optional recorder: each cycle and each event is also pushed to `sink` (never waiting). Set it
+  // while the thread is not running; the sink must outlive the engine's thread. Null detaches.
+  void setRecordSink(EngineRecordSink* sink) { record_sink_ = sink; }
+
   // Runs the cycle on its own thread at config.rate_hz until stopThread().
   void startThread();
   void stopThread();
@@ -102,6 +107,7 @@ class Engine {
   void handleCommands(Clock::time_point now, const ArmFeedback& feedback);
   void emitEvent(EngineEventKind kind, HaltReason reason, Clock::time_point now, std::string message);
   void refreshPreview();
+  void recordCycle(const EngineSnapshot& snap, double cycle_us, double frame_to_pose_us);
   EngineState deriveState(const SafetyOutput& out) const;
   void threadMain();
 
@@ -144,6 +150,7 @@ class Engine {
   std::uint64_t commands_sent_ = 0;
   std::uint64_t frames_seen_ = 0;
   std::shared_ptr<const std::vector<Eigen::Vector3d>> preview_;
+  EngineRecordSink* record_sink_ = nullptr;
 };
 
 }  // namespace bath

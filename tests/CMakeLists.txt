@@ -35,9 +35,16 @@ foreach(_src IN LISTS BATH_GUI_TESTS)
   add_executable(gui_${_name} ${_src})
   set_target_properties(gui_${_name} PROPERTIES AUTOMOC ON)
   target_link_libraries(gui_${_name} PRIVATE bath::widgets bath::options bath_test_support Qt6::Test)
+  # The GUI program itself, for tests that run (and kill) it.
+  target_compile_definitions(gui_${_name} PRIVATE BATH_GUI_PATH="$<TARGET_FILE:bathassist>")
+  add_dependencies(gui_${_name} bathassist)
   add_test(NAME gui_${_name} COMMAND gui_${_name})
+  # Each test records its runs into its own sessions database, never the user's.
   set_tests_properties(gui_${_name} PROPERTIES LABELS gui TIMEOUT 300
-    ENVIRONMENT "QT_QPA_PLATFORM=offscreen;BATH_TEST_NO_DIALOGS=1")
+    ENVIRONMENT "QT_QPA_PLATFORM=offscreen;BATH_TEST_NO_DIALOGS=1;BATH_SESSIONS_DB=${CMAKE_CURRENT_BINARY_DIR}/gui_${_name}_sessions.db")
+  if(_name MATCHES "kill")
+    set_tests_properties(gui_${_name} PROPERTIES LABELS "gui;fault")
+  endif()
 endforeach()
 
 # Render tests draw with real OpenGL (Mesa llvmpipe) inside their own Xvfb server.
@@ -51,7 +58,7 @@ foreach(_src IN LISTS BATH_RENDER_TESTS)
   add_test(NAME render_${_name}
            COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:render_${_name}>)
   set_tests_properties(render_${_name} PROPERTIES LABELS render TIMEOUT 300
-    ENVIRONMENT "QT_QPA_PLATFORM=xcb;LIBGL_ALWAYS_SOFTWARE=1;BATH_TEST_NO_DIALOGS=1;BATH_TEST_ARTIFACTS=${CMAKE_BINARY_DIR}/test-artifacts")
+    ENVIRONMENT "QT_QPA_PLATFORM=xcb;LIBGL_ALWAYS_SOFTWARE=1;BATH_TEST_NO_DIALOGS=1;BATH_TEST_ARTIFACTS=${CMAKE_BINARY_DIR}/test-artifacts;BATH_SESSIONS_DB=${CMAKE_CURRENT_BINARY_DIR}/render_${_name}_sessions.db")
 endforeach()
 
 endif()
@@ -62,7 +69,7 @@ foreach(_src IN LISTS BATH_CLI_TESTS)
   get_filename_component(_name ${_src} NAME_WE)
   add_test(NAME cli_${_name} COMMAND bash ${_src})
   set_tests_properties(cli_${_name} PROPERTIES LABELS cli TIMEOUT 600
-    ENVIRONMENT "BATH_CLI=$<TARGET_FILE:bathassist-cli>;BATH_SHARED_DATA_DIR=${BATH_SHARED_DATA_DIR};BATH_SOURCE_DIR=${PROJECT_SOURCE_DIR};BATH_WORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli-work")
+    ENVIRONMENT "BATH_CLI=$<TARGET_FILE:bathassist-cli>;BATH_SHARED_DATA_DIR=${BATH_SHARED_DATA_DIR};BATH_SOURCE_DIR=${PROJECT_SOURCE_DIR};BATH_WORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli-work;BATH_SESSIONS_DB=${CMAKE_CURRENT_BINARY_DIR}/cli_${_name}_sessions.db")
 endforeach()
 
 # Benchmarks (Google Benchmark): built, not run by ctest; see README "Benchmarks".

@@ -3,6 +3,7 @@
 
 #include "devices/arm.h"
 #include "devices/camera.h"
+#include "devices/session_recorder.h"
 #include "engine/engine.h"
 #include "engine/engine_factory.h"
 #include "engine/navigation_controller.h"
@@ -31,7 +32,7 @@ void printHelp() {
       "usage: bathassist-cli run [--routine FILE | --path NAME] [--camera SPEC] [--arm sim|dds]\n"
       "                          [--duration S] [--rate HZ] [--log FILE] [--domain N] [--frame-id ID]\n"
       "                          [--region SPEC] [--obstacle CX,CY,R[,MARGIN]]... [--mapper fitter|window-pca]\n"
-      "                          [--motion planner|constant]\n"
+      "                          [--motion planner|constant] [--session-db FILE | --no-session]\n"
       "Streams a washing routine headless at the engine rate and prints a summary: poses sent,\n"
       "halts and why, timing (cycle p50/p99, frame-to-pose latency, deadline misses), memory.\n"
       "  --routine FILE  routine JSON: {\"path\": \"sinusoid\", \"speed_m_s\": 0.05 | \"duration_s\": 20,\n"
@@ -50,6 +51,8 @@ void printHelp() {
       "  --mapper M      fitter (the method, default) or window-pca (the simple baseline)\n"
       "  --motion M      planner (navigation-function controller, default) or constant (constant speed,\n"
       "                  ignores obstacles)\n"
+      "  --session-db FILE  record the run as a session into FILE (default $BATH_SESSIONS_DB, else\n"
+      "                  ~/.local/share/bathassist/sessions.db); --no-session records nothing\n"
       "DDS runs loopback-only with multicast off unless CYCLONEDDS_URI is set.\n";
 }
 
@@ -143,6 +146,15 @@ int runCommand(const bath::cli::Args& args) {
   auto camera = makeCamera(camera_spec, &error);
   if (!camera) return cli::fail(kName, "--camera " + error);
 
+  // Every run is a session unless --no-session; a database that cannot be opened is reported and
+  // the run goes on unrecorded.
+  std::string session_db = defaultSessionDbPath();
+  const bool record = !cli::hasFlag(args, "no-session");
+  cli::optionValue(args, "session-db", &session_db);
+  SessionRecorder recorder;
+  if (record && !recorder.openStore(session_db, &error))
+    std::cerr << "bathassist-cli run: not recording the session: " << error << "\n";
+
   ArmOptions arm_options;
   Camera* cam = camera.get();
   arm_options.surface = [cam] { return cam->latest(); };
@@ -158,6 +170,7 @@ int runCommand(const bath::cli::Args& args) {
   config.camera_rate_hz = camera->nominalRateHz();
   const auto engine_owner = makeMethodEngine(config, [cam] { return cam->latest(); }, arm.get(), method);
   Engine& engine = *engine_owner;
+  engine.setRecordSink(recorder.sink());
   camera->start();
   // Start once the camera delivers, so a slow first frame is not reported as a stale camera.
   for (int i = 0; i < 300 && !camera->latest(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
@@ -171,6 +184,26 @@ int runCommand(const bath::cli::Args& args) {
   }
   if (arm_state.connection != ArmConnection::Connected)
     return cli::fail(kName, "--arm " + arm_spec + ": not connected within 10 s: " + arm_state.message);
+  std::int64_t session_id = 0;
+  if (recorder.recording()) {
+    SessionInfo info;
+    info.experiment = "run";
+    info.camera_spec = camera_spec;
+    info.arm_spec = arm_spec;
+    info.settings_json = fmt("{\"duration_s\":%.3f,\"rate_hz\":%.1f", duration_s, rate_hz) + ",\"mapper\":\"" +
+                         (method.mapper == MapperKind::Fitter ? "fitter" : "window-pca") + "\",\"motion\":\"" +
+                         (method.motion == MotionKind::Planner ? "planner" : "constant") + "\",\"region\":\"" +
+                         routine->region_spec + "\"}";
+    info.routine_json = "{\"path\":\"" + routine->path_name + "\"}";
+    if (have_routine) {
+      std::ifstream in(routine_file);
+      std::stringstream text_in;
+      text_in << in.rdbuf();
+      info.routine_json = text_in.str();
+    }
+    session_id = recorder.begin(info, &error);
+    if (session_id == 0) std::cerr << "bathassist-cli run: not recording the session: " << error << "\n";
+  }
   engine.loadRoutine(*routine);
   engine.start();
   engine.startThread();
@@ -249,6 +282,9 @@ int runCommand(const bath::cli::Args& args) {
   std::this_thread::sleep_for(std::chrono::milliseconds(400));
   engine.stopThread();
   drain();
+  recorder.end("stopped after --duration");
+  std::string session_error;
+  const bool session_ok = session_id == 0 || recorder.flush(&session_error);
   camera->stop();
   const double rss_end_mib = residentMiB();
   EngineSnapshot final_snapshot;
@@ -297,6 +333,13 @@ int runCommand(const bath::cli::Args& args) {
       << fmt("%.1f MiB at the end of streaming, max %.1f MiB, ", rss_last_mib, rss_max_mib)
       << fmt("%.1f MiB after shutdown\n", rss_end_mib);
   if (engine.eventsDropped()) out << "  log events dropped " << engine.eventsDropped() << "\n";
+  if (session_id != 0)
+    out << "  session        " << session_id << " in " << recorder.storePath() << ": " << recorder.samplesRecorded()
+        << fmt(" samples (%.1f per second), ", static_cast<double>(recorder.samplesRecorded()) / duration_s)
+        << recorder.droppedRecords() << " records dropped" << (session_ok ? "" : ", commit failed: " + session_error)
+        << "\n";
+  else
+    out << "  session        not recorded\n";
   std::cout << out.str();
   if (log.is_open()) log << out.str();
   return 0;

@@ -45,6 +45,35 @@ grep -q "cycle p50" "$work/run.log" || fail "log lacks timing figures"
 grep -q "rss" "$work/run.log" || fail "log lacks resident memory"
 grep -q "stop pressed" "$work/run.log" || fail "log lacks the final controlled halt"
 
+# Every run is a session: --session-db records it (samples at the engine rate, start and stop
+# events), `sessions` lists it, `report` reads it; --no-session records nothing; a database that
+# cannot be opened is one line and the run still streams.
+sdb="$work/sessions.db"
+out=$("$BATH_CLI" run --routine "$work/routine.json" --camera sim:box-static --arm sim --duration 3 \
+      --session-db "$sdb" 2>"$work/session.err"); rc=$?
+[ "$rc" -eq 0 ] || fail "run --session-db exited $rc: $(cat "$work/session.err")"
+sline=$(printf '%s\n' "$out" | grep "^  session ")
+echo "$sline"
+sid=$(printf '%s\n' "$sline" | awk '{print $2}')
+[ "${sid:-}" = "1" ] || fail "run did not record session 1: $sline"
+nsamples=$(printf '%s\n' "$sline" | awk '{print $5}')
+[ "${nsamples:-0}" -gt 200 ] || fail "only ${nsamples:-0} samples recorded in 3 s at 100 Hz"
+printf '%s\n' "$sline" | grep -q " 0 records dropped" || fail "records were dropped: $sline"
+list=$("$BATH_CLI" sessions --db "$sdb")
+printf '%s\n' "$list" | awk '$1 == 1 && $4 == "run" && $5 == "sim:box-static" && $6 == "sim" { ok = 1 } END { exit !ok }' \
+  || fail "sessions does not list the run: $list"
+rep=$("$BATH_CLI" report --session 1 --db "$sdb")
+printf '%s\n' "$rep" | grep -q "events: .*start 1.*stop 1" || fail "report lacks the start and stop events: $rep"
+printf '%s\n' "$rep" | grep -q "roll (deg)" || fail "report of a simulated run has no Table I: $rep"
+out=$("$BATH_CLI" run --path sinusoid --camera sim:box-static --arm sim --duration 1 --no-session 2>&1)
+printf '%s\n' "$out" | grep -q "session        not recorded" || fail "run --no-session: $out"
+: > "$work/not-a-folder"
+out=$("$BATH_CLI" run --path sinusoid --camera sim:box-static --arm sim --duration 1 \
+      --session-db "$work/not-a-folder/s.db" 2>"$work/bad-db.err"); rc=$?
+[ "$rc" -eq 0 ] || fail "run with an unusable --session-db exited $rc"
+grep -q "not recording the session" "$work/bad-db.err" || fail "no message for an unusable --session-db: $(cat "$work/bad-db.err")"
+printf '%s\n' "$out" | grep -q "poses sent" || fail "run with an unusable --session-db did not stream"
+
 # The method engine's options: bad values are one line naming the option; an obstacle is avoided.
 expect_error "--obstacle" --obstacle 0.5,0.5
 expect_error "--obstacle" --obstacle 1.5,0.5,0.1
