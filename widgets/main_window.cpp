@@ -4,12 +4,16 @@
 #include "widgets/depth_image_view.h"
 #include "widgets/language.h"
 #include "widgets/live_preview.h"
+#include "widgets/plots_panel.h"
+#include "widgets/session_browser.h"
 #include "widgets/robot_system.h"
 #include "widgets/routine_panel.h"
 
 #include <QAction>
 #include <QActionGroup>
 #include <QApplication>
+#include <QDockWidget>
+#include <QSettings>
 #include <QEvent>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -35,6 +39,7 @@ MainWindow::MainWindow(RobotSystem& system, QWidget* parent)
   setWindowIcon(QIcon(QStringLiteral(":/icons/bathassist.svg")));
   undo_stack_ = new QUndoStack(this);
   connect(undo_stack_, &QUndoStack::cleanChanged, this, &MainWindow::updateTitle);
+  buildPlotsDock();
   buildUi();
 
   // Stop from anywhere in the application, whatever has the focus.
@@ -55,6 +60,43 @@ MainWindow::MainWindow(RobotSystem& system, QWidget* parent)
   resize(1280, 800);
   if (!system_.devicesProblem().empty())
     statusBar()->showMessage(QString::fromStdString(system_.devicesProblem()), 15000);
+  else if (!system_.sessionsProblem().empty())
+    statusBar()->showMessage(tr("Runs are not recorded: %1").arg(QString::fromStdString(system_.sessionsProblem())), 15000);
+}
+
+void MainWindow::buildPlotsDock() {
+  plots_dock_ = new QDockWidget(this);
+  plots_dock_->setObjectName(QStringLiteral("plotsDock"));
+  plots_ = new PlotsPanel(plots_dock_);
+  plots_dock_->setWidget(plots_);
+  addDockWidget(Qt::RightDockWidgetArea, plots_dock_);
+  // Hidden by default; the researcher's choice is remembered.
+  plots_dock_->setVisible(QSettings().value(QStringLiteral("view/plots_visible"), false).toBool());
+  connect(plots_dock_->toggleViewAction(), &QAction::toggled, this,
+          [](bool on) { QSettings().setValue(QStringLiteral("view/plots_visible"), on); });
+  connect(plots_, &PlotsPanel::replayingChanged, this, [this](bool on) {
+    replaying_ = on;
+    if (!on) cloud_view_->setTargetPose(std::nullopt);
+  });
+  connect(plots_, &PlotsPanel::replayPose, this,
+          [this](const std::optional<Pose>& reference, const std::optional<Pose>& executed) {
+            if (replaying_) cloud_view_->setTargetPose(reference ? reference : executed);
+          });
+}
+
+SessionBrowser* MainWindow::openSessionBrowser(bool show) {
+  if (!browser_) {
+    const QString db = QString::fromStdString(system_.recorder().recording() ? system_.recorder().storePath()
+                                                                             : defaultSessionDbPath());
+    browser_ = new SessionBrowser(db, this);
+    connect(browser_, &SessionBrowser::replayRequested, this, &MainWindow::onReplay);
+  }
+  browser_->refresh(system_.recorder().activeSession());
+  if (show) {
+    browser_->show();
+    browser_->raise();
+  }
+  return browser_;
 }
 
 MainWindow::~MainWindow() { system_.engine().stop(); }
@@ -189,6 +231,9 @@ void MainWindow::buildMenus() {
   QAction* save_as = file->addAction(tr("Save routine &as…"), this, &MainWindow::saveRoutineAsDialog);
   save_as->setShortcut(QKeySequence::SaveAs);
   file->addSeparator();
+  QAction* sessions = file->addAction(tr("Sessions…"), this, [this] { openSessionBrowser(); });
+  sessions->setObjectName(QStringLiteral("sessionsAction"));
+  file->addSeparator();
   QAction* quit = file->addAction(tr("&Quit"));
   quit->setShortcut(QKeySequence::Quit);
   connect(quit, &QAction::triggered, this, &QWidget::close);
@@ -208,6 +253,11 @@ void MainWindow::buildMenus() {
   reset->setObjectName(QStringLiteral("resetViewAction"));
   reset->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_R));
   connect(reset, &QAction::triggered, cloud_view_, &CloudView::resetView);
+  plots_dock_->setWindowTitle(tr("Plots"));
+  QAction* plots = plots_dock_->toggleViewAction();
+  plots->setText(tr("&Plots"));
+  plots->setObjectName(QStringLiteral("plotsAction"));
+  view->addAction(plots);
 
   QMenu* language = menuBar()->addMenu(tr("&Language"));
   auto* language_group = new QActionGroup(language);

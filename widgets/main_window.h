@@ -11,7 +11,9 @@
 #include <deque>
 #include <memory>
 #include <optional>
+#include <vector>
 
+class QDockWidget;
 class QLabel;
 class QMenu;
 class QProgressBar;
@@ -24,9 +26,12 @@ namespace bath {
 class CloudView;
 class DepthImageView;
 class LivePreview;
+class PlotsPanel;
+class SessionBrowser;
 class RobotSystem;
 class RoutinePanel;
 struct EngineSnapshot;
+struct SessionSample;
 struct PreviewResult;
 struct Routine;
 
@@ -47,6 +52,12 @@ class MainWindow : public QMainWindow {
   // Why Start is not possible now, in plain words; empty when it is.
   QString startBlocker() const { return start_blocker_; }
   QString stateText() const;
+  PlotsPanel* plotsPanel() const { return plots_; }
+  QDockWidget* plotsDock() const { return plots_dock_; }
+  // The session browser (File ▸ Sessions…), created and refreshed on demand; shown when `show`.
+  SessionBrowser* openSessionBrowser(bool show = true);
+  // Showing a recorded session in the plots and the 3-D view (the engine and arm are not involved).
+  bool replaying() const { return replaying_; }
 
   const RoutineDocument& routine() const { return routine_; }
   // Replaces the routine (open, undo, redo) and refreshes every view of it.
@@ -75,6 +86,10 @@ class MainWindow : public QMainWindow {
 
  private:
   void buildUi();
+  void buildPlotsDock();
+  // Begins recording a session for the routine being started (a status-bar line when it cannot).
+  void beginSession();
+  void onReplay(const QString& title, const std::vector<SessionSample>& samples);
   void buildMenus();
   void buildDevicesMenu(QMenu* menu);
   void chooseCamera(const QString& spec);
@@ -109,6 +124,10 @@ class MainWindow : public QMainWindow {
   QLabel* arm_label_ = nullptr;
   QTimer* render_timer_ = nullptr;
   RoutinePanel* routine_panel_ = nullptr;
+  PlotsPanel* plots_ = nullptr;
+  QDockWidget* plots_dock_ = nullptr;
+  SessionBrowser* browser_ = nullptr;
+  bool replaying_ = false;
   QUndoStack* undo_stack_ = nullptr;
   QMenu* recent_menu_ = nullptr;
   RoutineDocument routine_;

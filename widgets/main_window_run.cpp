@@ -4,13 +4,18 @@
 #include "widgets/cloud_view.h"
 #include "widgets/depth_image_view.h"
 #include "widgets/live_preview.h"
+#include "widgets/plots_panel.h"
+#include "widgets/routine_document.h"
 #include "widgets/main_window.h"
 #include "widgets/robot_system.h"
 #include "widgets/routine_panel.h"
 #include "widgets/routine_preview.h"
 
 #include <QFileDialog>
+#include <QDockWidget>
 #include <QInputDialog>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QLabel>
 #include <QMenu>
 #include <QMenuBar>
@@ -90,16 +95,55 @@ void MainWindow::startRoutine() {
   }
   const Routine& routine = *engine_routine_;
   Engine& engine = system_.engine();
+  if (replaying_) plots_->showLive();
   // After a stop (latched), a finished routine or a fault, the engine starts over from a reset.
   const EngineState s = engine.state();
+  // A resumed pause continues its session; anything else is a new one.
+  if (s != EngineState::Paused || system_.recorder().activeSession() == 0) beginSession();
   if (s == EngineState::Stopped || s == EngineState::Finished || s == EngineState::Faulted) engine.reset();
   if (!engine.loadRoutine(routine) || !engine.start()) {
+    system_.recorder().end("start refused: the arm controller was busy");
     showProblem(tr("Start"), tr("The arm controller is busy; press Start again in a moment."));
     return;
   }
   stops_at_start_ = engine.stopCount();
   routine_panel_->setEditable(false);
   state_label_->setText(tr("Starting…"));
+}
+
+void MainWindow::beginSession() {
+  SessionRecorder& recorder = system_.recorder();
+  if (!recorder.recording()) {
+    statusBar()->showMessage(
+        tr("This run is not recorded: %1").arg(QString::fromStdString(system_.sessionsProblem())), 10000);
+    return;
+  }
+  SessionInfo info;
+  info.experiment = "gui";
+  info.camera_spec = system_.cameraSpec();
+  info.arm_spec = system_.armSpec();
+  QJsonObject settings;
+  settings.insert(QStringLiteral("speed_cm_s"), routine_.speed_cm_s);
+  settings.insert(QStringLiteral("repetitions"), routine_.repetitions);
+  settings.insert(QStringLiteral("region_preset"), routine_.region_preset);
+  if (engine_routine_) settings.insert(QStringLiteral("region_spec"), QString::fromStdString(engine_routine_->region_spec));
+  settings.insert(QStringLiteral("mapper"), QStringLiteral("fitter"));
+  settings.insert(QStringLiteral("motion"), QStringLiteral("planner"));
+  info.settings_json = QJsonDocument(settings).toJson(QJsonDocument::Compact).toStdString();
+  info.routine_json = QJsonDocument(routineToJson(routine_)).toJson(QJsonDocument::Compact).toStdString();
+  std::string error;
+  if (recorder.begin(info, &error) == 0)
+    statusBar()->showMessage(tr("This run is not recorded: %1").arg(QString::fromStdString(error)), 10000);
+}
+
+void MainWindow::onReplay(const QString& title, const std::vector<SessionSample>& samples) {
+  const EngineState s = system_.engine().state();
+  if (s == EngineState::Running || s == EngineState::Halting) {
+    showProblem(tr("Replay"), tr("A session cannot be replayed while washing. Stop first."));
+    return;
+  }
+  plots_dock_->show();
+  plots_->showSession(title, samples);
 }
 
 QString MainWindow::stateText() const {
@@ -180,6 +224,7 @@ void MainWindow::showPreview(const PreviewResult& preview) {
 void MainWindow::pollEngine() {
   // Engine events: a refused command or a halt goes to the status bar in the engine's words, so a
   // researcher can see it; the state label says it in plain words.
+  plots_->appendLive(system_.recorder().takeLive());
   while (auto event = system_.engine().popEvent()) {
     if (event->kind == EngineEventKind::CommandRefused || event->kind == EngineEventKind::Rejected)
       statusBar()->showMessage(QString::fromStdString(event->message), 10000);
@@ -189,7 +234,9 @@ void MainWindow::pollEngine() {
   const bool have = system_.engine().snapshot(&snap);
   const bool moving = have && (snap.state == EngineState::Running || snap.state == EngineState::Halting);
   routine_panel_->setEditable(!moving);
-  if (have && snap.target_valid && (snap.state == EngineState::Running || snap.state == EngineState::Halting ||
+  if (replaying_) {
+    // The replayed session's pose stays in the 3-D view.
+  } else if (have && snap.target_valid && (snap.state == EngineState::Running || snap.state == EngineState::Halting ||
                                     snap.state == EngineState::Faulted || snap.state == EngineState::Paused)) {
     cloud_view_->setTargetPose(snap.target);
     const DepthFramePtr frame = system_.camera() ? system_.camera()->latest() : nullptr;

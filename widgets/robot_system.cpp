@@ -17,8 +17,9 @@ std::unique_ptr<Arm> openArm(const std::string& spec, Camera* camera, std::strin
 }  // namespace
 
 RobotSystem::RobotSystem(const std::string& camera_spec, const std::string& arm_spec)
-    : camera_spec_(camera_spec), arm_spec_(arm_spec) {
+    : camera_spec_(camera_spec), arm_spec_(arm_spec), recorder_(std::make_unique<SessionRecorder>()) {
   std::string error;
+  if (!recorder_->openStore(defaultSessionDbPath(), &error)) sessions_problem_ = error;
   camera_ = makeCamera(camera_spec, &error);
   if (!camera_) problem_ = "camera: " + error;
   if (camera_) camera_->start();
@@ -57,6 +58,7 @@ void RobotSystem::rebuildEngine() {
   config.camera_rate_hz = camera_->nominalRateHz();
   Camera* cam = camera_.get();
   engine_ = makeMethodEngine(config, [cam] { return cam->latest(); }, arm_.get());
+  engine_->setRecordSink(recorder_->sink());
   engine_->startThread();
 }
 

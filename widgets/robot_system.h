@@ -4,6 +4,7 @@
 
 #include "devices/arm.h"
 #include "devices/camera.h"
+#include "devices/session_recorder.h"
 #include "engine/engine.h"
 
 #include <memory>
@@ -25,6 +26,11 @@ class RobotSystem {
   Arm* arm() const { return arm_.get(); }
   const std::string& cameraSpec() const { return camera_spec_; }
   const std::string& armSpec() const { return arm_spec_; }
+  // Records every run into the sessions database (opened at defaultSessionDbPath()); also the source
+  // of the live plots.
+  SessionRecorder& recorder() { return *recorder_; }
+  // Why runs are not recorded (the database could not be opened); empty when they are.
+  const std::string& sessionsProblem() const { return sessions_problem_; }
   // Why a device is missing, for a person; empty when both are there.
   const std::string& devicesProblem() const { return problem_; }
 
@@ -41,6 +47,8 @@ class RobotSystem {
   std::string camera_spec_;
   std::string arm_spec_;
   std::string problem_;
+  std::string sessions_problem_;
+  std::unique_ptr<SessionRecorder> recorder_;  // outlives every engine (their thread feeds its sink)
   std::unique_ptr<Camera> camera_;
   std::unique_ptr<Arm> arm_;
   std::unique_ptr<Engine> engine_;

@@ -1,0 +1,289 @@
+#include "widgets/plots_panel.h"
+
+#include "devices/session_export.h"
+
+#include <QChart>
+#include <QChartView>
+#include <QCoreApplication>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLegendMarker>
+#include <QLineSeries>
+#include <QPen>
+#include <QPushButton>
+#include <QSlider>
+#include <QTimer>
+#include <QVBoxLayout>
+#include <QValueAxis>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace bath {
+namespace {
+
+constexpr double kDeg = 180.0 / std::numbers::pi;
+constexpr double kLiveStep_s = 0.04;     // live points are kept at 25 Hz
+constexpr int kRedraw_ms = 100;          // at most ten redraws a second
+constexpr std::size_t kMaxReplayPoints = 3000;  // per series; a longer session is thinned evenly
+const double kNaN = std::nan("");
+
+QChart* makeChart(const QString& title, QValueAxis** x, QValueAxis** y, const QString& y_title) {
+  auto* chart = new QChart();
+  chart->setTitle(title);
+  chart->setMargins(QMargins(4, 4, 4, 4));
+  chart->legend()->setAlignment(Qt::AlignRight);
+  chart->setAnimationOptions(QChart::NoAnimation);
+  *x = new QValueAxis(chart);
+  (*x)->setTitleText(QCoreApplication::translate("bath", "time (s)"));
+  (*x)->setLabelFormat(QStringLiteral("%.0f"));
+  *y = new QValueAxis(chart);
+  (*y)->setTitleText(y_title);
+  (*y)->setLabelFormat(QStringLiteral("%.1f"));
+  chart->addAxis(*x, Qt::AlignBottom);
+  chart->addAxis(*y, Qt::AlignLeft);
+  return chart;
+}
+
+QLineSeries* addSeries(QChart* chart, QValueAxis* x, QValueAxis* y, const QString& name, const QColor& colour,
+                       Qt::PenStyle style) {
+  auto* s = new QLineSeries(chart);
+  s->setName(name);
+  QPen pen(colour);
+  pen.setWidthF(style == Qt::SolidLine ? 1.6 : 1.2);
+  pen.setStyle(style);
+  s->setPen(pen);
+  s->setUseOpenGL(false);
+  chart->addSeries(s);
+  s->attachAxis(x);
+  s->attachAxis(y);
+  return s;
+}
+
+// Axis range of the finite values, padded; a flat or empty series still gets a readable span.
+void fitY(QValueAxis* axis, double lo, double hi, double min_span) {
+  if (!(lo <= hi)) {
+    lo = 0.0;
+    hi = min_span;
+  }
+  const double mid = 0.5 * (lo + hi);
+  const double half = std::max(0.5 * (hi - lo) * 1.1, 0.5 * min_span);
+  axis->setRange(mid - half, mid + half);
+}
+
+}  // namespace
+
+PlotsPanel::PlotsPanel(QWidget* parent) : QWidget(parent) {
+  setObjectName(QStringLiteral("plotsPanel"));
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(4, 4, 4, 4);
+
+  auto* top = new QHBoxLayout();
+  mode_label_ = new QLabel(this);
+  mode_label_->setObjectName(QStringLiteral("plotsMode"));
+  top->addWidget(mode_label_, 1);
+  live_button_ = new QPushButton(tr("Back to live"), this);
+  live_button_->setObjectName(QStringLiteral("plotsLiveButton"));
+  connect(live_button_, &QPushButton::clicked, this, &PlotsPanel::showLive);
+  top->addWidget(live_button_);
+  layout->addLayout(top);
+
+  angles_ = makeChart(tr("Tool orientation (reference solid, truth dashed, executed dotted)"), &angles_x_, &angles_y_,
+                      tr("angle (°)"));
+  const QColor colours[3] = {QColor(0xc6, 0x28, 0x28), QColor(0x2e, 0x7d, 0x32), QColor(0x15, 0x65, 0xc0)};
+  const QString names[3] = {tr("roll"), tr("pitch"), tr("yaw")};
+  for (int k = 0; k < 3; ++k) {
+    angle_series_[k] = addSeries(angles_, angles_x_, angles_y_, names[k], colours[k], Qt::SolidLine);
+    angle_series_[3 + k] = addSeries(angles_, angles_x_, angles_y_, tr("%1 truth").arg(names[k]), colours[k], Qt::DashLine);
+    angle_series_[6 + k] =
+        addSeries(angles_, angles_x_, angles_y_, tr("%1 executed").arg(names[k]), colours[k].darker(150), Qt::DotLine);
+  }
+  distance_ = makeChart(tr("Tool–surface distance"), &distance_x_, &distance_y_, tr("distance (cm)"));
+  distance_series_ = addSeries(distance_, distance_x_, distance_y_, tr("distance"), QColor(0x6a, 0x1b, 0x9a), Qt::SolidLine);
+  timing_ = makeChart(tr("Engine timing"), &timing_x_, &timing_y_, tr("time (ms)"));
+  cycle_series_ = addSeries(timing_, timing_x_, timing_y_, tr("cycle time"), QColor(0x37, 0x47, 0x4f), Qt::SolidLine);
+  latency_series_ =
+      addSeries(timing_, timing_x_, timing_y_, tr("frame-to-pose latency"), QColor(0xef, 0x6c, 0x00), Qt::SolidLine);
+  QChart* cursor_charts[2] = {angles_, distance_};
+  QValueAxis* cursor_axes[2][2] = {{angles_x_, angles_y_}, {distance_x_, distance_y_}};
+  for (int i = 0; i < 2; ++i) {
+    cursors_[i] = addSeries(cursor_charts[i], cursor_axes[i][0], cursor_axes[i][1], QString(), Qt::black, Qt::SolidLine);
+    for (QLegendMarker* m : cursor_charts[i]->legend()->markers(cursors_[i])) m->setVisible(false);
+  }
+
+  for (QChart* chart : {angles_, distance_, timing_}) {
+    auto* view = new QChartView(chart, this);
+    view->setRenderHint(QPainter::Antialiasing);
+    view->setMinimumHeight(chart == angles_ ? 220 : 150);
+    layout->addWidget(view, chart == angles_ ? 2 : 1);
+    if (chart == timing_) timing_view_ = view;
+  }
+  timing_note_ = new QLabel(tr("Cycle time and latency are measured live; a recorded session does not keep them."), this);
+  timing_note_->setWordWrap(true);
+  timing_note_->hide();
+  layout->addWidget(timing_note_);
+
+  auto* replay_row = new QHBoxLayout();
+  slider_ = new QSlider(Qt::Horizontal, this);
+  slider_->setObjectName(QStringLiteral("replaySlider"));
+  slider_->setAccessibleName(tr("Replay time"));
+  connect(slider_, &QSlider::valueChanged, this, &PlotsPanel::onSlider);
+  slider_label_ = new QLabel(this);
+  slider_label_->setMinimumWidth(110);
+  replay_row->addWidget(slider_, 1);
+  replay_row->addWidget(slider_label_);
+  layout->addLayout(replay_row);
+
+  redraw_timer_ = new QTimer(this);
+  redraw_timer_->setInterval(kRedraw_ms);
+  connect(redraw_timer_, &QTimer::timeout, this, [this] {
+    if (!replaying_ && live_dirty_) redraw();
+  });
+  redraw_timer_->start();
+  showLive();
+}
+
+PlotsPanel::~PlotsPanel() = default;
+
+PlotsPanel::Point PlotsPanel::pointOf(const SessionSample& s, double t_s, double cycle_ms, double latency_ms) {
+  Point p{t_s, kNaN, kNaN, kNaN, kNaN, kNaN, kNaN, kNaN, kNaN, kNaN, kNaN, cycle_ms, latency_ms};
+  const SampleAngles a = sampleAngles(s);
+  if (a.reference) {
+    p.roll_deg = a.reference->roll_rad * kDeg;
+    p.pitch_deg = a.reference->pitch_rad * kDeg;
+    p.yaw_deg = a.reference->yaw_rad * kDeg;
+  }
+  if (a.truth) {
+    p.t_roll_deg = a.truth->roll_rad * kDeg;
+    p.t_pitch_deg = a.truth->pitch_rad * kDeg;
+    p.t_yaw_deg = a.truth->yaw_rad * kDeg;
+  }
+  if (a.executed) {
+    p.e_roll_deg = a.executed->roll_rad * kDeg;
+    p.e_pitch_deg = a.executed->pitch_rad * kDeg;
+    p.e_yaw_deg = a.executed->yaw_rad * kDeg;
+  }
+  p.distance_cm = std::isfinite(s.distance_m) ? s.distance_m * 100.0 : kNaN;
+  return p;
+}
+
+void PlotsPanel::appendLive(const std::vector<RecordedCycle>& cycles) {
+  for (const RecordedCycle& c : cycles) {
+    if (live_origin_s_ < 0.0) live_origin_s_ = c.clock_s;
+    const double t = c.clock_s - live_origin_s_;
+    // Thin to 25 Hz, but keep every latency figure (it only exists on cycles with a new frame).
+    if (t - last_live_t_s_ < kLiveStep_s && !std::isfinite(c.latency_ms)) continue;
+    last_live_t_s_ = t;
+    live_.push_back(pointOf(c.sample, t, c.cycle_ms, c.latency_ms));
+    live_dirty_ = true;
+  }
+  if (!live_.empty()) {
+    const double oldest = live_.back().t_s - kWindow_s;
+    while (!live_.empty() && live_.front().t_s < oldest) live_.pop_front();
+  }
+}
+
+void PlotsPanel::showLive() {
+  replaying_ = false;
+  session_.clear();
+  replay_points_.clear();
+  mode_label_->setText(tr("Live: the last %1 seconds").arg(static_cast<int>(kWindow_s)));
+  live_button_->setVisible(false);
+  slider_->setVisible(false);
+  slider_label_->setVisible(false);
+  timing_view_->setVisible(true);
+  timing_note_->setVisible(false);
+  for (QLineSeries* c : cursors_) c->clear();
+  redraw();
+  emit replayingChanged(false);
+}
+
+void PlotsPanel::showSession(const QString& title, std::vector<SessionSample> samples) {
+  replaying_ = true;
+  session_ = std::move(samples);
+  replay_points_.clear();
+  const std::size_t stride = std::max<std::size_t>(1, (session_.size() + kMaxReplayPoints - 1) / kMaxReplayPoints);
+  for (std::size_t i = 0; i < session_.size(); i += stride)
+    replay_points_.push_back(pointOf(session_[i], session_[i].t_s, kNaN, kNaN));
+  mode_label_->setText(title);
+  live_button_->setVisible(true);
+  slider_->setVisible(true);
+  slider_label_->setVisible(true);
+  timing_view_->setVisible(false);
+  timing_note_->setVisible(true);
+  slider_->blockSignals(true);
+  slider_->setRange(0, std::max(0, static_cast<int>(session_.size()) - 1));
+  slider_->setValue(0);
+  slider_->blockSignals(false);
+  redraw();
+  emit replayingChanged(true);
+  onSlider(0);
+}
+
+void PlotsPanel::onSlider(int value) {
+  if (!replaying_ || session_.empty()) return;
+  const SessionSample& s = session_[static_cast<std::size_t>(std::clamp(value, 0, static_cast<int>(session_.size()) - 1))];
+  slider_label_->setText(tr("%1 s of %2 s").arg(s.t_s, 0, 'f', 1).arg(session_.back().t_s, 0, 'f', 1));
+  QValueAxis* ys[2] = {angles_y_, distance_y_};
+  for (int i = 0; i < 2; ++i) cursors_[i]->replace(QList<QPointF>{{s.t_s, ys[i]->min()}, {s.t_s, ys[i]->max()}});
+  emit replayPose(s.reference, s.executed);
+}
+
+void PlotsPanel::redraw() {
+  live_dirty_ = false;
+  if (replaying_) {
+    const double t0 = replay_points_.empty() ? 0.0 : replay_points_.front().t_s;
+    const double t1 = replay_points_.empty() ? 1.0 : replay_points_.back().t_s;
+    fill(replay_points_, t0, std::max(t1, t0 + 1.0));
+  } else {
+    const double t1 = live_.empty() ? kWindow_s : std::max(kWindow_s, live_.back().t_s);
+    fill(live_, t1 - kWindow_s, t1);
+  }
+}
+
+void PlotsPanel::fill(const std::deque<Point>& points, double t0, double t1) {
+  QList<QPointF> angle[9], distance, cycle, latency;
+  double a_lo = 1e300, a_hi = -1e300, d_lo = 1e300, d_hi = -1e300, m_hi = 0.0;
+  for (const Point& p : points) {
+    const double v[9] = {p.roll_deg,   p.pitch_deg,   p.yaw_deg,   p.t_roll_deg, p.t_pitch_deg,
+                         p.t_yaw_deg,  p.e_roll_deg,  p.e_pitch_deg, p.e_yaw_deg};
+    for (int k = 0; k < 9; ++k) {
+      if (!std::isfinite(v[k])) continue;
+      angle[k].append({p.t_s, v[k]});
+      a_lo = std::min(a_lo, v[k]);
+      a_hi = std::max(a_hi, v[k]);
+    }
+    if (std::isfinite(p.distance_cm)) {
+      distance.append({p.t_s, p.distance_cm});
+      d_lo = std::min(d_lo, p.distance_cm);
+      d_hi = std::max(d_hi, p.distance_cm);
+    }
+    if (std::isfinite(p.cycle_ms)) {
+      cycle.append({p.t_s, p.cycle_ms});
+      m_hi = std::max(m_hi, p.cycle_ms);
+    }
+    if (std::isfinite(p.latency_ms)) {
+      latency.append({p.t_s, p.latency_ms});
+      m_hi = std::max(m_hi, p.latency_ms);
+    }
+  }
+  for (int k = 0; k < 9; ++k) angle_series_[k]->replace(angle[k]);
+  distance_series_->replace(distance);
+  cycle_series_->replace(cycle);
+  latency_series_->replace(latency);
+  for (QValueAxis* x : {angles_x_, distance_x_, timing_x_}) x->setRange(t0, t1);
+  fitY(angles_y_, a_lo, a_hi, 5.0);
+  fitY(distance_y_, d_lo, d_hi, 1.0);
+  timing_y_->setRange(0.0, std::max(1.0, m_hi * 1.15));
+}
+
+int PlotsPanel::referencePointCount() const { return static_cast<int>(angle_series_[0]->count()); }
+
+int PlotsPanel::totalPointCount() const {
+  int n = distance_series_->count() + cycle_series_->count() + latency_series_->count();
+  for (QLineSeries* s : angle_series_) n += static_cast<int>(s->count());
+  return n;
+}
+
+}  // namespace bath
