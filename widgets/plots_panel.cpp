@@ -5,6 +5,7 @@
 #include <QChart>
 #include <QChartView>
 #include <QCoreApplication>
+#include <QFont>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLegendMarker>
@@ -33,7 +34,10 @@ QChart* makeChart(const QString& title, QValueAxis** x, QValueAxis** y, const QS
   auto* chart = new QChart();
   chart->setTitle(title);
   chart->setMargins(QMargins(4, 4, 4, 4));
-  chart->legend()->setAlignment(Qt::AlignRight);
+  chart->legend()->setAlignment(Qt::AlignBottom);
+  QFont small = chart->legend()->font();
+  small.setPointSizeF(small.pointSizeF() * 0.8);
+  chart->legend()->setFont(small);
   chart->setAnimationOptions(QChart::NoAnimation);
   *x = new QValueAxis(chart);
   (*x)->setTitleText(QCoreApplication::translate("bath", "time (s)"));
@@ -76,6 +80,7 @@ void fitY(QValueAxis* axis, double lo, double hi, double min_span) {
 
 PlotsPanel::PlotsPanel(QWidget* parent) : QWidget(parent) {
   setObjectName(QStringLiteral("plotsPanel"));
+  setMinimumWidth(420);
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(4, 4, 4, 4);
 
@@ -89,7 +94,7 @@ PlotsPanel::PlotsPanel(QWidget* parent) : QWidget(parent) {
   top->addWidget(live_button_);
   layout->addLayout(top);
 
-  angles_ = makeChart(tr("Tool orientation (reference solid, truth dashed, executed dotted)"), &angles_x_, &angles_y_,
+  angles_ = makeChart(tr("Tool orientation (truth dashed, executed dotted)"), &angles_x_, &angles_y_,
                       tr("angle (°)"));
   const QColor colours[3] = {QColor(0xc6, 0x28, 0x28), QColor(0x2e, 0x7d, 0x32), QColor(0x15, 0x65, 0xc0)};
   const QString names[3] = {tr("roll"), tr("pitch"), tr("yaw")};
@@ -98,13 +103,17 @@ PlotsPanel::PlotsPanel(QWidget* parent) : QWidget(parent) {
     angle_series_[3 + k] = addSeries(angles_, angles_x_, angles_y_, tr("%1 truth").arg(names[k]), colours[k], Qt::DashLine);
     angle_series_[6 + k] =
         addSeries(angles_, angles_x_, angles_y_, tr("%1 executed").arg(names[k]), colours[k].darker(150), Qt::DotLine);
+    // The legend names the three angles; line styles are in the title.
+    for (int j : {3 + k, 6 + k})
+      for (QLegendMarker* m : angles_->legend()->markers(angle_series_[j])) m->setVisible(false);
   }
-  distance_ = makeChart(tr("Tool–surface distance"), &distance_x_, &distance_y_, tr("distance (cm)"));
+  distance_ = makeChart(tr("Tool–surface distance (range finder)"), &distance_x_, &distance_y_, tr("distance (cm)"));
   distance_series_ = addSeries(distance_, distance_x_, distance_y_, tr("distance"), QColor(0x6a, 0x1b, 0x9a), Qt::SolidLine);
+  distance_->legend()->hide();  // one line: the title says what it is
   timing_ = makeChart(tr("Engine timing"), &timing_x_, &timing_y_, tr("time (ms)"));
-  cycle_series_ = addSeries(timing_, timing_x_, timing_y_, tr("cycle time"), QColor(0x37, 0x47, 0x4f), Qt::SolidLine);
+  cycle_series_ = addSeries(timing_, timing_x_, timing_y_, tr("cycle"), QColor(0x37, 0x47, 0x4f), Qt::SolidLine);
   latency_series_ =
-      addSeries(timing_, timing_x_, timing_y_, tr("frame-to-pose latency"), QColor(0xef, 0x6c, 0x00), Qt::SolidLine);
+      addSeries(timing_, timing_x_, timing_y_, tr("frame-to-pose"), QColor(0xef, 0x6c, 0x00), Qt::SolidLine);
   QChart* cursor_charts[2] = {angles_, distance_};
   QValueAxis* cursor_axes[2][2] = {{angles_x_, angles_y_}, {distance_x_, distance_y_}};
   for (int i = 0; i < 2; ++i) {
@@ -115,8 +124,8 @@ PlotsPanel::PlotsPanel(QWidget* parent) : QWidget(parent) {
   for (QChart* chart : {angles_, distance_, timing_}) {
     auto* view = new QChartView(chart, this);
     view->setRenderHint(QPainter::Antialiasing);
-    view->setMinimumHeight(chart == angles_ ? 220 : 150);
-    layout->addWidget(view, chart == angles_ ? 2 : 1);
+    view->setMinimumHeight(chart == angles_ ? 230 : 170);
+    layout->addWidget(view, chart == angles_ ? 3 : 2);
     if (chart == timing_) timing_view_ = view;
   }
   timing_note_ = new QLabel(tr("Cycle time and latency are measured live; a recorded session does not keep them."), this);

@@ -153,7 +153,9 @@ TEST(SessionRecorder, AStreamingRunArrivesWithSamplesTruthAndEvents) {
   for (std::size_t i = 0; i < samples.size(); ++i) {
     const SessionSample& s = samples[i];
     EXPECT_EQ(s.seq, static_cast<std::int64_t>(i));
-    if (i > 0) EXPECT_GE(s.t_s, samples[i - 1].t_s);
+    if (i > 0) {
+      EXPECT_GE(s.t_s, samples[i - 1].t_s);
+    }
     if (std::string(s.state) == "running") ++running;
     if (s.executed) ++with_executed;
     if (std::isfinite(s.distance_m)) ++with_range;
