@@ -11,6 +11,7 @@
 #pragma once
 
 #include "devices/arm.h"
+#include "engine/cycle_record.h"
 #include "engine/engine_command.h"
 #include "engine/engine_event.h"
 #include "engine/engine_snapshot.h"
@@ -80,6 +81,10 @@ class Engine {
   bool pause() { return post({EngineCommandType::Pause, nullptr}); }
   bool reset() { return post({EngineCommandType::Reset, nullptr}); }
 
+  // Optional recorder: each cycle and each event is also pushed to `sink` (never waiting). Set it
+  // while the thread is not running; the sink must outlive the engine's thread. Null detaches.
+  void setRecordSink(EngineRecordSink* sink) { record_sink_ = sink; }
+
   // Runs the cycle on its own thread at config.rate_hz until stopThread().
   void startThread();
   void stopThread();
@@ -108,6 +113,7 @@ class Engine {
   void emitEvent(EngineEventKind kind, HaltReason reason, Clock::time_point now, std::string message);
   // Maps up to preview_points_per_cycle points of the preview; starts a new pass on a new frame.
   void advancePreview(Clock::time_point now, bool new_frame);
+  void recordCycle(const EngineSnapshot& snap, double cycle_us, double frame_to_pose_us);
   EngineState deriveState(const SafetyOutput& out) const;
   void threadMain();
 
@@ -160,6 +166,7 @@ class Engine {
   std::vector<std::shared_ptr<std::vector<Eigen::Vector3d>>> preview_pool_;
   std::shared_ptr<std::vector<Eigen::Vector3d>> preview_building_;
   std::uint64_t unmappable_avoided_ = 0;
+  EngineRecordSink* record_sink_ = nullptr;
 };
 
 }  // namespace bath

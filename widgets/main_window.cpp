@@ -4,6 +4,8 @@
 #include "widgets/depth_image_view.h"
 #include "widgets/language.h"
 #include "widgets/live_preview.h"
+#include "widgets/plots_panel.h"
+#include "widgets/session_browser.h"
 #include "widgets/robot_system.h"
 #include "widgets/routine_panel.h"
 #include "widgets/view_layers_panel.h"
@@ -12,6 +14,7 @@
 #include <QActionGroup>
 #include <QApplication>
 #include <QDockWidget>
+#include <QSettings>
 #include <QEvent>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -20,7 +23,6 @@
 #include <QProgressBar>
 #include <QPushButton>
 #include <QScrollArea>
-#include <QSettings>
 #include <QShortcut>
 #include <QSplitter>
 #include <QStatusBar>
@@ -38,6 +40,7 @@ MainWindow::MainWindow(RobotSystem& system, QWidget* parent)
   setWindowIcon(QIcon(QStringLiteral(":/icons/bathassist.svg")));
   undo_stack_ = new QUndoStack(this);
   connect(undo_stack_, &QUndoStack::cleanChanged, this, &MainWindow::updateTitle);
+  buildPlotsDock();
   buildUi();
 
   // Stop from anywhere in the application, whatever has the focus.
@@ -58,6 +61,43 @@ MainWindow::MainWindow(RobotSystem& system, QWidget* parent)
   resize(1280, 800);
   if (!system_.devicesProblem().empty())
     statusBar()->showMessage(QString::fromStdString(system_.devicesProblem()), 15000);
+  else if (!system_.sessionsProblem().empty())
+    statusBar()->showMessage(tr("Runs are not recorded: %1").arg(QString::fromStdString(system_.sessionsProblem())), 15000);
+}
+
+void MainWindow::buildPlotsDock() {
+  plots_dock_ = new QDockWidget(this);
+  plots_dock_->setObjectName(QStringLiteral("plotsDock"));
+  plots_ = new PlotsPanel(plots_dock_);
+  plots_dock_->setWidget(plots_);
+  addDockWidget(Qt::RightDockWidgetArea, plots_dock_);
+  // Hidden by default; the researcher's choice is remembered.
+  plots_dock_->setVisible(QSettings().value(QStringLiteral("view/plots_visible"), false).toBool());
+  connect(plots_dock_->toggleViewAction(), &QAction::toggled, this,
+          [](bool on) { QSettings().setValue(QStringLiteral("view/plots_visible"), on); });
+  connect(plots_, &PlotsPanel::replayingChanged, this, [this](bool on) {
+    replaying_ = on;
+    if (!on) cloud_view_->setTargetPose(std::nullopt);
+  });
+  connect(plots_, &PlotsPanel::replayPose, this,
+          [this](const std::optional<Pose>& reference, const std::optional<Pose>& executed) {
+            if (replaying_) cloud_view_->setTargetPose(reference ? reference : executed);
+          });
+}
+
+SessionBrowser* MainWindow::openSessionBrowser(bool show) {
+  if (!browser_) {
+    const QString db = QString::fromStdString(system_.recorder().recording() ? system_.recorder().storePath()
+                                                                             : defaultSessionDbPath());
+    browser_ = new SessionBrowser(db, this);
+    connect(browser_, &SessionBrowser::replayRequested, this, &MainWindow::onReplay);
+  }
+  browser_->refresh(system_.recorder().activeSession());
+  if (show) {
+    browser_->show();
+    browser_->raise();
+  }
+  return browser_;
 }
 
 MainWindow::~MainWindow() { system_.engine().stop(); }
@@ -217,6 +257,8 @@ void MainWindow::buildMenus() {
   QString no_picture;
   picture->setEnabled(layers_panel_->canSavePicture(&no_picture));
   picture->setToolTip(no_picture);
+  QAction* sessions = file->addAction(tr("Sessions…"), this, [this] { openSessionBrowser(); });
+  sessions->setObjectName(QStringLiteral("sessionsAction"));
   file->addSeparator();
   QAction* quit = file->addAction(tr("&Quit"));
   quit->setShortcut(QKeySequence::Quit);
@@ -240,6 +282,11 @@ void MainWindow::buildMenus() {
   QAction* layers = layers_dock_->toggleViewAction();
   layers->setObjectName(QStringLiteral("viewLayersAction"));
   view->addAction(layers);
+  plots_dock_->setWindowTitle(tr("Plots"));
+  QAction* plots = plots_dock_->toggleViewAction();
+  plots->setText(tr("&Plots"));
+  plots->setObjectName(QStringLiteral("plotsAction"));
+  view->addAction(plots);
 
   QMenu* language = menuBar()->addMenu(tr("&Language"));
   auto* language_group = new QActionGroup(language);
