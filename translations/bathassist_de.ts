@@ -27,6 +27,18 @@
         <source>Not every device could be opened: %1</source>
         <translation>Nicht alle Geräte konnten geöffnet werden: %1</translation>
     </message>
+    <message>
+        <source>Open the routine FILE at start.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Start the routine as soon as the camera, the arm and the body area are ready (as pressing Start).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Open the browser of recorded sessions (File ▸ Sessions…) at start.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>bath</name>
@@ -122,6 +134,10 @@
         <source>Drag a box around the %1 on the depth image.</source>
         <translation>Ziehen Sie im Tiefenbild einen Rahmen um den Bereich „%1“.</translation>
     </message>
+    <message>
+        <source>time (s)</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>bath::CloudView</name>
@@ -136,6 +152,90 @@
     <message>
         <source>The 3-D view needs OpenGL 3.2; this display offers %1.%2.</source>
         <translation>Die 3D-Ansicht benötigt OpenGL 3.2; diese Anzeige bietet %1.%2.</translation>
+    </message>
+    <message>
+        <source>Camera points</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Box around the body region</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Washing path</source>
+        <translation type="unfinished">Waschbahn</translation>
+    </message>
+    <message>
+        <source>Pose arrows along the path</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Current target</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Arm&apos;s pose now</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Arm&apos;s trail</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Camera&apos;s field of view</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Legend in the view</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Blue arrow: surface normal</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Red arrow: tangent along the path</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Green arrow: second tangent</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Thick arrows: current target</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Thin arrows: poses along the path</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Light arrows: the arm&apos;s pose now</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Violet line: where the arm has been</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cyan line: the path (red: cannot be reached)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>White box: the body region</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Grey lines: what the camera sees</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The 3-D view has not been drawn yet, so there is no picture to save.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The picture could not be saved to %1. Choose another folder.</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -535,6 +635,42 @@ Plant Waschbahnen für einen Bade-Assistenzroboter anhand aktueller Tiefenbilder
         <source>Arm changed.</source>
         <translation>Roboterarm gewechselt.</translation>
     </message>
+    <message>
+        <source>Runs are not recorded: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>3-D view layers</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save &amp;picture of the 3-D view…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sessions…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Plots</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Plots</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>This run is not recorded: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Replay</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A session cannot be replayed while washing. Stop first.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>bath::PathCanvas</name>
@@ -549,6 +685,85 @@ Plant Waschbahnen für einen Bade-Assistenzroboter anhand aktueller Tiefenbilder
     <message>
         <source>Press on the sensitive area and drag to its size</source>
         <translation>Drücken Sie auf die empfindliche Stelle und ziehen Sie bis zu ihrer Größe</translation>
+    </message>
+</context>
+<context>
+    <name>bath::PlotsPanel</name>
+    <message>
+        <source>Back to live</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Tool orientation (truth dashed, executed dotted)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>angle (°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>roll</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>pitch</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>yaw</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 truth</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 executed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Tool–surface distance (range finder)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>distance (cm)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>distance</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Engine timing</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>time (ms)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cycle</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>frame-to-pose</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cycle time and latency are measured live; a recorded session does not keep them.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Replay time</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Live: the last %1 seconds</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 s of %2 s</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -696,6 +911,281 @@ Plant Waschbahnen für einen Bade-Assistenzroboter anhand aktueller Tiefenbilder
     <message>
         <source>Time needed: about %1 min %2 s</source>
         <translation>Benötigte Zeit: etwa %1 min %2 s</translation>
+    </message>
+</context>
+<context>
+    <name>bath::SessionBrowser</name>
+    <message>
+        <source>start</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>stop</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>halt</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>fault</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>note</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Recorded sessions</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sessions in %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Session</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Started</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Duration</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Camera</source>
+        <translation type="unfinished">Kamera</translation>
+    </message>
+    <message>
+        <source>Arm</source>
+        <translation type="unfinished">Roboterarm</translation>
+    </message>
+    <message>
+        <source>Routine</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Samples</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Events</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>How it ended</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Time (s)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Event</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reason</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Report</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Refresh</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Replay</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Show the session in the plots and the 3-D view. The arm does not move.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export CSV…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export session as CSV</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>session-%1.csv</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>CSV files (*.csv)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Table I of the paper for this session, when it has ground truth</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Close</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>recording now</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>did not end (the program stopped)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>completed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>stopped</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No sessions to show: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The sessions could not be read: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 min %2 s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No session has been recorded yet. Every run is recorded when it starts.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>%n session(s).</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Choose a session first.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The CSV file was not written: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>Wrote %n sample(s) of session %1 to %2.</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>The session could not be read: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Table I of session %1 compares its reference poses with the ground truth.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Session %1 has no ground truth (a real camera, or no valid pose), so there is no Table I for it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Session %1 has no samples to replay.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Replaying session %1 in the plots and the 3-D view. The arm does not move.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Replay of session %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>bath::ViewLayersPanel</name>
+    <message>
+        <source>What the 3-D view shows</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Arrows: blue = surface normal, red = along the path, green = across it. The target is thick, the arm&apos;s own pose light.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Arrows and trail</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> cm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Arrow length</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> path poses</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>1 draws a frame at every pose of the path; larger numbers draw fewer.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>One frame per</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Trail length</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reset view</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save picture of the 3-D view…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Saves what the 3-D view shows now as a PNG picture.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>%n frame(s) along the path now</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Save picture of the 3-D view</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>PNG pictures (*.png)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Saved %1</source>
+        <translation type="unfinished">%1 gespeichert</translation>
     </message>
 </context>
 <context>
