@@ -87,7 +87,7 @@ void Engine::handleCommands(Clock::time_point now, const ArmFeedback& feedback) 
           preview_q_.clear();
           preview_next_ = 0;
           preview_pending_ = true;
-          run_requested_ = paused_ = finished_ = approached_ = false;
+          run_requested_ = paused_ = finished_ = approached_ = seeking_ = target_unseen_ = false;
           emitEvent(EngineEventKind::Info, HaltReason::None, now, "routine loaded: " + routine_->path_name);
         }
         break;
@@ -119,7 +119,7 @@ void Engine::handleCommands(Clock::time_point now, const ArmFeedback& feedback) 
         preview_q_.clear();
         preview_next_ = 0;
         preview_pending_ = true;
-        run_requested_ = paused_ = finished_ = approached_ = false;
+        run_requested_ = paused_ = finished_ = approached_ = seeking_ = target_unseen_ = false;
         if (feedback.executed_valid) safety_.resetTo(feedback.executed);
         emitEvent(EngineEventKind::Info, HaltReason::None, now, "reset");
         break;
@@ -227,8 +227,20 @@ void Engine::runCycleScheduled(Clock::time_point now, Clock::time_point schedule
       sample = motion_->step({dt_s, mapper_->metresPerUnit()});
     } else {
       if (prev_mode_ == SafetyMode::Tracking) motion_->hold();
-      sample = motion_->current();
+      if (run_requested_ && approached_ && target_unseen_ && !safety_.stopLatched()) {
+        // Held because the camera cannot see the spot the plan has reached: the plan moves on at its
+        // own capped pace while the arm holds, until its target maps again (the safety filter then
+        // takes the arm there within its speed limits) — instead of waiting at the spot for ever.
+        if (!seeking_)
+          emitEvent(EngineEventKind::Info, HaltReason::InvalidPose, now,
+                    "moving on past a spot the camera cannot see; the arm waits until the path is visible again");
+        seeking_ = true;
+        sample = motion_->step({dt_s, mapper_->metresPerUnit()});
+      } else {
+        sample = motion_->current();
+      }
     }
+    if (prev_mode_ == SafetyMode::Tracking) seeking_ = false;
   }
 
   SafetyInput in;
@@ -246,6 +258,8 @@ void Engine::runCycleScheduled(Clock::time_point now, Clock::time_point schedule
   }
   in.arm = feedback.connection;
   in.arm_message = feedback.message;
+  // Only a window the camera cannot see (not a lost region or no frame) lets the plan move on alone.
+  target_unseen_ = routine_ && motion_ && in.target.status == MapStatus::TooFewPixels;
   const SafetyOutput out = safety_.step(in);
 
   ArmCommand command;

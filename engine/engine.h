@@ -167,6 +167,8 @@ class Engine {
   std::shared_ptr<std::vector<Eigen::Vector3d>> preview_building_;
   std::uint64_t unmappable_avoided_ = 0;
   EngineRecordSink* record_sink_ = nullptr;
+  bool target_unseen_ = false;  // last cycle's target fell on a window without enough depth
+  bool seeking_ = false;        // the plan moves on alone past such a spot (arm held)
 };
 
 }  // namespace bath

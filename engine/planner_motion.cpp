@@ -24,6 +24,7 @@ constexpr std::size_t kStableAfter = 3;
 // A skip moves q straight to the first mappable point after the stretch only when that is this
 // close (canonical units); otherwise the pass ends before the stretch.
 constexpr double kMaxTransfer = 0.1;
+constexpr double kMinTravelBetweenSkips = 0.05;  // canonical units q must cover between two skips
 // Longer unseen stretches (canonical units) are skipped rather than gone round.
 constexpr double kUnseenMaxDetourLength = 0.25;
 // New unmappable points this close to an existing temporary obstacle grow it instead.
@@ -68,6 +69,7 @@ void PlannerMotion::reset() {
   if (!planner_) return;
   if (!unseen_.empty()) applyObstacles({});
   skip_.reset();
+  last_skip_q_.reset();
   finished_early_ = false;
   planner_->setSpeedFactor(1.0);
   const PlanSample s = planner_->start();
@@ -101,6 +103,7 @@ MotionSample PlannerMotion::step(const MotionStepInput& input) {
     if (skip_->finish) finished_early_ = true;
     else planner_->skipClockTo(skip_->to_s);
     skip_.reset();
+    last_skip_q_ = s.q;
   }
   const double wanted = angleOf(chord(s.along));
   const double turn = std::remainder(wanted - heading_rad_, 2.0 * std::numbers::pi);
@@ -271,6 +274,9 @@ std::string PlannerMotion::avoidUnmappable(const std::vector<Eigen::Vector2d>& p
     else if (timing.order() == RepetitionOrder::BackAndForth) skip.to_s = 2.0 * pass_end_s - skip.from_s;
     else skip.to_s = pass_end_s;
   }
+  // A skip that lands where the last one did (the tool has not got anywhere since) would only race
+  // the clock through the passes with the arm standing still: the rest of the routine cannot be seen.
+  if (last_skip_q_ && (q - *last_skip_q_).norm() < kMinTravelBetweenSkips) skip.finish = true;
   skip_ = skip;
   return say(skip.finish ? "the routine ends early: skipping the last" : "skipping", 0.5 * (lo + hi));
 }

@@ -77,6 +77,7 @@ class PlannerMotion final : public MotionSource {
     bool finish = false;  // the stretch runs to the end of the routine
   };
   std::optional<Skip> skip_;
+  std::optional<Eigen::Vector2d> last_skip_q_;  // where q was when the last skip was taken
   bool finished_early_ = false;  // the rest of the routine could not be seen
 };
 

@@ -29,15 +29,15 @@
     </message>
     <message>
         <source>Open the routine FILE at start.</source>
-        <translation type="unfinished"></translation>
+        <translation>Beim Start die Ablaufdatei FILE öffnen.</translation>
     </message>
     <message>
         <source>Start the routine as soon as the camera, the arm and the body area are ready (as pressing Start).</source>
-        <translation type="unfinished"></translation>
+        <translation>Den Ablauf starten, sobald Kamera, Roboterarm und Körperbereich bereit sind (wie ein Druck auf „Start“).</translation>
     </message>
     <message>
         <source>Open the browser of recorded sessions (File ▸ Sessions…) at start.</source>
-        <translation type="unfinished"></translation>
+        <translation>Beim Start die Übersicht der aufgezeichneten Sitzungen öffnen (Datei ▸ Sitzungen…).</translation>
     </message>
 </context>
 <context>
@@ -136,7 +136,7 @@
     </message>
     <message>
         <source>time (s)</source>
-        <translation type="unfinished"></translation>
+        <translation>Zeit (s)</translation>
     </message>
 </context>
 <context>
@@ -155,87 +155,87 @@
     </message>
     <message>
         <source>Camera points</source>
-        <translation type="unfinished"></translation>
+        <translation>Kamerapunkte</translation>
     </message>
     <message>
         <source>Box around the body region</source>
-        <translation type="unfinished"></translation>
+        <translation>Rahmen um den Körperbereich</translation>
     </message>
     <message>
         <source>Washing path</source>
-        <translation type="unfinished">Waschbahn</translation>
+        <translation>Waschbahn</translation>
     </message>
     <message>
         <source>Pose arrows along the path</source>
-        <translation type="unfinished"></translation>
+        <translation>Posen-Pfeile entlang der Waschbahn</translation>
     </message>
     <message>
         <source>Current target</source>
-        <translation type="unfinished"></translation>
+        <translation>Aktuelles Ziel</translation>
     </message>
     <message>
         <source>Arm&apos;s pose now</source>
-        <translation type="unfinished"></translation>
+        <translation>Aktuelle Pose des Roboterarms</translation>
     </message>
     <message>
         <source>Arm&apos;s trail</source>
-        <translation type="unfinished"></translation>
+        <translation>Spur des Roboterarms</translation>
     </message>
     <message>
         <source>Camera&apos;s field of view</source>
-        <translation type="unfinished"></translation>
+        <translation>Sichtfeld der Kamera</translation>
     </message>
     <message>
         <source>Legend in the view</source>
-        <translation type="unfinished"></translation>
+        <translation>Legende in der Ansicht</translation>
     </message>
     <message>
         <source>Blue arrow: surface normal</source>
-        <translation type="unfinished"></translation>
+        <translation>Blauer Pfeil: Flächennormale</translation>
     </message>
     <message>
         <source>Red arrow: tangent along the path</source>
-        <translation type="unfinished"></translation>
+        <translation>Roter Pfeil: Tangente entlang der Waschbahn</translation>
     </message>
     <message>
         <source>Green arrow: second tangent</source>
-        <translation type="unfinished"></translation>
+        <translation>Grüner Pfeil: zweite Tangente</translation>
     </message>
     <message>
         <source>Thick arrows: current target</source>
-        <translation type="unfinished"></translation>
+        <translation>Dicke Pfeile: aktuelles Ziel</translation>
     </message>
     <message>
         <source>Thin arrows: poses along the path</source>
-        <translation type="unfinished"></translation>
+        <translation>Dünne Pfeile: Posen entlang der Waschbahn</translation>
     </message>
     <message>
         <source>Light arrows: the arm&apos;s pose now</source>
-        <translation type="unfinished"></translation>
+        <translation>Helle Pfeile: aktuelle Pose des Roboterarms</translation>
     </message>
     <message>
         <source>Violet line: where the arm has been</source>
-        <translation type="unfinished"></translation>
+        <translation>Violette Linie: wo der Roboterarm war</translation>
     </message>
     <message>
         <source>Cyan line: the path (red: cannot be reached)</source>
-        <translation type="unfinished"></translation>
+        <translation>Cyanfarbene Linie: die Waschbahn (rot: nicht erreichbar)</translation>
     </message>
     <message>
         <source>White box: the body region</source>
-        <translation type="unfinished"></translation>
+        <translation>Weißer Rahmen: der Körperbereich</translation>
     </message>
     <message>
         <source>Grey lines: what the camera sees</source>
-        <translation type="unfinished"></translation>
+        <translation>Graue Linien: was die Kamera sieht</translation>
     </message>
     <message>
         <source>The 3-D view has not been drawn yet, so there is no picture to save.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die 3D-Ansicht wurde noch nicht gezeichnet, daher gibt es kein Bild zum Speichern.</translation>
     </message>
     <message>
         <source>The picture could not be saved to %1. Choose another folder.</source>
-        <translation type="unfinished"></translation>
+        <translation>Das Bild konnte nicht in %1 gespeichert werden. Wählen Sie einen anderen Ordner.</translation>
     </message>
 </context>
 <context>
@@ -637,39 +637,39 @@ Plant Waschbahnen für einen Bade-Assistenzroboter anhand aktueller Tiefenbilder
     </message>
     <message>
         <source>Runs are not recorded: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Durchläufe werden nicht aufgezeichnet: %1</translation>
     </message>
     <message>
         <source>3-D view layers</source>
-        <translation type="unfinished"></translation>
+        <translation>Ebenen der 3D-Ansicht</translation>
     </message>
     <message>
         <source>Save &amp;picture of the 3-D view…</source>
-        <translation type="unfinished"></translation>
+        <translation>B&amp;ild der 3D-Ansicht speichern…</translation>
     </message>
     <message>
         <source>Sessions…</source>
-        <translation type="unfinished"></translation>
+        <translation>Sitzungen…</translation>
     </message>
     <message>
         <source>Plots</source>
-        <translation type="unfinished"></translation>
+        <translation>Diagramme</translation>
     </message>
     <message>
         <source>&amp;Plots</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Diagramme</translation>
     </message>
     <message>
         <source>This run is not recorded: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Dieser Durchlauf wird nicht aufgezeichnet: %1</translation>
     </message>
     <message>
         <source>Replay</source>
-        <translation type="unfinished"></translation>
+        <translation>Wiedergabe</translation>
     </message>
     <message>
         <source>A session cannot be replayed while washing. Stop first.</source>
-        <translation type="unfinished"></translation>
+        <translation>Während des Waschens kann keine Sitzung wiedergegeben werden. Stoppen Sie zuerst das Waschen.</translation>
     </message>
 </context>
 <context>
@@ -691,79 +691,79 @@ Plant Waschbahnen für einen Bade-Assistenzroboter anhand aktueller Tiefenbilder
     <name>bath::PlotsPanel</name>
     <message>
         <source>Back to live</source>
-        <translation type="unfinished"></translation>
+        <translation>Zurück zur Live-Anzeige</translation>
     </message>
     <message>
         <source>Tool orientation (truth dashed, executed dotted)</source>
-        <translation type="unfinished"></translation>
+        <translation>Ausrichtung des Werkzeugs (Ground Truth gestrichelt, ausgeführt gepunktet)</translation>
     </message>
     <message>
         <source>angle (°)</source>
-        <translation type="unfinished"></translation>
+        <translation>Winkel (°)</translation>
     </message>
     <message>
         <source>roll</source>
-        <translation type="unfinished"></translation>
+        <translation>Rollen</translation>
     </message>
     <message>
         <source>pitch</source>
-        <translation type="unfinished"></translation>
+        <translation>Nicken</translation>
     </message>
     <message>
         <source>yaw</source>
-        <translation type="unfinished"></translation>
+        <translation>Gieren</translation>
     </message>
     <message>
         <source>%1 truth</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 (Ground Truth)</translation>
     </message>
     <message>
         <source>%1 executed</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 (ausgeführt)</translation>
     </message>
     <message>
         <source>Tool–surface distance (range finder)</source>
-        <translation type="unfinished"></translation>
+        <translation>Abstand Werkzeug–Oberfläche (Entfernungsmesser)</translation>
     </message>
     <message>
         <source>distance (cm)</source>
-        <translation type="unfinished"></translation>
+        <translation>Abstand (cm)</translation>
     </message>
     <message>
         <source>distance</source>
-        <translation type="unfinished"></translation>
+        <translation>Abstand</translation>
     </message>
     <message>
         <source>Engine timing</source>
-        <translation type="unfinished"></translation>
+        <translation>Zeitverhalten der Verarbeitung</translation>
     </message>
     <message>
         <source>time (ms)</source>
-        <translation type="unfinished"></translation>
+        <translation>Zeit (ms)</translation>
     </message>
     <message>
         <source>cycle</source>
-        <translation type="unfinished"></translation>
+        <translation>Zyklus</translation>
     </message>
     <message>
         <source>frame-to-pose</source>
-        <translation type="unfinished"></translation>
+        <translation>Bild bis Pose</translation>
     </message>
     <message>
         <source>Cycle time and latency are measured live; a recorded session does not keep them.</source>
-        <translation type="unfinished"></translation>
+        <translation>Zykluszeit und Latenz werden nur live gemessen; eine aufgezeichnete Sitzung speichert sie nicht.</translation>
     </message>
     <message>
         <source>Replay time</source>
-        <translation type="unfinished"></translation>
+        <translation>Wiedergabezeit</translation>
     </message>
     <message>
         <source>Live: the last %1 seconds</source>
-        <translation type="unfinished"></translation>
+        <translation>Live: die letzten %1 Sekunden</translation>
     </message>
     <message>
         <source>%1 s of %2 s</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 s von %2 s</translation>
     </message>
 </context>
 <context>
@@ -917,275 +917,275 @@ Plant Waschbahnen für einen Bade-Assistenzroboter anhand aktueller Tiefenbilder
     <name>bath::SessionBrowser</name>
     <message>
         <source>start</source>
-        <translation type="unfinished"></translation>
+        <translation>Start</translation>
     </message>
     <message>
         <source>stop</source>
-        <translation type="unfinished"></translation>
+        <translation>Stopp</translation>
     </message>
     <message>
         <source>halt</source>
-        <translation type="unfinished"></translation>
+        <translation>Halt</translation>
     </message>
     <message>
         <source>fault</source>
-        <translation type="unfinished"></translation>
+        <translation>Fehler</translation>
     </message>
     <message>
         <source>note</source>
-        <translation type="unfinished"></translation>
+        <translation>Hinweis</translation>
     </message>
     <message>
         <source>Recorded sessions</source>
-        <translation type="unfinished"></translation>
+        <translation>Aufgezeichnete Sitzungen</translation>
     </message>
     <message>
         <source>Sessions in %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Sitzungen in %1</translation>
     </message>
     <message>
         <source>Session</source>
-        <translation type="unfinished"></translation>
+        <translation>Sitzung</translation>
     </message>
     <message>
         <source>Started</source>
-        <translation type="unfinished"></translation>
+        <translation>Beginn</translation>
     </message>
     <message>
         <source>Duration</source>
-        <translation type="unfinished"></translation>
+        <translation>Dauer</translation>
     </message>
     <message>
         <source>Camera</source>
-        <translation type="unfinished">Kamera</translation>
+        <translation>Kamera</translation>
     </message>
     <message>
         <source>Arm</source>
-        <translation type="unfinished">Roboterarm</translation>
+        <translation>Roboterarm</translation>
     </message>
     <message>
         <source>Routine</source>
-        <translation type="unfinished"></translation>
+        <translation>Ablauf</translation>
     </message>
     <message>
         <source>Samples</source>
-        <translation type="unfinished"></translation>
+        <translation>Messwerte</translation>
     </message>
     <message>
         <source>Events</source>
-        <translation type="unfinished"></translation>
+        <translation>Ereignisse</translation>
     </message>
     <message>
         <source>How it ended</source>
-        <translation type="unfinished"></translation>
+        <translation>Wie sie endete</translation>
     </message>
     <message>
         <source>Time (s)</source>
-        <translation type="unfinished"></translation>
+        <translation>Zeit (s)</translation>
     </message>
     <message>
         <source>Event</source>
-        <translation type="unfinished"></translation>
+        <translation>Ereignis</translation>
     </message>
     <message>
         <source>Reason</source>
-        <translation type="unfinished"></translation>
+        <translation>Grund</translation>
     </message>
     <message>
         <source>Report</source>
-        <translation type="unfinished"></translation>
+        <translation>Bericht</translation>
     </message>
     <message>
         <source>Refresh</source>
-        <translation type="unfinished"></translation>
+        <translation>Aktualisieren</translation>
     </message>
     <message>
         <source>Replay</source>
-        <translation type="unfinished"></translation>
+        <translation>Wiedergeben</translation>
     </message>
     <message>
         <source>Show the session in the plots and the 3-D view. The arm does not move.</source>
-        <translation type="unfinished"></translation>
+        <translation>Zeigt die Sitzung in den Diagrammen und in der 3D-Ansicht. Der Roboterarm bewegt sich nicht.</translation>
     </message>
     <message>
         <source>Export CSV…</source>
-        <translation type="unfinished"></translation>
+        <translation>Als CSV exportieren…</translation>
     </message>
     <message>
         <source>Export session as CSV</source>
-        <translation type="unfinished"></translation>
+        <translation>Sitzung als CSV exportieren</translation>
     </message>
     <message>
         <source>session-%1.csv</source>
-        <translation type="unfinished"></translation>
+        <translation>sitzung-%1.csv</translation>
     </message>
     <message>
         <source>CSV files (*.csv)</source>
-        <translation type="unfinished"></translation>
+        <translation>CSV-Dateien (*.csv)</translation>
     </message>
     <message>
         <source>Table I of the paper for this session, when it has ground truth</source>
-        <translation type="unfinished"></translation>
+        <translation>Tabelle I der Veröffentlichung für diese Sitzung, sofern sie eine Ground Truth hat</translation>
     </message>
     <message>
         <source>Close</source>
-        <translation type="unfinished"></translation>
+        <translation>Schließen</translation>
     </message>
     <message>
         <source>recording now</source>
-        <translation type="unfinished"></translation>
+        <translation>wird gerade aufgezeichnet</translation>
     </message>
     <message>
         <source>did not end (the program stopped)</source>
-        <translation type="unfinished"></translation>
+        <translation>nicht zu Ende (das Programm wurde beendet)</translation>
     </message>
     <message>
         <source>completed</source>
-        <translation type="unfinished"></translation>
+        <translation>abgeschlossen</translation>
     </message>
     <message>
         <source>stopped</source>
-        <translation type="unfinished"></translation>
+        <translation>gestoppt</translation>
     </message>
     <message>
         <source>No sessions to show: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Keine Sitzungen anzuzeigen: %1</translation>
     </message>
     <message>
         <source>The sessions could not be read: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Sitzungen konnten nicht gelesen werden: %1</translation>
     </message>
     <message>
         <source>%1 min %2 s</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 min %2 s</translation>
     </message>
     <message>
         <source>%1 s</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 s</translation>
     </message>
     <message>
         <source>No session has been recorded yet. Every run is recorded when it starts.</source>
-        <translation type="unfinished"></translation>
+        <translation>Es wurde noch keine Sitzung aufgezeichnet. Jeder Durchlauf wird ab seinem Start aufgezeichnet.</translation>
     </message>
     <message numerus="yes">
         <source>%n session(s).</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n Sitzung.</numerusform>
+            <numerusform>%n Sitzungen.</numerusform>
         </translation>
     </message>
     <message>
         <source>Choose a session first.</source>
-        <translation type="unfinished"></translation>
+        <translation>Wählen Sie zuerst eine Sitzung.</translation>
     </message>
     <message>
         <source>The CSV file was not written: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Die CSV-Datei wurde nicht geschrieben: %1</translation>
     </message>
     <message numerus="yes">
         <source>Wrote %n sample(s) of session %1 to %2.</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n Messwert von Sitzung %1 in %2 geschrieben.</numerusform>
+            <numerusform>%n Messwerte von Sitzung %1 in %2 geschrieben.</numerusform>
         </translation>
     </message>
     <message>
         <source>The session could not be read: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Sitzung konnte nicht gelesen werden: %1</translation>
     </message>
     <message>
         <source>Table I of session %1 compares its reference poses with the ground truth.</source>
-        <translation type="unfinished"></translation>
+        <translation>Tabelle I von Sitzung %1 vergleicht ihre Referenzposen mit der Ground Truth.</translation>
     </message>
     <message>
         <source>Session %1 has no ground truth (a real camera, or no valid pose), so there is no Table I for it.</source>
-        <translation type="unfinished"></translation>
+        <translation>Sitzung %1 hat keine Ground Truth (echte Kamera oder keine gültige Pose), daher gibt es für sie keine Tabelle I.</translation>
     </message>
     <message>
         <source>Session %1 has no samples to replay.</source>
-        <translation type="unfinished"></translation>
+        <translation>Sitzung %1 hat keine Messwerte zum Wiedergeben.</translation>
     </message>
     <message>
         <source>Replaying session %1 in the plots and the 3-D view. The arm does not move.</source>
-        <translation type="unfinished"></translation>
+        <translation>Sitzung %1 wird in den Diagrammen und in der 3D-Ansicht wiedergegeben. Der Roboterarm bewegt sich nicht.</translation>
     </message>
     <message>
         <source>Replay of session %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Wiedergabe von Sitzung %1</translation>
     </message>
 </context>
 <context>
     <name>bath::ViewLayersPanel</name>
     <message>
         <source>What the 3-D view shows</source>
-        <translation type="unfinished"></translation>
+        <translation>Was die 3D-Ansicht zeigt</translation>
     </message>
     <message>
         <source>Arrows: blue = surface normal, red = along the path, green = across it. The target is thick, the arm&apos;s own pose light.</source>
-        <translation type="unfinished"></translation>
+        <translation>Pfeile: blau = Flächennormale, rot = entlang der Waschbahn, grün = quer dazu. Das Ziel ist dick dargestellt, die eigene Pose des Roboterarms hell.</translation>
     </message>
     <message>
         <source>Arrows and trail</source>
-        <translation type="unfinished"></translation>
+        <translation>Pfeile und Spur</translation>
     </message>
     <message>
         <source> cm</source>
-        <translation type="unfinished"></translation>
+        <translation> cm</translation>
     </message>
     <message>
         <source>Arrow length</source>
-        <translation type="unfinished"></translation>
+        <translation>Pfeillänge</translation>
     </message>
     <message>
         <source> path poses</source>
-        <translation type="unfinished"></translation>
+        <translation> Posen der Waschbahn</translation>
     </message>
     <message>
         <source>1 draws a frame at every pose of the path; larger numbers draw fewer.</source>
-        <translation type="unfinished"></translation>
+        <translation>Bei 1 wird an jeder Pose der Waschbahn ein Achsenkreuz gezeichnet, bei größeren Zahlen weniger.</translation>
     </message>
     <message>
         <source>One frame per</source>
-        <translation type="unfinished"></translation>
+        <translation>Ein Achsenkreuz pro</translation>
     </message>
     <message>
         <source> s</source>
-        <translation type="unfinished"></translation>
+        <translation> s</translation>
     </message>
     <message>
         <source>Trail length</source>
-        <translation type="unfinished"></translation>
+        <translation>Länge der Spur</translation>
     </message>
     <message>
         <source>Reset view</source>
-        <translation type="unfinished"></translation>
+        <translation>Ansicht zurücksetzen</translation>
     </message>
     <message>
         <source>Save picture of the 3-D view…</source>
-        <translation type="unfinished"></translation>
+        <translation>Bild der 3D-Ansicht speichern…</translation>
     </message>
     <message>
         <source>Saves what the 3-D view shows now as a PNG picture.</source>
-        <translation type="unfinished"></translation>
+        <translation>Speichert den aktuellen Inhalt der 3D-Ansicht als PNG-Bild.</translation>
     </message>
     <message numerus="yes">
         <source>%n frame(s) along the path now</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>Derzeit %n Achsenkreuz entlang der Waschbahn</numerusform>
+            <numerusform>Derzeit %n Achsenkreuze entlang der Waschbahn</numerusform>
         </translation>
     </message>
     <message>
         <source>Save picture of the 3-D view</source>
-        <translation type="unfinished"></translation>
+        <translation>Bild der 3D-Ansicht speichern</translation>
     </message>
     <message>
         <source>PNG pictures (*.png)</source>
-        <translation type="unfinished"></translation>
+        <translation>PNG-Bilder (*.png)</translation>
     </message>
     <message>
         <source>Saved %1</source>
-        <translation type="unfinished">%1 gespeichert</translation>
+        <translation>%1 gespeichert</translation>
     </message>
 </context>
 <context>

@@ -29,15 +29,15 @@
     </message>
     <message>
         <source>Open the routine FILE at start.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ανοίγει το αρχείο ρουτίνας FILE κατά την εκκίνηση.</translation>
     </message>
     <message>
         <source>Start the routine as soon as the camera, the arm and the body area are ready (as pressing Start).</source>
-        <translation type="unfinished"></translation>
+        <translation>Ξεκινά τη ρουτίνα μόλις είναι έτοιμα η κάμερα, ο βραχίονας και η περιοχή του σώματος (όπως όταν πατάτε Έναρξη).</translation>
     </message>
     <message>
         <source>Open the browser of recorded sessions (File ▸ Sessions…) at start.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ανοίγει κατά την εκκίνηση τον κατάλογο των καταγεγραμμένων συνεδριών (Αρχείο ▸ Συνεδρίες…).</translation>
     </message>
 </context>
 <context>
@@ -136,7 +136,7 @@
     </message>
     <message>
         <source>time (s)</source>
-        <translation type="unfinished"></translation>
+        <translation>χρόνος (δευτ.)</translation>
     </message>
 </context>
 <context>
@@ -155,87 +155,87 @@
     </message>
     <message>
         <source>Camera points</source>
-        <translation type="unfinished"></translation>
+        <translation>Σημεία της κάμερας</translation>
     </message>
     <message>
         <source>Box around the body region</source>
-        <translation type="unfinished"></translation>
+        <translation>Πλαίσιο γύρω από την περιοχή του σώματος</translation>
     </message>
     <message>
         <source>Washing path</source>
-        <translation type="unfinished">Διαδρομή πλυσίματος</translation>
+        <translation>Διαδρομή πλυσίματος</translation>
     </message>
     <message>
         <source>Pose arrows along the path</source>
-        <translation type="unfinished"></translation>
+        <translation>Βέλη στάσης κατά μήκος της διαδρομής</translation>
     </message>
     <message>
         <source>Current target</source>
-        <translation type="unfinished"></translation>
+        <translation>Τρέχων στόχος</translation>
     </message>
     <message>
         <source>Arm&apos;s pose now</source>
-        <translation type="unfinished"></translation>
+        <translation>Τρέχουσα στάση του βραχίονα</translation>
     </message>
     <message>
         <source>Arm&apos;s trail</source>
-        <translation type="unfinished"></translation>
+        <translation>Ίχνος του βραχίονα</translation>
     </message>
     <message>
         <source>Camera&apos;s field of view</source>
-        <translation type="unfinished"></translation>
+        <translation>Οπτικό πεδίο της κάμερας</translation>
     </message>
     <message>
         <source>Legend in the view</source>
-        <translation type="unfinished"></translation>
+        <translation>Υπόμνημα στην προβολή</translation>
     </message>
     <message>
         <source>Blue arrow: surface normal</source>
-        <translation type="unfinished"></translation>
+        <translation>Μπλε βέλος: κάθετο στην επιφάνεια</translation>
     </message>
     <message>
         <source>Red arrow: tangent along the path</source>
-        <translation type="unfinished"></translation>
+        <translation>Κόκκινο βέλος: εφαπτομένη κατά μήκος της διαδρομής</translation>
     </message>
     <message>
         <source>Green arrow: second tangent</source>
-        <translation type="unfinished"></translation>
+        <translation>Πράσινο βέλος: δεύτερη εφαπτομένη</translation>
     </message>
     <message>
         <source>Thick arrows: current target</source>
-        <translation type="unfinished"></translation>
+        <translation>Χοντρά βέλη: τρέχων στόχος</translation>
     </message>
     <message>
         <source>Thin arrows: poses along the path</source>
-        <translation type="unfinished"></translation>
+        <translation>Λεπτά βέλη: στάσεις κατά μήκος της διαδρομής</translation>
     </message>
     <message>
         <source>Light arrows: the arm&apos;s pose now</source>
-        <translation type="unfinished"></translation>
+        <translation>Ανοιχτόχρωμα βέλη: τρέχουσα στάση του βραχίονα</translation>
     </message>
     <message>
         <source>Violet line: where the arm has been</source>
-        <translation type="unfinished"></translation>
+        <translation>Μωβ γραμμή: από πού πέρασε ο βραχίονας</translation>
     </message>
     <message>
         <source>Cyan line: the path (red: cannot be reached)</source>
-        <translation type="unfinished"></translation>
+        <translation>Γαλάζια γραμμή: η διαδρομή (με κόκκινο: δεν μπορεί να προσεγγιστεί)</translation>
     </message>
     <message>
         <source>White box: the body region</source>
-        <translation type="unfinished"></translation>
+        <translation>Λευκό πλαίσιο: η περιοχή του σώματος</translation>
     </message>
     <message>
         <source>Grey lines: what the camera sees</source>
-        <translation type="unfinished"></translation>
+        <translation>Γκρι γραμμές: τι βλέπει η κάμερα</translation>
     </message>
     <message>
         <source>The 3-D view has not been drawn yet, so there is no picture to save.</source>
-        <translation type="unfinished"></translation>
+        <translation>Η προβολή 3D δεν έχει σχεδιαστεί ακόμα, οπότε δεν υπάρχει εικόνα για αποθήκευση.</translation>
     </message>
     <message>
         <source>The picture could not be saved to %1. Choose another folder.</source>
-        <translation type="unfinished"></translation>
+        <translation>Δεν ήταν δυνατή η αποθήκευση της εικόνας στο %1. Επιλέξτε άλλο φάκελο.</translation>
     </message>
 </context>
 <context>
@@ -637,39 +637,39 @@ Plans washing paths on live depth data for an assistive bath robot.</source>
     </message>
     <message>
         <source>Runs are not recorded: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Οι εκτελέσεις δεν καταγράφονται: %1</translation>
     </message>
     <message>
         <source>3-D view layers</source>
-        <translation type="unfinished"></translation>
+        <translation>Επίπεδα προβολής 3D</translation>
     </message>
     <message>
         <source>Save &amp;picture of the 3-D view…</source>
-        <translation type="unfinished"></translation>
+        <translation>Αποθήκευση &amp;εικόνας προβολής 3D…</translation>
     </message>
     <message>
         <source>Sessions…</source>
-        <translation type="unfinished"></translation>
+        <translation>Συνεδρίες…</translation>
     </message>
     <message>
         <source>Plots</source>
-        <translation type="unfinished"></translation>
+        <translation>Διαγράμματα</translation>
     </message>
     <message>
         <source>&amp;Plots</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Διαγράμματα</translation>
     </message>
     <message>
         <source>This run is not recorded: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Αυτή η εκτέλεση δεν καταγράφεται: %1</translation>
     </message>
     <message>
         <source>Replay</source>
-        <translation type="unfinished"></translation>
+        <translation>Αναπαραγωγή</translation>
     </message>
     <message>
         <source>A session cannot be replayed while washing. Stop first.</source>
-        <translation type="unfinished"></translation>
+        <translation>Δεν μπορεί να γίνει αναπαραγωγή συνεδρίας κατά τη διάρκεια του πλυσίματος. Σταματήστε πρώτα το πλύσιμο.</translation>
     </message>
 </context>
 <context>
@@ -691,79 +691,79 @@ Plans washing paths on live depth data for an assistive bath robot.</source>
     <name>bath::PlotsPanel</name>
     <message>
         <source>Back to live</source>
-        <translation type="unfinished"></translation>
+        <translation>Επιστροφή στα ζωντανά δεδομένα</translation>
     </message>
     <message>
         <source>Tool orientation (truth dashed, executed dotted)</source>
-        <translation type="unfinished"></translation>
+        <translation>Προσανατολισμός εργαλείου (αληθινός με διακεκομμένη, εκτελεσμένος με στικτή γραμμή)</translation>
     </message>
     <message>
         <source>angle (°)</source>
-        <translation type="unfinished"></translation>
+        <translation>γωνία (°)</translation>
     </message>
     <message>
         <source>roll</source>
-        <translation type="unfinished"></translation>
+        <translation>κύλιση</translation>
     </message>
     <message>
         <source>pitch</source>
-        <translation type="unfinished"></translation>
+        <translation>πρόνευση</translation>
     </message>
     <message>
         <source>yaw</source>
-        <translation type="unfinished"></translation>
+        <translation>εκτροπή</translation>
     </message>
     <message>
         <source>%1 truth</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 (αληθινή)</translation>
     </message>
     <message>
         <source>%1 executed</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 (εκτελεσμένη)</translation>
     </message>
     <message>
         <source>Tool–surface distance (range finder)</source>
-        <translation type="unfinished"></translation>
+        <translation>Απόσταση εργαλείου–επιφάνειας (αποστασιόμετρο)</translation>
     </message>
     <message>
         <source>distance (cm)</source>
-        <translation type="unfinished"></translation>
+        <translation>απόσταση (εκ.)</translation>
     </message>
     <message>
         <source>distance</source>
-        <translation type="unfinished"></translation>
+        <translation>απόσταση</translation>
     </message>
     <message>
         <source>Engine timing</source>
-        <translation type="unfinished"></translation>
+        <translation>Χρονισμός επεξεργασίας</translation>
     </message>
     <message>
         <source>time (ms)</source>
-        <translation type="unfinished"></translation>
+        <translation>χρόνος (ms)</translation>
     </message>
     <message>
         <source>cycle</source>
-        <translation type="unfinished"></translation>
+        <translation>κύκλος</translation>
     </message>
     <message>
         <source>frame-to-pose</source>
-        <translation type="unfinished"></translation>
+        <translation>από καρέ σε στάση</translation>
     </message>
     <message>
         <source>Cycle time and latency are measured live; a recorded session does not keep them.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ο χρόνος κύκλου και η καθυστέρηση μετρώνται μόνο ζωντανά. Μια καταγεγραμμένη συνεδρία δεν τα διατηρεί.</translation>
     </message>
     <message>
         <source>Replay time</source>
-        <translation type="unfinished"></translation>
+        <translation>Χρόνος αναπαραγωγής</translation>
     </message>
     <message>
         <source>Live: the last %1 seconds</source>
-        <translation type="unfinished"></translation>
+        <translation>Ζωντανά: τα τελευταία %1 δευτερόλεπτα</translation>
     </message>
     <message>
         <source>%1 s of %2 s</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 δευτ. από %2 δευτ.</translation>
     </message>
 </context>
 <context>
@@ -917,275 +917,275 @@ Plans washing paths on live depth data for an assistive bath robot.</source>
     <name>bath::SessionBrowser</name>
     <message>
         <source>start</source>
-        <translation type="unfinished"></translation>
+        <translation>έναρξη</translation>
     </message>
     <message>
         <source>stop</source>
-        <translation type="unfinished"></translation>
+        <translation>διακοπή</translation>
     </message>
     <message>
         <source>halt</source>
-        <translation type="unfinished"></translation>
+        <translation>ακινητοποίηση</translation>
     </message>
     <message>
         <source>fault</source>
-        <translation type="unfinished"></translation>
+        <translation>σφάλμα</translation>
     </message>
     <message>
         <source>note</source>
-        <translation type="unfinished"></translation>
+        <translation>σημείωση</translation>
     </message>
     <message>
         <source>Recorded sessions</source>
-        <translation type="unfinished"></translation>
+        <translation>Καταγεγραμμένες συνεδρίες</translation>
     </message>
     <message>
         <source>Sessions in %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Συνεδρίες στο %1</translation>
     </message>
     <message>
         <source>Session</source>
-        <translation type="unfinished"></translation>
+        <translation>Συνεδρία</translation>
     </message>
     <message>
         <source>Started</source>
-        <translation type="unfinished"></translation>
+        <translation>Έναρξη</translation>
     </message>
     <message>
         <source>Duration</source>
-        <translation type="unfinished"></translation>
+        <translation>Διάρκεια</translation>
     </message>
     <message>
         <source>Camera</source>
-        <translation type="unfinished">Κάμερα</translation>
+        <translation>Κάμερα</translation>
     </message>
     <message>
         <source>Arm</source>
-        <translation type="unfinished">Βραχίονας</translation>
+        <translation>Βραχίονας</translation>
     </message>
     <message>
         <source>Routine</source>
-        <translation type="unfinished"></translation>
+        <translation>Ρουτίνα</translation>
     </message>
     <message>
         <source>Samples</source>
-        <translation type="unfinished"></translation>
+        <translation>Δείγματα</translation>
     </message>
     <message>
         <source>Events</source>
-        <translation type="unfinished"></translation>
+        <translation>Συμβάντα</translation>
     </message>
     <message>
         <source>How it ended</source>
-        <translation type="unfinished"></translation>
+        <translation>Πώς τελείωσε</translation>
     </message>
     <message>
         <source>Time (s)</source>
-        <translation type="unfinished"></translation>
+        <translation>Χρόνος (δευτ.)</translation>
     </message>
     <message>
         <source>Event</source>
-        <translation type="unfinished"></translation>
+        <translation>Συμβάν</translation>
     </message>
     <message>
         <source>Reason</source>
-        <translation type="unfinished"></translation>
+        <translation>Αιτία</translation>
     </message>
     <message>
         <source>Report</source>
-        <translation type="unfinished"></translation>
+        <translation>Αναφορά</translation>
     </message>
     <message>
         <source>Refresh</source>
-        <translation type="unfinished"></translation>
+        <translation>Ανανέωση</translation>
     </message>
     <message>
         <source>Replay</source>
-        <translation type="unfinished"></translation>
+        <translation>Αναπαραγωγή</translation>
     </message>
     <message>
         <source>Show the session in the plots and the 3-D view. The arm does not move.</source>
-        <translation type="unfinished"></translation>
+        <translation>Εμφανίζει τη συνεδρία στα διαγράμματα και στην προβολή 3D. Ο βραχίονας δεν κινείται.</translation>
     </message>
     <message>
         <source>Export CSV…</source>
-        <translation type="unfinished"></translation>
+        <translation>Εξαγωγή CSV…</translation>
     </message>
     <message>
         <source>Export session as CSV</source>
-        <translation type="unfinished"></translation>
+        <translation>Εξαγωγή συνεδρίας ως CSV</translation>
     </message>
     <message>
         <source>session-%1.csv</source>
-        <translation type="unfinished"></translation>
+        <translation>session-%1.csv</translation>
     </message>
     <message>
         <source>CSV files (*.csv)</source>
-        <translation type="unfinished"></translation>
+        <translation>Αρχεία CSV (*.csv)</translation>
     </message>
     <message>
         <source>Table I of the paper for this session, when it has ground truth</source>
-        <translation type="unfinished"></translation>
+        <translation>Ο Πίνακας I της δημοσίευσης για αυτή τη συνεδρία, όταν έχει αληθινές τιμές</translation>
     </message>
     <message>
         <source>Close</source>
-        <translation type="unfinished"></translation>
+        <translation>Κλείσιμο</translation>
     </message>
     <message>
         <source>recording now</source>
-        <translation type="unfinished"></translation>
+        <translation>καταγράφεται τώρα</translation>
     </message>
     <message>
         <source>did not end (the program stopped)</source>
-        <translation type="unfinished"></translation>
+        <translation>δεν τελείωσε κανονικά (το πρόγραμμα σταμάτησε)</translation>
     </message>
     <message>
         <source>completed</source>
-        <translation type="unfinished"></translation>
+        <translation>ολοκληρώθηκε</translation>
     </message>
     <message>
         <source>stopped</source>
-        <translation type="unfinished"></translation>
+        <translation>σταμάτησε</translation>
     </message>
     <message>
         <source>No sessions to show: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Δεν υπάρχουν συνεδρίες για εμφάνιση: %1</translation>
     </message>
     <message>
         <source>The sessions could not be read: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Δεν ήταν δυνατή η ανάγνωση των συνεδριών: %1</translation>
     </message>
     <message>
         <source>%1 min %2 s</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 λεπ. %2 δευτ.</translation>
     </message>
     <message>
         <source>%1 s</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 δευτ.</translation>
     </message>
     <message>
         <source>No session has been recorded yet. Every run is recorded when it starts.</source>
-        <translation type="unfinished"></translation>
+        <translation>Δεν έχει καταγραφεί ακόμα καμία συνεδρία. Κάθε εκτέλεση καταγράφεται από τη στιγμή που ξεκινά.</translation>
     </message>
     <message numerus="yes">
         <source>%n session(s).</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n συνεδρία.</numerusform>
+            <numerusform>%n συνεδρίες.</numerusform>
         </translation>
     </message>
     <message>
         <source>Choose a session first.</source>
-        <translation type="unfinished"></translation>
+        <translation>Επιλέξτε πρώτα μια συνεδρία.</translation>
     </message>
     <message>
         <source>The CSV file was not written: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Το αρχείο CSV δεν γράφτηκε: %1</translation>
     </message>
     <message numerus="yes">
         <source>Wrote %n sample(s) of session %1 to %2.</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>Γράφτηκε %n δείγμα της συνεδρίας %1 στο %2.</numerusform>
+            <numerusform>Γράφτηκαν %n δείγματα της συνεδρίας %1 στο %2.</numerusform>
         </translation>
     </message>
     <message>
         <source>The session could not be read: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Δεν ήταν δυνατή η ανάγνωση της συνεδρίας: %1</translation>
     </message>
     <message>
         <source>Table I of session %1 compares its reference poses with the ground truth.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ο Πίνακας I της συνεδρίας %1 συγκρίνει τις στάσεις αναφοράς της με τις αληθινές τιμές.</translation>
     </message>
     <message>
         <source>Session %1 has no ground truth (a real camera, or no valid pose), so there is no Table I for it.</source>
-        <translation type="unfinished"></translation>
+        <translation>Η συνεδρία %1 δεν έχει αληθινές τιμές (πραγματική κάμερα ή καμία έγκυρη στάση), οπότε δεν υπάρχει Πίνακας I γι’ αυτήν.</translation>
     </message>
     <message>
         <source>Session %1 has no samples to replay.</source>
-        <translation type="unfinished"></translation>
+        <translation>Η συνεδρία %1 δεν έχει δείγματα για αναπαραγωγή.</translation>
     </message>
     <message>
         <source>Replaying session %1 in the plots and the 3-D view. The arm does not move.</source>
-        <translation type="unfinished"></translation>
+        <translation>Αναπαραγωγή της συνεδρίας %1 στα διαγράμματα και στην προβολή 3D. Ο βραχίονας δεν κινείται.</translation>
     </message>
     <message>
         <source>Replay of session %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Αναπαραγωγή της συνεδρίας %1</translation>
     </message>
 </context>
 <context>
     <name>bath::ViewLayersPanel</name>
     <message>
         <source>What the 3-D view shows</source>
-        <translation type="unfinished"></translation>
+        <translation>Τι δείχνει η προβολή 3D</translation>
     </message>
     <message>
         <source>Arrows: blue = surface normal, red = along the path, green = across it. The target is thick, the arm&apos;s own pose light.</source>
-        <translation type="unfinished"></translation>
+        <translation>Βέλη: μπλε = κάθετο στην επιφάνεια, κόκκινο = κατά μήκος της διαδρομής, πράσινο = εγκάρσια σε αυτήν. Ο στόχος φαίνεται με χοντρά βέλη, η στάση του ίδιου του βραχίονα με ανοιχτόχρωμα.</translation>
     </message>
     <message>
         <source>Arrows and trail</source>
-        <translation type="unfinished"></translation>
+        <translation>Βέλη και ίχνος</translation>
     </message>
     <message>
         <source> cm</source>
-        <translation type="unfinished"></translation>
+        <translation> εκ.</translation>
     </message>
     <message>
         <source>Arrow length</source>
-        <translation type="unfinished"></translation>
+        <translation>Μήκος βελών</translation>
     </message>
     <message>
         <source> path poses</source>
-        <translation type="unfinished"></translation>
+        <translation> στάσεις της διαδρομής</translation>
     </message>
     <message>
         <source>1 draws a frame at every pose of the path; larger numbers draw fewer.</source>
-        <translation type="unfinished"></translation>
+        <translation>Με 1 σχεδιάζεται ένα σύνολο βελών σε κάθε στάση της διαδρομής, με μεγαλύτερους αριθμούς λιγότερα.</translation>
     </message>
     <message>
         <source>One frame per</source>
-        <translation type="unfinished"></translation>
+        <translation>Ένα σύνολο βελών ανά</translation>
     </message>
     <message>
         <source> s</source>
-        <translation type="unfinished"></translation>
+        <translation> δευτ.</translation>
     </message>
     <message>
         <source>Trail length</source>
-        <translation type="unfinished"></translation>
+        <translation>Μήκος ίχνους</translation>
     </message>
     <message>
         <source>Reset view</source>
-        <translation type="unfinished"></translation>
+        <translation>Επαναφορά προβολής</translation>
     </message>
     <message>
         <source>Save picture of the 3-D view…</source>
-        <translation type="unfinished"></translation>
+        <translation>Αποθήκευση εικόνας προβολής 3D…</translation>
     </message>
     <message>
         <source>Saves what the 3-D view shows now as a PNG picture.</source>
-        <translation type="unfinished"></translation>
+        <translation>Αποθηκεύει ό,τι δείχνει τώρα η προβολή 3D ως εικόνα PNG.</translation>
     </message>
     <message numerus="yes">
         <source>%n frame(s) along the path now</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>Τώρα υπάρχει %n σύνολο βελών κατά μήκος της διαδρομής</numerusform>
+            <numerusform>Τώρα υπάρχουν %n σύνολα βελών κατά μήκος της διαδρομής</numerusform>
         </translation>
     </message>
     <message>
         <source>Save picture of the 3-D view</source>
-        <translation type="unfinished"></translation>
+        <translation>Αποθήκευση εικόνας προβολής 3D</translation>
     </message>
     <message>
         <source>PNG pictures (*.png)</source>
-        <translation type="unfinished"></translation>
+        <translation>Εικόνες PNG (*.png)</translation>
     </message>
     <message>
         <source>Saved %1</source>
-        <translation type="unfinished">Αποθηκεύτηκε το %1</translation>
+        <translation>Αποθηκεύτηκε το %1</translation>
     </message>
 </context>
 <context>

@@ -29,15 +29,15 @@
     </message>
     <message>
         <source>Open the routine FILE at start.</source>
-        <translation type="unfinished"></translation>
+        <translation>All&apos;avvio apre il file di routine FILE.</translation>
     </message>
     <message>
         <source>Start the routine as soon as the camera, the arm and the body area are ready (as pressing Start).</source>
-        <translation type="unfinished"></translation>
+        <translation>Avvia la routine appena telecamera, braccio robotico e zona del corpo sono pronti (come premere Avvia).</translation>
     </message>
     <message>
         <source>Open the browser of recorded sessions (File ▸ Sessions…) at start.</source>
-        <translation type="unfinished"></translation>
+        <translation>All&apos;avvio apre l&apos;elenco delle sessioni registrate (File ▸ Sessioni…).</translation>
     </message>
 </context>
 <context>
@@ -136,7 +136,7 @@
     </message>
     <message>
         <source>time (s)</source>
-        <translation type="unfinished"></translation>
+        <translation>tempo (s)</translation>
     </message>
 </context>
 <context>
@@ -155,87 +155,87 @@
     </message>
     <message>
         <source>Camera points</source>
-        <translation type="unfinished"></translation>
+        <translation>Punti della telecamera</translation>
     </message>
     <message>
         <source>Box around the body region</source>
-        <translation type="unfinished"></translation>
+        <translation>Riquadro attorno alla zona del corpo</translation>
     </message>
     <message>
         <source>Washing path</source>
-        <translation type="unfinished">Percorso di lavaggio</translation>
+        <translation>Percorso di lavaggio</translation>
     </message>
     <message>
         <source>Pose arrows along the path</source>
-        <translation type="unfinished"></translation>
+        <translation>Frecce di posa lungo il percorso</translation>
     </message>
     <message>
         <source>Current target</source>
-        <translation type="unfinished"></translation>
+        <translation>Obiettivo attuale</translation>
     </message>
     <message>
         <source>Arm&apos;s pose now</source>
-        <translation type="unfinished"></translation>
+        <translation>Posa attuale del braccio</translation>
     </message>
     <message>
         <source>Arm&apos;s trail</source>
-        <translation type="unfinished"></translation>
+        <translation>Scia del braccio</translation>
     </message>
     <message>
         <source>Camera&apos;s field of view</source>
-        <translation type="unfinished"></translation>
+        <translation>Campo visivo della telecamera</translation>
     </message>
     <message>
         <source>Legend in the view</source>
-        <translation type="unfinished"></translation>
+        <translation>Legenda nella vista</translation>
     </message>
     <message>
         <source>Blue arrow: surface normal</source>
-        <translation type="unfinished"></translation>
+        <translation>Freccia blu: normale alla superficie</translation>
     </message>
     <message>
         <source>Red arrow: tangent along the path</source>
-        <translation type="unfinished"></translation>
+        <translation>Freccia rossa: tangente lungo il percorso</translation>
     </message>
     <message>
         <source>Green arrow: second tangent</source>
-        <translation type="unfinished"></translation>
+        <translation>Freccia verde: seconda tangente</translation>
     </message>
     <message>
         <source>Thick arrows: current target</source>
-        <translation type="unfinished"></translation>
+        <translation>Frecce spesse: obiettivo attuale</translation>
     </message>
     <message>
         <source>Thin arrows: poses along the path</source>
-        <translation type="unfinished"></translation>
+        <translation>Frecce sottili: pose lungo il percorso</translation>
     </message>
     <message>
         <source>Light arrows: the arm&apos;s pose now</source>
-        <translation type="unfinished"></translation>
+        <translation>Frecce chiare: posa attuale del braccio</translation>
     </message>
     <message>
         <source>Violet line: where the arm has been</source>
-        <translation type="unfinished"></translation>
+        <translation>Linea viola: dove è passato il braccio</translation>
     </message>
     <message>
         <source>Cyan line: the path (red: cannot be reached)</source>
-        <translation type="unfinished"></translation>
+        <translation>Linea ciano: il percorso (in rosso: non raggiungibile)</translation>
     </message>
     <message>
         <source>White box: the body region</source>
-        <translation type="unfinished"></translation>
+        <translation>Riquadro bianco: la zona del corpo</translation>
     </message>
     <message>
         <source>Grey lines: what the camera sees</source>
-        <translation type="unfinished"></translation>
+        <translation>Linee grigie: ciò che vede la telecamera</translation>
     </message>
     <message>
         <source>The 3-D view has not been drawn yet, so there is no picture to save.</source>
-        <translation type="unfinished"></translation>
+        <translation>La vista 3D non è ancora stata disegnata, quindi non c&apos;è nessuna immagine da salvare.</translation>
     </message>
     <message>
         <source>The picture could not be saved to %1. Choose another folder.</source>
-        <translation type="unfinished"></translation>
+        <translation>Impossibile salvare l&apos;immagine in %1. Scegli un&apos;altra cartella.</translation>
     </message>
 </context>
 <context>
@@ -637,39 +637,39 @@ Pianifica i percorsi di lavaggio per un robot di assistenza al bagno, usando le 
     </message>
     <message>
         <source>Runs are not recorded: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Le esecuzioni non vengono registrate: %1</translation>
     </message>
     <message>
         <source>3-D view layers</source>
-        <translation type="unfinished"></translation>
+        <translation>Livelli della vista 3D</translation>
     </message>
     <message>
         <source>Save &amp;picture of the 3-D view…</source>
-        <translation type="unfinished"></translation>
+        <translation>Salva &amp;immagine della vista 3D…</translation>
     </message>
     <message>
         <source>Sessions…</source>
-        <translation type="unfinished"></translation>
+        <translation>Sessioni…</translation>
     </message>
     <message>
         <source>Plots</source>
-        <translation type="unfinished"></translation>
+        <translation>Grafici</translation>
     </message>
     <message>
         <source>&amp;Plots</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Grafici</translation>
     </message>
     <message>
         <source>This run is not recorded: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Questa esecuzione non viene registrata: %1</translation>
     </message>
     <message>
         <source>Replay</source>
-        <translation type="unfinished"></translation>
+        <translation>Riproduzione</translation>
     </message>
     <message>
         <source>A session cannot be replayed while washing. Stop first.</source>
-        <translation type="unfinished"></translation>
+        <translation>Non si può riprodurre una sessione durante il lavaggio. Prima ferma il lavaggio.</translation>
     </message>
 </context>
 <context>
@@ -691,79 +691,79 @@ Pianifica i percorsi di lavaggio per un robot di assistenza al bagno, usando le 
     <name>bath::PlotsPanel</name>
     <message>
         <source>Back to live</source>
-        <translation type="unfinished"></translation>
+        <translation>Torna al tempo reale</translation>
     </message>
     <message>
         <source>Tool orientation (truth dashed, executed dotted)</source>
-        <translation type="unfinished"></translation>
+        <translation>Orientamento dell&apos;utensile (valore vero tratteggiato, eseguito punteggiato)</translation>
     </message>
     <message>
         <source>angle (°)</source>
-        <translation type="unfinished"></translation>
+        <translation>angolo (°)</translation>
     </message>
     <message>
         <source>roll</source>
-        <translation type="unfinished"></translation>
+        <translation>rollio</translation>
     </message>
     <message>
         <source>pitch</source>
-        <translation type="unfinished"></translation>
+        <translation>beccheggio</translation>
     </message>
     <message>
         <source>yaw</source>
-        <translation type="unfinished"></translation>
+        <translation>imbardata</translation>
     </message>
     <message>
         <source>%1 truth</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 (valore vero)</translation>
     </message>
     <message>
         <source>%1 executed</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 (valore eseguito)</translation>
     </message>
     <message>
         <source>Tool–surface distance (range finder)</source>
-        <translation type="unfinished"></translation>
+        <translation>Distanza utensile–superficie (telemetro)</translation>
     </message>
     <message>
         <source>distance (cm)</source>
-        <translation type="unfinished"></translation>
+        <translation>distanza (cm)</translation>
     </message>
     <message>
         <source>distance</source>
-        <translation type="unfinished"></translation>
+        <translation>distanza</translation>
     </message>
     <message>
         <source>Engine timing</source>
-        <translation type="unfinished"></translation>
+        <translation>Tempi di elaborazione</translation>
     </message>
     <message>
         <source>time (ms)</source>
-        <translation type="unfinished"></translation>
+        <translation>tempo (ms)</translation>
     </message>
     <message>
         <source>cycle</source>
-        <translation type="unfinished"></translation>
+        <translation>ciclo</translation>
     </message>
     <message>
         <source>frame-to-pose</source>
-        <translation type="unfinished"></translation>
+        <translation>da fotogramma a posa</translation>
     </message>
     <message>
         <source>Cycle time and latency are measured live; a recorded session does not keep them.</source>
-        <translation type="unfinished"></translation>
+        <translation>Il tempo di ciclo e la latenza si misurano solo in tempo reale: una sessione registrata non li conserva.</translation>
     </message>
     <message>
         <source>Replay time</source>
-        <translation type="unfinished"></translation>
+        <translation>Tempo di riproduzione</translation>
     </message>
     <message>
         <source>Live: the last %1 seconds</source>
-        <translation type="unfinished"></translation>
+        <translation>In tempo reale: ultimi %1 secondi</translation>
     </message>
     <message>
         <source>%1 s of %2 s</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 s di %2 s</translation>
     </message>
 </context>
 <context>
@@ -917,275 +917,275 @@ Pianifica i percorsi di lavaggio per un robot di assistenza al bagno, usando le 
     <name>bath::SessionBrowser</name>
     <message>
         <source>start</source>
-        <translation type="unfinished"></translation>
+        <translation>avvio</translation>
     </message>
     <message>
         <source>stop</source>
-        <translation type="unfinished"></translation>
+        <translation>arresto</translation>
     </message>
     <message>
         <source>halt</source>
-        <translation type="unfinished"></translation>
+        <translation>fermo</translation>
     </message>
     <message>
         <source>fault</source>
-        <translation type="unfinished"></translation>
+        <translation>errore</translation>
     </message>
     <message>
         <source>note</source>
-        <translation type="unfinished"></translation>
+        <translation>nota</translation>
     </message>
     <message>
         <source>Recorded sessions</source>
-        <translation type="unfinished"></translation>
+        <translation>Sessioni registrate</translation>
     </message>
     <message>
         <source>Sessions in %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Sessioni in %1</translation>
     </message>
     <message>
         <source>Session</source>
-        <translation type="unfinished"></translation>
+        <translation>Sessione</translation>
     </message>
     <message>
         <source>Started</source>
-        <translation type="unfinished"></translation>
+        <translation>Inizio</translation>
     </message>
     <message>
         <source>Duration</source>
-        <translation type="unfinished"></translation>
+        <translation>Durata</translation>
     </message>
     <message>
         <source>Camera</source>
-        <translation type="unfinished">Telecamera</translation>
+        <translation>Telecamera</translation>
     </message>
     <message>
         <source>Arm</source>
-        <translation type="unfinished">Braccio robotico</translation>
+        <translation>Braccio robotico</translation>
     </message>
     <message>
         <source>Routine</source>
-        <translation type="unfinished"></translation>
+        <translation>Routine</translation>
     </message>
     <message>
         <source>Samples</source>
-        <translation type="unfinished"></translation>
+        <translation>Campioni</translation>
     </message>
     <message>
         <source>Events</source>
-        <translation type="unfinished"></translation>
+        <translation>Eventi</translation>
     </message>
     <message>
         <source>How it ended</source>
-        <translation type="unfinished"></translation>
+        <translation>Come è finita</translation>
     </message>
     <message>
         <source>Time (s)</source>
-        <translation type="unfinished"></translation>
+        <translation>Tempo (s)</translation>
     </message>
     <message>
         <source>Event</source>
-        <translation type="unfinished"></translation>
+        <translation>Evento</translation>
     </message>
     <message>
         <source>Reason</source>
-        <translation type="unfinished"></translation>
+        <translation>Motivo</translation>
     </message>
     <message>
         <source>Report</source>
-        <translation type="unfinished"></translation>
+        <translation>Rapporto</translation>
     </message>
     <message>
         <source>Refresh</source>
-        <translation type="unfinished"></translation>
+        <translation>Aggiorna</translation>
     </message>
     <message>
         <source>Replay</source>
-        <translation type="unfinished"></translation>
+        <translation>Riproduci</translation>
     </message>
     <message>
         <source>Show the session in the plots and the 3-D view. The arm does not move.</source>
-        <translation type="unfinished"></translation>
+        <translation>Mostra la sessione nei grafici e nella vista 3D. Il braccio non si muove.</translation>
     </message>
     <message>
         <source>Export CSV…</source>
-        <translation type="unfinished"></translation>
+        <translation>Esporta CSV…</translation>
     </message>
     <message>
         <source>Export session as CSV</source>
-        <translation type="unfinished"></translation>
+        <translation>Esporta la sessione come CSV</translation>
     </message>
     <message>
         <source>session-%1.csv</source>
-        <translation type="unfinished"></translation>
+        <translation>sessione-%1.csv</translation>
     </message>
     <message>
         <source>CSV files (*.csv)</source>
-        <translation type="unfinished"></translation>
+        <translation>File CSV (*.csv)</translation>
     </message>
     <message>
         <source>Table I of the paper for this session, when it has ground truth</source>
-        <translation type="unfinished"></translation>
+        <translation>Tabella I dell&apos;articolo per questa sessione, quando ha valori veri</translation>
     </message>
     <message>
         <source>Close</source>
-        <translation type="unfinished"></translation>
+        <translation>Chiudi</translation>
     </message>
     <message>
         <source>recording now</source>
-        <translation type="unfinished"></translation>
+        <translation>registrazione in corso</translation>
     </message>
     <message>
         <source>did not end (the program stopped)</source>
-        <translation type="unfinished"></translation>
+        <translation>non finita (il programma si è chiuso)</translation>
     </message>
     <message>
         <source>completed</source>
-        <translation type="unfinished"></translation>
+        <translation>completata</translation>
     </message>
     <message>
         <source>stopped</source>
-        <translation type="unfinished"></translation>
+        <translation>interrotta</translation>
     </message>
     <message>
         <source>No sessions to show: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Nessuna sessione da mostrare: %1</translation>
     </message>
     <message>
         <source>The sessions could not be read: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Impossibile leggere le sessioni: %1</translation>
     </message>
     <message>
         <source>%1 min %2 s</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 min %2 s</translation>
     </message>
     <message>
         <source>%1 s</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 s</translation>
     </message>
     <message>
         <source>No session has been recorded yet. Every run is recorded when it starts.</source>
-        <translation type="unfinished"></translation>
+        <translation>Non è stata ancora registrata nessuna sessione. Ogni esecuzione viene registrata dal momento in cui parte.</translation>
     </message>
     <message numerus="yes">
         <source>%n session(s).</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n sessione.</numerusform>
+            <numerusform>%n sessioni.</numerusform>
         </translation>
     </message>
     <message>
         <source>Choose a session first.</source>
-        <translation type="unfinished"></translation>
+        <translation>Scegli prima una sessione.</translation>
     </message>
     <message>
         <source>The CSV file was not written: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Il file CSV non è stato scritto: %1</translation>
     </message>
     <message numerus="yes">
         <source>Wrote %n sample(s) of session %1 to %2.</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>Scritto %n campione della sessione %1 in %2.</numerusform>
+            <numerusform>Scritti %n campioni della sessione %1 in %2.</numerusform>
         </translation>
     </message>
     <message>
         <source>The session could not be read: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Impossibile leggere la sessione: %1</translation>
     </message>
     <message>
         <source>Table I of session %1 compares its reference poses with the ground truth.</source>
-        <translation type="unfinished"></translation>
+        <translation>La Tabella I della sessione %1 confronta le sue pose di riferimento con i valori veri.</translation>
     </message>
     <message>
         <source>Session %1 has no ground truth (a real camera, or no valid pose), so there is no Table I for it.</source>
-        <translation type="unfinished"></translation>
+        <translation>La sessione %1 non ha valori veri (una telecamera reale o nessuna posa valida), quindi non ha una Tabella I.</translation>
     </message>
     <message>
         <source>Session %1 has no samples to replay.</source>
-        <translation type="unfinished"></translation>
+        <translation>La sessione %1 non ha campioni da riprodurre.</translation>
     </message>
     <message>
         <source>Replaying session %1 in the plots and the 3-D view. The arm does not move.</source>
-        <translation type="unfinished"></translation>
+        <translation>Riproduzione della sessione %1 nei grafici e nella vista 3D. Il braccio non si muove.</translation>
     </message>
     <message>
         <source>Replay of session %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Riproduzione della sessione %1</translation>
     </message>
 </context>
 <context>
     <name>bath::ViewLayersPanel</name>
     <message>
         <source>What the 3-D view shows</source>
-        <translation type="unfinished"></translation>
+        <translation>Cosa mostra la vista 3D</translation>
     </message>
     <message>
         <source>Arrows: blue = surface normal, red = along the path, green = across it. The target is thick, the arm&apos;s own pose light.</source>
-        <translation type="unfinished"></translation>
+        <translation>Frecce: blu = normale alla superficie, rosso = lungo il percorso, verde = di traverso. L&apos;obiettivo ha frecce spesse, la posa del braccio frecce chiare.</translation>
     </message>
     <message>
         <source>Arrows and trail</source>
-        <translation type="unfinished"></translation>
+        <translation>Frecce e scia</translation>
     </message>
     <message>
         <source> cm</source>
-        <translation type="unfinished"></translation>
+        <translation> cm</translation>
     </message>
     <message>
         <source>Arrow length</source>
-        <translation type="unfinished"></translation>
+        <translation>Lunghezza delle frecce</translation>
     </message>
     <message>
         <source> path poses</source>
-        <translation type="unfinished"></translation>
+        <translation> pose del percorso</translation>
     </message>
     <message>
         <source>1 draws a frame at every pose of the path; larger numbers draw fewer.</source>
-        <translation type="unfinished"></translation>
+        <translation>Con 1 si disegna una terna in ogni posa del percorso; con numeri più grandi se ne disegnano meno.</translation>
     </message>
     <message>
         <source>One frame per</source>
-        <translation type="unfinished"></translation>
+        <translation>Una terna ogni</translation>
     </message>
     <message>
         <source> s</source>
-        <translation type="unfinished"></translation>
+        <translation> s</translation>
     </message>
     <message>
         <source>Trail length</source>
-        <translation type="unfinished"></translation>
+        <translation>Lunghezza della scia</translation>
     </message>
     <message>
         <source>Reset view</source>
-        <translation type="unfinished"></translation>
+        <translation>Reimposta vista</translation>
     </message>
     <message>
         <source>Save picture of the 3-D view…</source>
-        <translation type="unfinished"></translation>
+        <translation>Salva immagine della vista 3D…</translation>
     </message>
     <message>
         <source>Saves what the 3-D view shows now as a PNG picture.</source>
-        <translation type="unfinished"></translation>
+        <translation>Salva ciò che la vista 3D mostra ora come immagine PNG.</translation>
     </message>
     <message numerus="yes">
         <source>%n frame(s) along the path now</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>Adesso c&apos;è %n terna lungo il percorso</numerusform>
+            <numerusform>Adesso ci sono %n terne lungo il percorso</numerusform>
         </translation>
     </message>
     <message>
         <source>Save picture of the 3-D view</source>
-        <translation type="unfinished"></translation>
+        <translation>Salva immagine della vista 3D</translation>
     </message>
     <message>
         <source>PNG pictures (*.png)</source>
-        <translation type="unfinished"></translation>
+        <translation>Immagini PNG (*.png)</translation>
     </message>
     <message>
         <source>Saved %1</source>
-        <translation type="unfinished">Salvato %1</translation>
+        <translation>Salvato %1</translation>
     </message>
 </context>
 <context>
