@@ -451,7 +451,7 @@ std::optional<CanonicalPath> learnDrawnPath(const std::vector<Eigen::Vector2d>& 
   demo.reserve(points.size());
   for (std::size_t i = 0; i < points.size(); ++i) {
     // Strictly increasing times: points drawn within the same clock tick are spread out a little.
-    double t = times_s[i];
+    double t = std::isfinite(times_s[i]) ? times_s[i] : 0.0;
     if (!demo.empty() && t <= demo.back().t_s) t = demo.back().t_s + 1e-3;
     demo.push_back({t, points[i]});
   }
@@ -461,9 +461,13 @@ std::optional<CanonicalPath> learnDrawnPath(const std::vector<Eigen::Vector2d>& 
     return std::nullopt;
   }
   dmp->reset();
+  // Only the shape is kept, so the curve is replayed over a fixed time (tau scales it exactly):
+  // the cost does not grow with how long the drawing took (a file may claim hours).
   const double duration = demo.back().t_s - demo.front().t_s;
+  constexpr double kReplay_s = 2.0;
+  if (duration > 0.0 && std::isfinite(duration)) dmp->setTau(dmp->tau() * kReplay_s / duration);
   std::vector<Eigen::Vector2d> smooth;
-  for (const TimedPoint& p : dmp->rollout(duration / 200.0, duration)) smooth.push_back(p.p.cwiseMax(0.0).cwiseMin(1.0));
+  for (const TimedPoint& p : dmp->rollout(kReplay_s / 200.0, kReplay_s)) smooth.push_back(p.p.cwiseMax(0.0).cwiseMin(1.0));
   auto path = makeCustomPath("custom", smooth, &why);
   if (!path && error) *error = "the drawing could not be used: " + why;
   return path;

@@ -5,6 +5,7 @@
 #include "engine/path_timing.h"
 #include "engine/routine_planner.h"
 
+#include <cmath>
 #include <QCoreApplication>
 
 namespace bath {
@@ -35,7 +36,7 @@ std::optional<CanonicalPath> learnDrawnPath(const QVector<QPointF>& points, cons
   demo.reserve(static_cast<std::size_t>(points.size()));
   for (int i = 0; i < points.size(); ++i) {
     // Strictly increasing times: points drawn within the same clock tick are spread out a little.
-    double t = times_s[i];
+    double t = std::isfinite(times_s[i]) ? times_s[i] : 0.0;
     if (!demo.empty() && t <= demo.back().t_s) t = demo.back().t_s + 1e-3;
     demo.push_back({t, Eigen::Vector2d(points[i].x(), points[i].y())});
   }
@@ -46,9 +47,13 @@ std::optional<CanonicalPath> learnDrawnPath(const QVector<QPointF>& points, cons
     return std::nullopt;
   }
   dmp->reset();
+  // Only the shape is kept, so the curve is replayed over a fixed time (tau scales it exactly):
+  // the cost does not grow with how long the drawing took (a file may claim hours).
   const double duration = demo.back().t_s - demo.front().t_s;
+  constexpr double kReplay_s = 2.0;
+  if (duration > 0.0 && std::isfinite(duration)) dmp->setTau(dmp->tau() * kReplay_s / duration);
   std::vector<Eigen::Vector2d> smooth;
-  for (const TimedPoint& p : dmp->rollout(duration / 200.0, duration)) smooth.push_back(p.p.cwiseMax(0.0).cwiseMin(1.0));
+  for (const TimedPoint& p : dmp->rollout(kReplay_s / 200.0, kReplay_s)) smooth.push_back(p.p.cwiseMax(0.0).cwiseMin(1.0));
   auto path = makeCustomPath("custom", smooth, &why);
   if (!path && error) *error = tr("The drawing could not be used: %1").arg(QString::fromStdString(why));
   return path;
