@@ -461,10 +461,10 @@ std::optional<CanonicalPath> learnDrawnPath(const std::vector<Eigen::Vector2d>& 
     return std::nullopt;
   }
   dmp->reset();
-  // Only the shape is kept, so the curve is replayed over a fixed time (tau scales it exactly):
+  // Only the shape is kept, so the curve is replayed over a fixed 0.5 s (tau scales it exactly):
   // the cost does not grow with how long the drawing took (a file may claim hours).
   const double duration = demo.back().t_s - demo.front().t_s;
-  constexpr double kReplay_s = 2.0;
+  constexpr double kReplay_s = 0.5;
   if (duration > 0.0 && std::isfinite(duration)) dmp->setTau(dmp->tau() * kReplay_s / duration);
   std::vector<Eigen::Vector2d> smooth;
   for (const TimedPoint& p : dmp->rollout(kReplay_s / 200.0, kReplay_s)) smooth.push_back(p.p.cwiseMax(0.0).cwiseMin(1.0));
