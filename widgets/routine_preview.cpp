@@ -1,11 +1,10 @@
 #include "widgets/routine_preview.h"
 
-#include "engine/dmp_discrete.h"
 #include "engine/path_library.h"
 #include "engine/path_timing.h"
+#include "engine/routine.h"
 #include "engine/routine_planner.h"
 
-#include <cmath>
 #include <QCoreApplication>
 
 namespace bath {
@@ -13,7 +12,6 @@ namespace {
 
 QString tr(const char* text) { return QCoreApplication::translate("bath", text); }
 
-constexpr int kDmpBasisFunctions = 40;
 constexpr double kPreviewStep_s = 0.02;
 constexpr double kPreviewPass_s = 30.0;
 
@@ -32,30 +30,22 @@ std::optional<CanonicalPath> learnDrawnPath(const QVector<QPointF>& points, cons
     if (error) *error = tr("The drawing is too short to learn a washing motion from.");
     return std::nullopt;
   }
-  std::vector<TimedPoint> demo;
-  demo.reserve(static_cast<std::size_t>(points.size()));
-  for (int i = 0; i < points.size(); ++i) {
-    // Strictly increasing times: points drawn within the same clock tick are spread out a little.
-    double t = std::isfinite(times_s[i]) ? times_s[i] : 0.0;
-    if (!demo.empty() && t <= demo.back().t_s) t = demo.back().t_s + 1e-3;
-    demo.push_back({t, Eigen::Vector2d(points[i].x(), points[i].y())});
-  }
+  // The engine learns it (the CLI reads the same drawings from routine files); only the words differ.
+  std::vector<Eigen::Vector2d> pts;
+  pts.reserve(static_cast<std::size_t>(points.size()));
+  for (const QPointF& p : points) pts.emplace_back(p.x(), p.y());
+  const std::vector<double> ts(times_s.begin(), times_s.end());
   std::string why;
-  auto dmp = DiscreteDmp::learnFromDemonstration(demo, kDmpBasisFunctions, &why);
-  if (!dmp) {
-    if (error) *error = tr("The drawing could not be learned: %1").arg(QString::fromStdString(why));
-    return std::nullopt;
+  auto path = bath::learnDrawnPath(pts, ts, &why);
+  if (!path && error) {
+    static const std::string learned = "the drawing could not be learned: ", used = "the drawing could not be used: ";
+    if (why.rfind(learned, 0) == 0)
+      *error = tr("The drawing could not be learned: %1").arg(QString::fromStdString(why.substr(learned.size())));
+    else if (why.rfind(used, 0) == 0)
+      *error = tr("The drawing could not be used: %1").arg(QString::fromStdString(why.substr(used.size())));
+    else
+      *error = tr("The drawing could not be learned: %1").arg(QString::fromStdString(why));
   }
-  dmp->reset();
-  // Only the shape is kept, so the curve is replayed over a fixed 0.5 s (tau scales it exactly):
-  // the cost does not grow with how long the drawing took (a file may claim hours).
-  const double duration = demo.back().t_s - demo.front().t_s;
-  constexpr double kReplay_s = 0.5;
-  if (duration > 0.0 && std::isfinite(duration)) dmp->setTau(dmp->tau() * kReplay_s / duration);
-  std::vector<Eigen::Vector2d> smooth;
-  for (const TimedPoint& p : dmp->rollout(kReplay_s / 200.0, kReplay_s)) smooth.push_back(p.p.cwiseMax(0.0).cwiseMin(1.0));
-  auto path = makeCustomPath("custom", smooth, &why);
-  if (!path && error) *error = tr("The drawing could not be used: %1").arg(QString::fromStdString(why));
   return path;
 }
 
