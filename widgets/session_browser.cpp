@@ -232,14 +232,21 @@ void SessionBrowser::showEvents() {
   tabs_->setCurrentWidget(events_);
 }
 
-bool SessionBrowser::exportCsv(const QString& path) {
+std::int64_t SessionBrowser::openSelected(std::unique_ptr<SessionReader>* reader, std::string* error) {
   const std::int64_t id = selectedSession();
   if (id == 0) {
     say(tr("Choose a session first."), true);
-    return false;
+    return 0;
   }
+  *reader = SessionReader::open(db_path_.toStdString(), error);
+  return id;
+}
+
+bool SessionBrowser::exportCsv(const QString& path) {
+  std::unique_ptr<SessionReader> reader;
   std::string error;
-  auto reader = SessionReader::open(db_path_.toStdString(), &error);
+  const std::int64_t id = openSelected(&reader, &error);
+  if (id == 0) return false;
   const auto samples = reader ? reader->samples(id, &error) : std::vector<SessionSample>{};
   if (!reader || !error.empty() || !writeSessionCsv(path.toStdString(), samples, &error)) {
     say(tr("The CSV file was not written: %1").arg(QString::fromStdString(error)), true);
@@ -250,13 +257,10 @@ bool SessionBrowser::exportCsv(const QString& path) {
 }
 
 bool SessionBrowser::showReport() {
-  const std::int64_t id = selectedSession();
-  if (id == 0) {
-    say(tr("Choose a session first."), true);
-    return false;
-  }
+  std::unique_ptr<SessionReader> reader;
   std::string error;
-  auto reader = SessionReader::open(db_path_.toStdString(), &error);
+  const std::int64_t id = openSelected(&reader, &error);
+  if (id == 0) return false;
   const auto info = reader ? reader->session(id, &error) : std::nullopt;
   if (!info) {
     say(tr("The session could not be read: %1").arg(QString::fromStdString(error)), true);
@@ -275,13 +279,10 @@ bool SessionBrowser::showReport() {
 }
 
 bool SessionBrowser::replay() {
-  const std::int64_t id = selectedSession();
-  if (id == 0) {
-    say(tr("Choose a session first."), true);
-    return false;
-  }
+  std::unique_ptr<SessionReader> reader;
   std::string error;
-  auto reader = SessionReader::open(db_path_.toStdString(), &error);
+  const std::int64_t id = openSelected(&reader, &error);
+  if (id == 0) return false;
   auto samples = reader ? reader->samples(id, &error) : std::vector<SessionSample>{};
   if (!reader || !error.empty()) {
     say(tr("The session could not be read: %1").arg(QString::fromStdString(error)), true);

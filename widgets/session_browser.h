@@ -9,6 +9,8 @@
 #include <QDialog>
 
 #include <cstdint>
+#include <memory>
+#include <string>
 #include <vector>
 
 class QLabel;
@@ -18,6 +20,8 @@ class QTableWidget;
 class QTabWidget;
 
 namespace bath {
+
+class SessionReader;
 
 class SessionBrowser : public QDialog {
   Q_OBJECT
@@ -48,6 +52,9 @@ class SessionBrowser : public QDialog {
   void replayRequested(const QString& title, const std::vector<bath::SessionSample>& samples);
 
  private:
+  // The selected session's id and its database opened for reading into *reader (null with *error
+  // when the file cannot be opened); 0, after asking the user to choose one, when none is selected.
+  std::int64_t openSelected(std::unique_ptr<SessionReader>* reader, std::string* error);
   void showEvents();
   void say(const QString& text, bool problem);
   void updateButtons();
