@@ -100,7 +100,12 @@ SessionBrowser* MainWindow::openSessionBrowser(bool show) {
   return browser_;
 }
 
-MainWindow::~MainWindow() { system_.engine().stop(); }
+MainWindow::~MainWindow() {
+  system_.engine().stop();
+  // The undo stack is a child: QObject deletes it after this destructor, and clearing it emits
+  // cleanChanged into updateTitle() of a window that is no longer a MainWindow (UBSan).
+  undo_stack_->disconnect(this);
+}
 
 void MainWindow::buildUi() {
   auto* central = new QWidget(this);
