@@ -1,5 +1,6 @@
 #include "devices/session_export.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdarg>
 #include <cstdio>
@@ -44,13 +45,21 @@ std::string printf1(const char* format, ...) {
   return buf;
 }
 
+// "p50 a, p99 b, max c ms over N <what>" of the finite values, or "" when there are none.
+std::string percentiles(std::vector<double> v, const char* what) {
+  if (v.empty()) return std::string();
+  std::sort(v.begin(), v.end());
+  const auto at = [&](double q) { return v[static_cast<std::size_t>(q * static_cast<double>(v.size() - 1) + 0.5)]; };
+  return printf1("p50 %.3f, p99 %.3f, max %.3f ms over %zu %s", at(0.50), at(0.99), v.back(), v.size(), what);
+}
+
 }  // namespace
 
 const char* const kSessionCsvHeader =
     "seq,t_s,frame,path_fraction,state,ref_x,ref_y,ref_z,ref_qx,ref_qy,ref_qz,ref_qw,"
     "exe_x,exe_y,exe_z,exe_qx,exe_qy,exe_qz,exe_qw,truth_nx,truth_ny,truth_nz,truth_px,truth_py,truth_pz,"
     "distance_m,roll_ref_deg,pitch_ref_deg,yaw_ref_deg,roll_truth_deg,pitch_truth_deg,yaw_truth_deg,"
-    "roll_err_deg,pitch_err_deg,yaw_err_deg";
+    "roll_err_deg,pitch_err_deg,yaw_err_deg,cycle_ms,latency_ms";
 
 SampleAngles sampleAngles(const SessionSample& s) {
   SampleAngles out;
@@ -91,6 +100,8 @@ bool writeSessionCsv(const std::string& path, const std::vector<SessionSample>& 
     for (double v : ref) writeValue(csv, v * kDegPerRad);
     for (double v : tru) writeValue(csv, v * kDegPerRad);
     for (int k = 0; k < 3; ++k) writeValue(csv, a.truth ? angleDifference_rad(ref[k], tru[k]) * kDegPerRad : nan);
+    writeValue(csv, s.cycle_ms);
+    writeValue(csv, s.latency_ms);
     csv << '\n';
   }
   csv.close();
@@ -131,6 +142,17 @@ std::string sessionReportText(const SessionInfo& info, const std::vector<Session
     if (e.kind != SessionEventKind::Halt && e.kind != SessionEventKind::Fault) continue;
     if (++listed > 20) break;
     out += printf1("  %8.3f s  %-5s %s\n", e.t_s, sessionEventKindName(e.kind), e.reason.c_str());
+  }
+  std::vector<double> cycle_ms, latency_ms;
+  for (const SessionSample& s : samples) {
+    if (std::isfinite(s.cycle_ms)) cycle_ms.push_back(s.cycle_ms);
+    if (std::isfinite(s.latency_ms)) latency_ms.push_back(s.latency_ms);
+  }
+  if (cycle_ms.empty()) {
+    out += "engine timing: not recorded (evaluation, or a session of schema 1)\n";
+  } else {
+    out += "engine cycle " + percentiles(std::move(cycle_ms), "cycles") + "\n";
+    if (!latency_ms.empty()) out += "frame-to-pose " + percentiles(std::move(latency_ms), "frames") + "\n";
   }
   if (!csv_line.empty()) out += csv_line + "\n";
   const TableOneRow& row = table.row();

@@ -215,14 +215,16 @@ std::optional<SessionInfo> SessionReader::session(std::int64_t id, std::string* 
 
 std::vector<SessionSample> SessionReader::samples(std::int64_t session_id, std::string* error) {
   std::vector<SessionSample> out;
-  const char* sql =
+  // A database of schema 1 (opened read-only, so not migrated) has no timing columns: they read as NULL.
+  const std::string columns =
       "SELECT seq, t_s, frame, path_fraction, state,"
       " ref_x, ref_y, ref_z, ref_qx, ref_qy, ref_qz, ref_qw,"
       " exe_x, exe_y, exe_z, exe_qx, exe_qy, exe_qz, exe_qw,"
-      " truth_nx, truth_ny, truth_nz, truth_px, truth_py, truth_pz, distance_m"
-      " FROM samples WHERE session_id = ? ORDER BY seq";
+      " truth_nx, truth_ny, truth_nz, truth_px, truth_py, truth_pz, distance_m, ";
+  const std::string rest = " FROM samples WHERE session_id = ? ORDER BY seq";
   sqlite3_stmt* st = nullptr;
-  if (sqlite3_prepare_v2(db_, sql, -1, &st, nullptr) != SQLITE_OK) {
+  if (sqlite3_prepare_v2(db_, (columns + "cycle_ms, latency_ms" + rest).c_str(), -1, &st, nullptr) != SQLITE_OK &&
+      sqlite3_prepare_v2(db_, (columns + "NULL, NULL" + rest).c_str(), -1, &st, nullptr) != SQLITE_OK) {
     *error = "session database " + path_ + ": " + sqlite3_errmsg(db_);
     return out;
   }
@@ -241,6 +243,8 @@ std::vector<SessionSample> SessionReader::samples(std::int64_t session_id, std::
     s.truth_normal = vector3(st, 19);
     s.truth_point = vector3(st, 22);
     s.distance_m = real(st, 25);
+    s.cycle_ms = real(st, 26);
+    s.latency_ms = real(st, 27);
     out.push_back(s);
   }
   if (rc != SQLITE_DONE) *error = "session database " + path_ + ": " + sqlite3_errmsg(db_);

@@ -176,8 +176,8 @@ void SessionRecorder::convert(const CycleRecord& r) {
   }
   if (r.executed_valid) s.executed = r.executed;
   s.distance_m = r.range_m;
-  c.cycle_ms = r.cycle_us / 1000.0;
-  c.latency_ms = r.frame_to_pose_us / 1000.0;
+  s.cycle_ms = r.cycle_us / 1000.0;
+  s.latency_ms = r.frame_to_pose_us / 1000.0;
 
   if (record) {
     ++next_seq_;

@@ -32,12 +32,10 @@ struct SessionRecorderConfig {
   std::size_t live_capacity = 8192;  // converted cycles kept for takeLive(); the oldest go first
 };
 
-// One engine cycle as the recorder stored it, plus its timing (which the database does not hold).
+// One engine cycle as the recorder stored it (its timing is in the sample), on a continuous clock.
 struct RecordedCycle {
   SessionSample sample;  // t_s: since the session began; clock_s when no session was open
   double clock_s = 0.0;  // the cycle's engine time (steady clock, seconds): a continuous time axis
-  double cycle_ms = std::numeric_limits<double>::quiet_NaN();
-  double latency_ms = std::numeric_limits<double>::quiet_NaN();  // frame-to-pose, on cycles with a new frame
 };
 
 class SessionRecorder {

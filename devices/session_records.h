@@ -49,6 +49,10 @@ struct SessionSample {
   std::optional<Eigen::Vector3d> truth_normal;  // true surface normal under the reference pixel
   std::optional<Eigen::Vector3d> truth_point;   // true surface point under the reference pixel
   double distance_m = std::numeric_limits<double>::quiet_NaN();  // tool-surface distance, NaN = none
+  // Engine timing of the cycle (schema 2; NaN in sessions recorded before): start to the command
+  // handed to the arm, and frame-to-pose latency on cycles that picked up a new frame.
+  double cycle_ms = std::numeric_limits<double>::quiet_NaN();
+  double latency_ms = std::numeric_limits<double>::quiet_NaN();
 };
 
 struct SessionEvent {

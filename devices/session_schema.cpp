@@ -30,6 +30,8 @@ CREATE TABLE IF NOT EXISTS samples(
   truth_nx REAL, truth_ny REAL, truth_nz REAL,
   truth_px REAL, truth_py REAL, truth_pz REAL,
   distance_m    REAL,
+  cycle_ms      REAL,
+  latency_ms    REAL,
   PRIMARY KEY(session_id, seq)
 ) WITHOUT ROWID;
 CREATE TABLE IF NOT EXISTS events(
@@ -52,14 +54,26 @@ bool checkSessionSchemaVersion(sqlite3* db, std::string* error) {
   if (sqlite3_step(st) == SQLITE_ROW) version = sqlite3_column_int(st, 0);
   sqlite3_finalize(st);
   if (version == kSessionSchemaVersion) return true;
+  const std::string stamp = "PRAGMA user_version = " + std::to_string(kSessionSchemaVersion) + ";";
+  std::string sql;
   if (version == 0) {
-    const std::string sql = "PRAGMA user_version = " + std::to_string(kSessionSchemaVersion) + ";";
-    if (sqlite3_exec(db, sql.c_str(), nullptr, nullptr, nullptr) == SQLITE_OK) return true;
-    *error = sqlite3_errmsg(db);
+    sql = stamp;  // a new database: kSessionSchemaSql has just created the current tables
+  } else if (version == 1) {
+    sql = "BEGIN IMMEDIATE;"
+          "ALTER TABLE samples ADD COLUMN cycle_ms REAL;"
+          "ALTER TABLE samples ADD COLUMN latency_ms REAL;" +
+          stamp + "COMMIT;";
+  } else {
+    *error = "sessions database of schema version " + std::to_string(version) +
+             ", written by a newer bathassist (this one reads and writes up to version " +
+             std::to_string(kSessionSchemaVersion) + ")";
     return false;
   }
-  *error = "not a bathassist sessions database of schema version " + std::to_string(kSessionSchemaVersion) +
-           " (it has version " + std::to_string(version) + ")";
+  char* message = nullptr;
+  if (sqlite3_exec(db, sql.c_str(), nullptr, nullptr, &message) == SQLITE_OK) return true;
+  *error = message ? message : sqlite3_errmsg(db);
+  sqlite3_free(message);
+  sqlite3_exec(db, "ROLLBACK;", nullptr, nullptr, nullptr);  // harmless when no transaction is open
   return false;
 }
 

@@ -8,13 +8,16 @@ struct sqlite3;
 
 namespace bath {
 
-// Version stored in PRAGMA user_version; bumped when a column changes meaning.
-constexpr int kSessionSchemaVersion = 1;
+// Version stored in PRAGMA user_version; bumped when a column is added or changes meaning.
+// 1: the first; 2: samples.cycle_ms and samples.latency_ms (engine timing) added.
+constexpr int kSessionSchemaVersion = 2;
 
-// Idempotent: creates what is missing.
+// Idempotent: creates what is missing (a new database gets the current columns).
 extern const char* const kSessionSchemaSql;
 
-// Stamps a new database with kSessionSchemaVersion; false with *error for another version.
+// Stamps a new database with kSessionSchemaVersion and brings an older one up to it (adding the
+// columns in one transaction; its sessions read as before, with unknown values for the new
+// columns); false with *error for a newer version, which this program does not write into.
 bool checkSessionSchemaVersion(sqlite3* db, std::string* error);
 
 }  // namespace bath

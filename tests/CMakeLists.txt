@@ -24,7 +24,7 @@ function(bath_gtest_suite name label folder)
                        DISCOVERY_TIMEOUT 60)
 endfunction()
 
-bath_gtest_suite(bath_unit_tests unit unit opencv_core opencv_imgcodecs)
+bath_gtest_suite(bath_unit_tests unit unit opencv_core opencv_imgcodecs SQLite::SQLite3)
 bath_gtest_suite(bath_fault_tests fault fault)
 
 if(BATH_BUILD_GUI)

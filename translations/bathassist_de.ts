@@ -750,8 +750,8 @@ Plant Waschbahnen für einen Bade-Assistenzroboter anhand aktueller Tiefenbilder
         <translation>Bild bis Pose</translation>
     </message>
     <message>
-        <source>Cycle time and latency are measured live; a recorded session does not keep them.</source>
-        <translation>Zykluszeit und Latenz werden nur live gemessen; eine aufgezeichnete Sitzung speichert sie nicht.</translation>
+        <source>This session was recorded by an older version that did not keep the engine timing.</source>
+        <translation>Diese Sitzung wurde von einer älteren Version aufgezeichnet, die die Zeitmessung der Steuerung nicht gespeichert hat.</translation>
     </message>
     <message>
         <source>Replay time</source>

@@ -750,8 +750,8 @@ Plans washing paths on live depth data for an assistive bath robot.</source>
         <translation>από καρέ σε στάση</translation>
     </message>
     <message>
-        <source>Cycle time and latency are measured live; a recorded session does not keep them.</source>
-        <translation>Ο χρόνος κύκλου και η καθυστέρηση μετρώνται μόνο ζωντανά. Μια καταγεγραμμένη συνεδρία δεν τα διατηρεί.</translation>
+        <source>This session was recorded by an older version that did not keep the engine timing.</source>
+        <translation>Αυτή η συνεδρία καταγράφηκε από παλαιότερη έκδοση που δεν κρατούσε τους χρόνους του ελεγκτή.</translation>
     </message>
     <message>
         <source>Replay time</source>

@@ -750,8 +750,8 @@ Pianifica i percorsi di lavaggio per un robot di assistenza al bagno, usando le 
         <translation>da fotogramma a posa</translation>
     </message>
     <message>
-        <source>Cycle time and latency are measured live; a recorded session does not keep them.</source>
-        <translation>Il tempo di ciclo e la latenza si misurano solo in tempo reale: una sessione registrata non li conserva.</translation>
+        <source>This session was recorded by an older version that did not keep the engine timing.</source>
+        <translation>Questa sessione è stata registrata da una versione precedente che non conservava i tempi del controllo.</translation>
     </message>
     <message>
         <source>Replay time</source>

@@ -128,7 +128,7 @@ PlotsPanel::PlotsPanel(QWidget* parent) : QWidget(parent) {
     layout->addWidget(view, chart == angles_ ? 3 : 2);
     if (chart == timing_) timing_view_ = view;
   }
-  timing_note_ = new QLabel(tr("Cycle time and latency are measured live; a recorded session does not keep them."), this);
+  timing_note_ = new QLabel(tr("This session was recorded by an older version that did not keep the engine timing."), this);
   timing_note_->setWordWrap(true);
   timing_note_->hide();
   layout->addWidget(timing_note_);
@@ -155,8 +155,8 @@ PlotsPanel::PlotsPanel(QWidget* parent) : QWidget(parent) {
 
 PlotsPanel::~PlotsPanel() = default;
 
-PlotsPanel::Point PlotsPanel::pointOf(const SessionSample& s, double t_s, double cycle_ms, double latency_ms) {
-  Point p{t_s, kNaN, kNaN, kNaN, kNaN, kNaN, kNaN, kNaN, kNaN, kNaN, kNaN, cycle_ms, latency_ms};
+PlotsPanel::Point PlotsPanel::pointOf(const SessionSample& s, double t_s) {
+  Point p{t_s, kNaN, kNaN, kNaN, kNaN, kNaN, kNaN, kNaN, kNaN, kNaN, kNaN, s.cycle_ms, s.latency_ms};
   const SampleAngles a = sampleAngles(s);
   if (a.reference) {
     p.roll_deg = a.reference->roll_rad * kDeg;
@@ -182,9 +182,9 @@ void PlotsPanel::appendLive(const std::vector<RecordedCycle>& cycles) {
     if (live_origin_s_ < 0.0) live_origin_s_ = c.clock_s;
     const double t = c.clock_s - live_origin_s_;
     // Thin to 25 Hz, but keep every latency figure (it only exists on cycles with a new frame).
-    if (t - last_live_t_s_ < kLiveStep_s && !std::isfinite(c.latency_ms)) continue;
+    if (t - last_live_t_s_ < kLiveStep_s && !std::isfinite(c.sample.latency_ms)) continue;
     last_live_t_s_ = t;
-    live_.push_back(pointOf(c.sample, t, c.cycle_ms, c.latency_ms));
+    live_.push_back(pointOf(c.sample, t));
     live_dirty_ = true;
   }
   if (!live_.empty()) {
@@ -213,14 +213,23 @@ void PlotsPanel::showSession(const QString& title, std::vector<SessionSample> sa
   session_ = std::move(samples);
   replay_points_.clear();
   const std::size_t stride = std::max<std::size_t>(1, (session_.size() + kMaxReplayPoints - 1) / kMaxReplayPoints);
-  for (std::size_t i = 0; i < session_.size(); i += stride)
-    replay_points_.push_back(pointOf(session_[i], session_[i].t_s, kNaN, kNaN));
+  // Thinned evenly, but a cycle with a frame-to-pose figure is kept: latency exists only on them.
+  bool timed = false;
+  std::size_t last_kept = 0;
+  for (std::size_t i = 0; i < session_.size(); ++i) {
+    const SessionSample& s = session_[i];
+    timed = timed || std::isfinite(s.cycle_ms);
+    const bool on_stride = i % stride == 0;
+    if (!on_stride && !(std::isfinite(s.latency_ms) && i - last_kept >= stride / 2)) continue;
+    replay_points_.push_back(pointOf(s, s.t_s));
+    last_kept = i;
+  }
   mode_label_->setText(title);
   live_button_->setVisible(true);
   slider_->setVisible(true);
   slider_label_->setVisible(true);
-  timing_view_->setVisible(false);
-  timing_note_->setVisible(true);
+  timing_view_->setVisible(timed);
+  timing_note_->setVisible(!timed);
   slider_->blockSignals(true);
   slider_->setRange(0, std::max(0, static_cast<int>(session_.size()) - 1));
   slider_->setValue(0);
@@ -288,6 +297,10 @@ void PlotsPanel::fill(const std::deque<Point>& points, double t0, double t1) {
 }
 
 int PlotsPanel::referencePointCount() const { return static_cast<int>(angle_series_[0]->count()); }
+
+int PlotsPanel::timingPointCount() const { return cycle_series_->count() + latency_series_->count(); }
+
+bool PlotsPanel::timingShown() const { return !timing_view_->isHidden(); }
 
 int PlotsPanel::totalPointCount() const {
   int n = distance_series_->count() + cycle_series_->count() + latency_series_->count();

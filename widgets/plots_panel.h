@@ -44,6 +44,9 @@ class PlotsPanel : public QWidget {
   // Points currently drawn (for tests): the reference roll series, and all series summed.
   int referencePointCount() const;
   int totalPointCount() const;
+  // The timing chart's points, and whether it is shown (a session of schema 1 has no timing).
+  int timingPointCount() const;
+  bool timingShown() const;
   QSlider* replaySlider() const { return slider_; }
 
  signals:
@@ -60,7 +63,7 @@ class PlotsPanel : public QWidget {
     double distance_cm;
     double cycle_ms, latency_ms;
   };
-  static Point pointOf(const SessionSample& s, double t_s, double cycle_ms, double latency_ms);
+  static Point pointOf(const SessionSample& s, double t_s);
   void redraw();
   void fill(const std::deque<Point>& points, double t0, double t1);
   void onSlider(int value);

@@ -65,6 +65,9 @@ printf '%s\n' "$list" | awk '$1 == 1 && $4 == "run" && $5 == "sim:box-static" &&
 rep=$("$BATH_CLI" report --session 1 --db "$sdb")
 printf '%s\n' "$rep" | grep -q "events: .*start 1.*stop 1" || fail "report lacks the start and stop events: $rep"
 printf '%s\n' "$rep" | grep -q "roll (deg)" || fail "report of a simulated run has no Table I: $rep"
+printf '%s\n' "$rep" | grep -q "engine cycle p50 [0-9.]*, p99 [0-9.]*, max [0-9.]* ms over [1-9][0-9]* cycles" ||
+  fail "report of a run lacks the recorded engine timing: $rep"
+printf '%s\n' "$rep" | grep -q "frame-to-pose p50 .* over [1-9][0-9]* frames" || fail "report lacks frame-to-pose: $rep"
 out=$("$BATH_CLI" run --path sinusoid --camera sim:box-static --arm sim --duration 1 --no-session 2>&1)
 printf '%s\n' "$out" | grep -q "session        not recorded" || fail "run --no-session: $out"
 : > "$work/not-a-folder"

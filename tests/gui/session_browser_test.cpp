@@ -3,6 +3,7 @@
 // replays it into the plots without moving the arm.
 #include "devices/arm.h"
 #include "devices/session_export.h"
+#include "devices/session_reader.h"
 #include "devices/session_recorder.h"
 #include "engine/engine.h"
 #include "widgets/main_window.h"
@@ -98,6 +99,9 @@ class SessionBrowserTest : public QObject {
     QVERIFY(window.replaying());
     QVERIFY(window.plotsPanel()->replaying());
     QVERIFY(window.plotsPanel()->referencePointCount() > 10);
+    // The engine timing was recorded with the session: its chart is shown in the replay too.
+    QVERIFY(window.plotsPanel()->timingShown());
+    QVERIFY2(window.plotsPanel()->timingPointCount() > 100, qPrintable(QString::number(window.plotsPanel()->timingPointCount())));
     QSlider* slider = window.plotsPanel()->replaySlider();
     QVERIFY(slider->maximum() > 100);
     for (int v : {slider->maximum() / 2, slider->maximum()}) {
@@ -138,6 +142,17 @@ class SessionBrowserTest : public QObject {
     QVERIFY(!browser.showReport());
     QVERIFY2(browser.message().contains(QStringLiteral("no ground truth")), qPrintable(browser.message()));
     QVERIFY(browser.reportText().contains(QStringLiteral("no Table I")));
+
+    // Its one sample has no engine timing (as in a session of schema 1): the chart gives way to a sentence.
+    auto reader = bath::SessionReader::open(db, &error);
+    QVERIFY2(reader, error.c_str());
+    bath::PlotsPanel plots;
+    const auto sessions = reader->sessions(&error);
+    QCOMPARE(sessions.size(), std::size_t{1});
+    plots.showSession(QStringLiteral("plain"), reader->samples(sessions.front().id, &error));
+    QVERIFY(plots.replaying());
+    QVERIFY(!plots.timingShown());
+    QCOMPARE(plots.timingPointCount(), 0);
   }
 };
 

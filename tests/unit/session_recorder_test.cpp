@@ -205,7 +205,7 @@ TEST(SessionRecorder, LiveCyclesFlowWithoutASessionAndAreBounded) {
   const auto live = recorder.takeLive();
   ASSERT_EQ(live.size(), 16u);  // the newest 16
   EXPECT_EQ(live.back().sample.seq, 39);
-  EXPECT_DOUBLE_EQ(live.back().cycle_ms, 0.25);
+  EXPECT_DOUBLE_EQ(live.back().sample.cycle_ms, 0.25);
   EXPECT_EQ(live.back().sample.session_id, 0);
   EXPECT_TRUE(recorder.takeLive().empty());
 }
