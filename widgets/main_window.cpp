@@ -212,6 +212,14 @@ void MainWindow::changeEvent(QEvent* event) {
     applyRoutine(routine_);
     updateTitle();
     updateCameraStatus();
+    // The session browser sets its texts when built too: build it again, on the same session.
+    if (browser_) {
+      const bool shown = browser_->isVisible();
+      const std::int64_t selected = browser_->selectedSession();
+      delete browser_;
+      browser_ = nullptr;
+      openSessionBrowser(shown)->selectSession(selected);
+    }
   }
   QMainWindow::changeEvent(event);
 }

@@ -5,6 +5,7 @@
 #include <QChart>
 #include <QChartView>
 #include <QCoreApplication>
+#include <QEvent>
 #include <QFont>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -30,9 +31,9 @@ constexpr int kRedraw_ms = 100;          // at most ten redraws a second
 constexpr std::size_t kMaxReplayPoints = 3000;  // per series; a longer session is thinned evenly
 const double kNaN = std::nan("");
 
-QChart* makeChart(const QString& title, QValueAxis** x, QValueAxis** y, const QString& y_title) {
+// The texts are set by PlotsPanel::retranslate().
+QChart* makeChart(QValueAxis** x, QValueAxis** y) {
   auto* chart = new QChart();
-  chart->setTitle(title);
   chart->setMargins(QMargins(4, 4, 4, 4));
   chart->legend()->setAlignment(Qt::AlignBottom);
   QFont small = chart->legend()->font();
@@ -40,20 +41,16 @@ QChart* makeChart(const QString& title, QValueAxis** x, QValueAxis** y, const QS
   chart->legend()->setFont(small);
   chart->setAnimationOptions(QChart::NoAnimation);
   *x = new QValueAxis(chart);
-  (*x)->setTitleText(QCoreApplication::translate("bath", "time (s)"));
   (*x)->setLabelFormat(QStringLiteral("%.0f"));
   *y = new QValueAxis(chart);
-  (*y)->setTitleText(y_title);
   (*y)->setLabelFormat(QStringLiteral("%.1f"));
   chart->addAxis(*x, Qt::AlignBottom);
   chart->addAxis(*y, Qt::AlignLeft);
   return chart;
 }
 
-QLineSeries* addSeries(QChart* chart, QValueAxis* x, QValueAxis* y, const QString& name, const QColor& colour,
-                       Qt::PenStyle style) {
+QLineSeries* addSeries(QChart* chart, QValueAxis* x, QValueAxis* y, const QColor& colour, Qt::PenStyle style) {
   auto* s = new QLineSeries(chart);
-  s->setName(name);
   QPen pen(colour);
   pen.setWidthF(style == Qt::SolidLine ? 1.6 : 1.2);
   pen.setStyle(style);
@@ -88,36 +85,32 @@ PlotsPanel::PlotsPanel(QWidget* parent) : QWidget(parent) {
   mode_label_ = new QLabel(this);
   mode_label_->setObjectName(QStringLiteral("plotsMode"));
   top->addWidget(mode_label_, 1);
-  live_button_ = new QPushButton(tr("Back to live"), this);
+  live_button_ = new QPushButton(this);
   live_button_->setObjectName(QStringLiteral("plotsLiveButton"));
   connect(live_button_, &QPushButton::clicked, this, &PlotsPanel::showLive);
   top->addWidget(live_button_);
   layout->addLayout(top);
 
-  angles_ = makeChart(tr("Tool orientation (truth dashed, executed dotted)"), &angles_x_, &angles_y_,
-                      tr("angle (°)"));
+  angles_ = makeChart(&angles_x_, &angles_y_);
   const QColor colours[3] = {QColor(0xc6, 0x28, 0x28), QColor(0x2e, 0x7d, 0x32), QColor(0x15, 0x65, 0xc0)};
-  const QString names[3] = {tr("roll"), tr("pitch"), tr("yaw")};
   for (int k = 0; k < 3; ++k) {
-    angle_series_[k] = addSeries(angles_, angles_x_, angles_y_, names[k], colours[k], Qt::SolidLine);
-    angle_series_[3 + k] = addSeries(angles_, angles_x_, angles_y_, tr("%1 truth").arg(names[k]), colours[k], Qt::DashLine);
-    angle_series_[6 + k] =
-        addSeries(angles_, angles_x_, angles_y_, tr("%1 executed").arg(names[k]), colours[k].darker(150), Qt::DotLine);
+    angle_series_[k] = addSeries(angles_, angles_x_, angles_y_, colours[k], Qt::SolidLine);
+    angle_series_[3 + k] = addSeries(angles_, angles_x_, angles_y_, colours[k], Qt::DashLine);
+    angle_series_[6 + k] = addSeries(angles_, angles_x_, angles_y_, colours[k].darker(150), Qt::DotLine);
     // The legend names the three angles; line styles are in the title.
     for (int j : {3 + k, 6 + k})
       for (QLegendMarker* m : angles_->legend()->markers(angle_series_[j])) m->setVisible(false);
   }
-  distance_ = makeChart(tr("Tool–surface distance (range finder)"), &distance_x_, &distance_y_, tr("distance (cm)"));
-  distance_series_ = addSeries(distance_, distance_x_, distance_y_, tr("distance"), QColor(0x6a, 0x1b, 0x9a), Qt::SolidLine);
+  distance_ = makeChart(&distance_x_, &distance_y_);
+  distance_series_ = addSeries(distance_, distance_x_, distance_y_, QColor(0x6a, 0x1b, 0x9a), Qt::SolidLine);
   distance_->legend()->hide();  // one line: the title says what it is
-  timing_ = makeChart(tr("Engine timing"), &timing_x_, &timing_y_, tr("time (ms)"));
-  cycle_series_ = addSeries(timing_, timing_x_, timing_y_, tr("cycle"), QColor(0x37, 0x47, 0x4f), Qt::SolidLine);
-  latency_series_ =
-      addSeries(timing_, timing_x_, timing_y_, tr("frame-to-pose"), QColor(0xef, 0x6c, 0x00), Qt::SolidLine);
+  timing_ = makeChart(&timing_x_, &timing_y_);
+  cycle_series_ = addSeries(timing_, timing_x_, timing_y_, QColor(0x37, 0x47, 0x4f), Qt::SolidLine);
+  latency_series_ = addSeries(timing_, timing_x_, timing_y_, QColor(0xef, 0x6c, 0x00), Qt::SolidLine);
   QChart* cursor_charts[2] = {angles_, distance_};
   QValueAxis* cursor_axes[2][2] = {{angles_x_, angles_y_}, {distance_x_, distance_y_}};
   for (int i = 0; i < 2; ++i) {
-    cursors_[i] = addSeries(cursor_charts[i], cursor_axes[i][0], cursor_axes[i][1], QString(), Qt::black, Qt::SolidLine);
+    cursors_[i] = addSeries(cursor_charts[i], cursor_axes[i][0], cursor_axes[i][1], Qt::black, Qt::SolidLine);
     for (QLegendMarker* m : cursor_charts[i]->legend()->markers(cursors_[i])) m->setVisible(false);
   }
 
@@ -128,7 +121,7 @@ PlotsPanel::PlotsPanel(QWidget* parent) : QWidget(parent) {
     layout->addWidget(view, chart == angles_ ? 3 : 2);
     if (chart == timing_) timing_view_ = view;
   }
-  timing_note_ = new QLabel(tr("This session was recorded by an older version that did not keep the engine timing."), this);
+  timing_note_ = new QLabel(this);
   timing_note_->setWordWrap(true);
   timing_note_->hide();
   layout->addWidget(timing_note_);
@@ -136,7 +129,6 @@ PlotsPanel::PlotsPanel(QWidget* parent) : QWidget(parent) {
   auto* replay_row = new QHBoxLayout();
   slider_ = new QSlider(Qt::Horizontal, this);
   slider_->setObjectName(QStringLiteral("replaySlider"));
-  slider_->setAccessibleName(tr("Replay time"));
   connect(slider_, &QSlider::valueChanged, this, &PlotsPanel::onSlider);
   slider_label_ = new QLabel(this);
   slider_label_->setMinimumWidth(110);
@@ -150,7 +142,39 @@ PlotsPanel::PlotsPanel(QWidget* parent) : QWidget(parent) {
     if (!replaying_ && live_dirty_) redraw();
   });
   redraw_timer_->start();
+  retranslate();
   showLive();
+}
+
+void PlotsPanel::retranslate() {
+  live_button_->setText(tr("Back to live"));
+  angles_->setTitle(tr("Tool orientation (truth dashed, executed dotted)"));
+  angles_y_->setTitleText(tr("angle (°)"));
+  const QString names[3] = {tr("roll"), tr("pitch"), tr("yaw")};
+  for (int k = 0; k < 3; ++k) {
+    angle_series_[k]->setName(names[k]);
+    angle_series_[3 + k]->setName(tr("%1 truth").arg(names[k]));
+    angle_series_[6 + k]->setName(tr("%1 executed").arg(names[k]));
+  }
+  distance_->setTitle(tr("Tool–surface distance (range finder)"));
+  distance_y_->setTitleText(tr("distance (cm)"));
+  distance_series_->setName(tr("distance"));
+  timing_->setTitle(tr("Engine timing"));
+  timing_y_->setTitleText(tr("time (ms)"));
+  cycle_series_->setName(tr("cycle"));
+  latency_series_->setName(tr("frame-to-pose"));
+  for (QValueAxis* x : {angles_x_, distance_x_, timing_x_}) x->setTitleText(QCoreApplication::translate("bath", "time (s)"));
+  timing_note_->setText(tr("This session was recorded by an older version that did not keep the engine timing."));
+  slider_->setAccessibleName(tr("Replay time"));
+  if (!replaying_) mode_label_->setText(liveText());
+  else if (!session_.empty()) onSlider(slider_->value());  // the "%1 s of %2 s" label
+}
+
+QString PlotsPanel::liveText() const { return tr("Live: the last %1 seconds").arg(static_cast<int>(kWindow_s)); }
+
+void PlotsPanel::changeEvent(QEvent* event) {
+  if (event->type() == QEvent::LanguageChange) retranslate();
+  QWidget::changeEvent(event);
 }
 
 PlotsPanel::~PlotsPanel() = default;
@@ -197,7 +221,7 @@ void PlotsPanel::showLive() {
   replaying_ = false;
   session_.clear();
   replay_points_.clear();
-  mode_label_->setText(tr("Live: the last %1 seconds").arg(static_cast<int>(kWindow_s)));
+  mode_label_->setText(liveText());
   live_button_->setVisible(false);
   slider_->setVisible(false);
   slider_label_->setVisible(false);

@@ -54,7 +54,12 @@ class PlotsPanel : public QWidget {
   void replayPose(const std::optional<Pose>& reference, const std::optional<Pose>& executed);
   void replayingChanged(bool replaying);
 
+ protected:
+  void changeEvent(QEvent* event) override;
+
  private:
+  void retranslate();
+  QString liveText() const;
   struct Point {
     double t_s;
     double roll_deg, pitch_deg, yaw_deg;          // reference; NaN = none

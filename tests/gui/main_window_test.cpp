@@ -4,6 +4,8 @@
 #include "widgets/cloud_view.h"
 #include "widgets/depth_image_view.h"
 #include "widgets/main_window.h"
+#include "widgets/plots_panel.h"
+#include "widgets/session_browser.h"
 
 #include <QAction>
 #include <QLabel>
@@ -76,14 +78,24 @@ class MainWindowTest : public QObject {
   void language_menu_switches_every_text_at_once() {
     auto* german = window_->findChild<QAction*>(QStringLiteral("language_de"));
     QVERIFY(german);
+    window_->openSessionBrowser(true);
     german->trigger();
     QTRY_COMPARE(window_->menuBar()->actions().front()->text(), QStringLiteral("&Datei"));
     QTRY_VERIFY(window_->stopButton()->isVisible());  // rebuilt, and still there
+    // The plots dock and the session browser follow too (the browser is rebuilt, still open).
+    auto* live = window_->plotsPanel()->findChild<QPushButton*>(QStringLiteral("plotsLiveButton"));
+    QVERIFY(live);
+    QCOMPARE(live->text(), QStringLiteral("Zurück zur Live-Anzeige"));
+    bath::SessionBrowser* browser = window_->openSessionBrowser(false);
+    QVERIFY(browser->isVisible());
+    QCOMPARE(browser->windowTitle(), QStringLiteral("Aufgezeichnete Sitzungen"));
     auto* english = window_->findChild<QAction*>(QStringLiteral("language_en"));
     QVERIFY(english);
     english->trigger();
     QTRY_COMPARE(window_->menuBar()->actions().front()->text(), QStringLiteral("&File"));
     QCOMPARE(window_->stopButton()->text(), QStringLiteral("STOP"));
+    QCOMPARE(live->text(), QStringLiteral("Back to live"));
+    QCOMPARE(window_->openSessionBrowser(false)->windowTitle(), QStringLiteral("Recorded sessions"));
   }
 
   void cloud_view_explains_itself_without_opengl() {
