@@ -5,6 +5,7 @@
 #include <QChart>
 #include <QChartView>
 #include <QCoreApplication>
+#include <QEvent>
 #include <QFont>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -30,9 +31,9 @@ constexpr int kRedraw_ms = 100;          // at most ten redraws a second
 constexpr std::size_t kMaxReplayPoints = 3000;  // per series; a longer session is thinned evenly
 const double kNaN = std::nan("");
 
-QChart* makeChart(const QString& title, QValueAxis** x, QValueAxis** y, const QString& y_title) {
+// The texts are set by PlotsPanel::retranslate().
+QChart* makeChart(QValueAxis** x, QValueAxis** y) {
   auto* chart = new QChart();
-  chart->setTitle(title);
   chart->setMargins(QMargins(4, 4, 4, 4));
   chart->legend()->setAlignment(Qt::AlignBottom);
   QFont small = chart->legend()->font();
@@ -40,20 +41,16 @@ QChart* makeChart(const QString& title, QValueAxis** x, QValueAxis** y, const QS
   chart->legend()->setFont(small);
   chart->setAnimationOptions(QChart::NoAnimation);
   *x = new QValueAxis(chart);
-  (*x)->setTitleText(QCoreApplication::translate("bath", "time (s)"));
   (*x)->setLabelFormat(QStringLiteral("%.0f"));
   *y = new QValueAxis(chart);
-  (*y)->setTitleText(y_title);
   (*y)->setLabelFormat(QStringLiteral("%.1f"));
   chart->addAxis(*x, Qt::AlignBottom);
   chart->addAxis(*y, Qt::AlignLeft);
   return chart;
 }
 
-QLineSeries* addSeries(QChart* chart, QValueAxis* x, QValueAxis* y, const QString& name, const QColor& colour,
-                       Qt::PenStyle style) {
+QLineSeries* addSeries(QChart* chart, QValueAxis* x, QValueAxis* y, const QColor& colour, Qt::PenStyle style) {
   auto* s = new QLineSeries(chart);
-  s->setName(name);
   QPen pen(colour);
   pen.setWidthF(style == Qt::SolidLine ? 1.6 : 1.2);
   pen.setStyle(style);
@@ -88,36 +85,32 @@ PlotsPanel::PlotsPanel(QWidget* parent) : QWidget(parent) {
   mode_label_ = new QLabel(this);
   mode_label_->setObjectName(QStringLiteral("plotsMode"));
   top->addWidget(mode_label_, 1);
-  live_button_ = new QPushButton(tr("Back to live"), this);
+  live_button_ = new QPushButton(this);
   live_button_->setObjectName(QStringLiteral("plotsLiveButton"));
   connect(live_button_, &QPushButton::clicked, this, &PlotsPanel::showLive);
   top->addWidget(live_button_);
   layout->addLayout(top);
 
-  angles_ = makeChart(tr("Tool orientation (truth dashed, executed dotted)"), &angles_x_, &angles_y_,
-                      tr("angle (°)"));
+  angles_ = makeChart(&angles_x_, &angles_y_);
   const QColor colours[3] = {QColor(0xc6, 0x28, 0x28), QColor(0x2e, 0x7d, 0x32), QColor(0x15, 0x65, 0xc0)};
-  const QString names[3] = {tr("roll"), tr("pitch"), tr("yaw")};
   for (int k = 0; k < 3; ++k) {
-    angle_series_[k] = addSeries(angles_, angles_x_, angles_y_, names[k], colours[k], Qt::SolidLine);
-    angle_series_[3 + k] = addSeries(angles_, angles_x_, angles_y_, tr("%1 truth").arg(names[k]), colours[k], Qt::DashLine);
-    angle_series_[6 + k] =
-        addSeries(angles_, angles_x_, angles_y_, tr("%1 executed").arg(names[k]), colours[k].darker(150), Qt::DotLine);
+    angle_series_[k] = addSeries(angles_, angles_x_, angles_y_, colours[k], Qt::SolidLine);
+    angle_series_[3 + k] = addSeries(angles_, angles_x_, angles_y_, colours[k], Qt::DashLine);
+    angle_series_[6 + k] = addSeries(angles_, angles_x_, angles_y_, colours[k].darker(150), Qt::DotLine);
     // The legend names the three angles; line styles are in the title.
     for (int j : {3 + k, 6 + k})
       for (QLegendMarker* m : angles_->legend()->markers(angle_series_[j])) m->setVisible(false);
   }
-  distance_ = makeChart(tr("Tool–surface distance (range finder)"), &distance_x_, &distance_y_, tr("distance (cm)"));
-  distance_series_ = addSeries(distance_, distance_x_, distance_y_, tr("distance"), QColor(0x6a, 0x1b, 0x9a), Qt::SolidLine);
+  distance_ = makeChart(&distance_x_, &distance_y_);
+  distance_series_ = addSeries(distance_, distance_x_, distance_y_, QColor(0x6a, 0x1b, 0x9a), Qt::SolidLine);
   distance_->legend()->hide();  // one line: the title says what it is
-  timing_ = makeChart(tr("Engine timing"), &timing_x_, &timing_y_, tr("time (ms)"));
-  cycle_series_ = addSeries(timing_, timing_x_, timing_y_, tr("cycle"), QColor(0x37, 0x47, 0x4f), Qt::SolidLine);
-  latency_series_ =
-      addSeries(timing_, timing_x_, timing_y_, tr("frame-to-pose"), QColor(0xef, 0x6c, 0x00), Qt::SolidLine);
+  timing_ = makeChart(&timing_x_, &timing_y_);
+  cycle_series_ = addSeries(timing_, timing_x_, timing_y_, QColor(0x37, 0x47, 0x4f), Qt::SolidLine);
+  latency_series_ = addSeries(timing_, timing_x_, timing_y_, QColor(0xef, 0x6c, 0x00), Qt::SolidLine);
   QChart* cursor_charts[2] = {angles_, distance_};
   QValueAxis* cursor_axes[2][2] = {{angles_x_, angles_y_}, {distance_x_, distance_y_}};
   for (int i = 0; i < 2; ++i) {
-    cursors_[i] = addSeries(cursor_charts[i], cursor_axes[i][0], cursor_axes[i][1], QString(), Qt::black, Qt::SolidLine);
+    cursors_[i] = addSeries(cursor_charts[i], cursor_axes[i][0], cursor_axes[i][1], Qt::black, Qt::SolidLine);
     for (QLegendMarker* m : cursor_charts[i]->legend()->markers(cursors_[i])) m->setVisible(false);
   }
 
@@ -128,7 +121,7 @@ PlotsPanel::PlotsPanel(QWidget* parent) : QWidget(parent) {
     layout->addWidget(view, chart == angles_ ? 3 : 2);
     if (chart == timing_) timing_view_ = view;
   }
-  timing_note_ = new QLabel(tr("Cycle time and latency are measured live; a recorded session does not keep them."), this);
+  timing_note_ = new QLabel(this);
   timing_note_->setWordWrap(true);
   timing_note_->hide();
   layout->addWidget(timing_note_);
@@ -136,7 +129,6 @@ PlotsPanel::PlotsPanel(QWidget* parent) : QWidget(parent) {
   auto* replay_row = new QHBoxLayout();
   slider_ = new QSlider(Qt::Horizontal, this);
   slider_->setObjectName(QStringLiteral("replaySlider"));
-  slider_->setAccessibleName(tr("Replay time"));
   connect(slider_, &QSlider::valueChanged, this, &PlotsPanel::onSlider);
   slider_label_ = new QLabel(this);
   slider_label_->setMinimumWidth(110);
@@ -150,13 +142,45 @@ PlotsPanel::PlotsPanel(QWidget* parent) : QWidget(parent) {
     if (!replaying_ && live_dirty_) redraw();
   });
   redraw_timer_->start();
+  retranslate();
   showLive();
+}
+
+void PlotsPanel::retranslate() {
+  live_button_->setText(tr("Back to live"));
+  angles_->setTitle(tr("Tool orientation (truth dashed, executed dotted)"));
+  angles_y_->setTitleText(tr("angle (°)"));
+  const QString names[3] = {tr("roll"), tr("pitch"), tr("yaw")};
+  for (int k = 0; k < 3; ++k) {
+    angle_series_[k]->setName(names[k]);
+    angle_series_[3 + k]->setName(tr("%1 truth").arg(names[k]));
+    angle_series_[6 + k]->setName(tr("%1 executed").arg(names[k]));
+  }
+  distance_->setTitle(tr("Tool–surface distance (range finder)"));
+  distance_y_->setTitleText(tr("distance (cm)"));
+  distance_series_->setName(tr("distance"));
+  timing_->setTitle(tr("Engine timing"));
+  timing_y_->setTitleText(tr("time (ms)"));
+  cycle_series_->setName(tr("cycle"));
+  latency_series_->setName(tr("frame-to-pose"));
+  for (QValueAxis* x : {angles_x_, distance_x_, timing_x_}) x->setTitleText(QCoreApplication::translate("bath", "time (s)"));
+  timing_note_->setText(tr("This session was recorded by an older version that did not keep the engine timing."));
+  slider_->setAccessibleName(tr("Replay time"));
+  if (!replaying_) mode_label_->setText(liveText());
+  else if (!session_.empty()) onSlider(slider_->value());  // the "%1 s of %2 s" label
+}
+
+QString PlotsPanel::liveText() const { return tr("Live: the last %1 seconds").arg(static_cast<int>(kWindow_s)); }
+
+void PlotsPanel::changeEvent(QEvent* event) {
+  if (event->type() == QEvent::LanguageChange) retranslate();
+  QWidget::changeEvent(event);
 }
 
 PlotsPanel::~PlotsPanel() = default;
 
-PlotsPanel::Point PlotsPanel::pointOf(const SessionSample& s, double t_s, double cycle_ms, double latency_ms) {
-  Point p{t_s, kNaN, kNaN, kNaN, kNaN, kNaN, kNaN, kNaN, kNaN, kNaN, kNaN, cycle_ms, latency_ms};
+PlotsPanel::Point PlotsPanel::pointOf(const SessionSample& s, double t_s) {
+  Point p{t_s, kNaN, kNaN, kNaN, kNaN, kNaN, kNaN, kNaN, kNaN, kNaN, kNaN, s.cycle_ms, s.latency_ms};
   const SampleAngles a = sampleAngles(s);
   if (a.reference) {
     p.roll_deg = a.reference->roll_rad * kDeg;
@@ -182,9 +206,9 @@ void PlotsPanel::appendLive(const std::vector<RecordedCycle>& cycles) {
     if (live_origin_s_ < 0.0) live_origin_s_ = c.clock_s;
     const double t = c.clock_s - live_origin_s_;
     // Thin to 25 Hz, but keep every latency figure (it only exists on cycles with a new frame).
-    if (t - last_live_t_s_ < kLiveStep_s && !std::isfinite(c.latency_ms)) continue;
+    if (t - last_live_t_s_ < kLiveStep_s && !std::isfinite(c.sample.latency_ms)) continue;
     last_live_t_s_ = t;
-    live_.push_back(pointOf(c.sample, t, c.cycle_ms, c.latency_ms));
+    live_.push_back(pointOf(c.sample, t));
     live_dirty_ = true;
   }
   if (!live_.empty()) {
@@ -197,7 +221,7 @@ void PlotsPanel::showLive() {
   replaying_ = false;
   session_.clear();
   replay_points_.clear();
-  mode_label_->setText(tr("Live: the last %1 seconds").arg(static_cast<int>(kWindow_s)));
+  mode_label_->setText(liveText());
   live_button_->setVisible(false);
   slider_->setVisible(false);
   slider_label_->setVisible(false);
@@ -213,14 +237,23 @@ void PlotsPanel::showSession(const QString& title, std::vector<SessionSample> sa
   session_ = std::move(samples);
   replay_points_.clear();
   const std::size_t stride = std::max<std::size_t>(1, (session_.size() + kMaxReplayPoints - 1) / kMaxReplayPoints);
-  for (std::size_t i = 0; i < session_.size(); i += stride)
-    replay_points_.push_back(pointOf(session_[i], session_[i].t_s, kNaN, kNaN));
+  // Thinned evenly, but a cycle with a frame-to-pose figure is kept: latency exists only on them.
+  bool timed = false;
+  std::size_t last_kept = 0;
+  for (std::size_t i = 0; i < session_.size(); ++i) {
+    const SessionSample& s = session_[i];
+    timed = timed || std::isfinite(s.cycle_ms);
+    const bool on_stride = i % stride == 0;
+    if (!on_stride && !(std::isfinite(s.latency_ms) && i - last_kept >= stride / 2)) continue;
+    replay_points_.push_back(pointOf(s, s.t_s));
+    last_kept = i;
+  }
   mode_label_->setText(title);
   live_button_->setVisible(true);
   slider_->setVisible(true);
   slider_label_->setVisible(true);
-  timing_view_->setVisible(false);
-  timing_note_->setVisible(true);
+  timing_view_->setVisible(timed);
+  timing_note_->setVisible(!timed);
   slider_->blockSignals(true);
   slider_->setRange(0, std::max(0, static_cast<int>(session_.size()) - 1));
   slider_->setValue(0);
@@ -288,6 +321,10 @@ void PlotsPanel::fill(const std::deque<Point>& points, double t0, double t1) {
 }
 
 int PlotsPanel::referencePointCount() const { return static_cast<int>(angle_series_[0]->count()); }
+
+int PlotsPanel::timingPointCount() const { return cycle_series_->count() + latency_series_->count(); }
+
+bool PlotsPanel::timingShown() const { return !timing_view_->isHidden(); }
 
 int PlotsPanel::totalPointCount() const {
   int n = distance_series_->count() + cycle_series_->count() + latency_series_->count();

@@ -44,6 +44,9 @@ class PlotsPanel : public QWidget {
   // Points currently drawn (for tests): the reference roll series, and all series summed.
   int referencePointCount() const;
   int totalPointCount() const;
+  // The timing chart's points, and whether it is shown (a session of schema 1 has no timing).
+  int timingPointCount() const;
+  bool timingShown() const;
   QSlider* replaySlider() const { return slider_; }
 
  signals:
@@ -51,7 +54,12 @@ class PlotsPanel : public QWidget {
   void replayPose(const std::optional<Pose>& reference, const std::optional<Pose>& executed);
   void replayingChanged(bool replaying);
 
+ protected:
+  void changeEvent(QEvent* event) override;
+
  private:
+  void retranslate();
+  QString liveText() const;
   struct Point {
     double t_s;
     double roll_deg, pitch_deg, yaw_deg;          // reference; NaN = none
@@ -60,7 +68,7 @@ class PlotsPanel : public QWidget {
     double distance_cm;
     double cycle_ms, latency_ms;
   };
-  static Point pointOf(const SessionSample& s, double t_s, double cycle_ms, double latency_ms);
+  static Point pointOf(const SessionSample& s, double t_s);
   void redraw();
   void fill(const std::deque<Point>& points, double t0, double t1);
   void onSlider(int value);
