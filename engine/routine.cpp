@@ -447,25 +447,36 @@ std::optional<CanonicalPath> learnDrawnPath(const std::vector<Eigen::Vector2d>& 
     if (error) *error = "the drawing is too short to learn a washing motion from";
     return std::nullopt;
   }
+  // Only the shape is kept (the routine sets the speed), so the drawing is re-timed by arc length
+  // before it is learned: a rest of the pen, or mouse events delivered late by a busy machine, would
+  // otherwise crowd the basis functions into the pause and bend the rest of the curve. Points that
+  // did not move (under 0.1 mm of the canonical square) are dropped. The learned curve is replayed
+  // over a fixed 0.5 s, so the cost does not depend on the drawing (a file may claim hours).
+  constexpr double kReplay_s = 0.5;
+  constexpr double kMinStep = 1e-4;
   std::vector<TimedPoint> demo;
   demo.reserve(points.size());
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    // Strictly increasing times: points drawn within the same clock tick are spread out a little.
-    double t = std::isfinite(times_s[i]) ? times_s[i] : 0.0;
-    if (!demo.empty() && t <= demo.back().t_s) t = demo.back().t_s + 1e-3;
-    demo.push_back({t, points[i]});
+  double length = 0.0;
+  for (const Eigen::Vector2d& p : points) {
+    if (!p.allFinite()) continue;
+    if (!demo.empty()) {
+      const double step = (p - demo.back().p).norm();
+      if (step < kMinStep) continue;
+      length += step;
+    }
+    demo.push_back({length, p});
   }
+  if (demo.size() < 5) {
+    if (error) *error = "the drawing is too short to learn a washing motion from";
+    return std::nullopt;
+  }
+  for (TimedPoint& p : demo) p.t_s *= kReplay_s / length;
   auto dmp = DiscreteDmp::learnFromDemonstration(demo, kDrawnPathBasisFunctions, &why);
   if (!dmp) {
     if (error) *error = "the drawing could not be learned: " + why;
     return std::nullopt;
   }
   dmp->reset();
-  // Only the shape is kept, so the curve is replayed over a fixed 0.5 s (tau scales it exactly):
-  // the cost does not grow with how long the drawing took (a file may claim hours).
-  const double duration = demo.back().t_s - demo.front().t_s;
-  constexpr double kReplay_s = 0.5;
-  if (duration > 0.0 && std::isfinite(duration)) dmp->setTau(dmp->tau() * kReplay_s / duration);
   std::vector<Eigen::Vector2d> smooth;
   for (const TimedPoint& p : dmp->rollout(kReplay_s / 200.0, kReplay_s)) smooth.push_back(p.p.cwiseMax(0.0).cwiseMin(1.0));
   auto path = makeCustomPath("custom", smooth, &why);

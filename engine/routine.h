@@ -51,7 +51,9 @@ struct Routine {
 std::optional<Routine> routineForPath(const std::string& path_name, std::string* error);
 
 // A carer's drawing (canonical points and when each was drawn) learned as a discrete movement
-// primitive and replayed smoothly, as the GUI does; nullopt and a one-line *error otherwise.
+// primitive and replayed smoothly, as the GUI does; nullopt and a one-line *error otherwise. Only
+// its shape is kept: the points are re-timed by arc length first, so the pace (a rest of the pen)
+// does not change the path; the times are checked to match the points and stored with the routine.
 std::optional<CanonicalPath> learnDrawnPath(const std::vector<Eigen::Vector2d>& points,
                                             const std::vector<double>& times_s, std::string* error);
 

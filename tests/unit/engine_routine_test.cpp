@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace bath {
@@ -182,6 +183,44 @@ TEST(RoutineJson, AMissingFileIsReportedByName) {
   std::string error;
   EXPECT_FALSE(loadRoutineFile("/nonexistent/routine.json", &error));
   EXPECT_EQ(error, "/nonexistent/routine.json: cannot be opened");
+}
+
+// A carer's drawing: the quarter parabola of the GUI test, at an even pace or with the pen resting
+// a while mid-way and at the end (a slow hand, or a busy machine delivering the mouse events late).
+std::vector<double> drawingTimes(int n, int rest_at, double rest_s) {
+  std::vector<double> t;
+  for (int i = 0; i < n; ++i) t.push_back(0.01 * i + (i >= rest_at ? rest_s : 0.0));
+  return t;
+}
+
+TEST(DrawnPath, TheLearnedPathStartsAndEndsWhereTheDrawingDidWhateverItsPace) {
+  std::vector<Eigen::Vector2d> drawn;
+  for (int i = 0; i <= 40; ++i) {
+    const double s = i / 40.0;
+    drawn.emplace_back(0.1 + 0.8 * s, 0.2 + 0.6 * s * s);
+  }
+  drawn.emplace_back(0.9, 0.8);  // the release, where the last move was
+  const int n = static_cast<int>(drawn.size());
+  for (const auto& [rest_at, rest_s] : std::vector<std::pair<int, double>>{{0, 0.0}, {20, 0.3}, {n - 1, 0.4}, {5, 2.0}}) {
+    std::string error;
+    const auto path = learnDrawnPath(drawn, drawingTimes(n, rest_at, rest_s), &error);
+    ASSERT_TRUE(path) << error;
+    const auto& p = path->points();
+    EXPECT_LT((p.front() - drawn.front()).norm(), 0.01) << "rest " << rest_s << " s at point " << rest_at;
+    EXPECT_LT((p.back() - drawn.back()).norm(), 0.01) << "rest " << rest_s << " s at point " << rest_at;
+    // And in between it follows the drawing (every learned point is near the drawn curve).
+    double worst = 0.0;
+    for (const Eigen::Vector2d& q : p) {
+      double nearest = 1e9;
+      for (int i = 0; i + 1 < n; ++i) {
+        const Eigen::Vector2d a = drawn[i], d = drawn[i + 1] - drawn[i];
+        const double u = d.squaredNorm() > 0.0 ? std::clamp((q - a).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
+        nearest = std::min(nearest, (a + u * d - q).norm());
+      }
+      worst = std::max(worst, nearest);
+    }
+    EXPECT_LT(worst, 0.03) << "rest " << rest_s << " s at point " << rest_at;
+  }
 }
 
 }  // namespace

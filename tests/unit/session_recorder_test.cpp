@@ -126,7 +126,14 @@ TEST(SessionRecorder, AStreamingRunArrivesWithSamplesTruthAndEvents) {
   engine->loadRoutine(*routine);
   engine->start();
   engine->startThread();
-  std::this_thread::sleep_for(std::chrono::milliseconds(2500));
+  // About a second of washing (the approach comes first); a loaded machine (sanitizers, a parallel
+  // test) may take longer to get there or hold for a late frame, so wait on the state, not the clock.
+  int running_polls = 0;
+  for (int i = 0; i < 3000 && running_polls < 100; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    if (engine->state() == EngineState::Running) ++running_polls;
+  }
+  EXPECT_GE(running_polls, 100) << "the engine was not washing for a second within 30 s";
   engine->stop();
   std::this_thread::sleep_for(std::chrono::milliseconds(800));
   engine->stopThread();
