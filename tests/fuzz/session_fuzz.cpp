@@ -4,7 +4,7 @@
 // Seeds (corpus/session/, page size 512 to keep them small): a file written by SessionStore, as the
 // store left it (WAL) and vacuumed; the same with non-UTF-8 text, BLOBs, text and infinity where
 // numbers belong, a zero quaternion and a negative frame; cut in half; a cell pointer overwritten;
-// an impossible page size.
+// an impossible page size; a schema-2 file with timing columns (one of them text).
 #include "devices/session_reader.h"
 #include "engine/table_one.h"
 
