@@ -56,7 +56,8 @@ done
 grep -q "paper (Table I)" <<< "$rep" || { echo "report does not show the paper's row"; exit 1; }
 rows=$(($(wc -l < "$csv") - 1))
 [[ $rows -eq 960 ]] || { echo "expected 960 CSV rows, got $rows"; exit 1; }
-[[ $(head -1 "$csv" | tr ',' '\n' | wc -l) -eq 35 ]] || { echo "CSV header has not 35 columns"; exit 1; }
+[[ $(head -1 "$csv" | tr ',' '\n' | wc -l) -eq 37 ]] || { echo "CSV header has not 37 columns"; exit 1; }
+[[ $(head -1 "$csv") == *",cycle_ms,latency_ms" ]] || { echo "CSV header does not end with the timing columns"; exit 1; }
 
 # A recording killed with SIGKILL mid-run: the session is there without an end, with the samples
 # committed up to about the kill, and it still reports.
