@@ -1,11 +1,13 @@
 #include "devices/session_export.h"
 
-#include <algorithm>
+#include "engine/latency_histogram.h"
+
 #include <cmath>
 #include <cstdarg>
 #include <cstdio>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <numbers>
 #include <sstream>
 
@@ -45,12 +47,11 @@ std::string printf1(const char* format, ...) {
   return buf;
 }
 
-// "p50 a, p99 b, max c ms over N <what>" of the finite values, or "" when there are none.
-std::string percentiles(std::vector<double> v, const char* what) {
-  if (v.empty()) return std::string();
-  std::sort(v.begin(), v.end());
-  const auto at = [&](double q) { return v[static_cast<std::size_t>(q * static_cast<double>(v.size() - 1) + 0.5)]; };
-  return printf1("p50 %.3f, p99 %.3f, max %.3f ms over %zu %s", at(0.50), at(0.99), v.back(), v.size(), what);
+// "p50 a, p99 b, max c ms over N <what>", from the histogram the run's own summary uses.
+std::string percentiles(const LatencyHistogram& h, const char* what) {
+  return printf1("p50 %.3f, p99 %.3f, max %.3f ms over %llu %s", h.quantileMicros(0.50) / 1000.0,
+                 h.quantileMicros(0.99) / 1000.0, h.maxMicros() / 1000.0, static_cast<unsigned long long>(h.count()),
+                 what);
 }
 
 }  // namespace
@@ -143,16 +144,16 @@ std::string sessionReportText(const SessionInfo& info, const std::vector<Session
     if (++listed > 20) break;
     out += printf1("  %8.3f s  %-5s %s\n", e.t_s, sessionEventKindName(e.kind), e.reason.c_str());
   }
-  std::vector<double> cycle_ms, latency_ms;
+  auto cycle = std::make_unique<LatencyHistogram>(), latency = std::make_unique<LatencyHistogram>();
   for (const SessionSample& s : samples) {
-    if (std::isfinite(s.cycle_ms)) cycle_ms.push_back(s.cycle_ms);
-    if (std::isfinite(s.latency_ms)) latency_ms.push_back(s.latency_ms);
+    if (std::isfinite(s.cycle_ms)) cycle->record(s.cycle_ms * 1000.0);
+    if (std::isfinite(s.latency_ms)) latency->record(s.latency_ms * 1000.0);
   }
-  if (cycle_ms.empty()) {
+  if (cycle->count() == 0) {
     out += "engine timing: not recorded (evaluation, or a session of schema 1)\n";
   } else {
-    out += "engine cycle " + percentiles(std::move(cycle_ms), "cycles") + "\n";
-    if (!latency_ms.empty()) out += "frame-to-pose " + percentiles(std::move(latency_ms), "frames") + "\n";
+    out += "engine cycle " + percentiles(*cycle, "cycles") + "\n";
+    if (latency->count() > 0) out += "frame-to-pose " + percentiles(*latency, "frames") + "\n";
   }
   if (!csv_line.empty()) out += csv_line + "\n";
   const TableOneRow& row = table.row();
