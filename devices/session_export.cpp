@@ -1,5 +1,7 @@
 #include "devices/session_export.h"
 
+#include "engine/wash_tally.h"
+
 #include "engine/latency_histogram.h"
 
 #include <cmath>
@@ -132,6 +134,7 @@ std::string sessionReportText(const SessionInfo& info, const std::vector<Session
                  info.ended_utc.empty() ? "never: still recording, or the process died" : info.ended_utc.c_str(),
                  info.end_reason.empty() ? "-" : info.end_reason.c_str());
   out += "settings " + info.settings_json + "\n";
+  if (WashTally tally; parseTallyFields(info.end_reason, &tally)) out += "path   " + describeTally(tally) + "\n";
   std::map<std::string, int> kinds;
   for (const SessionEvent& e : events) ++kinds[sessionEventKindName(e.kind)];
   out += printf1("%zu samples (%ld without a reference pose, %ld without ground truth), %zu events:", samples.size(),

@@ -186,8 +186,8 @@ void SessionRecorder::convert(const CycleRecord& r) {
     // Ends by itself once the engine has moved and is held again: stopped, or the routine done.
     if (r.state == EngineState::Running || r.state == EngineState::Halting) seen_moving_ = true;
     if (seen_moving_ && r.safety_mode == SafetyMode::Held) {
-      if (r.state == EngineState::Stopped) endLocked("stopped", r.time);
-      else if (r.state == EngineState::Finished) endLocked("completed", r.time);
+      if (r.state == EngineState::Stopped) endLocked("stopped; " + tallyFields(r.tally), r.time);
+      else if (r.state == EngineState::Finished) endLocked("completed; " + tallyFields(r.tally), r.time);
     }
   }
   {

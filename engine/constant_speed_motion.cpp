@@ -31,6 +31,7 @@ void ConstantSpeedMotion::reset() {
   s_ = 0.0;
   ramp_elapsed_s_ = 0.0;
   finished_ = false;
+  tally_ = {};
   heading_rad_ = path_.empty() ? 0.0 : angleOf(chord(0.0));
 }
 
@@ -46,6 +47,7 @@ MotionSample ConstantSpeedMotion::step(const MotionStepInput& input) {
   const double rate = fullRate(input.metres_per_unit);
   if (rate <= 0.0) return current();
   ramp_elapsed_s_ += input.dt_s;
+  const double progress_before = current().progress;
   // Smooth start: smoothstep of the time since start (or since the last hold).
   double factor = 1.0;
   if (ramp_s_ > 0.0 && ramp_elapsed_s_ < ramp_s_) {
@@ -75,7 +77,12 @@ MotionSample ConstantSpeedMotion::step(const MotionStepInput& input) {
       finished_ = true;
     }
   }
-  return current();
+  MotionSample now = current();
+  // Arc length is what the progress measures here: all of it washed while the arm follows.
+  if (input.arm_following) tally_.addWashed(now.progress - progress_before);
+  else tally_.addLost(WashLoss::Unseen, now.progress - progress_before, now.point);
+  now.tally = tally_;
+  return now;
 }
 
 Eigen::Vector2d ConstantSpeedMotion::chord(double along) const {
@@ -95,6 +102,7 @@ MotionSample ConstantSpeedMotion::current() const {
   sample.tangent = Eigen::Vector2d(std::cos(heading_rad_), std::sin(heading_rad_));
   sample.progress = std::clamp((pass_ + s_) / repetitions_, 0.0, 1.0);
   sample.status = finished_ ? MotionStatus::Finished : path_.empty() ? MotionStatus::Idle : MotionStatus::Moving;
+  sample.tally = tally_;
   return sample;
 }
 

@@ -36,6 +36,7 @@ class ConstantSpeedMotion final : public MotionSource {
   double ramp_elapsed_s_ = 0.0;
   bool finished_ = false;
   double heading_rad_ = 0.0;  // tool heading in canonical space, rate-limited
+  WashTally tally_;
 };
 
 }  // namespace bath

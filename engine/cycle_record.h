@@ -3,6 +3,8 @@
 // and counts it; the cycle never waits. Optional: an engine without a sink records nothing.
 #pragma once
 
+#include "engine/wash_tally.h"
+
 #include "engine/depth_frame.h"
 #include "engine/engine_event.h"
 #include "engine/engine_state.h"
@@ -28,6 +30,7 @@ struct CycleRecord {
   bool executed_valid = false;
   double range_m = std::numeric_limits<double>::quiet_NaN();
   double progress = 0.0;
+  WashTally tally;  // washed / skipped / gone round so far
   double standoff_m = 0.0;  // of the loaded routine
   double cycle_us = 0.0;    // work of this cycle
   double frame_to_pose_us = std::numeric_limits<double>::quiet_NaN();  // only on a cycle with a new frame

@@ -6,6 +6,7 @@
 #include <pthread.h>
 #include <sched.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -224,7 +225,7 @@ void Engine::runCycleScheduled(Clock::time_point now, Clock::time_point schedule
         (safety_.commanded().position - safety_.lastValidTarget().position).norm() < config_.approach_tolerance_m)
       approached_ = true;
     if (run_requested_ && prev_mode_ == SafetyMode::Tracking && approached_) {
-      sample = motion_->step({dt_s, mapper_->metresPerUnit()});
+      sample = motion_->step({dt_s, mapper_->metresPerUnit(), true});
     } else {
       if (prev_mode_ == SafetyMode::Tracking) motion_->hold();
       if (run_requested_ && approached_ && target_unseen_ && !safety_.stopLatched()) {
@@ -235,7 +236,7 @@ void Engine::runCycleScheduled(Clock::time_point now, Clock::time_point schedule
           emitEvent(EngineEventKind::Info, HaltReason::InvalidPose, now,
                     "moving on past a spot the camera cannot see; the arm waits until the path is visible again");
         seeking_ = true;
-        sample = motion_->step({dt_s, mapper_->metresPerUnit()});
+        sample = motion_->step({dt_s, mapper_->metresPerUnit(), false});
       } else {
         sample = motion_->current();
       }
@@ -258,8 +259,12 @@ void Engine::runCycleScheduled(Clock::time_point now, Clock::time_point schedule
   }
   in.arm = feedback.connection;
   in.arm_message = feedback.message;
+  if (const Clock::rep alive = operator_alive_ns_.load(std::memory_order_acquire); alive != 0)
+    in.operator_silence_s = std::max(0.0, seconds(now - Clock::time_point(Clock::duration(alive))));
   // Only a window the camera cannot see (not a lost region or no frame) lets the plan move on alone.
-  target_unseen_ = routine_ && motion_ && in.target.status == MapStatus::TooFewPixels;
+  // A window the fit fails on (Invalid) is unseen ground too: no pose is known there.
+  target_unseen_ = routine_ && motion_ &&
+                   (in.target.status == MapStatus::TooFewPixels || in.target.status == MapStatus::Invalid);
   const SafetyOutput out = safety_.step(in);
 
   ArmCommand command;
@@ -288,7 +293,7 @@ void Engine::runCycleScheduled(Clock::time_point now, Clock::time_point schedule
   if (motion_ && sample.status == MotionStatus::Finished && run_requested_) {
     run_requested_ = false;
     finished_ = true;
-    emitEvent(EngineEventKind::Info, HaltReason::None, now, "routine finished");
+    emitEvent(EngineEventKind::Info, HaltReason::None, now, "routine finished: " + describeTally(sample.tally));
   }
   prev_mode_ = out.mode;
   const EngineState st = deriveState(out);
@@ -312,6 +317,7 @@ void Engine::runCycleScheduled(Clock::time_point now, Clock::time_point schedule
   snap->arm = feedback.connection;
   snap->routine_name = routine_ ? routine_->path_name : std::string();
   snap->progress = sample.progress;
+  snap->tally = sample.tally;
   snap->approached = approached_;
   snap->canonical_target = sample.point;
   snap->preview_path = preview_;
@@ -339,6 +345,7 @@ void Engine::recordCycle(const EngineSnapshot& snap, double cycle_us, double fra
   r.executed_valid = snap.executed_valid;
   r.range_m = snap.range_m;
   r.progress = snap.progress;
+  r.tally = snap.tally;
   r.standoff_m = routine_ ? routine_->standoff_m : 0.0;
   r.cycle_us = cycle_us;
   r.frame_to_pose_us = frame_to_pose_us;

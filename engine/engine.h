@@ -72,6 +72,12 @@ class Engine {
     state_.store(EngineState::Stopped, std::memory_order_release);
   }
   EngineState state() const { return state_.load(std::memory_order_acquire); }
+  // The operator's screen is alive (its event loop ran) at `when`. Any thread. With
+  // config.safety.operator_timeout_s > 0, a run halts and latches when this has not been called
+  // for longer than that: a frozen screen could not take the carer's Stop.
+  void operatorAlive(Clock::time_point when = Clock::now()) {
+    operator_alive_ns_.store(when.time_since_epoch().count(), std::memory_order_release);
+  }
   std::uint64_t stopCount() const { return stop_count_.load(std::memory_order_relaxed); }
 
   // Command queue: call from one producer thread only. Returns false when the queue is full.
@@ -125,6 +131,7 @@ class Engine {
 
   std::atomic<EngineState> state_{EngineState::Stopped};
   std::atomic<std::uint64_t> stop_count_{0};
+  std::atomic<Clock::rep> operator_alive_ns_{0};  // 0: never
   SpscQueue<EngineCommand, 64> commands_;
   SpscQueue<EngineEvent, 1024> events_;
   std::atomic<std::uint64_t> events_dropped_{0};

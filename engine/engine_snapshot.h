@@ -5,6 +5,7 @@
 #include "engine/pose.h"
 #include "engine/safety_filter.h"
 #include "engine/timing_stats.h"
+#include "engine/wash_tally.h"
 
 #include <Eigen/Core>
 
@@ -33,7 +34,8 @@ struct EngineSnapshot {
   ArmConnection arm = ArmConnection::Disconnected;
 
   std::string routine_name;
-  double progress = 0.0;
+  double progress = 0.0;     // how far through the routine (1 at its end, whatever was left out)
+  WashTally tally;           // what of it was washed, and what was skipped or gone round and why
   bool approached = false;  // the arm reached the routine's start; the plan is running
   Eigen::Vector2d canonical_target = Eigen::Vector2d::Constant(0.5);
   // The remaining path mapped to 3-D (base frame), refreshed when a new frame arrives.

@@ -2,6 +2,8 @@
 // The default implementation is ConstantSpeedMotion; the navigation-function planner plugs in here.
 #pragma once
 
+#include "engine/wash_tally.h"
+
 #include <Eigen/Core>
 
 #include <string>
@@ -17,6 +19,9 @@ struct MotionStepInput {
   // How many metres one canonical unit spans on the current surface (from the SurfaceMapper),
   // so that a speed given in m/s becomes a canonical rate. Zero when unknown.
   double metres_per_unit = 0.0;
+  // True when the arm follows the plan (it was tracking the last target); false when the plan moves
+  // on alone while the arm holds (past a spot the camera cannot see): that stretch is not washed.
+  bool arm_following = true;
 };
 
 struct MotionSample {
@@ -26,6 +31,8 @@ struct MotionSample {
   Eigen::Vector2d tangent = Eigen::Vector2d::UnitX();
   double progress = 0.0;                                     // 0..1 over the whole routine
   MotionStatus status = MotionStatus::Idle;
+  // What of the path was washed so far, and what was left out and why (fractions of the routine).
+  WashTally tally;
 };
 
 class MotionSource {

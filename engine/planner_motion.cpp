@@ -23,7 +23,7 @@ constexpr double kUnseenMaxRadius = 0.2;
 constexpr std::size_t kStableAfter = 3;
 // A skip moves q straight to the first mappable point after the stretch only when that is this
 // close (canonical units); otherwise the pass ends before the stretch.
-constexpr double kMaxTransfer = 0.1;
+constexpr double kMaxTransfer = 0.3;
 constexpr double kMinTravelBetweenSkips = 0.05;  // canonical units q must cover between two skips
 // Longer unseen stretches (canonical units) are skipped rather than gone round.
 constexpr double kUnseenMaxDetourLength = 0.25;
@@ -70,7 +70,10 @@ void PlannerMotion::reset() {
   if (!unseen_.empty()) applyObstacles({});
   skip_.reset();
   last_skip_q_.reset();
+  ++plan_generation_;
+  unfollowed_s_ = 0.0;
   finished_early_ = false;
+  tally_ = {};
   planner_->setSpeedFactor(1.0);
   const PlanSample s = planner_->start();
   heading_rad_ = angleOf(chord(s.along));
@@ -91,7 +94,19 @@ MotionSample PlannerMotion::step(const MotionStepInput& input) {
     pace *= std::max(kMinPace, x * x * (3.0 - 2.0 * x));
   }
   planner_->setSpeedFactor(pace);
+  const double clock_before = planner_->routineClock_s();
+  const double covered_before = pathFraction(clock_before);
   const PlanSample s = planner_->step(input.dt_s);
+  tallyStep(covered_before, pathFraction(planner_->routineClock_s()), input.arm_following, s.target);
+  // A whole pass gone by with the arm never able to follow: the passes repeat the same ground, so
+  // nothing of the rest can be seen either. End here rather than hold the arm for the rest.
+  unfollowed_s_ = input.arm_following ? 0.0 : unfollowed_s_ + (planner_->routineClock_s() - clock_before);
+  const double pass_s = planner_->timing().totalDuration_s() / std::max(1, planner_->timing().spec().repetitions);
+  if (unfollowed_s_ >= pass_s && !planner_->finished()) {
+    finished_early_ = true;
+    skip_.reset();
+    tally_.addLost(WashLoss::Unseen, 1.0 - pathFraction(planner_->routineClock_s()), s.target);
+  }
   // The unseen stretch is behind: drop its obstacle once q can head straight for the target.
   std::vector<Unseen> kept;
   for (const Unseen& u : unseen_)
@@ -99,9 +114,16 @@ MotionSample PlannerMotion::step(const MotionStepInput& input) {
         distanceToSegment(u.disk.centre, s.q, s.target) <= u.disk.inflatedSemiAxes().maxCoeff())
       kept.push_back(u);
   if (kept.size() != unseen_.size()) applyObstacles(std::move(kept));
-  if (skip_ && planner_->routineClock_s() >= skip_->from_s) {
-    if (skip_->finish) finished_early_ = true;
-    else planner_->skipClockTo(skip_->to_s);
+  if (skip_ && !finished_early_ && planner_->routineClock_s() >= skip_->from_s) {
+    ++plan_generation_;
+    const double covered = pathFraction(planner_->routineClock_s());
+    if (skip_->finish) {
+      finished_early_ = true;
+      tally_.addLost(WashLoss::Unseen, 1.0 - covered, skip_->where);
+    } else {
+      planner_->skipClockTo(skip_->to_s);
+      tally_.addLost(WashLoss::Unseen, pathFraction(planner_->routineClock_s()) - covered, skip_->where);
+    }
     skip_.reset();
     last_skip_q_ = s.q;
   }
@@ -110,6 +132,35 @@ MotionSample PlannerMotion::step(const MotionStepInput& input) {
   const double max_turn = kMaxHeadingRate_rad_s * input.dt_s;
   heading_rad_ += std::clamp(turn, -max_turn, max_turn);
   return current();
+}
+
+double PlannerMotion::pathFraction(double clock_s) const {
+  const PathTiming& timing = planner_->timing();
+  const TimedTarget t = timing.at(clock_s);
+  const int reps = std::max(1, timing.spec().repetitions);
+  const bool backwards = timing.order() == RepetitionOrder::BackAndForth && t.pass % 2 == 1;
+  return std::clamp((t.pass + (backwards ? 1.0 - t.along : t.along)) / reps, 0.0, 1.0);
+}
+
+void PlannerMotion::tallyStep(double from, double to, bool arm_following, const Eigen::Vector2d& target) {
+  const double covered = to - from;
+  if (!(covered > 0.0)) return;
+  if (!arm_following) {
+    tally_.addLost(WashLoss::Unseen, covered, target);
+    return;
+  }
+  // The timed target inside an obstacle: the commanded point is going round it, not washing there.
+  for (const Obstacle& o : routine_.obstacles)
+    if (o.contains(target)) {
+      tally_.addLost(WashLoss::Sensitive, covered, target);
+      return;
+    }
+  for (const Unseen& u : unseen_)
+    if (u.disk.contains(target)) {
+      tally_.addLost(WashLoss::UnseenDetour, covered, target);
+      return;
+    }
+  tally_.addWashed(covered);
 }
 
 Eigen::Vector2d PlannerMotion::chord(double along) const {
@@ -129,7 +180,10 @@ MotionSample PlannerMotion::current() const {
   }
   const PlanSample& s = planner_->current();
   sample.point = s.q;
+  // Progress is how far through the routine it is (an early end is the end); what was washed of it
+  // is the tally.
   sample.progress = finished_early_ ? 1.0 : std::clamp(s.progress, 0.0, 1.0);
+  sample.tally = tally_;
   sample.status = s.state == PlanState::Finished || finished_early_ ? MotionStatus::Finished
                   : s.state == PlanState::Idle   ? MotionStatus::Idle
                                                  : MotionStatus::Moving;
@@ -153,6 +207,7 @@ std::vector<Eigen::Vector2d> PlannerMotion::preview(int max_points) const {
   points.reserve(static_cast<std::size_t>(max_points));
   points.push_back(planner_->current().q);
   preview_times_s_.assign(1, now_s);
+  preview_generation_ = plan_generation_;
   const auto& obstacles = planner_->controller().obstacles();
   for (int i = 1; i < max_points; ++i) {
     Eigen::Vector2d p = timing.at(now_s + (end_s - now_s) * i / (max_points - 1)).position;
@@ -178,7 +233,7 @@ std::string PlannerMotion::avoidUnmappable(const std::vector<Eigen::Vector2d>& p
                                            const std::vector<bool>& mappable, double metres_per_unit) {
   const std::size_t n = points.size();
   if (!planner_ || planner_->finished() || finished_early_ || n < 3 || mappable.size() != n ||
-      preview_times_s_.size() != n)
+      preview_times_s_.size() != n || preview_generation_ != plan_generation_)
     return {};
   // The first unmappable run ahead of the commanded point (index 0). A mappable point or two
   // between unmappable ones is taken for a flicker of the fit, not a way through.
@@ -274,9 +329,12 @@ std::string PlannerMotion::avoidUnmappable(const std::vector<Eigen::Vector2d>& p
     else if (timing.order() == RepetitionOrder::BackAndForth) skip.to_s = 2.0 * pass_end_s - skip.from_s;
     else skip.to_s = pass_end_s;
   }
-  // A skip that lands where the last one did (the tool has not got anywhere since) would only race
-  // the clock through the passes with the arm standing still: the rest of the routine cannot be seen.
-  if (last_skip_q_ && (q - *last_skip_q_).norm() < kMinTravelBetweenSkips) skip.finish = true;
+  // A skip right after the last one (the tool has not got anywhere since) would race the clock
+  // through the passes with the arm standing still. Plan nothing: the target walks into the unseen
+  // stretch at the routine's pace and the engine moves the plan on alone, with the arm held, until
+  // it maps again (or, after a whole pass of nothing seen, the routine ends: see step()).
+  if (last_skip_q_ && (q - *last_skip_q_).norm() < kMinTravelBetweenSkips) return {};
+  skip.where = 0.5 * (lo + hi);
   skip_ = skip;
   return say(skip.finish ? "the routine ends early: skipping the last" : "skipping", 0.5 * (lo + hi));
 }

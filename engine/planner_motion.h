@@ -11,6 +11,7 @@
 #include "engine/routine_planner.h"
 
 #include <memory>
+#include <cstdint>
 #include <optional>
 #include <string>
 
@@ -53,6 +54,11 @@ class PlannerMotion final : public MotionSource {
   const PlanSample* planSample() const { return planner_ ? &planner_->current() : nullptr; }
 
  private:
+  // The fraction of the routine's path length (all passes) the timed target has covered at `clock_s`.
+  double pathFraction(double clock_s) const;
+  // Books the path covered by the target since `from` (a path fraction) as washed, or as left out
+  // (the arm was not following, or the target crossed an obstacle the commanded point went round).
+  void tallyStep(double from, double to, bool arm_following, const Eigen::Vector2d& target);
   // Forward direction of the path's chord around arc fraction `along`.
   Eigen::Vector2d chord(double along) const;
   struct Unseen {
@@ -75,10 +81,17 @@ class PlannerMotion final : public MotionSource {
     double from_s = 0.0;  // routine clock of the last mappable point before the stretch
     double to_s = 0.0;    // where the clock resumes
     bool finish = false;  // the stretch runs to the end of the routine
+    Eigen::Vector2d where = Eigen::Vector2d::Constant(0.5);  // middle of the unseen stretch
   };
   std::optional<Skip> skip_;
   std::optional<Eigen::Vector2d> last_skip_q_;  // where q was when the last skip was taken
+  // The routine clock jumps at a skip: a preview taken before it has times that no longer hold.
+  std::uint64_t plan_generation_ = 0;
+  mutable std::uint64_t preview_generation_ = 0;
+  // Routine clock the plan has moved on alone (the arm not following) since the arm last followed.
+  double unfollowed_s_ = 0.0;
   bool finished_early_ = false;  // the rest of the routine could not be seen
+  WashTally tally_;
 };
 
 }  // namespace bath

@@ -41,6 +41,9 @@ struct SafetyConfig {
   // After a transient fault (stale camera, lost region, bad or rejected pose, missed deadline)
   // clears, tracking resumes only after this long without a new fault. Stop and a lost arm latch.
   double resume_holdoff_s = 0.5;
+  // A screen that has not shown it is alive for this long cannot take the carer's Stop: halt and
+  // latch until a new Start. 0 = no screen watches (the headless CLI). The GUI sets it.
+  double operator_timeout_s = 0.0;
   WorkspaceBox workspace;
 };
 

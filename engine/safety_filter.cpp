@@ -38,6 +38,7 @@ const char* haltReasonName(HaltReason reason) {
     case HaltReason::StepTooLarge: return "target step too large";
     case HaltReason::OutsideWorkspace: return "target outside workspace";
     case HaltReason::Holdoff: return "resume hold-off";
+    case HaltReason::OperatorLost: return "operator screen not responding";
     case HaltReason::kCount: break;
   }
   return "unknown";
@@ -89,6 +90,8 @@ bool SafetyFilter::reset() {
 void SafetyFilter::acknowledge() {
   arm_latched_ = false;
   arm_latch_message_.clear();
+  operator_latched_ = false;
+  operator_latch_message_.clear();
 }
 
 HaltReason SafetyFilter::checkTarget(const SafetyInput& in, std::string* why) {
@@ -165,6 +168,17 @@ SafetyOutput SafetyFilter::step(const SafetyInput& in) {
     fault = HaltReason::ArmDisconnected;
     why = arm_latch_message_;
   }
+  if (config_.operator_timeout_s > 0.0 && in.operator_silence_s > config_.operator_timeout_s && !operator_latched_ &&
+      in.demand == MotionDemand::Track) {
+    operator_latched_ = true;
+    operator_latch_message_ = format("the screen did not respond for %.1f s (limit %.1f s), so Stop could not be "
+                                     "pressed; start again once it responds",
+                                     in.operator_silence_s, config_.operator_timeout_s);
+  }
+  if (fault == HaltReason::None && operator_latched_) {
+    fault = HaltReason::OperatorLost;
+    why = operator_latch_message_;
+  }
   const double stale_limit_s =
       std::min(config_.stale_camera_periods * in.camera_period_s, config_.stale_camera_timeout_s);
   if (fault == HaltReason::None && in.frame_age_s > stale_limit_s) {
@@ -195,7 +209,8 @@ SafetyOutput SafetyFilter::step(const SafetyInput& in) {
     why = format("waiting %.1f s without faults before moving again", config_.resume_holdoff_s);
   }
   const bool counts = in.demand == MotionDemand::Track || fault == HaltReason::StopCommand ||
-                      fault == HaltReason::ArmDisconnected || out.target_rejected;
+                      fault == HaltReason::ArmDisconnected || fault == HaltReason::OperatorLost ||
+                      out.target_rejected;
   if (fault != HaltReason::None && fault != HaltReason::Holdoff && fault != last_reason_ && counts) {
     out.new_fault = true;
     ++counts_[static_cast<int>(fault)];

@@ -28,6 +28,7 @@ enum class HaltReason : int {
   StepTooLarge,
   OutsideWorkspace,
   Holdoff,           // a transient fault cleared, waiting resume_holdoff_s
+  OperatorLost,      // the operator's screen stopped answering (latched until acknowledge())
   kCount
 };
 const char* haltReasonName(HaltReason reason);
@@ -50,6 +51,8 @@ struct SafetyInput {
   MappedPose target;
   ArmConnection arm = ArmConnection::Disconnected;
   std::string arm_message;
+  // Time since the operator's screen last showed it is alive (0 when nobody watches).
+  double operator_silence_s = 0.0;
 };
 
 struct SafetyOutput {
@@ -80,7 +83,7 @@ class SafetyFilter {
   bool stopLatched() const { return stop_latched_; }
   // Clears the stop latch, only when the commanded motion is at rest. Returns whether it did.
   bool reset();
-  // A new Start acknowledges a latched arm fault (it re-trips at once if the arm is still gone).
+  // A new Start acknowledges a latched arm or operator fault (it re-trips at once if it persists).
   void acknowledge();
 
   const Pose& commanded() const { return commanded_; }
@@ -110,6 +113,8 @@ class SafetyFilter {
   Eigen::Vector3d decel_w0_ = Eigen::Vector3d::Zero();
   bool stop_latched_ = false;
   bool arm_latched_ = false;
+  bool operator_latched_ = false;
+  std::string operator_latch_message_;
   std::string arm_latch_message_;
   HaltReason last_reason_ = HaltReason::None;
   Clock::time_point last_fault_time_{};

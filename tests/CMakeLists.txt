@@ -61,6 +61,13 @@ foreach(_src IN LISTS BATH_RENDER_TESTS)
     ENVIRONMENT "QT_QPA_PLATFORM=xcb;LIBGL_ALWAYS_SOFTWARE=1;BATH_TEST_NO_DIALOGS=1;BATH_TEST_ARTIFACTS=${CMAKE_BINARY_DIR}/test-artifacts;BATH_SESSIONS_DB=${CMAKE_CURRENT_BINARY_DIR}/render_${_name}_sessions.db")
 endforeach()
 
+# The app on a real desktop (Xvfb 1280x800 + openbox), driven with xdotool: STOP clicked while
+# File > Save routine as... is open stops the arm within 1 s.
+add_test(NAME render_desktop_stop
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/render/desktop_stop_check.py $<TARGET_FILE:bathassist>
+                 ${CMAKE_BINARY_DIR}/test-artifacts)
+set_tests_properties(render_desktop_stop PROPERTIES LABELS render TIMEOUT 300)
+
 endif()
 
 # Command-line tests: each tests/cli/*.sh runs with the CLI and data paths in its environment.

@@ -2,10 +2,12 @@
 
 #include "widgets/cloud_view.h"
 #include "widgets/depth_image_view.h"
+#include "widgets/dialogs.h"
 #include "widgets/language.h"
 #include "widgets/live_preview.h"
 #include "widgets/plots_panel.h"
 #include "widgets/session_browser.h"
+#include "widgets/stop_guard.h"
 #include "widgets/robot_system.h"
 #include "widgets/routine_panel.h"
 #include "widgets/view_layers_panel.h"
@@ -42,11 +44,14 @@ MainWindow::MainWindow(RobotSystem& system, QWidget* parent)
   connect(undo_stack_, &QUndoStack::cleanChanged, this, &MainWindow::updateTitle);
   buildPlotsDock();
   buildUi();
+  // Before anything else can open a window: Stop from every window, focus and menu.
+  stop_guard_ = new StopGuard([this] { return armCanMove(); }, [this] { stopEverything(); }, stop_button_, this);
 
-  // Stop from anywhere in the application, whatever has the focus.
+  // Space and Esc in the main window are Stop. While the arm can move the stop guard takes them in
+  // every window; while it cannot, a dialog's Esc closes the dialog and Space types a space.
   for (const QKeySequence& key : {QKeySequence(Qt::Key_Space), QKeySequence(Qt::Key_Escape)}) {
     auto* shortcut = new QShortcut(key, this);
-    shortcut->setContext(Qt::ApplicationShortcut);
+    shortcut->setContext(Qt::WindowShortcut);
     connect(shortcut, &QShortcut::activated, this, &MainWindow::stopEverything);
   }
 
@@ -154,6 +159,10 @@ void MainWindow::buildUi() {
   progress_row->addWidget(progress_);
   start_hint_ = new QLabel(central);
   start_hint_->setObjectName(QStringLiteral("startHint"));
+  start_hint_->setTextFormat(Qt::RichText);
+  connect(start_hint_, &QLabel::linkActivated, this, [this](const QString& link) {
+    if (link == QLatin1String("replay")) playRecordingAgain();
+  });
   start_hint_->setWordWrap(true);
   progress_row->addWidget(start_hint_, 1);
   state_column->addLayout(progress_row);
@@ -184,7 +193,8 @@ void MainWindow::buildUi() {
       " border-radius: 10px; padding: 8px 28px; }"
       "QPushButton:focus { border: 4px solid #ffd54f; }"
       "QPushButton:pressed { background: #8e0000; }"));
-  connect(stop_button_, &QPushButton::clicked, this, &MainWindow::stopEverything);
+  // On the press, not the release: the arm stops while the finger is still coming down.
+  connect(stop_button_, &QPushButton::pressed, this, &MainWindow::stopEverything);
   bar->addWidget(stop_button_);
   outer->addLayout(bar);
   setCentralWidget(central);
@@ -213,6 +223,7 @@ void MainWindow::changeEvent(QEvent* event) {
       delete label;
     }
     buildUi();
+    if (stop_guard_) stop_guard_->setStopButton(stop_button_);
     have_frame_ = false;
     applyRoutine(routine_);
     updateTitle();
@@ -231,8 +242,8 @@ void MainWindow::changeEvent(QEvent* event) {
 
 void MainWindow::showProblem(const QString& title, const QString& text) {
   statusBar()->showMessage(text, 10000);
-  if (qEnvironmentVariableIsSet("BATH_TEST_NO_DIALOGS")) return;  // tests never block on a dialog
-  QMessageBox::warning(this, title, text);
+  if (qEnvironmentVariableIsSet("BATH_TEST_NO_DIALOGS")) return;  // tests read the status bar
+  showMessage(this, QMessageBox::Warning, title, text);
 }
 
 void MainWindow::buildViewLayersDock() {
@@ -256,13 +267,19 @@ void MainWindow::buildMenus() {
   QAction* new_action = file->addAction(tr("&New routine"), this, &MainWindow::newRoutine);
   new_action->setShortcut(QKeySequence::New);
   QAction* open = file->addAction(tr("&Open routine…"), this, &MainWindow::openRoutineDialog);
+  open->setObjectName(QStringLiteral("openAction"));
   open->setShortcut(QKeySequence::Open);
   recent_menu_ = file->addMenu(tr("Open &recent"));
   rebuildRecentMenu();
   QAction* save = file->addAction(tr("&Save routine"), this, &MainWindow::saveRoutine);
   save->setShortcut(QKeySequence::Save);
-  QAction* save_as = file->addAction(tr("Save routine &as…"), this, &MainWindow::saveRoutineAsDialog);
-  save_as->setShortcut(QKeySequence::SaveAs);
+  QAction* save_as = file->addAction(tr("Save routine &as…"), this, [this] { saveRoutineAsDialog(); });
+  save_as->setObjectName(QStringLiteral("saveAsAction"));
+  // Desktops without a standard Save As key get the common one.
+  if (QKeySequence::keyBindings(QKeySequence::SaveAs).isEmpty())
+    save_as->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S));
+  else
+    save_as->setShortcut(QKeySequence::SaveAs);
   file->addSeparator();
   QAction* picture = file->addAction(tr("Save &picture of the 3-D view…"), layers_panel_,
                                      &ViewLayersPanel::savePictureDialog);
@@ -315,10 +332,12 @@ void MainWindow::buildMenus() {
 
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   QAction* about = help->addAction(tr("&About"));
+  about->setObjectName(QStringLiteral("aboutAction"));
   connect(about, &QAction::triggered, this, [this] {
-    QMessageBox::about(this, tr("About Bath assistant"),
-                       tr("Bath assistant %1\nPlans washing paths on live depth data for an assistive bath robot.")
-                           .arg(QApplication::applicationVersion()));
+    showMessage(this, QMessageBox::Information, tr("About Bath assistant"),
+                tr("Bath assistant %1\nPlans washing paths on live depth data for an assistive bath robot.")
+                    .arg(QApplication::applicationVersion()))
+        ->setObjectName(QStringLiteral("aboutBox"));
   });
 }
 

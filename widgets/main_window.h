@@ -9,6 +9,7 @@
 #include <QMainWindow>
 
 #include <deque>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -29,6 +30,7 @@ class DepthImageView;
 class LivePreview;
 class PlotsPanel;
 class SessionBrowser;
+class StopGuard;
 class RobotSystem;
 class RoutinePanel;
 class ViewLayersPanel;
@@ -54,6 +56,12 @@ class MainWindow : public QMainWindow {
   QUndoStack* undoStack() const { return undo_stack_; }
   double framesPerSecond() const { return fps_; }
   RobotSystem& system() { return system_; }
+  // The arm moves, or may move by itself (a fault that clears resumes): Esc and Space stop it
+  // from any window then, and no window may be modal.
+  bool armCanMove() const;
+  // The camera is a recording that has played to its end.
+  bool recordingEnded() const;
+  StopGuard* stopGuard() const { return stop_guard_; }
   // Why Start is not possible now, in plain words; empty when it is.
   QString startBlocker() const { return start_blocker_; }
   QString stateText() const;
@@ -86,8 +94,9 @@ class MainWindow : public QMainWindow {
   void onRegionBoxDrawn(const QRect& box);
   void newRoutine();
   void openRoutineDialog();
-  bool saveRoutine();
-  bool saveRoutineAsDialog();
+  void saveRoutine();
+  // Asks where to save (non-modal); `then` runs once the routine was saved there.
+  void saveRoutineAsDialog(std::function<void()> then = {});
 
  private:
   void buildUi();
@@ -100,6 +109,8 @@ class MainWindow : public QMainWindow {
   void buildDevicesMenu(QMenu* menu);
   void chooseCamera(const QString& spec);
   void chooseArm(const QString& spec);
+  // Opens the current recording again from its first frame.
+  void playRecordingAgain();
   void pollCamera();
   void pollEngine();
   void showPreview(const PreviewResult& preview);
@@ -111,8 +122,9 @@ class MainWindow : public QMainWindow {
   void updateTitle();
   void rememberRecent(const QString& path);
   void rebuildRecentMenu();
-  // Asks whether to save unsaved changes; false when the carer cancels.
-  bool maybeSave();
+  // Runs `proceed` at once when nothing is unsaved; otherwise asks (non-modal) whether to save, and
+  // runs it after Discard or a successful save, never after Cancel.
+  void maybeSaveThen(std::function<void()> proceed);
   void showProblem(const QString& title, const QString& text);
   // The engine's routine for the current document, or nullopt with *why (built from scratch).
   std::optional<Routine> engineRoutine(QString* why) const;
@@ -131,6 +143,7 @@ class MainWindow : public QMainWindow {
   QLabel* camera_label_ = nullptr;
   QLabel* arm_label_ = nullptr;
   QTimer* render_timer_ = nullptr;
+  StopGuard* stop_guard_ = nullptr;
   RoutinePanel* routine_panel_ = nullptr;
   PlotsPanel* plots_ = nullptr;
   QDockWidget* plots_dock_ = nullptr;
@@ -147,6 +160,7 @@ class MainWindow : public QMainWindow {
   bool have_frame_ = false;
   bool preview_ok_ = false;
   double preview_length_m_ = 0.0;
+  bool close_confirmed_ = false;      // the carer answered the unsaved-changes question: close
   std::uint64_t stops_at_start_ = 0;  // stop count when Start was last pressed
   std::deque<Clock::time_point> frame_times_;
   double fps_ = 0.0;

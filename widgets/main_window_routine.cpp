@@ -2,6 +2,7 @@
 #include "engine/path_library.h"
 #include "engine/routine.h"
 #include "widgets/main_window.h"
+#include "widgets/dialogs.h"
 #include "widgets/live_preview.h"
 #include "widgets/routine_panel.h"
 #include "widgets/routine_preview.h"
@@ -90,12 +91,13 @@ void MainWindow::updateTitle() {
 }
 
 void MainWindow::newRoutine() {
-  if (!maybeSave()) return;
-  undo_stack_->clear();
-  routine_path_.clear();
-  applyRoutine(RoutineDocument{});
-  undo_stack_->setClean();
-  updateTitle();
+  maybeSaveThen([this] {
+    undo_stack_->clear();
+    routine_path_.clear();
+    applyRoutine(RoutineDocument{});
+    undo_stack_->setClean();
+    updateTitle();
+  });
 }
 
 bool MainWindow::openRoutine(const QString& path) {
@@ -116,10 +118,10 @@ bool MainWindow::openRoutine(const QString& path) {
 }
 
 void MainWindow::openRoutineDialog() {
-  if (!maybeSave()) return;
-  const QString path = QFileDialog::getOpenFileName(this, tr("Open routine"), QString(),
-                                                    tr("Washing routines (*.bathroutine *.json)"));
-  if (!path.isEmpty()) openRoutine(path);
+  maybeSaveThen([this] {
+    askOpenPath(this, FileKind::Routine, tr("Open routine"), tr("Washing routines (*.bathroutine *.json)"),
+                [this](const QString& path) { openRoutine(path); });
+  });
 }
 
 bool MainWindow::saveRoutineAs(const QString& path) {
@@ -136,38 +138,48 @@ bool MainWindow::saveRoutineAs(const QString& path) {
   return true;
 }
 
-bool MainWindow::saveRoutine() {
-  if (routine_path_.isEmpty()) return saveRoutineAsDialog();
-  return saveRoutineAs(routine_path_);
+void MainWindow::saveRoutine() {
+  if (routine_path_.isEmpty()) saveRoutineAsDialog();
+  else saveRoutineAs(routine_path_);
 }
 
-bool MainWindow::saveRoutineAsDialog() {
-  QString path = QFileDialog::getSaveFileName(this, tr("Save routine"), routine_path_,
-                                              tr("Washing routines (*.bathroutine)"));
-  if (path.isEmpty()) return false;
-  if (QFileInfo(path).suffix().isEmpty()) path += QStringLiteral(".bathroutine");
-  return saveRoutineAs(path);
+void MainWindow::saveRoutineAsDialog(std::function<void()> then) {
+  askSavePath(this, FileKind::Routine, tr("Save routine"), routine_path_.isEmpty() ? tr("routine.bathroutine") : routine_path_,
+              tr("Washing routines (*.bathroutine)"), [this, then = std::move(then)](QString path) {
+                if (QFileInfo(path).suffix().isEmpty()) path += QStringLiteral(".bathroutine");
+                if (saveRoutineAs(path) && then) then();
+              });
 }
 
-bool MainWindow::maybeSave() {
-  if (undo_stack_->isClean()) return true;
-  if (qEnvironmentVariableIsSet("BATH_TEST_NO_DIALOGS")) return true;
-  const auto answer = QMessageBox::question(this, tr("Unsaved routine"),
-                                            tr("The routine has changes that are not saved. Save them?"),
-                                            QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel,
-                                            QMessageBox::Save);
-  if (answer == QMessageBox::Cancel) return false;
-  if (answer == QMessageBox::Save) return saveRoutine();
-  return true;
+void MainWindow::maybeSaveThen(std::function<void()> proceed) {
+  if (undo_stack_->isClean() || qEnvironmentVariableIsSet("BATH_TEST_NO_DIALOGS")) {
+    proceed();
+    return;
+  }
+  askQuestion(this, tr("Unsaved routine"), tr("The routine has changes that are not saved. Save them?"),
+              QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save,
+              [this, proceed = std::move(proceed)](QMessageBox::StandardButton answer) {
+                if (answer == QMessageBox::Discard) proceed();
+                else if (answer == QMessageBox::Save && !routine_path_.isEmpty()) {
+                  if (saveRoutineAs(routine_path_)) proceed();
+                } else if (answer == QMessageBox::Save) {
+                  saveRoutineAsDialog(proceed);
+                }
+              });
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
-  if (maybeSave()) {
-    stopEverything();
+  // Closing always stops the arm first; the question about unsaved changes comes after.
+  stopEverything();
+  if (close_confirmed_ || undo_stack_->isClean() || qEnvironmentVariableIsSet("BATH_TEST_NO_DIALOGS")) {
     event->accept();
-  } else {
-    event->ignore();
+    return;
   }
+  event->ignore();
+  maybeSaveThen([this] {
+    close_confirmed_ = true;
+    close();
+  });
 }
 
 void MainWindow::rememberRecent(const QString& path) {
@@ -186,7 +198,7 @@ void MainWindow::rebuildRecentMenu() {
   const QStringList recent = QSettings().value(kRecentKey).toStringList();
   for (const QString& path : recent) {
     recent_menu_->addAction(QFileInfo(path).fileName(), this, [this, path] {
-      if (maybeSave()) openRoutine(path);
+      maybeSaveThen([this, path] { openRoutine(path); });
     })->setToolTip(path);
   }
   recent_menu_->setEnabled(!recent.isEmpty());

@@ -3,6 +3,7 @@
 #include "engine/routine.h"
 #include "widgets/cloud_view.h"
 #include "widgets/depth_image_view.h"
+#include "widgets/dialogs.h"
 #include "widgets/live_preview.h"
 #include "widgets/plots_panel.h"
 #include "widgets/routine_document.h"
@@ -10,10 +11,9 @@
 #include "widgets/robot_system.h"
 #include "widgets/routine_panel.h"
 #include "widgets/routine_preview.h"
+#include "widgets/wash_summary.h"
 
-#include <QFileDialog>
 #include <QDockWidget>
-#include <QInputDialog>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QLabel>
@@ -54,6 +54,9 @@ QString haltText(HaltReason reason) {
     case HaltReason::OutsideWorkspace:
       return MainWindow::tr("Holding still: the next point is outside the arm's safe working area.");
     case HaltReason::Holdoff: return MainWindow::tr("Waiting a moment before continuing…");
+    case HaltReason::OperatorLost:
+      return MainWindow::tr("Stopped: the screen did not respond for a moment, so Stop could not have been pressed. "
+                            "Press Start to continue.");
     case HaltReason::None:
     case HaltReason::kCount: break;
   }
@@ -63,9 +66,26 @@ QString haltText(HaltReason reason) {
 }  // namespace
 
 void MainWindow::stopEverything() {
+  // First and unconditionally: the engine's stop is an atomic latch its next cycle acts on.
   system_.engine().stop();
-  state_label_->setText(tr("Stopped by you. Nothing is moving. Press Start to begin again."));
   updateStartButton();
+  state_label_->setText(stateText());
+}
+
+bool MainWindow::armCanMove() const {
+  // Running and halting move; a fault resumes by itself once it clears. Paused, ready, stopped and
+  // finished do not move without a new Start.
+  const EngineState s = system_.engine().state();
+  return s == EngineState::Running || s == EngineState::Halting || s == EngineState::Faulted;
+}
+
+bool MainWindow::recordingEnded() const {
+  const Camera* camera = system_.camera();
+  return camera && camera->status().state == SourceState::Ended;
+}
+
+void MainWindow::playRecordingAgain() {
+  chooseCamera(QString::fromStdString(system_.cameraSpec()));
 }
 
 std::optional<Routine> MainWindow::engineRoutine(QString* why) const {
@@ -153,27 +173,43 @@ QString MainWindow::stateText() const {
 
 QString MainWindow::stateTextFor(const EngineSnapshot* newest) const {
   if (!system_.arm()) return tr("Arm not connected — open Devices to connect it.");
+  const bool moving = newest && (newest->state == EngineState::Running || newest->state == EngineState::Halting);
+  if (recordingEnded() && !moving) return tr("The recording has ended. Nothing is moving.");
   if (!newest) return tr("Ready. Nothing is moving.");
   const EngineSnapshot& snap = *newest;
   if (snap.arm != ArmConnection::Connected) return tr("Arm not connected — check the arm or open Devices.");
   switch (snap.state) {
     case EngineState::Stopped:
-      if (system_.engine().stopCount() > stops_at_start_) return haltText(HaltReason::StopCommand);
+      if (system_.engine().stopCount() > stops_at_start_) {
+        QString text = tr("Stopped by you. Nothing is moving.");
+        if (snap.tally.accounted() > 0.0) {
+          const QString losses = lossesText(snap.tally, routine_.region_preset);
+          text += QLatin1Char(' ') + (losses.isEmpty() ? tr("%L1 % of the path was washed.").arg(washedPercent(snap.tally))
+                                                       : tr("%L1 % of the path was washed; %2.")
+                                                             .arg(washedPercent(snap.tally))
+                                                             .arg(losses));
+        }
+        if (start_blocker_.isEmpty()) text += QLatin1Char(' ') + tr("Press Start to begin again.");
+        return text;
+      }
       return start_blocker_.isEmpty() ? tr("Ready. Press Start to begin washing.") : tr("Ready. Nothing is moving.");
     case EngineState::Ready: return tr("Ready. Press Start to begin washing.");
     case EngineState::Running:
       if (!snap.approached) return tr("Moving to the start of the path…");
-      return tr("Washing — %1% done.").arg(static_cast<int>(std::lround(snap.progress * 100.0)));
+      return tr("Washing — %L1 % of the path washed so far.").arg(washedPercent(snap.tally));
     case EngineState::Halting:
       return snap.halt_reason == HaltReason::StopCommand ? tr("Stopping…") : haltText(snap.halt_reason);
     case EngineState::Paused: return tr("Paused. Press Start to continue.");
     case EngineState::Faulted: return haltText(snap.halt_reason);
-    case EngineState::Finished: return tr("Finished. The arm is holding still.");
+    case EngineState::Finished: return finishedText(snap.tally, routine_.region_preset);
   }
   return {};
 }
 
 void MainWindow::tick() {
+  // The screen is alive: the engine's watchdog halts the arm when this stops (a frozen screen
+  // could not take the carer's Stop).
+  system_.engine().operatorAlive();
   pollCamera();
   pollEngine();
 }
@@ -183,6 +219,11 @@ void MainWindow::pollCamera() {
   if (!camera) {
     updateCameraStatus();
     return;
+  }
+  if (camera->status().state == SourceState::Ended && armCanMove()) {
+    // Nothing more will come: a routine must not wait for a camera that is not coming back.
+    system_.engine().stop();
+    statusBar()->showMessage(tr("The recording has ended: the arm was stopped."), 10000);
   }
   const DepthFramePtr frame = camera->latest();
   if (frame && (!have_frame_ || frame->sequence != last_sequence_)) {
@@ -255,7 +296,10 @@ void MainWindow::pollEngine() {
     cloud_view_->setExecutedPose(snap.executed, std::chrono::duration<double>(snap.time.time_since_epoch()).count());
   else
     cloud_view_->setExecutedPose(std::nullopt, 0.0);
-  progress_->setValue(have ? static_cast<int>(std::lround(snap.progress * 100.0)) : 0);
+  // The bar shows what was washed, never how far the clock got: a skipped stretch is not washed.
+  const WashTally tally = have ? snap.tally : WashTally{};
+  progress_->setValue(washedPercent(tally));
+  progress_->setFormat(progressBarText(tally));
   updateStartButtonFor(have ? &snap : nullptr);
   state_label_->setText(stateTextFor(have ? &snap : nullptr));
   if (!system_.arm()) {
@@ -276,6 +320,7 @@ void MainWindow::updateStartButton() {
 
 void MainWindow::updateStartButtonFor(const EngineSnapshot* newest) {
   const bool have = newest != nullptr;
+  const bool moving_now = have && (newest->state == EngineState::Running || newest->state == EngineState::Halting);
   static const EngineSnapshot kNone;
   const EngineSnapshot& snap = have ? *newest : kNone;
   QString why;
@@ -285,6 +330,8 @@ void MainWindow::updateStartButtonFor(const EngineSnapshot* newest) {
     why = tr("Waiting for the arm to connect.");
   } else if (snap.state == EngineState::Running || snap.state == EngineState::Halting) {
     why = tr("Washing is under way.");
+  } else if (recordingEnded()) {
+    why = tr("The recording has ended. Play it again or choose another camera in the Devices menu.");
   } else if (!engine_routine_) {
     why = engine_routine_problem_;
   } else if (!preview_ok_) {
@@ -293,7 +340,9 @@ void MainWindow::updateStartButtonFor(const EngineSnapshot* newest) {
   start_blocker_ = why;
   start_button_->setEnabled(why.isEmpty());
   start_button_->setToolTip(why.isEmpty() ? tr("Start washing with this routine") : why);
-  start_hint_->setText(why);
+  start_hint_->setText(recordingEnded() && !moving_now
+                           ? why + QStringLiteral(" <a href=\"replay\">%1</a>").arg(tr("Play the recording again"))
+                           : why.toHtmlEscaped());
 }
 
 void MainWindow::updateCameraStatus() {
@@ -337,14 +386,27 @@ void MainWindow::buildDevicesMenu(QMenu* menu) {
   }
   cameras->addSeparator();
   cameras->addAction(tr("Open a recorded sequence…"), this, [this] {
-    const QString dir = QFileDialog::getExistingDirectory(this, tr("Recorded sequence"));
-    if (!dir.isEmpty()) chooseCamera(QStringLiteral("seq:") + dir);
+    askOpenPath(this, FileKind::Recording, tr("Recorded sequence"), QString(),
+                [this](const QString& dir) { chooseCamera(QStringLiteral("seq:") + dir); });
   });
   cameras->addAction(tr("Open a point cloud file…"), this, [this] {
-    const QString file =
-        QFileDialog::getOpenFileName(this, tr("Point cloud"), QString(), tr("Point clouds (*.pcd)"));
-    if (!file.isEmpty()) chooseCamera(QStringLiteral("pcd:") + file);
+    askOpenPath(this, FileKind::PointCloud, tr("Point cloud"), tr("Point clouds (*.pcd)"),
+                [this](const QString& file) { chooseCamera(QStringLiteral("pcd:") + file); });
   });
+  const QString spec = QString::fromStdString(system_.cameraSpec());
+  if (spec.startsWith(QLatin1String("seq:")) || spec.startsWith(QLatin1String("pcd:"))) {
+    // A recording ends; the carer can play it again, or have it start over by itself.
+    QAction* again = cameras->addAction(tr("Play the recording again"), this, &MainWindow::playRecordingAgain);
+    again->setObjectName(QStringLiteral("playAgainAction"));
+    QAction* loop = cameras->addAction(tr("Loop the recording"));
+    loop->setObjectName(QStringLiteral("loopRecordingAction"));
+    loop->setCheckable(true);
+    loop->setChecked(system_.loopRecordings());
+    connect(loop, &QAction::toggled, this, [this](bool on) {
+      system_.setLoopRecordings(on);
+      playRecordingAgain();
+    });
+  }
   QMenu* arms = menu->addMenu(tr("&Arm"));
   QAction* sim = arms->addAction(tr("Simulated arm"));
   sim->setCheckable(true);

@@ -5,6 +5,10 @@
 namespace bath {
 namespace {
 
+// Long enough for a slow repaint or a language change on a software-rendered screen, short
+// enough that a carer's press during a freeze is not left waiting.
+constexpr double kOperatorTimeout_s = 1.0;
+
 std::unique_ptr<Arm> openArm(const std::string& spec, Camera* camera, std::string* error) {
   ArmOptions options;
   options.surface = [camera] { return camera ? camera->latest() : nullptr; };
@@ -56,6 +60,9 @@ void RobotSystem::rebuildEngine() {
   }
   EngineConfig config;
   config.camera_rate_hz = camera_->nominalRateHz();
+  // The carer's screen watches this engine: if it stops answering for this long, Stop could not
+  // be pressed, so the arm halts (latched until a new Start).
+  config.safety.operator_timeout_s = kOperatorTimeout_s;
   Camera* cam = camera_.get();
   engine_ = makeMethodEngine(config, [cam] { return cam->latest(); }, arm_.get());
   engine_->setRecordSink(recorder_->sink());
@@ -67,7 +74,7 @@ bool RobotSystem::setCamera(const std::string& spec, std::string* error) {
     if (error) *error = "the arm is moving: stop it before changing the camera";
     return false;
   }
-  auto camera = makeCamera(spec, error);
+  auto camera = makeCamera(spec, camera_options_, error);
   if (!camera) return false;
   if (engine_) {
     engine_->stop();

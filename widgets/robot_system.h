@@ -39,12 +39,16 @@ class RobotSystem {
   // Replaces the camera (or the arm); false with *error when not idle or the device cannot be opened
   // (then the previous one is kept).
   bool setCamera(const std::string& spec, std::string* error);
+  // Recordings (seq:, pcd:) opened from now on start over by themselves at their end.
+  void setLoopRecordings(bool loop) { camera_options_.loop = loop ? LoopMode::Loop : LoopMode::Once; }
+  bool loopRecordings() const { return camera_options_.loop == LoopMode::Loop; }
   bool setArm(const std::string& spec, std::string* error);
 
  private:
   void rebuildEngine();
 
   std::string camera_spec_;
+  CameraOptions camera_options_;
   std::string arm_spec_;
   std::string problem_;
   std::string sessions_problem_;

@@ -1,5 +1,8 @@
 #include "widgets/session_browser.h"
 
+#include "widgets/dialogs.h"
+#include "widgets/wash_summary.h"
+
 #include "devices/session_export.h"
 #include "devices/session_reader.h"
 
@@ -113,9 +116,8 @@ SessionBrowser::SessionBrowser(const QString& db_path, QWidget* parent) : QDialo
   export_button_ = new QPushButton(tr("Export CSV…"), this);
   export_button_->setObjectName(QStringLiteral("exportButton"));
   connect(export_button_, &QPushButton::clicked, this, [this] {
-    const QString path = QFileDialog::getSaveFileName(this, tr("Export session as CSV"),
-                                                      tr("session-%1.csv").arg(selectedSession()), tr("CSV files (*.csv)"));
-    if (!path.isEmpty()) exportCsv(path);
+    askSavePath(this, FileKind::Csv, tr("Export session as CSV"), tr("session-%1.csv").arg(selectedSession()),
+                tr("CSV files (*.csv)"), [this](const QString& path) { exportCsv(path); });
   });
   report_button_ = new QPushButton(tr("Report"), this);
   report_button_->setObjectName(QStringLiteral("reportButton"));
@@ -137,9 +139,16 @@ SessionBrowser::SessionBrowser(const QString& db_path, QWidget* parent) : QDialo
 QString SessionBrowser::endText(const SessionInfo& info, std::int64_t active_session) {
   if (info.ended_utc.empty())
     return info.id == active_session ? tr("recording now") : tr("did not end (the program stopped)");
-  if (info.end_reason == "completed") return tr("completed");
-  if (info.end_reason == "stopped") return tr("stopped");
-  return QString::fromStdString(info.end_reason);
+  // "completed; washed=… skipped_unseen=…": the word, then what of the path was washed.
+  const std::string& reason = info.end_reason;
+  const std::string word = reason.substr(0, reason.find(';'));
+  QString text = word == "completed" ? tr("completed") : word == "stopped" ? tr("stopped") : QString::fromStdString(word);
+  if (WashTally tally; parseTallyFields(reason, &tally)) {
+    const QString losses = lossesText(tally, QString());
+    text += QStringLiteral(" — ") + progressBarText(tally);
+    if (!losses.isEmpty()) text += QStringLiteral(" (") + losses + QLatin1Char(')');
+  }
+  return text;
 }
 
 bool SessionBrowser::refresh(std::int64_t active_session) {

@@ -1,5 +1,7 @@
 #include "widgets/view_layers_panel.h"
 
+#include "widgets/dialogs.h"
+
 #include "widgets/cloud_view.h"
 
 #include <QCheckBox>
@@ -148,15 +150,14 @@ void ViewLayersPanel::refreshCounts() {
 }
 
 void ViewLayersPanel::savePictureDialog() {
-  QString dir = QStandardPaths::writableLocation(QStandardPaths::PicturesLocation);
-  if (dir.isEmpty()) dir = QDir::homePath();
   const QString suggested =
-      dir + QStringLiteral("/3d-view-") + QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmmss")) +
+      QStringLiteral("3d-view-") + QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmmss")) +
       QStringLiteral(".png");
-  const QString path = QFileDialog::getSaveFileName(this, tr("Save picture of the 3-D view"), suggested,
-                                                    tr("PNG pictures (*.png)"));
-  if (path.isEmpty()) return;
-  savePictureTo(path.endsWith(QStringLiteral(".png"), Qt::CaseInsensitive) ? path : path + QStringLiteral(".png"));
+  askSavePath(this, FileKind::Picture, tr("Save picture of the 3-D view"), suggested, tr("PNG pictures (*.png)"),
+              [this](const QString& path) {
+                savePictureTo(path.endsWith(QStringLiteral(".png"), Qt::CaseInsensitive) ? path
+                                                                                          : path + QStringLiteral(".png"));
+              });
 }
 
 bool ViewLayersPanel::savePictureTo(const QString& path) {

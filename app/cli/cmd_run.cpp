@@ -13,6 +13,8 @@
 #include <malloc.h>
 #include <unistd.h>
 
+#include <csignal>
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -27,6 +29,11 @@ namespace {
 
 constexpr const char* kName = "run";
 
+// Ctrl+C (or a kill) ends the run like --duration: a controlled halt and the summary, never an
+// arm left with its last command.
+volatile std::sig_atomic_t g_interrupted = 0;
+extern "C" void onInterrupt(int) { g_interrupted = 1; }
+
 void printHelp() {
   std::cout <<
       "usage: bathassist-cli run [--routine FILE | --path NAME] [--camera SPEC] [--arm sim|dds]\n"
@@ -34,13 +41,16 @@ void printHelp() {
       "                          [--region SPEC] [--obstacle CX,CY,R[,MARGIN]]... [--mapper fitter|window-pca]\n"
       "                          [--motion planner|constant] [--session-db FILE | --no-session]\n"
       "Streams a washing routine headless at the engine rate and prints a summary: poses sent,\n"
-      "halts and why, timing (cycle p50/p99, frame-to-pose latency, deadline misses), memory.\n"
+      "what of the path was washed and what was skipped or gone round and why, halts and why,\n"
+      "timing (cycle p50/p99, frame-to-pose latency, deadline misses), memory; then one JSON line\n"
+      "(washed_fraction, skipped_fraction, halts, state, frame_to_pose_p99_ms, deadline_miss_fraction, ...).\n"
       "  --routine FILE  routine JSON: {\"path\": \"sinusoid\", \"speed_m_s\": 0.05 | \"duration_s\": 20,\n"
       "                  \"repetitions\": 1, \"standoff_m\": 0.20, \"region\": \"back\"} (all but path optional)\n"
       "  --path NAME     a library path with default settings (default sinusoid) instead of --routine\n"
       "  --camera SPEC   depth source (default sim:box-static)\n"
       "  --arm sim|dds   simulated arm (default) or ROS 2 over DDS (rt/bathassist/target_pose)\n"
-      "  --duration S    seconds to stream (default 10); the routine is stopped with a controlled halt\n"
+      "  --duration S    stream at most S seconds (default: until the routine ends, at most 24 h); a routine\n"
+      "                  still running then is stopped with a controlled halt\n"
       "  --rate HZ       engine rate (default 100)\n"
       "  --log FILE      one line per second (state, poses, timing, memory) plus every engine event\n"
       "  --domain N      DDS domain id (default 0); --frame-id ID header frame (default base_link)\n"
@@ -86,7 +96,7 @@ int runCommand(const bath::cli::Args& args) {
   cli::optionValue(args, "camera", &camera_spec);
   cli::optionValue(args, "arm", &arm_spec);
   cli::optionValue(args, "log", &log_file);
-  double duration_s = 10.0, rate_hz = 100.0;
+  double duration_s = 86400.0, rate_hz = 100.0;
   long domain = 0;
   if (cli::optionValue(args, "duration", &text) && !cli::parseDouble(text, "--duration", &duration_s)) return 2;
   if (cli::optionValue(args, "rate", &text) && !cli::parseDouble(text, "--rate", &rate_hz)) return 2;
@@ -207,6 +217,9 @@ int runCommand(const bath::cli::Args& args) {
   engine.loadRoutine(*routine);
   engine.start();
   engine.startThread();
+  g_interrupted = 0;
+  std::signal(SIGINT, onInterrupt);
+  std::signal(SIGTERM, onInterrupt);
 
   auto say = [&](const std::string& line) {
     if (log.is_open()) log << line << "\n";
@@ -236,6 +249,7 @@ int runCommand(const bath::cli::Args& args) {
   double obstacle_clearance = 1e9;
   bool obstacle_entered = false;
   int second = 0;
+  std::string end_state = "running";
   while (true) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
     drain();
@@ -270,19 +284,42 @@ int runCommand(const bath::cli::Args& args) {
       rss_max_mib = std::max(rss_max_mib, rss);
       if (snap) {
         say(fmt("t=%.1f s ", elapsed_s) + "state " + engineStateName(snap->state) + ", halt " +
-            haltReasonName(snap->halt_reason) + fmt(", progress %.3f", snap->progress) + ", target " +
+            haltReasonName(snap->halt_reason) + fmt(", progress %.3f, washed %.3f, not washed %.3f", snap->progress, snap->tally.washed,
+                                                      snap->tally.notWashed()) + ", target " +
             poseText(snap->target) + ", commanded " + poseText(snap->commanded) +
             fmt(" at %.3f m/s", snap->commanded_velocity_m_s.norm()) + ", executed " + poseText(snap->executed) +
             fmt(", range %.3f m, rss %.1f MiB", snap->range_m, rss) + ", " + snap->timing.describe());
       }
     }
+    if (snap) end_state = engineStateName(snap->state);
+    // The routine has ended: nothing more will move.
+    if (snap && snap->state == EngineState::Finished) break;
+    // A recording that has ended sends nothing more: the arm would hold for ever.
+    if (camera->status().state == SourceState::Ended) {
+      std::cerr << "bathassist-cli run: the recording has ended: stopping the arm\n";
+      end_state = "recording ended";
+      break;
+    }
     if (elapsed_s >= duration_s) break;
+    if (g_interrupted) {
+      std::cerr << "bathassist-cli run: interrupted: stopping the arm\n";
+      break;
+    }
   }
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+  const double streamed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  // Halts while streaming: the stop that ends the run below is not one of them.
+  int halts_while_streaming = 0;
+  for (const auto& [why, n] : halts) halts_while_streaming += n;
   engine.stop();  // controlled halt, then hold
   std::this_thread::sleep_for(std::chrono::milliseconds(400));
   engine.stopThread();
   drain();
-  recorder.end("stopped after --duration");
+  EngineSnapshot end_snapshot;
+  const WashTally tally = engine.snapshot(&end_snapshot) ? end_snapshot.tally : WashTally{};
+  recorder.end((end_state == "finished" ? "completed; " : "stopped after --duration (" + end_state + "); ") +
+               tallyFields(tally));
   std::string session_error;
   const bool session_ok = session_id == 0 || recorder.flush(&session_error);
   camera->stop();
@@ -299,8 +336,10 @@ int runCommand(const bath::cli::Args& args) {
   out << "  method         " << (method.mapper == MapperKind::Fitter ? "fitter" : "window-pca") << " mapper, "
       << (method.motion == MotionKind::Planner ? "planner" : "constant-speed") << " motion, region "
       << routine->region_spec << ", " << routine->obstacles.size() << " obstacle(s)\n";
-  out << "  poses sent     " << engine.commandsSent() << fmt(" in %.1f s", duration_s) << "\n";
-  out << "  progress       " << fmt("%.3f", final_snap ? final_snap->progress : 0.0) << "\n";
+  out << "  poses sent     " << engine.commandsSent() << fmt(" in %.1f s", streamed_s) << "\n";
+  out << "  progress       " << fmt("%.3f", final_snap ? final_snap->progress : 0.0) << " of the routine, "
+      << (end_state == "finished" ? "routine finished" : "state " + end_state + " when streaming ended") << "\n";
+  out << "  washed         " << describeTally(tally) << "\n";
   int halt_total = 0;
   std::string halt_text;
   for (const auto& [why, n] : halts) {
@@ -346,11 +385,26 @@ int runCommand(const bath::cli::Args& args) {
   if (engine.eventsDropped()) out << "  log events dropped " << engine.eventsDropped() << "\n";
   if (session_id != 0)
     out << "  session        " << session_id << " in " << recorder.storePath() << ": " << recorder.samplesRecorded()
-        << fmt(" samples (%.1f per second), ", static_cast<double>(recorder.samplesRecorded()) / duration_s)
+        << fmt(" samples (%.1f per second), ", static_cast<double>(recorder.samplesRecorded()) / std::max(1e-3, streamed_s))
         << recorder.droppedRecords() << " records dropped" << (session_ok ? "" : ", commit failed: " + session_error)
         << "\n";
   else
     out << "  session        not recorded\n";
+  // One machine-readable line last, for scripts (the soak, CI checks, a researcher's notebook).
+  const double gone_round = tally.lostTo(WashLoss::UnseenDetour) + tally.lostTo(WashLoss::Sensitive);
+  char json[768];
+  std::snprintf(json, sizeof json,
+                "{\"state\":\"%s\",\"progress\":%.4f,\"washed_fraction\":%.4f,\"skipped_fraction\":%.4f,"
+                "\"skipped_unseen_fraction\":%.4f,\"gone_round_unseen_fraction\":%.4f,"
+                "\"gone_round_sensitive_fraction\":%.4f,\"gone_round_fraction\":%.4f,\"halts\":%d,"
+                "\"rejected_poses\":%llu,\"poses_sent\":%llu,\"streamed_s\":%.3f,\"frame_to_pose_p50_ms\":%.4f,"
+                "\"frame_to_pose_p99_ms\":%.4f,\"cycle_p99_ms\":%.4f,\"deadline_miss_fraction\":%.6f}\n",
+                end_state.c_str(), final_snap ? final_snap->progress : 0.0, tally.washed, tally.notWashed(),
+                tally.lostTo(WashLoss::Unseen), tally.lostTo(WashLoss::UnseenDetour), tally.lostTo(WashLoss::Sensitive),
+                gone_round, halts_while_streaming, static_cast<unsigned long long>(engine.safety().rejectedTargets()),
+                static_cast<unsigned long long>(engine.commandsSent()), streamed_s, timing.frame_to_pose_p50_us / 1e3,
+                timing.frame_to_pose_p99_us / 1e3, timing.cycle_p99_us / 1e3, timing.deadlineMissFraction());
+  out << json;
   std::cout << out.str();
   if (log.is_open()) log << out.str();
   return 0;

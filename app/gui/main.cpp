@@ -1,4 +1,5 @@
 // bathassist: the carer's and researcher's desktop application.
+#include "widgets/dialogs.h"
 #include "widgets/language.h"
 #include "widgets/main_window.h"
 #include "widgets/robot_system.h"
@@ -52,9 +53,8 @@ int main(int argc, char** argv) {
   bath::MainWindow window(system);
   window.show();
   if (!system.devicesProblem().empty()) {
-    QMessageBox::warning(&window, QObject::tr("Devices"),
-                         QObject::tr("Not every device could be opened: %1")
-                             .arg(QString::fromStdString(system.devicesProblem())));
+    bath::showMessage(&window, QMessageBox::Warning, QObject::tr("Devices"),
+                      QObject::tr("Not every device could be opened: %1").arg(QString::fromStdString(system.devicesProblem())));
   }
 
   if (parser.isSet(routine_option) && !window.openRoutine(parser.value(routine_option))) {

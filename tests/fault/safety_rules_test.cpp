@@ -49,6 +49,50 @@ TEST(SafetyRules, StopLatchesAControlledHaltThatNeedsResetAndStart) {
   EXPECT_EQ(rig.engine().state(), EngineState::Running);
 }
 
+TEST(SafetyRules, AScreenThatStopsAnsweringHaltsAndLatchesUntilANewStart) {
+  SafetyConfig safety;
+  safety.operator_timeout_s = 1.0;
+  EngineRig rig(0.125, "back", safety);
+  rig.engine().operatorAlive(rig.now());
+  getMoving(rig);
+  // The screen stays alive while it answers: still moving after a second of heartbeats.
+  for (int i = 0; i < 10; ++i) {
+    rig.engine().operatorAlive(rig.now());
+    rig.run(0.1);
+  }
+  ASSERT_EQ(rig.engine().state(), EngineState::Running);
+  // Then it freezes: no heartbeat for longer than the limit halts the arm.
+  const Clock::time_point last_alive = rig.now();
+  rig.run(1.0);
+  rig.expectHaltWithin(0.02 + kStopTime_s, 1.0);
+  EXPECT_GE(rig.elapsed(last_alive), 1.0);
+  EXPECT_EQ(rig.snap().halt_reason, HaltReason::OperatorLost);
+  EXPECT_TRUE(findEvent(rig.engine(), EngineEventKind::Halt, HaltReason::OperatorLost).has_value());
+  // The screen answering again does not restart the arm by itself...
+  for (int i = 0; i < 20; ++i) {
+    rig.engine().operatorAlive(rig.now());
+    rig.run(0.1);
+  }
+  EXPECT_EQ(rig.commandedSpeed(), 0.0);
+  EXPECT_EQ(rig.snap().halt_reason, HaltReason::OperatorLost);
+  // ...a new Start does.
+  rig.engine().start();
+  for (int i = 0; i < 20; ++i) {
+    rig.engine().operatorAlive(rig.now());
+    rig.run(0.1);
+  }
+  EXPECT_EQ(rig.engine().state(), EngineState::Running);
+  EXPECT_GT(rig.commandedSpeed(), 0.0);
+}
+
+TEST(SafetyRules, WithoutAScreenToWatchNoHeartbeatIsNeeded) {
+  EngineRig rig;  // operator_timeout_s = 0: the headless CLI
+  getMoving(rig);
+  rig.run(3.0);
+  EXPECT_EQ(rig.engine().state(), EngineState::Running);
+  EXPECT_GT(rig.commandedSpeed(), 0.0);
+}
+
 TEST(SafetyRules, StaleCameraHaltsAndStaysHaltedWhileNoFramesArrive) {
   EngineRig rig;
   getMoving(rig);

@@ -72,7 +72,10 @@ class SessionBrowserTest : public QObject {
     QCOMPARE(table->item(row, 0)->text(), QString::number(id));
     QCOMPARE(table->item(row, 3)->text(), QStringLiteral("sim:box-static"));
     QCOMPARE(table->item(row, 5)->text(), QStringLiteral("sinusoid"));
-    QCOMPARE(table->item(row, 8)->text(), QStringLiteral("stopped"));
+    // The end says what of the path was washed: a stop mid-way never reads as all of it.
+    const QString ended = table->item(row, 8)->text();
+    QVERIFY2(ended.startsWith(QStringLiteral("stopped — ")) && ended.contains(QStringLiteral("% washed")), qPrintable(ended));
+    QVERIFY2(!ended.contains(QStringLiteral("100 % washed")), qPrintable(ended));
     QVERIFY(table->item(row, 6)->text().toInt() > 100);
     QStringList kinds;
     for (int r = 0; r < browser->eventsTable()->rowCount(); ++r) kinds << browser->eventsTable()->item(r, 1)->text();

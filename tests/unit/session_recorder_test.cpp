@@ -149,7 +149,9 @@ TEST(SessionRecorder, AStreamingRunArrivesWithSamplesTruthAndEvents) {
   ASSERT_TRUE(session) << error;
   EXPECT_EQ(session->experiment, "recorder-test");
   EXPECT_FALSE(session->ended_utc.empty());
-  EXPECT_TRUE(session->end_reason == "stopped" || session->end_reason == "test over") << session->end_reason;
+  // "stopped; washed=… skipped_unseen=…": the word, then what of the path was washed.
+  EXPECT_TRUE(session->end_reason.rfind("stopped; washed=", 0) == 0 || session->end_reason == "test over")
+      << session->end_reason;
 
   const auto samples = reader->samples(id, &error);
   ASSERT_TRUE(error.empty()) << error;
