@@ -3,7 +3,7 @@
 file(GLOB BATH_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(bathassist-cli ${BATH_CLI_SOURCES})
 target_link_libraries(bathassist-cli PRIVATE bath::engine bath::devices bath::options ${BATH_PCL_TARGETS}
-                      opencv_core opencv_imgcodecs)
+                      opencv_core opencv_imgcodecs CLI11::CLI11)
 target_include_directories(bathassist-cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(bathassist-cli PRIVATE BATH_VERSION="${PROJECT_VERSION}")
 
@@ -12,8 +12,20 @@ file(GLOB BATH_GUI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gui/*.c
 qt_add_executable(bathassist ${BATH_GUI_SOURCES} ${PROJECT_SOURCE_DIR}/resources/bathassist.qrc)
 set_target_properties(bathassist PROPERTIES AUTOMOC ON AUTORCC ON)
 target_link_libraries(bathassist PRIVATE bath::widgets bath::options)
+target_include_directories(bathassist PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(bathassist PRIVATE BATH_VERSION="${PROJECT_VERSION}")
 install(TARGETS bathassist RUNTIME DESTINATION bin)
 endif()
 
 install(TARGETS bathassist-cli RUNTIME DESTINATION bin)
+
+# Bash completion of bathassist-cli, written by the program itself from its option tables, so it
+# always offers exactly the options the parser accepts.
+set(BATH_CLI_COMPLETION ${CMAKE_CURRENT_BINARY_DIR}/bathassist-cli.bash)
+add_custom_command(OUTPUT ${BATH_CLI_COMPLETION}
+  COMMAND bathassist-cli completion bash --out ${BATH_CLI_COMPLETION}
+  DEPENDS bathassist-cli
+  COMMENT "Generating the bash completion of bathassist-cli"
+  VERBATIM)
+add_custom_target(bathassist-cli-completion ALL DEPENDS ${BATH_CLI_COMPLETION})
+install(FILES ${BATH_CLI_COMPLETION} DESTINATION share/bash-completion/completions RENAME bathassist-cli)

@@ -2,6 +2,8 @@
 # Debian VTK 9.1 / PCL 1.13 packaging: VTK's Qt support there is built against Qt5, and PCL's
 # exported targets would drag libQt5 into a Qt6 program.
 find_package(Threads REQUIRED)
+# The command-line parser of bathassist-cli (header-only; Debian libcli11-dev).
+find_package(CLI11 2.1 REQUIRED CONFIG)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 if(BATH_BUILD_GUI)

@@ -105,23 +105,21 @@ Eigen::Vector3d trueNormal(const DepthFrame& frame) {
   return frame.truth->object_pose->linear() * Eigen::Vector3d(0.0, 0.0, -1.0);
 }
 
-int runBench(const Args& args) {
-  if (hasFlag(args, "help")) {
-    std::printf("usage: bathassist-cli bench [--frames N] [--pcl-frames N] [--radius-m R]\n"
-                "Times segmentation + bounding box + 256-pose preview + current pose per 512x424 frame,\n"
-                "single-threaded, against PCL in the same run; prints a table, then one JSON line.\n");
-    return 0;
-  }
-  long frames_n = 300, pcl_frames_n = -1;
-  double radius_m = SurfacePoseConfig{}.window_radius_m;
-  std::string text;
-  if (optionValue(args, "frames", &text) && !parseInt(text, "--frames", &frames_n)) return 2;
-  if (optionValue(args, "pcl-frames", &text) && !parseInt(text, "--pcl-frames", &pcl_frames_n)) return 2;
-  if (optionValue(args, "radius-m", &text) && !parseDouble(text, "--radius-m", &radius_m)) return 2;
-  if (frames_n < 10 || frames_n > 1000000) return fail("bench", "--frames must be between 10 and 1000000");
-  if (pcl_frames_n < 0) pcl_frames_n = std::min<long>(frames_n, 100);
-  if (pcl_frames_n < 5) return fail("bench", "--pcl-frames must be at least 5");
-  if (!(radius_m > 0.005 && radius_m < 0.2)) return fail("bench", "--radius-m must be between 0.005 and 0.2");
+CommandSpec benchSpec() {
+  return CommandSpec("bench", "time the per-frame perception job against PCL (table + JSON line)")
+      .describe(
+          "Times segmentation + bounding box + 256-pose preview + current pose per 512x424 frame,\n"
+          "single-threaded, against PCL in the same run; prints a table, then one JSON line.")
+      .integer("frames", "N", Range::closed(10, 1000000), "frames timed for the pipeline (default 300)")
+      .integer("pcl-frames", "N", Range::closed(5, 1000000), "frames timed for each PCL variant (default min(N, 100))")
+      .real("radius-m", "R", Range::open(0.005, 0.2), "surface window radius in metres (default 0.03)")
+      .unit("m");
+}
+
+int runBench(const ParsedArgs& args) {
+  const long frames_n = static_cast<long>(args.integer("frames", 300));
+  const long pcl_frames_n = static_cast<long>(args.integer("pcl-frames", std::min<long>(frames_n, 100)));
+  const double radius_m = args.real("radius-m", SurfacePoseConfig{}.window_radius_m);
 
   std::string error;
   auto path = makeLibraryPath("sinusoid", &error);
@@ -313,7 +311,7 @@ int runBench(const Args& args) {
   return 0;
 }
 
-const Registrar kReg{"bench", "time the per-frame perception job against PCL (table + JSON line)", &runBench};
+const Registrar kReg{"bench", &benchSpec, &runBench};
 
 }  // namespace
 }  // namespace bath::cli

@@ -23,19 +23,6 @@
 namespace bath::cli {
 namespace {
 
-constexpr const char* kUsage =
-    "usage: bathassist-cli eval --experiment static-box|moving-box [--frames N] [--seed S] [--points K]\n"
-    "                           [--map principal-axis|axis-aligned] [--record-db FILE]\n"
-    "  --frames N      frames to evaluate (default 600). The moving box's 40 s cycle is sampled evenly\n"
-    "                  by N frames (every frame of it from N = 1200 on); the static box uses frames 0..N-1.\n"
-    "  --seed S        sensor noise seed (default 1)\n"
-    "  --points K      reference poses along the sinusoid per frame (default 16)\n"
-    "  --map M         canonical map: follow the region's principal axis (default) or the paper's\n"
-    "                  axis-aligned bounding box\n"
-    "  --record-db F   record the evaluation as a session into the database F (see `report`)\n"
-    "Prints Table I (MAE ± std of roll/pitch/yaw in degrees, distance mean ± std in cm) beside the\n"
-    "paper's, then one JSON line.\n";
-
 constexpr double kRate_hz = 30.0;
 constexpr double kStandoff_m = 0.20;
 
@@ -59,31 +46,36 @@ struct EvalTiming {
   double perception_ms = 0.0;
 };
 
-int runEval(const Args& args) {
-  if (hasFlag(args, "help")) {
-    std::cout << kUsage;
-    return 0;
-  }
-  std::string experiment, text, db_path;
-  if (!optionValue(args, "experiment", &experiment))
-    return fail("eval", "--experiment static-box|moving-box is required (see --help)");
-  BoxMotion motion = BoxMotion::Static;
-  if (experiment == "moving-box") motion = BoxMotion::Moving;
-  else if (experiment != "static-box")
-    return fail("eval", "--experiment: unknown experiment '" + experiment + "' (static-box or moving-box)");
-  long frames_n = 600, seed = 1, points = 16;
-  if (optionValue(args, "frames", &text) && !parseInt(text, "--frames", &frames_n)) return 2;
-  if (optionValue(args, "seed", &text) && !parseInt(text, "--seed", &seed)) return 2;
-  if (optionValue(args, "points", &text) && !parseInt(text, "--points", &points)) return 2;
-  if (frames_n < 1 || frames_n > 1000000) return fail("eval", "--frames must be between 1 and 1000000");
-  if (seed < 0 || seed > 0xffffffffL) return fail("eval", "--seed must be between 0 and 4294967295");
-  if (points < 1 || points > 10000) return fail("eval", "--points must be between 1 and 10000");
-  const bool record = optionValue(args, "record-db", &db_path);
-  MapRotation rotation = MapRotation::PrincipalAxis;
-  if (optionValue(args, "map", &text)) {
-    if (text == "axis-aligned") rotation = MapRotation::None;
-    else if (text != "principal-axis") return fail("eval", "--map: '" + text + "' is not principal-axis or axis-aligned");
-  }
+CommandSpec evalSpec() {
+  return CommandSpec("eval", "reproduce the paper's Table I on the simulated box (static-box, moving-box)")
+      .describe(
+          "Prints Table I (MAE ± std of roll/pitch/yaw in degrees, distance mean ± std in cm) beside the\n"
+          "paper's, then one JSON line.")
+      .choice("experiment", "static-box|moving-box", {"static-box", "moving-box"},
+              "the paper's experiment 1 (static box) or 2 (moving box)")
+      .required()
+      .integer("frames", "N", Range::closed(1, 1000000),
+               "frames to evaluate (default 600). The moving box's 40 s cycle is sampled evenly\n"
+               "by N frames (every frame of it from N = 1200 on); the static box uses frames 0..N-1.")
+      .integer("seed", "S", Range::closed(0, 4294967295.0), "sensor noise seed (default 1)")
+      .integer("points", "K", Range::closed(1, 10000), "reference poses along the sinusoid per frame (default 16)")
+      .choice("map", "M", {"principal-axis", "axis-aligned"},
+              "canonical map: follow the region's principal axis (default) or the paper's\n"
+              "axis-aligned bounding box")
+      .text("record-db", "FILE", "record the evaluation as a session into the database FILE (see `report`)")
+      .files();
+}
+
+int runEval(const ParsedArgs& args) {
+  const std::string experiment = args.text("experiment");
+  const BoxMotion motion = experiment == "moving-box" ? BoxMotion::Moving : BoxMotion::Static;
+  const long frames_n = static_cast<long>(args.integer("frames", 600));
+  const long seed = static_cast<long>(args.integer("seed", 1));
+  const long points = static_cast<long>(args.integer("points", 16));
+  const bool record = args.has("record-db");
+  const std::string db_path = args.text("record-db");
+  const MapRotation rotation = args.text("map", "principal-axis") == "axis-aligned" ? MapRotation::None
+                                                                                      : MapRotation::PrincipalAxis;
 
   const char* camera_spec = motion == BoxMotion::Static ? "sim:box-static" : "sim:box-moving";
   std::string error;
@@ -205,7 +197,7 @@ int runEval(const Args& args) {
   return 0;
 }
 
-const Registrar kReg{"eval", "reproduce the paper's Table I on the simulated box (static-box, moving-box)", &runEval};
+const Registrar kReg{"eval", &evalSpec, &runEval};
 
 }  // namespace
 }  // namespace bath::cli

@@ -21,20 +21,6 @@
 namespace bath::cli {
 namespace {
 
-constexpr const char* kUsage =
-    "usage: bathassist-cli fit --camera SPEC --region SPEC --path NAME [--frames N] [--points K]\n"
-    "                          [--radius-m R] [--standoff-m D] [--rotate] --out FILE\n"
-    "  --region box:XMIN,XMAX,YMIN,YMAX,ZMIN,ZMAX   Cartesian filter, camera frame, metres\n"
-    "           mask:FILE                            8-bit image, non-zero = region\n"
-    "           rect:U0,V0,U1,V1                     nearest connected surface in that rectangle\n"
-    "           preset:back                          a torso seen from behind\n"
-    "  --frames N      frames to fit (default 1)     --points K   poses along the path (default 256)\n"
-    "  --radius-m R    surface window radius (default 0.03; larger on sensors with coarse depth steps)\n"
-    "  --standoff-m D  tool distance along the normal (default 0)\n"
-    "  --rotate        rotate the canonical square to the region's principal axis\n"
-    "CSV columns: frame,index,u,v,x,y,z,nx,ny,nz,tx,ty,tz,qx,qy,qz,qw,valid (camera frame, metres;\n"
-    "n the unit normal towards the camera, t the unit tangent, q the tool frame z = -n, x = t).\n";
-
 // Collects up to `count` distinct frames from a live/simulated/recorded camera.
 std::vector<DepthFramePtr> grabFrames(Camera& camera, long count, std::string* error) {
   std::vector<DepthFramePtr> frames;
@@ -72,26 +58,45 @@ void writeNumber(std::ostream& out, double v) {
   else out << "nan";
 }
 
-int runFit(const Args& args) {
-  if (hasFlag(args, "help")) {
-    std::cout << kUsage;
-    return 0;
-  }
-  std::string camera_spec, region_text, path_name, out_path, text;
-  if (!optionValue(args, "camera", &camera_spec)) return fail("fit", "--camera SPEC is required (see --help)");
-  if (!optionValue(args, "region", &region_text)) return fail("fit", "--region SPEC is required (see --help)");
-  if (!optionValue(args, "path", &path_name)) return fail("fit", "--path NAME is required (see --help)");
-  if (!optionValue(args, "out", &out_path)) return fail("fit", "--out FILE is required (see --help)");
-  long frames_n = 1, points = 256;
-  double radius_m = SurfacePoseConfig{}.window_radius_m, standoff_m = 0.0;
-  if (optionValue(args, "frames", &text) && !parseInt(text, "--frames", &frames_n)) return 2;
-  if (optionValue(args, "points", &text) && !parseInt(text, "--points", &points)) return 2;
-  if (optionValue(args, "radius-m", &text) && !parseDouble(text, "--radius-m", &radius_m)) return 2;
-  if (optionValue(args, "standoff-m", &text) && !parseDouble(text, "--standoff-m", &standoff_m)) return 2;
-  if (frames_n < 1 || frames_n > 100000) return fail("fit", "--frames must be between 1 and 100000");
-  if (points < 2 || points > 100000) return fail("fit", "--points must be between 2 and 100000");
-  if (!(radius_m >= 0.005 && radius_m <= 0.2)) return fail("fit", "--radius-m must be between 0.005 and 0.2");
-  if (!(std::abs(standoff_m) <= 2.0)) return fail("fit", "--standoff-m must be within 2 m");
+CommandSpec fitSpec() {
+  return CommandSpec("fit", "fit a library path onto the region of camera frames, write poses as CSV")
+      .describe("Fits a library path onto the region of each camera frame and writes every pose as CSV.")
+      .text("camera", "SPEC", "depth source (see docs/devices.md)")
+      .required()
+      .words(cameraWords())
+      .text("region", "SPEC",
+            "box:XMIN,XMAX,YMIN,YMAX,ZMIN,ZMAX  Cartesian filter, camera frame, metres\n"
+            "mask:FILE  8-bit image, non-zero = region\n"
+            "rect:U0,V0,U1,V1  nearest connected surface in that rectangle\n"
+            "preset:back  a torso seen from behind")
+      .required()
+      .words({"preset:back", "rect:", "box:", "mask:"})
+      .text("path", "NAME", "a library path")
+      .required()
+      .words(pathWords())
+      .text("out", "FILE", "the CSV to write")
+      .required()
+      .files()
+      .integer("frames", "N", Range::closed(1, 100000), "frames to fit (default 1)")
+      .integer("points", "K", Range::closed(2, 100000), "poses along the path (default 256)")
+      .real("radius-m", "R", Range::closed(0.005, 0.2),
+            "surface window radius (default 0.03; larger on sensors with coarse depth steps)")
+      .unit("m")
+      .real("standoff-m", "D", Range::closed(-2.0, 2.0), "tool distance along the normal (default 0)")
+      .unit("m")
+      .flag("rotate", "rotate the canonical square to the region's principal axis")
+      .footnote(
+          "CSV columns: frame,index,u,v,x,y,z,nx,ny,nz,tx,ty,tz,qx,qy,qz,qw,valid (camera frame, metres;\n"
+          "n the unit normal towards the camera, t the unit tangent, q the tool frame z = -n, x = t).");
+}
+
+int runFit(const ParsedArgs& args) {
+  const std::string camera_spec = args.text("camera"), region_text = args.text("region");
+  const std::string path_name = args.text("path"), out_path = args.text("out");
+  const long frames_n = static_cast<long>(args.integer("frames", 1));
+  const long points = static_cast<long>(args.integer("points", 256));
+  const double radius_m = args.real("radius-m", SurfacePoseConfig{}.window_radius_m);
+  const double standoff_m = args.real("standoff-m", 0.0);
 
   std::string error;
   auto path = makeLibraryPath(path_name, &error);
@@ -113,7 +118,7 @@ int runFit(const Args& args) {
     if (!region) return fail("fit", "--region: " + error);
     config.region = *region;
   }
-  config.rotation = hasFlag(args, "rotate") ? MapRotation::PrincipalAxis : MapRotation::None;
+  config.rotation = args.flag("rotate") ? MapRotation::PrincipalAxis : MapRotation::None;
   config.pose.window_radius_m = radius_m;
   config.pose.standoff_m = standoff_m;
   // Large windows close to the camera may need more than the default pixel radius.
@@ -169,7 +174,7 @@ int runFit(const Args& args) {
   return 0;
 }
 
-const Registrar kReg{"fit", "fit a library path onto the region of camera frames, write poses as CSV", &runFit};
+const Registrar kReg{"fit", &fitSpec, &runFit};
 
 }  // namespace
 }  // namespace bath::cli

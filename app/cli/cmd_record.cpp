@@ -11,37 +11,37 @@
 
 namespace {
 
-constexpr const char* kUsage =
-    "usage: bathassist-cli record --camera SPEC --frames N --out DIR [--fast] [--loop] [--clean] [--timeout SECONDS]\n"
-    "  Records N frames of the camera SPEC (see docs/devices.md: sim:box-static, sim:box-moving,\n"
-    "  sim:back, seq:DIR, pcd:FILE, openni2[:URI]) into the new folder DIR.\n"
-    "  --fast     replay a recorded source as fast as possible instead of at its recorded rate\n"
-    "  --loop     loop a recorded source until N frames are recorded\n"
-    "  --clean    simulated sources: no sensor noise (the exact rendered geometry)\n"
-    "  --timeout  give up after this many seconds (default 60 + N/5)\n";
+bath::cli::CommandSpec recordSpec() {
+  using bath::cli::Range;
+  return bath::cli::CommandSpec("record", "record any camera to a recording folder")
+      .describe(
+          "Records N frames of the camera SPEC (see docs/devices.md: sim:box-static, sim:box-moving,\n"
+          "sim:back, seq:DIR, pcd:FILE, openni2[:URI]) into the new folder DIR.")
+      .text("camera", "SPEC", "depth source")
+      .required()
+      .words(bath::cli::cameraWords())
+      .integer("frames", "N", Range::closed(1, 10000000), "frames to record")
+      .required()
+      .text("out", "DIR", "the new recording folder")
+      .required()
+      .directories()
+      .flag("fast", "replay a recorded source as fast as possible instead of at its recorded rate")
+      .flag("loop", "loop a recorded source until N frames are recorded")
+      .flag("clean", "simulated sources: no sensor noise (the exact rendered geometry)")
+      .real("timeout", "SECONDS", Range::openClosed(0.0, 604800.0), "give up after this many seconds (default 60 + N/5)")
+      .unit("s");
+}
 
-int runRecord(const bath::cli::Args& args) {
+int runRecord(const bath::cli::ParsedArgs& args) {
   using namespace bath;
-  if (cli::hasFlag(args, "help")) {
-    std::cout << kUsage;
-    return 0;
-  }
-  std::string spec, frames_text, out;
-  if (!cli::optionValue(args, "camera", &spec)) return cli::fail("record", "--camera SPEC is required");
-  if (!cli::optionValue(args, "frames", &frames_text)) return cli::fail("record", "--frames N is required");
-  if (!cli::optionValue(args, "out", &out) || out.empty()) return cli::fail("record", "--out DIR is required");
-  long frames = 0;
-  if (!cli::parseInt(frames_text, "--frames", &frames)) return 2;
-  if (frames <= 0) return cli::fail("record", "--frames must be at least 1");
-  double timeout_s = 60.0 + static_cast<double>(frames) / 5.0;
-  std::string timeout_text;
-  if (cli::optionValue(args, "timeout", &timeout_text) && !cli::parseDouble(timeout_text, "--timeout", &timeout_s))
-    return 2;
+  const std::string spec = args.text("camera"), out = args.text("out");
+  const long frames = static_cast<long>(args.integer("frames", 1));
+  const double timeout_s = args.real("timeout", 60.0 + static_cast<double>(frames) / 5.0);
 
   CameraOptions options;
-  options.pace = cli::hasFlag(args, "fast") ? PlaybackPace::AsFastAsPossible : PlaybackPace::RecordedRate;
-  options.loop = cli::hasFlag(args, "loop") ? LoopMode::Loop : LoopMode::Once;
-  options.noise = cli::hasFlag(args, "clean") ? NoiseMode::Off : NoiseMode::KinectV2;
+  options.pace = args.flag("fast") ? PlaybackPace::AsFastAsPossible : PlaybackPace::RecordedRate;
+  options.loop = args.flag("loop") ? LoopMode::Loop : LoopMode::Once;
+  options.noise = args.flag("clean") ? NoiseMode::Off : NoiseMode::KinectV2;
   std::string error;
   std::unique_ptr<Camera> camera = makeCamera(spec, options, &error);
   if (!camera) return cli::fail("record", error);
@@ -84,6 +84,6 @@ int runRecord(const bath::cli::Args& args) {
   return 0;
 }
 
-const bath::cli::Registrar kReg{"record", "record any camera to a recording folder", &runRecord};
+const bath::cli::Registrar kReg{"record", &recordSpec, &runRecord};
 
 }  // namespace

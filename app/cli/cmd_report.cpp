@@ -10,26 +10,24 @@
 namespace bath::cli {
 namespace {
 
-constexpr const char* kUsage =
-    "usage: bathassist-cli report --session ID [--db FILE] [--csv FILE]\n"
-    "  --session ID  the session (see `bathassist-cli sessions`)\n"
-    "  --db FILE     sessions database (default $BATH_SESSIONS_DB, else ~/.local/share/bathassist/sessions.db)\n"
-    "  --csv FILE    write every sample with its Euler angles and errors as CSV\n"
-    "CSV columns: seq,t_s,frame,path_fraction,state, ref_{x,y,z,qx,qy,qz,qw}, exe_{...}, truth_{nx,ny,nz,px,py,pz},\n"
-    "distance_m, {roll,pitch,yaw}_ref_deg, {roll,pitch,yaw}_truth_deg, {roll,pitch,yaw}_err_deg (empty = unknown).\n";
+CommandSpec reportSpec() {
+  return CommandSpec("report", "Table I report and CSV export of a recorded session")
+      .describe("Prints the Table I report of one recorded session and its events; optionally its samples as CSV.")
+      .integer("session", "ID", Range::atLeast(1), "the session (see `bathassist-cli sessions`)")
+      .required()
+      .text("db", "FILE", "sessions database (default $BATH_SESSIONS_DB, else ~/.local/share/bathassist/sessions.db)")
+      .files()
+      .text("csv", "FILE", "write every sample with its Euler angles and errors as CSV")
+      .files()
+      .footnote(
+          "CSV columns: seq,t_s,frame,path_fraction,state, ref_{x,y,z,qx,qy,qz,qw}, exe_{...}, truth_{nx,ny,nz,px,py,pz},\n"
+          "distance_m, {roll,pitch,yaw}_ref_deg, {roll,pitch,yaw}_truth_deg, {roll,pitch,yaw}_err_deg (empty = unknown).");
+}
 
-int runReport(const Args& args) {
-  if (hasFlag(args, "help")) {
-    std::cout << kUsage;
-    return 0;
-  }
-  std::string db = defaultSessionDbPath(), text, csv_path;
-  optionValue(args, "db", &db);
-  if (!optionValue(args, "session", &text)) return fail("report", "--session ID is required (see --help)");
-  long id = 0;
-  if (!parseInt(text, "--session", &id)) return 2;
-  if (id < 1) return fail("report", "--session must be a positive session id");
-  const bool want_csv = optionValue(args, "csv", &csv_path);
+int runReport(const ParsedArgs& args) {
+  const std::string db = args.text("db", defaultSessionDbPath()), csv_path = args.text("csv");
+  const long long id = args.integer("session", 0);
+  const bool want_csv = args.has("csv");
 
   std::string error;
   auto reader = SessionReader::open(db, &error);
@@ -50,7 +48,7 @@ int runReport(const Args& args) {
   return 0;
 }
 
-const Registrar kReg{"report", "Table I report and CSV export of a recorded session", &runReport};
+const Registrar kReg{"report", &reportSpec, &runReport};
 
 }  // namespace
 }  // namespace bath::cli

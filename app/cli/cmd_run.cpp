@@ -27,33 +27,49 @@ namespace {
 
 constexpr const char* kName = "run";
 
-void printHelp() {
-  std::cout <<
-      "usage: bathassist-cli run [--routine FILE | --path NAME] [--camera SPEC] [--arm sim|dds]\n"
-      "                          [--duration S] [--rate HZ] [--log FILE] [--domain N] [--frame-id ID]\n"
-      "                          [--region SPEC] [--obstacle CX,CY,R[,MARGIN]]... [--mapper fitter|window-pca]\n"
-      "                          [--motion planner|constant] [--session-db FILE | --no-session]\n"
-      "Streams a washing routine headless at the engine rate and prints a summary: poses sent,\n"
-      "halts and why, timing (cycle p50/p99, frame-to-pose latency, deadline misses), memory.\n"
-      "  --routine FILE  routine JSON: {\"path\": \"sinusoid\", \"speed_m_s\": 0.05 | \"duration_s\": 20,\n"
-      "                  \"repetitions\": 1, \"standoff_m\": 0.20, \"region\": \"back\"} (all but path optional)\n"
-      "  --path NAME     a library path with default settings (default sinusoid) instead of --routine\n"
-      "  --camera SPEC   depth source (default sim:box-static)\n"
-      "  --arm sim|dds   simulated arm (default) or ROS 2 over DDS (rt/bathassist/target_pose)\n"
-      "  --duration S    seconds to stream (default 10); the routine is stopped with a controlled halt\n"
-      "  --rate HZ       engine rate (default 100)\n"
-      "  --log FILE      one line per second (state, poses, timing, memory) plus every engine event\n"
-      "  --domain N      DDS domain id (default 0); --frame-id ID header frame (default base_link)\n"
-      "  --region SPEC   segmentation (overrides the routine's region_spec, default preset:back):\n"
-      "                  preset:back | rect:U0,V0,U1,V1 | box:XMIN,XMAX,YMIN,YMAX,ZMIN,ZMAX\n"
-      "  --obstacle CX,CY,R[,MARGIN]  a disk the motion goes around, canonical units (repeatable;\n"
-      "                  added to the routine's obstacles)\n"
-      "  --mapper M      fitter (the method, default) or window-pca (the simple baseline)\n"
-      "  --motion M      planner (navigation-function controller, default) or constant (constant speed,\n"
-      "                  ignores obstacles)\n"
-      "  --session-db FILE  record the run as a session into FILE (default $BATH_SESSIONS_DB, else\n"
-      "                  ~/.local/share/bathassist/sessions.db); --no-session records nothing\n"
-      "DDS runs loopback-only with multicast off unless CYCLONEDDS_URI is set.\n";
+bath::cli::CommandSpec runSpec() {
+  using bath::cli::Range;
+  return bath::cli::CommandSpec(kName, "stream a routine headless (camera -> engine -> arm) and summarise")
+      .describe(
+          "Streams a washing routine headless at the engine rate and prints a summary: poses sent,\n"
+          "halts and why, timing (cycle p50/p99, frame-to-pose latency, deadline misses), memory.")
+      .text("routine", "FILE",
+            "routine JSON: {\"path\": \"sinusoid\", \"speed_m_s\": 0.05 | \"duration_s\": 20,\n"
+            "\"repetitions\": 1, \"standoff_m\": 0.20, \"region\": \"back\"} (all but path optional)")
+      .files()
+      .text("path", "NAME", "a library path with default settings (default sinusoid) instead of --routine")
+      .words(bath::cli::pathWords())
+      .notTogether("routine", "path")
+      .text("camera", "SPEC", "depth source (default sim:box-static)")
+      .words(bath::cli::cameraWords())
+      .text("arm", "sim|dds", "simulated arm (default) or ROS 2 over DDS (rt/bathassist/target_pose)")
+      .words({"sim", "dds"})
+      .real("duration", "S", Range::openClosed(0.0, 86400.0),
+            "seconds to stream (default 10); the routine is stopped with a controlled halt")
+      .unit("s")
+      .real("rate", "HZ", Range::closed(10.0, 1000.0), "engine rate (default 100)")
+      .unit("Hz")
+      .text("log", "FILE", "one line per second (state, poses, timing, memory) plus every engine event")
+      .files()
+      .integer("domain", "N", Range::closed(0, 232), "DDS domain id (default 0)")
+      .text("frame-id", "ID", "DDS header frame (default base_link)")
+      .text("region", "SPEC",
+            "segmentation (overrides the routine's region_spec, default preset:back):\n"
+            "preset:back | rect:U0,V0,U1,V1 | box:XMIN,XMAX,YMIN,YMAX,ZMIN,ZMAX")
+      .words({"preset:back", "rect:", "box:"})
+      .text("obstacle", "CX,CY,R[,MARGIN]",
+            "a disk the motion goes around, canonical units (added to the routine's obstacles)")
+      .repeatable()
+      .choice("mapper", "M", {"fitter", "window-pca"}, "fitter (the method, default) or window-pca (the simple baseline)")
+      .choice("motion", "M", {"planner", "constant"},
+              "planner (navigation-function controller, default) or constant (constant speed,\nignores obstacles)")
+      .text("session-db", "FILE",
+            "record the run as a session into FILE (default $BATH_SESSIONS_DB, else\n"
+            "~/.local/share/bathassist/sessions.db)")
+      .files()
+      .flag("no-session", "record nothing")
+      .notTogether("session-db", "no-session")
+      .footnote("DDS runs loopback-only with multicast off unless CYCLONEDDS_URI is set.");
 }
 
 double residentMiB() {
@@ -73,27 +89,17 @@ std::string poseText(const bath::Pose& p) {
   return fmt("(%.3f, %.3f, %.3f)", p.position.x(), p.position.y(), p.position.z());
 }
 
-int runCommand(const bath::cli::Args& args) {
+int runCommand(const bath::cli::ParsedArgs& args) {
   using namespace bath;
-  if (cli::hasFlag(args, "help") || cli::hasFlag(args, "h")) {
-    printHelp();
-    return 0;
-  }
-  std::string routine_file, path_name = "sinusoid", camera_spec = "sim:box-static", arm_spec = "sim", log_file, text;
-  const bool have_routine = cli::optionValue(args, "routine", &routine_file);
-  const bool have_path = cli::optionValue(args, "path", &path_name);
-  if (have_routine && have_path) return cli::fail(kName, "give --routine FILE or --path NAME, not both");
-  cli::optionValue(args, "camera", &camera_spec);
-  cli::optionValue(args, "arm", &arm_spec);
-  cli::optionValue(args, "log", &log_file);
-  double duration_s = 10.0, rate_hz = 100.0;
-  long domain = 0;
-  if (cli::optionValue(args, "duration", &text) && !cli::parseDouble(text, "--duration", &duration_s)) return 2;
-  if (cli::optionValue(args, "rate", &text) && !cli::parseDouble(text, "--rate", &rate_hz)) return 2;
-  if (cli::optionValue(args, "domain", &text) && !cli::parseInt(text, "--domain", &domain)) return 2;
-  if (!(duration_s > 0.0) || duration_s > 86400.0) return cli::fail(kName, "--duration must be in (0, 86400] seconds");
-  if (!(rate_hz >= 10.0 && rate_hz <= 1000.0)) return cli::fail(kName, "--rate must be in [10, 1000] Hz");
-  if (domain < 0 || domain > 232) return cli::fail(kName, "--domain must be a DDS domain id from 0 to 232");
+  const bool have_routine = args.has("routine");
+  const std::string routine_file = args.text("routine");
+  const std::string path_name = args.text("path", "sinusoid");
+  const std::string camera_spec = args.text("camera", "sim:box-static");
+  const std::string arm_spec = args.text("arm", "sim");
+  const std::string log_file = args.text("log");
+  const double duration_s = args.real("duration", 10.0);
+  const double rate_hz = args.real("rate", 100.0);
+  const long long domain = args.integer("domain", 0);
 
   // Depth frames (~0.9 MB each, 30 a second) are recycled from the heap and the heap is never
   // trimmed: no mmap/munmap (and no page faults) on the engine thread when it drops the last
@@ -104,39 +110,20 @@ int runCommand(const bath::cli::Args& args) {
   std::string error;
   auto routine = have_routine ? loadRoutineFile(routine_file, &error) : routineForPath(path_name, &error);
   if (!routine) return cli::fail(kName, (have_routine ? "--routine " : "--path ") + error);
-  if (cli::optionValue(args, "region", &text)) {
+  if (args.has("region")) {
+    const std::string text = args.text("region");
     if (!parseRegionSpec(text, &error)) return cli::fail(kName, "--region " + text + ": " + error);
     routine->region_spec = text;
   }
-  for (const auto& o : cli::optionValues(args, "obstacle")) {
-    std::vector<double> v;
-    std::stringstream items(o);
-    for (std::string item; std::getline(items, item, ',');) {
-      double x = 0.0;
-      if (!cli::parseDouble(item, "--obstacle " + o, &x)) return 2;
-      v.push_back(x);
-    }
-    if (v.size() != 3 && v.size() != 4) return cli::fail(kName, "--obstacle expects CX,CY,R[,MARGIN], got \"" + o + "\"");
-    if (!(v[0] >= 0.0 && v[0] <= 1.0 && v[1] >= 0.0 && v[1] <= 1.0))
-      return cli::fail(kName, "--obstacle " + o + ": centre lies outside the canonical square [0,1]^2");
-    if (!(v[2] > 0.0) || v[2] >= 1.0) return cli::fail(kName, "--obstacle " + o + ": radius must be in (0, 1)");
-    const double margin = v.size() == 4 ? v[3] : 0.0;
-    if (!(margin >= 0.0)) return cli::fail(kName, "--obstacle " + o + ": margin must be zero or positive");
-    routine->obstacles.push_back(Obstacle::disk({v[0], v[1]}, v[2], margin));
+  for (const auto& o : args.all("obstacle")) {
+    Obstacle obstacle;
+    if (!cli::parseDiskOption("--obstacle", o, &obstacle, &error)) return cli::fail(kName, error);
+    routine->obstacles.push_back(obstacle);
   }
   if (!NavigationController().setObstacles(routine->obstacles, &error)) return cli::fail(kName, "--obstacle: " + error);
   MethodEngineOptions method;
-  std::string kind;
-  if (cli::optionValue(args, "mapper", &kind)) {
-    if (kind == "fitter") method.mapper = MapperKind::Fitter;
-    else if (kind == "window-pca") method.mapper = MapperKind::WindowPca;
-    else return cli::fail(kName, "--mapper must be fitter or window-pca, got \"" + kind + "\"");
-  }
-  if (cli::optionValue(args, "motion", &kind)) {
-    if (kind == "planner") method.motion = MotionKind::Planner;
-    else if (kind == "constant") method.motion = MotionKind::ConstantSpeed;
-    else return cli::fail(kName, "--motion must be planner or constant, got \"" + kind + "\"");
-  }
+  if (args.text("mapper", "fitter") == "window-pca") method.mapper = MapperKind::WindowPca;
+  if (args.text("motion", "planner") == "constant") method.motion = MotionKind::ConstantSpeed;
 
   std::ofstream log;
   if (!log_file.empty()) {
@@ -148,9 +135,8 @@ int runCommand(const bath::cli::Args& args) {
 
   // Every run is a session unless --no-session; a database that cannot be opened is reported and
   // the run goes on unrecorded.
-  std::string session_db = defaultSessionDbPath();
-  const bool record = !cli::hasFlag(args, "no-session");
-  cli::optionValue(args, "session-db", &session_db);
+  const std::string session_db = args.text("session-db", defaultSessionDbPath());
+  const bool record = !args.flag("no-session");
   SessionRecorder recorder;
   if (record && !recorder.openStore(session_db, &error))
     std::cerr << "bathassist-cli run: not recording the session: " << error << "\n";
@@ -160,7 +146,7 @@ int runCommand(const bath::cli::Args& args) {
   arm_options.surface = [cam] { return cam->latest(); };
   arm_options.initial_pose.position = Eigen::Vector3d(0.0, 0.0, 0.5);
   arm_options.dds_domain_id = static_cast<int>(domain);
-  cli::optionValue(args, "frame-id", &arm_options.dds_frame_id);
+  if (args.has("frame-id")) arm_options.dds_frame_id = args.text("frame-id");
   auto arm = makeArm(arm_spec, arm_options, &error);
   if (!arm) return cli::fail(kName, "--arm " + error);
   if (!arm->start(&error)) return cli::fail(kName, "--arm " + arm_spec + ": " + error);
@@ -356,6 +342,6 @@ int runCommand(const bath::cli::Args& args) {
   return 0;
 }
 
-const bath::cli::Registrar kReg{kName, "stream a routine headless (camera -> engine -> arm) and summarise", &runCommand};
+const bath::cli::Registrar kReg{kName, &runSpec, &runCommand};
 
 }  // namespace

@@ -9,19 +9,18 @@
 namespace bath::cli {
 namespace {
 
-constexpr const char* kUsage =
-    "usage: bathassist-cli sessions [--db FILE]\n"
-    "  --db FILE   sessions database (default $BATH_SESSIONS_DB, else ~/.local/share/bathassist/sessions.db)\n"
-    "Columns: id, start (UTC), end (UTC, '-' = still recording or the process died), experiment, camera,\n"
-    "arm, samples, events, end reason.\n";
+CommandSpec sessionsSpec() {
+  return CommandSpec("sessions", "list the sessions recorded in a sessions database")
+      .describe("Lists the sessions recorded in a sessions database.")
+      .text("db", "FILE", "sessions database (default $BATH_SESSIONS_DB, else ~/.local/share/bathassist/sessions.db)")
+      .files()
+      .footnote(
+          "Columns: id, start (UTC), end (UTC, '-' = still recording or the process died), experiment, camera,\n"
+          "arm, samples, events, end reason.");
+}
 
-int runSessions(const Args& args) {
-  if (hasFlag(args, "help")) {
-    std::cout << kUsage;
-    return 0;
-  }
-  std::string db = defaultSessionDbPath();
-  optionValue(args, "db", &db);
+int runSessions(const ParsedArgs& args) {
+  const std::string db = args.text("db", defaultSessionDbPath());
   std::string error;
   auto reader = SessionReader::open(db, &error);
   if (!reader) return fail("sessions", "--db: " + error);
@@ -38,7 +37,7 @@ int runSessions(const Args& args) {
   return 0;
 }
 
-const Registrar kReg{"sessions", "list the sessions recorded in a sessions database", &runSessions};
+const Registrar kReg{"sessions", &sessionsSpec, &runSessions};
 
 }  // namespace
 }  // namespace bath::cli

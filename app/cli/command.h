@@ -1,40 +1,45 @@
-// Sub-command registry of bathassist-cli: every cmd_*.cpp registers one command at static-init time.
+// Sub-command registry of bathassist-cli: every cmd_*.cpp registers one command at static-init time,
+// with its option table (options.h). main() parses the words against the table before the command
+// runs, so a command only ever sees arguments that passed every check of its table.
 #pragma once
 
-#include <functional>
+#include "cli/options.h"
+#include "engine/obstacle.h"
+
 #include <string>
 #include <vector>
 
 namespace bath::cli {
 
-using Args = std::vector<std::string>;
 // Returns the process exit code. Errors go to stderr as one line.
-using CommandFn = std::function<int(const Args& args)>;
+using CommandFn = int (*)(const ParsedArgs& args);
+// Builds the command's table. A function rather than a value: tables may list data of other
+// translation units (the path library), which is not ready during static initialisation.
+using SpecFn = CommandSpec (*)();
 
 struct Command {
   std::string name;
-  std::string summary;  // one line for `bathassist-cli --help`
+  SpecFn spec;
   CommandFn run;
 };
 
 std::vector<Command>& registry();
 
 struct Registrar {
-  Registrar(std::string name, std::string summary, CommandFn fn) {
-    registry().push_back({std::move(name), std::move(summary), std::move(fn)});
-  }
+  Registrar(std::string name, SpecFn spec, CommandFn fn) { registry().push_back({std::move(name), spec, fn}); }
 };
 
-// Small argument helpers shared by the sub-commands.
-// Finds "--name VALUE" (or "--name=VALUE"); returns false when absent.
-bool optionValue(const Args& args, const std::string& name, std::string* value);
-// All values of a repeatable option.
-std::vector<std::string> optionValues(const Args& args, const std::string& name);
-bool hasFlag(const Args& args, const std::string& name);
-// Parses a number; on failure prints "bathassist-cli: <what>: not a number: <text>" and returns false.
-bool parseDouble(const std::string& text, const std::string& what, double* out);
-bool parseInt(const std::string& text, const std::string& what, long* out);
 // Prints "bathassist-cli <cmd>: <message>" to stderr and returns exit code 2.
 int fail(const std::string& command, const std::string& message);
+
+// A disk "CX,CY,R[,MARGIN]" or an ellipse "CX,CY,A,B,ANGLE_DEG[,MARGIN]" in canonical units, as the
+// --obstacle and --ellipse options of run and plan take them. False and *error (one line naming
+// `option` and the text) when it is malformed or lies outside the canonical square.
+bool parseDiskOption(const std::string& option, const std::string& text, Obstacle* out, std::string* error);
+bool parseEllipseOption(const std::string& option, const std::string& text, Obstacle* out, std::string* error);
+
+// Completion words: the fixed part of every camera spec ("sim:back", "seq:") and the library paths.
+std::vector<std::string> cameraWords();
+std::vector<std::string> pathWords();
 
 }  // namespace bath::cli

@@ -1,68 +1,16 @@
 // bathassist-cli: headless sub-commands for researchers and tests.
 #include "cli/command.h"
+#include "common/closest_name.h"
 
 #include <algorithm>
-#include <charconv>
-#include <cstdio>
-#include <cstdlib>
 #include <iostream>
+#include <stdexcept>
 
 namespace bath::cli {
 
 std::vector<Command>& registry() {
   static std::vector<Command> commands;
   return commands;
-}
-
-bool optionValue(const Args& args, const std::string& name, std::string* value) {
-  const std::string flag = "--" + name;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    if (args[i] == flag && i + 1 < args.size()) {
-      *value = args[i + 1];
-      return true;
-    }
-    if (args[i].rfind(flag + "=", 0) == 0) {
-      *value = args[i].substr(flag.size() + 1);
-      return true;
-    }
-  }
-  return false;
-}
-
-std::vector<std::string> optionValues(const Args& args, const std::string& name) {
-  const std::string flag = "--" + name;
-  std::vector<std::string> values;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    if (args[i] == flag && i + 1 < args.size()) values.push_back(args[++i]);
-    else if (args[i].rfind(flag + "=", 0) == 0) values.push_back(args[i].substr(flag.size() + 1));
-  }
-  return values;
-}
-
-bool hasFlag(const Args& args, const std::string& name) {
-  return std::find(args.begin(), args.end(), "--" + name) != args.end();
-}
-
-bool parseDouble(const std::string& text, const std::string& what, double* out) {
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || end != text.c_str() + text.size()) {
-    std::cerr << "bathassist-cli: " << what << ": not a number: " << text << "\n";
-    return false;
-  }
-  *out = v;
-  return true;
-}
-
-bool parseInt(const std::string& text, const std::string& what, long* out) {
-  long v = 0;
-  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
-  if (text.empty() || ec != std::errc() || ptr != text.data() + text.size()) {
-    std::cerr << "bathassist-cli: " << what << ": not a whole number: " << text << "\n";
-    return false;
-  }
-  *out = v;
-  return true;
 }
 
 int fail(const std::string& command, const std::string& message) {
@@ -74,14 +22,25 @@ int fail(const std::string& command, const std::string& message) {
 
 namespace {
 
-void printUsage(std::ostream& out) {
+std::vector<bath::cli::Command> sortedCommands() {
   auto commands = bath::cli::registry();
   std::sort(commands.begin(), commands.end(), [](const auto& a, const auto& b) { return a.name < b.name; });
-  out << "usage: bathassist-cli COMMAND [OPTIONS]\n\ncommands:\n";
-  for (const auto& c : commands) {
-    out << "  " << c.name << std::string(c.name.size() < 10 ? 10 - c.name.size() : 1, ' ') << c.summary << "\n";
+  return commands;
+}
+
+// The same layout as a command's --help (usage, paragraph, a titled list), for help2man.
+void printUsage(std::ostream& out) {
+  out << "Usage: bathassist-cli COMMAND [OPTIONS]\n"
+         "Headless sub-commands of the assistive bath robot: plan and fit washing paths, stream a routine to\n"
+         "an arm, record cameras, reproduce the paper's Table I and report recorded sessions.\n\nCommands:\n";
+  for (const auto& c : sortedCommands()) {
+    const std::string summary = c.spec().summary;
+    out << "  " << c.name << std::string(c.name.size() < 12 ? 12 - c.name.size() : 1, ' ') << summary << "\n";
   }
-  out << "\n'bathassist-cli COMMAND --help' describes one command.\n";
+  out << "\nOptions:\n"
+         "  -h,--help   print this help and exit\n"
+         "  --version   print the version and exit\n\n"
+         "'bathassist-cli COMMAND --help' describes one command.\n";
 }
 
 }  // namespace
@@ -100,9 +59,27 @@ int main(int argc, char** argv) {
     std::cout << "bathassist-cli " BATH_VERSION "\n";
     return 0;
   }
-  for (const auto& c : bath::cli::registry()) {
-    if (c.name == name) return c.run(bath::cli::Args(argv + 2, argv + argc));
+  std::vector<std::string> names;
+  for (const auto& c : sortedCommands()) {
+    names.push_back(c.name);
+    if (c.name != name) continue;
+    try {
+      const bath::cli::CommandSpec spec = c.spec();
+      bath::cli::ParsedArgs args;
+      switch (bath::cli::parseArguments(spec, bath::cli::Args(argv + 2, argv + argc), &args, std::cout, std::cerr)) {
+        case bath::cli::ParseResult::HelpShown: return 0;
+        case bath::cli::ParseResult::Refused: return 2;
+        case bath::cli::ParseResult::Run: break;
+      }
+      return c.run(args);
+    } catch (const std::logic_error& e) {
+      // An option table and its command disagree: a bug, not bad input.
+      std::cerr << "bathassist-cli " << name << ": internal error: " << e.what() << "\n";
+      return 70;
+    }
   }
-  std::cerr << "bathassist-cli: unknown command \"" << name << "\" (see bathassist-cli --help)\n";
+  const std::string near = bath::closestName(name, names);
+  std::cerr << "bathassist-cli: unknown command \"" << name << "\""
+            << (near.empty() ? std::string("") : "; did you mean " + near + "?") << " (see bathassist-cli --help)\n";
   return 2;
 }
