@@ -34,7 +34,8 @@ foreach(_src IN LISTS BATH_GUI_TESTS)
   get_filename_component(_name ${_src} NAME_WE)
   add_executable(gui_${_name} ${_src})
   set_target_properties(gui_${_name} PROPERTIES AUTOMOC ON)
-  target_link_libraries(gui_${_name} PRIVATE bath::widgets bath::options bath_test_support Qt6::Test)
+  target_link_libraries(gui_${_name} PRIVATE bath::widgets bath::options bath_test_support Qt6::Test
+                        bath_gui_command_line)
   # The GUI program itself, for tests that run (and kill) it.
   target_compile_definitions(gui_${_name} PRIVATE BATH_GUI_PATH="$<TARGET_FILE:bathassist>")
   add_dependencies(gui_${_name} bathassist)

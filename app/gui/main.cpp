@@ -1,10 +1,10 @@
 // bathassist: the carer's and researcher's desktop application.
+#include "gui/command_line.h"
 #include "widgets/language.h"
 #include "widgets/main_window.h"
 #include "widgets/robot_system.h"
 
 #include <QApplication>
-#include <QCommandLineParser>
 #include <QMessageBox>
 #include <QScreen>
 #include <QTimer>
@@ -22,33 +22,22 @@ int main(int argc, char** argv) {
 
   bath::applyLanguage(bath::savedLanguage(), /*remember=*/false);
 
-  QCommandLineParser parser;
-  parser.setApplicationDescription(QObject::tr("Plans washing paths on live depth data for an assistive bath robot."));
-  parser.addHelpOption();
-  parser.addVersionOption();
-  QCommandLineOption camera_option(QStringLiteral("camera"), QObject::tr("Camera to open (default: sim:back)."),
-                                   QStringLiteral("SPEC"), QStringLiteral("sim:back"));
-  QCommandLineOption arm_option(QStringLiteral("arm"), QObject::tr("Arm to drive: sim or dds (default: sim)."),
-                                QStringLiteral("SPEC"), QStringLiteral("sim"));
-  QCommandLineOption screenshot_option(QStringLiteral("screenshot"),
-                                       QObject::tr("Save a picture of the window to FILE after a few seconds, then quit."),
-                                       QStringLiteral("FILE"));
-  QCommandLineOption routine_option(QStringLiteral("routine"), QObject::tr("Open the routine FILE at start."),
-                                    QStringLiteral("FILE"));
-  QCommandLineOption start_option(
-      QStringLiteral("start"),
-      QObject::tr("Start the routine as soon as the camera, the arm and the body area are ready (as pressing Start)."));
-  QCommandLineOption sessions_option(QStringLiteral("sessions"),
-                                     QObject::tr("Open the browser of recorded sessions (File ▸ Sessions…) at start."));
-  parser.addOption(sessions_option);
-  parser.addOption(routine_option);
-  parser.addOption(start_option);
-  parser.addOption(camera_option);
-  parser.addOption(arm_option);
-  parser.addOption(screenshot_option);
-  parser.process(app);
+  // Checked before any device is opened: a refused command line moves nothing.
+  bath::GuiOptions options;
+  QString message;
+  switch (bath::parseGuiCommandLine(QCoreApplication::arguments(), &options, &message)) {
+    case bath::GuiParse::Help:
+    case bath::GuiParse::Version:
+      std::fprintf(stdout, "%s\n", qPrintable(message.trimmed()));
+      return 0;
+    case bath::GuiParse::Refused:
+      std::fprintf(stderr, "%s\n", qPrintable(message));
+      return 2;
+    case bath::GuiParse::Run:
+      break;
+  }
 
-  bath::RobotSystem system(parser.value(camera_option).toStdString(), parser.value(arm_option).toStdString());
+  bath::RobotSystem system(options.camera.toStdString(), options.arm.toStdString());
   bath::MainWindow window(system);
   window.show();
   if (!system.devicesProblem().empty()) {
@@ -57,13 +46,12 @@ int main(int argc, char** argv) {
                              .arg(QString::fromStdString(system.devicesProblem())));
   }
 
-  if (parser.isSet(routine_option) && !window.openRoutine(parser.value(routine_option))) {
-    std::fprintf(stderr, "bathassist: --routine %s: the routine could not be opened\n",
-                 qPrintable(parser.value(routine_option)));
+  if (!options.routine.isEmpty() && !window.openRoutine(options.routine)) {
+    std::fprintf(stderr, "bathassist: --routine %s: the routine could not be opened\n", qPrintable(options.routine));
     return 2;
   }
-  if (parser.isSet(sessions_option)) window.openSessionBrowser();
-  if (parser.isSet(start_option)) {
+  if (options.sessions) window.openSessionBrowser();
+  if (options.start) {
     // Press Start once it is offered (devices connected, body area found); give up after a minute.
     auto* poll = new QTimer(&window);
     auto waited_ms = std::make_shared<int>(0);
@@ -82,8 +70,8 @@ int main(int argc, char** argv) {
     poll->start(200);
   }
 
-  if (parser.isSet(screenshot_option)) {
-    const QString path = parser.value(screenshot_option);
+  if (!options.screenshot.isEmpty()) {
+    const QString path = options.screenshot;
     QTimer::singleShot(3000, &window, [&window, path] {
       const bool ok = window.grab().save(path);
       std::fprintf(ok ? stdout : stderr, ok ? "saved %s\n" : "could not save %s\n", qPrintable(path));
