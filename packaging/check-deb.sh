@@ -10,7 +10,8 @@ deb=$(ls packages/*.deb | head -n 1)
 echo "package: $deb"
 dpkg-deb --info "$deb" | sed -n '/Package:/,$p'
 dpkg-deb -c "$deb" | tee deb-contents.txt
-expect=(./usr/bin/bathassist-cli ./usr/share/applications/bathassist.desktop
+expect=(./usr/bin/bathassist-cli ./usr/share/bash-completion/completions/bathassist-cli
+        ./usr/share/applications/bathassist.desktop
         ./usr/share/icons/hicolor/scalable/apps/bathassist.svg)
 if [[ "$with_gui" == "1" || "$with_gui" == "ON" ]]; then expect+=(./usr/bin/bathassist); fi
 for f in "${expect[@]}"; do

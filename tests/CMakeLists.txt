@@ -72,6 +72,10 @@ foreach(_src IN LISTS BATH_CLI_TESTS)
   set_tests_properties(cli_${_name} PROPERTIES LABELS cli TIMEOUT 600
     ENVIRONMENT "BATH_CLI=$<TARGET_FILE:bathassist-cli>;BATH_SHARED_DATA_DIR=${BATH_SHARED_DATA_DIR};BATH_SOURCE_DIR=${PROJECT_SOURCE_DIR};BATH_WORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli-work;BATH_SESSIONS_DB=${CMAKE_CURRENT_BINARY_DIR}/cli_${_name}_sessions.db")
 endforeach()
+# options.sh starts the CLI about 150 times: 1 min on an idle machine, several under a loaded one.
+if(TEST cli_options)
+  set_tests_properties(cli_options PROPERTIES TIMEOUT 1200)
+endif()
 
 # Benchmarks (Google Benchmark): built, not run by ctest; see README "Benchmarks".
 if(benchmark_FOUND)
