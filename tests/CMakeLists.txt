@@ -34,7 +34,8 @@ foreach(_src IN LISTS BATH_GUI_TESTS)
   get_filename_component(_name ${_src} NAME_WE)
   add_executable(gui_${_name} ${_src})
   set_target_properties(gui_${_name} PROPERTIES AUTOMOC ON)
-  target_link_libraries(gui_${_name} PRIVATE bath::widgets bath::options bath_test_support Qt6::Test)
+  target_link_libraries(gui_${_name} PRIVATE bath::widgets bath::options bath_test_support Qt6::Test
+                        bath_gui_command_line)
   # The GUI program itself, for tests that run (and kill) it.
   target_compile_definitions(gui_${_name} PRIVATE BATH_GUI_PATH="$<TARGET_FILE:bathassist>")
   add_dependencies(gui_${_name} bathassist)
@@ -78,6 +79,10 @@ foreach(_src IN LISTS BATH_CLI_TESTS)
   set_tests_properties(cli_${_name} PROPERTIES LABELS cli TIMEOUT 600
     ENVIRONMENT "BATH_CLI=$<TARGET_FILE:bathassist-cli>;BATH_SHARED_DATA_DIR=${BATH_SHARED_DATA_DIR};BATH_SOURCE_DIR=${PROJECT_SOURCE_DIR};BATH_WORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli-work;BATH_SESSIONS_DB=${CMAKE_CURRENT_BINARY_DIR}/cli_${_name}_sessions.db")
 endforeach()
+# options.sh starts the CLI about 150 times: 1 min on an idle machine, several under a loaded one.
+if(TEST cli_options)
+  set_tests_properties(cli_options PROPERTIES TIMEOUT 1200)
+endif()
 
 # Benchmarks (Google Benchmark): built, not run by ctest; see README "Benchmarks".
 if(benchmark_FOUND)
