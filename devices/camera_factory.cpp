@@ -8,6 +8,9 @@
 #if BATH_HAVE_OPENNI2
 #include "devices/openni2/openni2_camera.h"
 #endif
+#if BATH_HAVE_DDS
+#include "devices/dds/ros2_camera.h"
+#endif
 
 namespace bath {
 
@@ -19,6 +22,9 @@ std::vector<CameraSpecHelp> cameraSpecs() {
       {"seq:DIR", "a recorded folder: own recording, PCL ImageGrabber TIFF, PNG + calibration, or PCD files"},
       {"pcd:FILE", "one organized .pcd file (ascii, binary or binary_compressed), repeated"},
   };
+#if BATH_HAVE_DDS
+  specs.push_back({"ros2:TOPIC", "a ROS 2 depth camera: sensor_msgs/Image (16UC1, 32FC1) + camera_info over DDS"});
+#endif
 #if BATH_HAVE_OPENNI2
   specs.push_back({"openni2[:URI]", "live OpenNI2 camera (Kinect v1, Xtion, Orbbec); first device without URI"});
 #endif
@@ -59,6 +65,17 @@ std::unique_ptr<Camera> makeCamera(const std::string& spec, const CameraOptions&
     return OpenNi2Camera::open(spec == "openni2" ? std::string() : rest("openni2:"), error);
 #else
     if (error) *error = "this build has no OpenNI2 support (libopenni2-dev was not found at build time)";
+    return nullptr;
+#endif
+  }
+  if (spec.rfind("ros2:", 0) == 0) {
+#if BATH_HAVE_DDS
+    Ros2CameraOptions ros2;
+    if (!Ros2Camera::parseSpec(spec, &ros2, error)) return nullptr;
+    ros2.rate_hz = rate;
+    return Ros2Camera::open(ros2, error);
+#else
+    if (error) *error = "this build has no ROS 2 / DDS support (cyclonedds-dev was not found at build time)";
     return nullptr;
 #endif
   }

@@ -69,6 +69,11 @@ struct DepthFrame {
   // Step between neighbouring depth values the sensor can report at depth z: depth_step_per_m2 · z²
   // (metres). 0 = steps too fine to matter (time of flight, simulation). Set by the camera readers.
   float depth_step_per_m2 = 0.0f;
+  // Where the frame came from when the source names it (a ROS 2 camera's header): the optical
+  // frame id and the sensor's own stamp (nanoseconds of the sender's clock, 0 = unknown). The
+  // monotonic `stamp` above stays the time of arrival, which is what staleness is judged on.
+  std::string frame_id;
+  std::int64_t source_stamp_ns = 0;
 
   int width() const { return intrinsics.width; }
   int height() const { return intrinsics.height; }

@@ -149,7 +149,7 @@ void Engine::advancePreview(Clock::time_point now, bool new_frame) {
         break;
       }
     if (!preview_building_) {
-      preview_building_ = std::make_shared<std::vector<Eigen::Vector3d>>();
+      preview_building_ = std::make_shared<std::vector<Pose>>();
       // Bounded: the snapshot slots, the published preview and a GUI copy hold a few at most.
       if (preview_pool_.size() < 8) preview_pool_.push_back(preview_building_);
     }
@@ -163,7 +163,7 @@ void Engine::advancePreview(Clock::time_point now, bool new_frame) {
     preview_ok_[preview_next_] = p.ok();
     // Region lost or no frame: the whole frame failed, which says nothing about a stretch of the path.
     preview_frame_failed_ = preview_frame_failed_ || p.status == MapStatus::RegionLost || p.status == MapStatus::NoFrame;
-    if (p.ok()) preview_building_->push_back(p.pose.position);
+    if (p.ok()) preview_building_->push_back(p.pose);
   }
   if (preview_next_ < preview_q_.size()) return;
   preview_ = std::move(preview_building_);

@@ -155,7 +155,7 @@ class Engine {
   std::uint64_t cycle_ = 0;
   std::uint64_t commands_sent_ = 0;
   std::uint64_t frames_seen_ = 0;
-  std::shared_ptr<const std::vector<Eigen::Vector3d>> preview_;
+  std::shared_ptr<const std::vector<Pose>> preview_;
   // The preview pass in progress: canonical points, which of them mapped, their poses. Finished
   // passes go out through a small pool of buffers that is reused once the GUI has let go of one.
   std::vector<Eigen::Vector2d> preview_q_;
@@ -163,8 +163,8 @@ class Engine {
   std::size_t preview_next_ = 0;
   bool preview_pending_ = false;       // a new frame arrived: a pass is due
   bool preview_frame_failed_ = false;  // this pass met a lost region or no frame
-  std::vector<std::shared_ptr<std::vector<Eigen::Vector3d>>> preview_pool_;
-  std::shared_ptr<std::vector<Eigen::Vector3d>> preview_building_;
+  std::vector<std::shared_ptr<std::vector<Pose>>> preview_pool_;
+  std::shared_ptr<std::vector<Pose>> preview_building_;
   std::uint64_t unmappable_avoided_ = 0;
   EngineRecordSink* record_sink_ = nullptr;
   bool target_unseen_ = false;  // last cycle's target fell on a window without enough depth

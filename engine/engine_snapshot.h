@@ -36,8 +36,8 @@ struct EngineSnapshot {
   double progress = 0.0;
   bool approached = false;  // the arm reached the routine's start; the plan is running
   Eigen::Vector2d canonical_target = Eigen::Vector2d::Constant(0.5);
-  // The remaining path mapped to 3-D (base frame), refreshed when a new frame arrives.
-  std::shared_ptr<const std::vector<Eigen::Vector3d>> preview_path;
+  // The remaining path mapped to tool poses (base frame), refreshed when a new frame arrives.
+  std::shared_ptr<const std::vector<Pose>> preview_path;
 
   std::uint64_t frames = 0;
   TimingSummary timing;  // refreshed ten times a second

@@ -9,6 +9,8 @@ idlc_generate(TARGET bath_dds_types
 add_library(bath_dds_types_c OBJECT)
 target_link_libraries(bath_dds_types_c PRIVATE bath_dds_types CycloneDDS::ddsc)
 target_sources(bath_devices PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/dds_arm.cpp ${CMAKE_CURRENT_SOURCE_DIR}/dds_domain.cpp
+               ${CMAKE_CURRENT_SOURCE_DIR}/ros2_camera.cpp ${CMAKE_CURRENT_SOURCE_DIR}/ros2_image.cpp
+               ${CMAKE_CURRENT_SOURCE_DIR}/ros2_plan_publisher.cpp ${CMAKE_CURRENT_SOURCE_DIR}/ros2_type_hash.cpp
                $<TARGET_OBJECTS:bath_dds_types_c>)
 target_include_directories(bath_devices PRIVATE $<TARGET_PROPERTY:bath_dds_types,INTERFACE_INCLUDE_DIRECTORIES>)
 add_dependencies(bath_devices bath_dds_types_generate)

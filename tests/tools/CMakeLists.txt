@@ -12,3 +12,18 @@ if(BATH_HAVE_DDS)
     add_dependencies(bath_fault_tests bath_dds_peer)
   endif()
 endif()
+
+if(BATH_HAVE_DDS)
+  # The ROS 2 camera peer: its own IDL of sensor_msgs/Image, CameraInfo and nav_msgs/Path.
+  idlc_generate(TARGET bath_dds_camera_peer_types
+    FILES ${CMAKE_CURRENT_SOURCE_DIR}/peer_camera.idl
+    WARNINGS no-implicit-extensibility
+    NO_TYPE_INFO)
+  add_executable(bath_dds_camera_peer ${CMAKE_CURRENT_SOURCE_DIR}/dds_camera_peer.c)
+  target_link_libraries(bath_dds_camera_peer PRIVATE bath_dds_camera_peer_types CycloneDDS::ddsc)
+  if(TARGET bath_fault_tests)
+    target_compile_definitions(bath_fault_tests PRIVATE
+      BATH_DDS_CAMERA_PEER_PATH="$<TARGET_FILE:bath_dds_camera_peer>")
+    add_dependencies(bath_fault_tests bath_dds_camera_peer)
+  endif()
+endif()

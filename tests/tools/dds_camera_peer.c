@@ -1,0 +1,196 @@
+/* bath_dds_camera_peer: a stand-in for a ROS 2 depth camera driver, run as a separate process by
+ * the ROS 2 camera tests. Publishes sensor_msgs/Image on rt/<topic> and sensor_msgs/CameraInfo on
+ * the sibling rt/.../camera_info with the sensor-data QoS drivers use (best-effort, volatile,
+ * keep-last 5, XCDR1). The depth is a fixed pattern the tests can check pixel by pixel:
+ * depth(u, v) = 800 + u + 2 v millimetres (16UC1) or the same in metres (32FC1).
+ * Optionally listens to the plan (nav_msgs/Path on rt/bathassist/preview_path) and reports it.
+ *
+ * usage: bath_dds_camera_peer [--domain N] [--topic T] [--encoding E] [--width W] [--height H]
+ *   [--info-width W] [--info-height H] [--no-info] [--plumb-bob K1] [--frame-id ID] [--rate HZ]
+ *   [--count N] [--linger S] [--listen-path]
+ * --count frames are sent (0 = until killed); then the peer stays alive for --linger seconds
+ * without sending (a stream that stops). With --listen-path it prints "path poses=N frame=F" for
+ * the first Path received. Exit 0, or 2 on bad arguments / DDS set-up failure.
+ * Discovery: loopback only, multicast off, unicast peer 127.0.0.1, unless CYCLONEDDS_URI is set. */
+#include "peer_camera.h"
+
+#include <dds/dds.h>
+
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+static const char* kLoopback =
+    "<CycloneDDS><Domain id=\"any\"><General><Interfaces><NetworkInterface address=\"127.0.0.1\"/></Interfaces>"
+    "<AllowMulticast>false</AllowMulticast></General><Discovery><ParticipantIndex>auto</ParticipantIndex>"
+    "<MaxAutoParticipantIndex>20</MaxAutoParticipantIndex><Peers><Peer address=\"127.0.0.1\"/></Peers>"
+    "</Discovery></Domain></CycloneDDS>";
+
+static void stampNow(builtin_interfaces_msg_dds__Time_* t) {
+  struct timespec ts;
+  clock_gettime(CLOCK_REALTIME, &ts);
+  t->sec = (int32_t)ts.tv_sec;
+  t->nanosec = (uint32_t)ts.tv_nsec;
+}
+
+static void sleepSeconds(double s) {
+  struct timespec ts;
+  ts.tv_sec = (time_t)s;
+  ts.tv_nsec = (long)((s - (double)ts.tv_sec) * 1e9);
+  nanosleep(&ts, NULL);
+}
+
+static void pollPath(dds_entity_t reader, int* reported) {
+  void* samples[1] = {NULL};
+  dds_sample_info_t info[1];
+  while (!*reported && dds_take(reader, samples, info, 1, 1) > 0) {
+    if (info[0].valid_data) {
+      const nav_msgs_msg_dds__Path_* p = (const nav_msgs_msg_dds__Path_*)samples[0];
+      if (p->poses._length > 0) {
+        printf("path poses=%u frame=%s\n", p->poses._length, p->header.frame_id);
+        fflush(stdout);
+        *reported = 1;
+      }
+    }
+    dds_return_loan(reader, samples, 1);
+  }
+}
+
+int main(int argc, char** argv) {
+  int domain = 0, no_info = 0, listen_path = 0;
+  const char* topic = "/camera/depth/image_rect_raw";
+  const char* encoding = "16UC1";
+  const char* frame_id = "camera_depth_optical_frame";
+  unsigned width = 64, height = 48, info_width = 0, info_height = 0;
+  double k1 = 0.0, rate = 30.0, linger_s = 0.0;
+  long count = 0;
+  for (int i = 1; i < argc; ++i) {
+    const int v = i + 1 < argc;
+    if (!strcmp(argv[i], "--domain") && v) domain = atoi(argv[++i]);
+    else if (!strcmp(argv[i], "--topic") && v) topic = argv[++i];
+    else if (!strcmp(argv[i], "--encoding") && v) encoding = argv[++i];
+    else if (!strcmp(argv[i], "--width") && v) width = (unsigned)atoi(argv[++i]);
+    else if (!strcmp(argv[i], "--height") && v) height = (unsigned)atoi(argv[++i]);
+    else if (!strcmp(argv[i], "--info-width") && v) info_width = (unsigned)atoi(argv[++i]);
+    else if (!strcmp(argv[i], "--info-height") && v) info_height = (unsigned)atoi(argv[++i]);
+    else if (!strcmp(argv[i], "--no-info")) no_info = 1;
+    else if (!strcmp(argv[i], "--plumb-bob") && v) k1 = atof(argv[++i]);
+    else if (!strcmp(argv[i], "--frame-id") && v) frame_id = argv[++i];
+    else if (!strcmp(argv[i], "--rate") && v) rate = atof(argv[++i]);
+    else if (!strcmp(argv[i], "--count") && v) count = atol(argv[++i]);
+    else if (!strcmp(argv[i], "--linger") && v) linger_s = atof(argv[++i]);
+    else if (!strcmp(argv[i], "--listen-path")) listen_path = 1;
+    else {
+      fprintf(stderr, "bath_dds_camera_peer: unknown argument: %s\n", argv[i]);
+      return 2;
+    }
+  }
+  if (info_width == 0) info_width = width;
+  if (info_height == 0) info_height = height;
+  const char* uri = getenv("CYCLONEDDS_URI");
+  if (uri == NULL || *uri == '\0') {
+    const dds_entity_t dom = dds_create_domain((dds_domainid_t)domain, kLoopback);
+    if (dom < 0) {
+      fprintf(stderr, "bath_dds_camera_peer: cannot create domain %d: %s\n", domain, dds_strretcode(dom));
+      return 2;
+    }
+  }
+  const dds_entity_t pp = dds_create_participant((dds_domainid_t)domain, NULL, NULL);
+  if (pp < 0) {
+    fprintf(stderr, "bath_dds_camera_peer: cannot create participant: %s\n", dds_strretcode(pp));
+    return 2;
+  }
+  char image_name[256], info_name[256];
+  snprintf(image_name, sizeof image_name, "rt%s", topic);
+  snprintf(info_name, sizeof info_name, "rt%s", topic);
+  char* slash = strrchr(info_name, '/');
+  if (slash) snprintf(slash + 1, sizeof info_name - (size_t)(slash + 1 - info_name), "camera_info");
+  const dds_entity_t image_topic = dds_create_topic(pp, &sensor_msgs_msg_dds__Image__desc, image_name, NULL, NULL);
+  const dds_entity_t info_topic = dds_create_topic(pp, &sensor_msgs_msg_dds__CameraInfo__desc, info_name, NULL, NULL);
+  dds_qos_t* qos = dds_create_qos();
+  dds_qset_reliability(qos, DDS_RELIABILITY_BEST_EFFORT, 0);
+  dds_qset_durability(qos, DDS_DURABILITY_VOLATILE);
+  dds_qset_history(qos, DDS_HISTORY_KEEP_LAST, 5);
+  const dds_data_representation_id_t xcdr1 = DDS_DATA_REPRESENTATION_XCDR1;
+  dds_qset_data_representation(qos, 1, &xcdr1);
+  const dds_entity_t image_writer = dds_create_writer(pp, image_topic, qos, NULL);
+  const dds_entity_t info_writer = dds_create_writer(pp, info_topic, qos, NULL);
+  dds_entity_t path_reader = 0;
+  if (listen_path) {
+    const dds_entity_t path_topic =
+        dds_create_topic(pp, &nav_msgs_msg_dds__Path__desc, "rt/bathassist/preview_path", NULL, NULL);
+    dds_qos_t* rq = dds_create_qos();
+    dds_qset_reliability(rq, DDS_RELIABILITY_RELIABLE, DDS_MSECS(100));
+    dds_qset_history(rq, DDS_HISTORY_KEEP_LAST, 1);
+    dds_qset_data_representation(rq, 1, &xcdr1);
+    path_reader = dds_create_reader(pp, path_topic, rq, NULL);
+    dds_delete_qos(rq);
+  }
+  dds_delete_qos(qos);
+  if (image_writer < 0 || info_writer < 0 || path_reader < 0) {
+    fprintf(stderr, "bath_dds_camera_peer: cannot create the writers or the reader\n");
+    return 2;
+  }
+  const int is_float = strcmp(encoding, "32FC1") == 0;
+  const unsigned bpp = is_float ? 4u : (strcmp(encoding, "rgb8") == 0 || strcmp(encoding, "bgr8") == 0 ? 3u : 2u);
+  const unsigned step = width * bpp;
+  uint8_t* data = calloc((size_t)step * height, 1);
+  for (unsigned v = 0; v < height; ++v)
+    for (unsigned u = 0; u < width; ++u) {
+      const unsigned mm = 800u + u + 2u * v;
+      uint8_t* px = data + (size_t)v * step + (size_t)u * bpp;
+      if (is_float) {
+        const float m = (float)mm * 1e-3f;
+        memcpy(px, &m, 4);
+      } else if (bpp == 2) {
+        const uint16_t d = (uint16_t)mm;
+        memcpy(px, &d, 2);
+      } else {
+        px[0] = px[1] = px[2] = (uint8_t)(mm & 0xff);
+      }
+    }
+  sensor_msgs_msg_dds__Image_ image;
+  memset(&image, 0, sizeof image);
+  image.header.frame_id = (char*)frame_id;
+  image.width = width;
+  image.height = height;
+  image.encoding = (char*)encoding;
+  image.is_bigendian = 0;
+  image.step = step;
+  image.data._buffer = data;
+  image.data._length = image.data._maximum = step * height;
+  sensor_msgs_msg_dds__CameraInfo_ info;
+  memset(&info, 0, sizeof info);
+  info.header.frame_id = (char*)frame_id;
+  info.width = info_width;
+  info.height = info_height;
+  info.distortion_model = "plumb_bob";
+  double d[5] = {k1, 0.0, 0.0, 0.0, 0.0};
+  info.d._buffer = d;
+  info.d._length = info.d._maximum = 5;
+  const double f = 0.9 * (double)info_width, cx = 0.5 * (double)info_width - 0.5, cy = 0.5 * (double)info_height - 0.5;
+  const double k[9] = {f, 0, cx, 0, f, cy, 0, 0, 1};
+  memcpy(info.k, k, sizeof k);
+  info.r[0] = info.r[4] = info.r[8] = 1.0;
+  const double p[12] = {f, 0, cx, 0, 0, f, cy, 0, 0, 0, 1, 0};
+  memcpy(info.p, p, sizeof p);
+
+  int reported = 0;
+  for (long i = 0; count == 0 || i < count; ++i) {
+    stampNow(&image.header.stamp);
+    info.header.stamp = image.header.stamp;
+    if (!no_info) dds_write(info_writer, &info);
+    dds_write(image_writer, &image);
+    if (listen_path) pollPath(path_reader, &reported);
+    sleepSeconds(1.0 / rate);
+  }
+  for (double t = 0.0; t < linger_s; t += 0.01) {
+    if (listen_path) pollPath(path_reader, &reported);
+    sleepSeconds(0.01);
+  }
+  free(data);
+  dds_delete(pp);
+  return 0;
+}
