@@ -9,6 +9,9 @@
 #include "engine/navigation_controller.h"
 #include "engine/routine.h"
 #include "engine/segmentation.h"
+#if BATH_HAVE_DDS
+#include "devices/dds/ros2_plan_publisher.h"
+#endif
 
 #include <malloc.h>
 #include <unistd.h>
@@ -19,6 +22,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <mutex>
 #include <sstream>
 #include <vector>
 #include <thread>
@@ -32,7 +36,7 @@ void printHelp() {
       "usage: bathassist-cli run [--routine FILE | --path NAME] [--camera SPEC] [--arm sim|dds]\n"
       "                          [--duration S] [--rate HZ] [--log FILE] [--domain N] [--frame-id ID]\n"
       "                          [--region SPEC] [--obstacle CX,CY,R[,MARGIN]]... [--mapper fitter|window-pca]\n"
-      "                          [--motion planner|constant] [--session-db FILE | --no-session]\n"
+      "                          [--motion planner|constant] [--session-db FILE | --no-session] [--rviz]\n"
       "Streams a washing routine headless at the engine rate and prints a summary: poses sent,\n"
       "halts and why, timing (cycle p50/p99, frame-to-pose latency, deadline misses), memory.\n"
       "  --routine FILE  routine JSON: {\"path\": \"sinusoid\", \"speed_m_s\": 0.05 | \"duration_s\": 20,\n"
@@ -53,6 +57,8 @@ void printHelp() {
       "                  ignores obstacles)\n"
       "  --session-db FILE  record the run as a session into FILE (default $BATH_SESSIONS_DB, else\n"
       "                  ~/.local/share/bathassist/sessions.db); --no-session records nothing\n"
+      "  --rviz          publish the plan for RViz2 (rt/bathassist/preview_path, preview_poses, target,\n"
+      "                  rt/tf_static); on by itself with --arm dds or a ros2: camera\n"
       "DDS runs loopback-only with multicast off unless CYCLONEDDS_URI is set.\n";
 }
 
@@ -174,7 +180,10 @@ int runCommand(const bath::cli::Args& args) {
   camera->start();
   // Start once the camera delivers, so a slow first frame is not reported as a stale camera.
   for (int i = 0; i < 300 && !camera->latest(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  if (!camera->latest()) return cli::fail(kName, "--camera " + camera_spec + ": no frame within 3 s");
+  if (!camera->latest()) {
+    const std::string why = camera->status().message;
+    return cli::fail(kName, "--camera " + camera_spec + ": no frame within 3 s" + (why.empty() ? "" : " (" + why + ")"));
+  }
   // Likewise wait for the arm (a DDS peer must be discovered and report its pose first).
   ArmFeedback arm_state = arm->feedback(Clock::now());
   for (int i = 0; i < 1000 && arm_state.connection != ArmConnection::Connected; ++i) {
@@ -207,6 +216,35 @@ int runCommand(const bath::cli::Args& args) {
   engine.loadRoutine(*routine);
   engine.start();
   engine.startThread();
+
+  // The plan for RViz2: published from its own thread out of the snapshot this loop reads (the
+  // engine's snapshot has one reader), never from the engine cycle.
+  std::mutex plan_mutex;
+  EngineSnapshot plan_snapshot;
+  bool plan_ready = false;
+#if BATH_HAVE_DDS
+  std::unique_ptr<Ros2PlanPublisher> plan;
+  if (cli::hasFlag(args, "rviz") || arm_spec == "dds" || camera_spec.rfind("ros2:", 0) == 0) {
+    Ros2PlanOptions plan_options;
+    plan_options.domain_id = static_cast<int>(domain);
+    plan_options.base_frame = arm_options.dds_frame_id;
+    const DepthFramePtr first = camera->latest();
+    plan_options.camera_frame = first && !first->frame_id.empty() ? first->frame_id : "bathassist_camera";
+    plan_options.camera_to_base = method.camera_to_base;
+    plan = Ros2PlanPublisher::open(
+        plan_options,
+        [&](EngineSnapshot* out) {
+          std::lock_guard lock(plan_mutex);
+          if (plan_ready) *out = plan_snapshot;
+          return plan_ready;
+        },
+        &error);
+    if (plan) plan->start();
+    else std::cerr << "bathassist-cli run: not publishing the plan for RViz2: " << error << "\n";
+  }
+#else
+  if (cli::hasFlag(args, "rviz")) return cli::fail(kName, "--rviz: this build has no ROS 2 / DDS support");
+#endif
 
   auto say = [&](const std::string& line) {
     if (log.is_open()) log << line << "\n";
@@ -242,6 +280,11 @@ int runCommand(const bath::cli::Args& args) {
     const double elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     EngineSnapshot snapshot;
     const EngineSnapshot* snap = engine.snapshot(&snapshot) ? &snapshot : nullptr;
+    if (snap) {
+      std::lock_guard lock(plan_mutex);
+      plan_snapshot = *snap;
+      plan_ready = true;
+    }
     if (snap && snap->approached) {
       // Distance of the canonical target outside the nearest inflated obstacle (negative = inside).
       for (const Obstacle& o : routine->obstacles) {

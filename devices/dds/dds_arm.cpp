@@ -1,6 +1,7 @@
 #include "devices/dds/dds_arm.h"
 
 #include "devices/dds/dds_domain.h"
+#include "devices/dds/ros2_type_hash.h"
 #include "ros2_msgs.h"
 
 #include <dds/ddsi/ddsi_cdrstream.h>
@@ -25,8 +26,11 @@ void stampNow(builtin_interfaces_msg_dds__Time_* stamp) {
 // Reliable/volatile, keep-last 10 (the ROS 2 default profile), XCDR1 only (Humble reads no XCDR2).
 // A zero blocking time: a writer whose history is full drops the sample rather than stall the
 // engine cycle; the next cycle sends a newer pose anyway.
-dds_qos_t* makeQos() {
+// USER_DATA carries the type hash, as Iron and later announce it (Humble ignores it).
+dds_qos_t* makeQos(const std::string& ros_type) {
   dds_qos_t* qos = dds_create_qos();
+  const std::string user_data = ros2TypeHashUserData(ros_type);
+  dds_qset_userdata(qos, user_data.data(), user_data.size());
   dds_qset_reliability(qos, DDS_RELIABILITY_RELIABLE, 0);
   dds_qset_durability(qos, DDS_DURABILITY_VOLATILE);
   dds_qset_history(qos, DDS_HISTORY_KEEP_LAST, 10);
@@ -117,11 +121,13 @@ bool DdsArm::start(std::string* error) {
           : dds_create_topic(participant_, &geometry_msgs_msg_dds__PoseStamped__desc, executed_name.c_str(), nullptr,
                              nullptr);
   if (executed_topic < 0) return fail(("cannot create topic " + executed_name).c_str(), executed_topic);
-  dds_qos_t* qos = makeQos();
+  dds_qos_t* qos = makeQos("geometry_msgs/msg/PoseStamped");
+  dds_qos_t* status_qos = makeQos("std_msgs/msg/String");
   target_writer_ = dds_create_writer(participant_, target_topic, qos, nullptr);
-  status_writer_ = dds_create_writer(participant_, status_topic, qos, nullptr);
+  status_writer_ = dds_create_writer(participant_, status_topic, status_qos, nullptr);
   executed_reader_ = dds_create_reader(participant_, executed_topic, qos, nullptr);
   dds_delete_qos(qos);
+  dds_delete_qos(status_qos);
   if (target_writer_ < 0) return fail("cannot create the target-pose writer", target_writer_);
   if (status_writer_ < 0) return fail("cannot create the status writer", status_writer_);
   if (executed_reader_ < 0) return fail("cannot create the executed-pose reader", executed_reader_);

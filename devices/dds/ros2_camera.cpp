@@ -144,6 +144,7 @@ void Ros2Camera::start() {
   if (thread_.joinable()) return;
   stop_requested_ = false;
   have_image_ = false;
+  waiting_for_info_ = false;
   setStatus(SourceState::Running, "waiting for images on " + options_.image_topic);
   thread_ = std::thread([this] { run(); });
 }
@@ -215,6 +216,18 @@ void Ros2Camera::takeImage(Clock::time_point now) {
     std::string why;
     DepthFramePtr frame;
     if (!converter_.haveCameraInfo()) {
+      if (!have_last_info_ && !waiting_for_info_) {
+        waiting_for_info_ = true;
+        first_image_without_info_ = now;
+      }
+      // Drivers publish camera_info next to each image; the first image may simply come first.
+      const bool grace = !have_last_info_ &&
+                         std::chrono::duration<double>(now - first_image_without_info_).count() < kInfoGrace_s;
+      if (grace) {
+        setStatus(SourceState::Running, "waiting for camera_info on " + options_.info_topic);
+        dds_return_loan(image_reader_, samples, n);
+        return;
+      }
       why = have_last_info_ ? info_error_ + " (on " + options_.info_topic + ")"
                             : "images without camera_info: nothing on " + options_.info_topic;
     } else {

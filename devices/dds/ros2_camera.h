@@ -73,6 +73,10 @@ class Ros2Camera final : public Camera {
   std::string info_error_;  // why the newest camera_info is unusable
   Clock::time_point last_image_{};
   bool have_image_ = false;
+  // Images before any camera_info are not an error for this long (the first image may be first).
+  static constexpr double kInfoGrace_s = 0.5;
+  bool waiting_for_info_ = false;
+  Clock::time_point first_image_without_info_{};
 
   LatestSlot<DepthFrame> slot_;
   std::thread thread_;

@@ -296,6 +296,39 @@ TEST(Ros2PlanPublisher, APeerReceivesThePreviewPathInTheBaseFrame) {
   EXPECT_GT(pub->rounds(), 0u);
 }
 
+// What Iron and later read from discovery: every endpoint's type hash in its USER_DATA.
+TEST(Ros2TypeHashOnTheWire, EndpointsAnnounceTheirRihs01Hash) {
+  CameraPeer peer({"--print-typehash", "--listen-path", "--linger", "20", "--count", "1"});
+  ASSERT_TRUE(peer.started());
+  auto cam = openCamera();
+  ASSERT_TRUE(cam);
+  Ros2PlanOptions o;
+  o.domain_id = testDomain();
+  o.camera_frame = "cam_optical";
+  std::string error;
+  auto pub = Ros2PlanPublisher::open(o, [](EngineSnapshot*) { return false; }, &error);
+  ASSERT_TRUE(pub) << error;
+  const std::string expected[] = {
+      "endpoint rt/camera/depth/image_rect_raw "
+      "typehash=RIHS01_d31d41a9a4c4bc8eae9be757b0beed306564f7526c88ea6a4588fb9582527d47;",
+      "endpoint rt/camera/depth/camera_info "
+      "typehash=RIHS01_b3dfd68ff46c9d56c80fd3bd4ed22c7a4ddce8c8348f2f59c299e73118e7e275;",
+      "endpoint rt/bathassist/preview_path "
+      "typehash=RIHS01_1957a5bb3cee5da65c4e52e52b65a93df227efce4c20f8458b36e73066ca334b;",
+      "endpoint rt/bathassist/target "
+      "typehash=RIHS01_10f3786d7d40fd2b54367835614bff85d4ad3b5dab62bf8bca0cc232d73b4cd8;",
+      "endpoint rt/tf_static typehash=RIHS01_",
+  };
+  auto all = [&] {
+    for (const std::string& e : expected)
+      if (peer.output().find(e) == std::string::npos) return false;
+    return true;
+  };
+  const auto t0 = Clock::now();
+  while (!all() && Clock::now() - t0 < 20s) std::this_thread::sleep_for(50ms);
+  for (const std::string& e : expected) EXPECT_NE(peer.output().find(e), std::string::npos) << e << "\n" << peer.output();
+}
+
 }  // namespace
 }  // namespace bath::test
 

@@ -7,10 +7,11 @@
  *
  * usage: bath_dds_camera_peer [--domain N] [--topic T] [--encoding E] [--width W] [--height H]
  *   [--info-width W] [--info-height H] [--no-info] [--plumb-bob K1] [--frame-id ID] [--rate HZ]
- *   [--count N] [--linger S] [--listen-path]
+ *   [--count N] [--linger S] [--listen-path] [--print-typehash]
  * --count frames are sent (0 = until killed); then the peer stays alive for --linger seconds
  * without sending (a stream that stops). With --listen-path it prints "path poses=N frame=F" for
- * the first Path received. Exit 0, or 2 on bad arguments / DDS set-up failure.
+ * the first Path received. With --print-typehash it prints "endpoint TOPIC USER_DATA" for every
+ * remote reader and writer it discovers (the USER_DATA text, where Iron+ puts the type hash). Exit 0, or 2 on bad arguments / DDS set-up failure.
  * Discovery: loopback only, multicast off, unicast peer 127.0.0.1, unless CYCLONEDDS_URI is set. */
 #include "peer_camera.h"
 
@@ -58,8 +59,31 @@ static void pollPath(dds_entity_t reader, int* reported) {
   }
 }
 
+/* Prints the topic and USER_DATA of every endpoint discovered on the built-in topic `reader`. */
+static void pollEndpoints(dds_entity_t reader) {
+  void* samples[8] = {NULL};
+  dds_sample_info_t info[8];
+  dds_return_t n;
+  while ((n = dds_take(reader, samples, info, 8, 8)) > 0) {
+    for (int i = 0; i < n; ++i) {
+      if (!info[i].valid_data) continue;
+      const dds_builtintopic_endpoint_t* e = (const dds_builtintopic_endpoint_t*)samples[i];
+      void* ud = NULL;
+      size_t sz = 0;
+      if (e->qos && dds_qget_userdata(e->qos, &ud, &sz) && ud != NULL) {
+        printf("endpoint %s %.*s\n", e->topic_name, (int)sz, (const char*)ud);
+        dds_free(ud);
+      } else {
+        printf("endpoint %s (no user data)\n", e->topic_name);
+      }
+      fflush(stdout);
+    }
+    dds_return_loan(reader, samples, n);
+  }
+}
+
 int main(int argc, char** argv) {
-  int domain = 0, no_info = 0, listen_path = 0;
+  int domain = 0, no_info = 0, listen_path = 0, print_typehash = 0;
   const char* topic = "/camera/depth/image_rect_raw";
   const char* encoding = "16UC1";
   const char* frame_id = "camera_depth_optical_frame";
@@ -82,6 +106,7 @@ int main(int argc, char** argv) {
     else if (!strcmp(argv[i], "--count") && v) count = atol(argv[++i]);
     else if (!strcmp(argv[i], "--linger") && v) linger_s = atof(argv[++i]);
     else if (!strcmp(argv[i], "--listen-path")) listen_path = 1;
+    else if (!strcmp(argv[i], "--print-typehash")) print_typehash = 1;
     else {
       fprintf(stderr, "bath_dds_camera_peer: unknown argument: %s\n", argv[i]);
       return 2;
@@ -129,6 +154,11 @@ int main(int argc, char** argv) {
     dds_delete_qos(rq);
   }
   dds_delete_qos(qos);
+  dds_entity_t subs_reader = 0, pubs_reader = 0;
+  if (print_typehash) {
+    subs_reader = dds_create_reader(pp, DDS_BUILTIN_TOPIC_DCPSSUBSCRIPTION, NULL, NULL);
+    pubs_reader = dds_create_reader(pp, DDS_BUILTIN_TOPIC_DCPSPUBLICATION, NULL, NULL);
+  }
   if (image_writer < 0 || info_writer < 0 || path_reader < 0) {
     fprintf(stderr, "bath_dds_camera_peer: cannot create the writers or the reader\n");
     return 2;
@@ -184,10 +214,18 @@ int main(int argc, char** argv) {
     if (!no_info) dds_write(info_writer, &info);
     dds_write(image_writer, &image);
     if (listen_path) pollPath(path_reader, &reported);
+    if (print_typehash) {
+      pollEndpoints(subs_reader);
+      pollEndpoints(pubs_reader);
+    }
     sleepSeconds(1.0 / rate);
   }
   for (double t = 0.0; t < linger_s; t += 0.01) {
     if (listen_path) pollPath(path_reader, &reported);
+    if (print_typehash) {
+      pollEndpoints(subs_reader);
+      pollEndpoints(pubs_reader);
+    }
     sleepSeconds(0.01);
   }
   free(data);
