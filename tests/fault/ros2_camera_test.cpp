@@ -9,7 +9,12 @@
 
 #include "devices/dds/ros2_camera.h"
 #include "devices/dds/ros2_plan_publisher.h"
+#include "devices/back_scene.h"
 #include "devices/simulated_arm.h"
+#include "devices/simulated_camera.h"
+#include "engine/path_fit.h"
+#include "engine/path_library.h"
+#include "engine/segmentation.h"
 
 #include <gtest/gtest.h>
 
@@ -294,6 +299,77 @@ TEST(Ros2PlanPublisher, APeerReceivesThePreviewPathInTheBaseFrame) {
     std::this_thread::sleep_for(50ms);
   EXPECT_NE(peer.output().find("path poses=12 frame=bath_base"), std::string::npos) << peer.output();
   EXPECT_GT(pub->rounds(), 0u);
+}
+
+// The acceptance: fitting on frames that came over ROS 2 gives the poses fitting on the
+// same recorded frames gives (within 0.1 deg and 1 mm). The peer publishes the frames as 32FC1.
+TEST(Ros2Camera, FittingOnFramesFromTheRos2PeerGivesTheSamePosesAsOnTheRecordedFrames) {
+  std::string error;
+  auto scene = BackScene::load(BackScene::defaultMeshPath(), &error);
+  if (!scene) GTEST_SKIP() << "no body mesh: " << error;
+  SimulatedCamera sim(std::move(scene), 30.0, 1, NoiseMode::KinectV2);
+  constexpr std::uint32_t kFrames = 4;
+  std::vector<DepthFramePtr> recorded;
+  for (std::uint32_t i = 0; i < kFrames; ++i) recorded.push_back(sim.renderFrame(i * 10));
+  const Intrinsics in = recorded[0]->intrinsics;
+  const std::string file = "/tmp/bath_ros2_frames_" + std::to_string(getpid()) + ".f32";
+  {
+    std::ofstream out(file, std::ios::binary);
+    out.write("BATHF32", 8);
+    const std::uint32_t dims[3] = {static_cast<std::uint32_t>(in.width), static_cast<std::uint32_t>(in.height), kFrames};
+    out.write(reinterpret_cast<const char*>(dims), sizeof dims);
+    const double k[4] = {in.fx, in.fy, in.cx, in.cy};
+    out.write(reinterpret_cast<const char*>(k), sizeof k);
+    for (const auto& f : recorded)
+      out.write(reinterpret_cast<const char*>(f->depth_m.data()), static_cast<std::streamsize>(f->depth_m.size() * 4));
+  }
+  auto cam = openCamera();
+  ASSERT_TRUE(cam);
+  cam->start();
+  CameraPeer peer({"--frames", file, "--rate", "10", "--repeat", "4", "--linger", "5"});
+  ASSERT_TRUE(peer.started());
+  // Collect one received frame per recorded index (the stamp's seconds are index + 1).
+  std::vector<DepthFramePtr> received(kFrames);
+  const auto t0 = Clock::now();
+  std::uint32_t got = 0;
+  while (got < kFrames && Clock::now() - t0 < 30s) {
+    if (const DepthFramePtr f = cam->latest()) {
+      const std::int64_t index = f->source_stamp_ns / 1000000000LL - 1;
+      if (index >= 0 && index < kFrames && !received[static_cast<std::size_t>(index)]) {
+        received[static_cast<std::size_t>(index)] = f;
+        ++got;
+      }
+    }
+    std::this_thread::sleep_for(2ms);
+  }
+  std::remove(file.c_str());
+  ASSERT_EQ(got, kFrames) << cam->status().message << "\n" << peer.output();
+
+  PathFitterConfig config;
+  config.region = *parseRegionSpec("preset:back", &error);
+  const CanonicalPath path = *makeLibraryPath("sinusoid", &error);
+  PathFitter on_recorded(config, path), on_ros2(config, path);
+  double worst_mm = 0.0, worst_deg = 0.0;
+  int compared = 0;
+  for (std::uint32_t i = 0; i < kFrames; ++i) {
+    EXPECT_DOUBLE_EQ(received[i]->intrinsics.fx, in.fx);
+    on_recorded.update(recorded[i], 0.0);
+    on_ros2.update(received[i], 0.0);
+    ASSERT_EQ(on_recorded.preview().size(), on_ros2.preview().size());
+    for (std::size_t k = 0; k < on_recorded.preview().size(); ++k) {
+      const SurfacePose& a = on_recorded.preview()[k];
+      const SurfacePose& b = on_ros2.preview()[k];
+      ASSERT_EQ(a.valid(), b.valid()) << "frame " << i << " pose " << k;
+      if (!a.valid()) continue;
+      worst_mm = std::max(worst_mm, (a.tool_cam.position - b.tool_cam.position).norm() * 1e3);
+      worst_deg = std::max(worst_deg, a.tool_cam.orientation.angularDistance(b.tool_cam.orientation) * 180.0 / M_PI);
+      ++compared;
+    }
+  }
+  EXPECT_GT(compared, 100);
+  EXPECT_LE(worst_mm, 1.0);
+  EXPECT_LE(worst_deg, 0.1);
+  std::printf("fit over ROS 2 vs recorded: %d poses, worst %.6f mm, %.6f deg\n", compared, worst_mm, worst_deg);
 }
 
 // What Iron and later read from discovery: every endpoint's type hash in its USER_DATA.

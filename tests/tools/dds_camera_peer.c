@@ -7,10 +7,14 @@
  *
  * usage: bath_dds_camera_peer [--domain N] [--topic T] [--encoding E] [--width W] [--height H]
  *   [--info-width W] [--info-height H] [--no-info] [--plumb-bob K1] [--frame-id ID] [--rate HZ]
- *   [--count N] [--linger S] [--listen-path] [--print-typehash]
+ *   [--count N] [--linger S] [--listen-path] [--print-typehash] [--frames FILE [--repeat N] [--loop]]
  * --count frames are sent (0 = until killed); then the peer stays alive for --linger seconds
  * without sending (a stream that stops). With --listen-path it prints "path poses=N frame=F" for
- * the first Path received. With --print-typehash it prints "endpoint TOPIC USER_DATA" for every
+ * the first Path received. --frames FILE publishes a recorded sequence instead of the pattern, as
+ * 32FC1: FILE holds "BATHF32" and a NUL, uint32 width, height, count, double fx fy cx cy, then
+ * count frames of width x height float32 metres (NaN = no return); frame i is stamped i + 1 s and
+ * sent --repeat times (default 3: best-effort may lose a large sample); --loop starts again at the
+ * end until killed (stamps keep counting). With --print-typehash it prints "endpoint TOPIC USER_DATA" for every
  * remote reader and writer it discovers (the USER_DATA text, where Iron+ puts the type hash). Exit 0, or 2 on bad arguments / DDS set-up failure.
  * Discovery: loopback only, multicast off, unicast peer 127.0.0.1, unless CYCLONEDDS_URI is set. */
 #include "peer_camera.h"
@@ -83,13 +87,14 @@ static void pollEndpoints(dds_entity_t reader) {
 }
 
 int main(int argc, char** argv) {
-  int domain = 0, no_info = 0, listen_path = 0, print_typehash = 0;
+  int domain = 0, no_info = 0, listen_path = 0, print_typehash = 0, loop = 0;
   const char* topic = "/camera/depth/image_rect_raw";
   const char* encoding = "16UC1";
   const char* frame_id = "camera_depth_optical_frame";
   unsigned width = 64, height = 48, info_width = 0, info_height = 0;
   double k1 = 0.0, rate = 30.0, linger_s = 0.0;
-  long count = 0;
+  long count = 0, repeat = 3;
+  const char* frames_path = NULL;
   for (int i = 1; i < argc; ++i) {
     const int v = i + 1 < argc;
     if (!strcmp(argv[i], "--domain") && v) domain = atoi(argv[++i]);
@@ -107,10 +112,36 @@ int main(int argc, char** argv) {
     else if (!strcmp(argv[i], "--linger") && v) linger_s = atof(argv[++i]);
     else if (!strcmp(argv[i], "--listen-path")) listen_path = 1;
     else if (!strcmp(argv[i], "--print-typehash")) print_typehash = 1;
+    else if (!strcmp(argv[i], "--frames") && v) frames_path = argv[++i];
+    else if (!strcmp(argv[i], "--repeat") && v) repeat = atol(argv[++i]);
+    else if (!strcmp(argv[i], "--loop")) loop = 1;
     else {
       fprintf(stderr, "bath_dds_camera_peer: unknown argument: %s\n", argv[i]);
       return 2;
     }
+  }
+  float* recorded = NULL;
+  uint32_t recorded_n = 0;
+  double recorded_k[4] = {0, 0, 0, 0};
+  if (frames_path) {
+    FILE* in = fopen(frames_path, "rb");
+    char magic[8];
+    uint32_t dims[3];
+    if (!in || fread(magic, 1, 8, in) != 8 || memcmp(magic, "BATHF32", 8) != 0 || fread(dims, 4, 3, in) != 3 ||
+        fread(recorded_k, 8, 4, in) != 4) {
+      fprintf(stderr, "bath_dds_camera_peer: %s: not a BATHF32 file\n", frames_path);
+      return 2;
+    }
+    width = dims[0];
+    height = dims[1];
+    recorded_n = dims[2];
+    recorded = malloc((size_t)width * height * recorded_n * 4);
+    if (!recorded || fread(recorded, 4, (size_t)width * height * recorded_n, in) != (size_t)width * height * recorded_n) {
+      fprintf(stderr, "bath_dds_camera_peer: %s: truncated\n", frames_path);
+      return 2;
+    }
+    fclose(in);
+    encoding = "32FC1";
   }
   if (info_width == 0) info_width = width;
   if (info_height == 0) info_height = height;
@@ -201,13 +232,35 @@ int main(int argc, char** argv) {
   info.d._buffer = d;
   info.d._length = info.d._maximum = 5;
   const double f = 0.9 * (double)info_width, cx = 0.5 * (double)info_width - 0.5, cy = 0.5 * (double)info_height - 0.5;
-  const double k[9] = {f, 0, cx, 0, f, cy, 0, 0, 1};
+  double k[9] = {f, 0, cx, 0, f, cy, 0, 0, 1};
+  if (recorded) {
+    k[0] = recorded_k[0];
+    k[4] = recorded_k[1];
+    k[2] = recorded_k[2];
+    k[5] = recorded_k[3];
+  }
   memcpy(info.k, k, sizeof k);
   info.r[0] = info.r[4] = info.r[8] = 1.0;
-  const double p[12] = {f, 0, cx, 0, 0, f, cy, 0, 0, 0, 1, 0};
+  const double p[12] = {k[0], 0, k[2], 0, 0, k[4], k[5], 0, 0, 0, 1, 0};
   memcpy(info.p, p, sizeof p);
 
   int reported = 0;
+  if (recorded) {
+    long sent = 0;
+    do {
+      for (uint32_t i = 0; i < recorded_n; ++i, ++sent)
+        for (long r = 0; r < repeat; ++r) {
+          image.header.stamp.sec = (int32_t)(sent + 1);
+          image.header.stamp.nanosec = 0;
+          info.header.stamp = image.header.stamp;
+          image.data._buffer = (uint8_t*)(recorded + (size_t)i * width * height);
+          dds_write(info_writer, &info);
+          dds_write(image_writer, &image);
+          sleepSeconds(1.0 / rate);
+        }
+    } while (loop);
+    count = -1;  /* the pattern loop below sends nothing */
+  }
   for (long i = 0; count == 0 || i < count; ++i) {
     stampNow(&image.header.stamp);
     info.header.stamp = image.header.stamp;
@@ -229,6 +282,7 @@ int main(int argc, char** argv) {
     sleepSeconds(0.01);
   }
   free(data);
+  free(recorded);
   dds_delete(pp);
   return 0;
 }
