@@ -9,6 +9,9 @@
 #include "engine/navigation_controller.h"
 #include "engine/routine.h"
 #include "engine/segmentation.h"
+#if BATH_HAVE_DDS
+#include "devices/dds/ros2_plan_publisher.h"
+#endif
 
 #include <malloc.h>
 #include <unistd.h>
@@ -21,6 +24,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <mutex>
 #include <sstream>
 #include <vector>
 #include <thread>
@@ -79,6 +83,8 @@ bath::cli::CommandSpec runSpec() {
             "~/.local/share/bathassist/sessions.db)")
       .files()
       .flag("no-session", "record nothing")
+      .flag("rviz", "publish the plan for RViz2 (rt/bathassist/preview_path, preview_poses, target,\n"
+                    "rt/tf_static); on by itself with --arm dds or a ros2: camera")
       .notTogether("session-db", "no-session")
       .footnote("DDS runs loopback-only with multicast off unless CYCLONEDDS_URI is set.");
 }
@@ -171,7 +177,10 @@ int runCommand(const bath::cli::ParsedArgs& args) {
   camera->start();
   // Start once the camera delivers, so a slow first frame is not reported as a stale camera.
   for (int i = 0; i < 300 && !camera->latest(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  if (!camera->latest()) return cli::fail(kName, "--camera " + camera_spec + ": no frame within 3 s");
+  if (!camera->latest()) {
+    const std::string why = camera->status().message;
+    return cli::fail(kName, "--camera " + camera_spec + ": no frame within 3 s" + (why.empty() ? "" : " (" + why + ")"));
+  }
   // Likewise wait for the arm (a DDS peer must be discovered and report its pose first).
   ArmFeedback arm_state = arm->feedback(Clock::now());
   for (int i = 0; i < 1000 && arm_state.connection != ArmConnection::Connected; ++i) {
@@ -208,6 +217,35 @@ int runCommand(const bath::cli::ParsedArgs& args) {
   std::signal(SIGINT, onInterrupt);
   std::signal(SIGTERM, onInterrupt);
 
+  // The plan for RViz2: published from its own thread out of the snapshot this loop reads (the
+  // engine's snapshot has one reader), never from the engine cycle.
+  std::mutex plan_mutex;
+  EngineSnapshot plan_snapshot;
+  bool plan_ready = false;
+#if BATH_HAVE_DDS
+  std::unique_ptr<Ros2PlanPublisher> plan;
+  if (args.flag("rviz") || arm_spec == "dds" || camera_spec.rfind("ros2:", 0) == 0) {
+    Ros2PlanOptions plan_options;
+    plan_options.domain_id = static_cast<int>(domain);
+    plan_options.base_frame = arm_options.dds_frame_id;
+    const DepthFramePtr first = camera->latest();
+    plan_options.camera_frame = first && !first->frame_id.empty() ? first->frame_id : "bathassist_camera";
+    plan_options.camera_to_base = method.camera_to_base;
+    plan = Ros2PlanPublisher::open(
+        plan_options,
+        [&](EngineSnapshot* out) {
+          std::lock_guard lock(plan_mutex);
+          if (plan_ready) *out = plan_snapshot;
+          return plan_ready;
+        },
+        &error);
+    if (plan) plan->start();
+    else std::cerr << "bathassist-cli run: not publishing the plan for RViz2: " << error << "\n";
+  }
+#else
+  if (args.flag("rviz")) return cli::fail(kName, "--rviz: this build has no ROS 2 / DDS support");
+#endif
+
   auto say = [&](const std::string& line) {
     if (log.is_open()) log << line << "\n";
   };
@@ -243,6 +281,11 @@ int runCommand(const bath::cli::ParsedArgs& args) {
     const double elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     EngineSnapshot snapshot;
     const EngineSnapshot* snap = engine.snapshot(&snapshot) ? &snapshot : nullptr;
+    if (snap) {
+      std::lock_guard lock(plan_mutex);
+      plan_snapshot = *snap;
+      plan_ready = true;
+    }
     if (snap && snap->approached) {
       // Distance of the canonical target outside the nearest inflated obstacle (negative = inside).
       for (const Obstacle& o : routine->obstacles) {
