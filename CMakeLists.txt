@@ -23,6 +23,10 @@ include(BathWarnings)
 
 enable_testing()
 
+# Third-party data beside the project: the tests read it, and data/ takes the body mesh of sim:back from it.
+set(BATH_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH "Third-party test data (shared/data)")
+
+add_subdirectory(data)
 add_subdirectory(engine)
 add_subdirectory(devices)
 if(BATH_BUILD_GUI)

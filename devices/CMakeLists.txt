@@ -15,8 +15,8 @@ if(BATH_HAVE_DDS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/dds/CMakeLists.txt)
 endif()
 target_compile_definitions(bath_devices PUBLIC
   BATH_HAVE_OPENNI2=$<BOOL:${BATH_HAVE_OPENNI2}> BATH_HAVE_DDS=$<BOOL:${BATH_HAVE_DDS}>)
-# Where sim:back finds its body mesh by default (the shared third-party data beside the project).
-set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/back_scene.cpp PROPERTIES
-  COMPILE_DEFINITIONS "BATH_DEFAULT_MESH_DIR=\"${PROJECT_SOURCE_DIR}/../shared/data/meshes\"")
+# sim:back finds its body mesh in the data staged beside the build's programs (data/CMakeLists.txt):
+# stage it whenever the devices are built.
+add_dependencies(bath_devices bath_data)
 # Sessions database (SessionStore / SessionReader): the SQLite C API, found in cmake/BathDependencies.cmake.
 target_link_libraries(bath_devices PRIVATE SQLite::SQLite3)

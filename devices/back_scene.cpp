@@ -1,15 +1,12 @@
 #include "devices/back_scene.h"
 
+#include "devices/data_dir.h"
 #include "devices/obj_mesh_loader.h"
 
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <numbers>
-
-#ifndef BATH_DEFAULT_MESH_DIR
-#define BATH_DEFAULT_MESH_DIR ""
-#endif
 
 namespace bath {
 namespace {
@@ -41,17 +38,8 @@ void bend(std::vector<Eigen::Vector3f>& v, const std::vector<float>& weight, con
 
 std::string BackScene::defaultMeshPath() {
   const char* env = std::getenv("BATH_MESH_DIR");
-  std::vector<std::string> dirs;
-  if (env && *env) dirs.emplace_back(env);
-  if (*BATH_DEFAULT_MESH_DIR) dirs.emplace_back(BATH_DEFAULT_MESH_DIR);
-  dirs.emplace_back("../shared/data/meshes");
-  dirs.emplace_back("shared/data/meshes");
-  for (const auto& d : dirs) {
-    const std::filesystem::path p = std::filesystem::path(d) / "odedstein_human_man.obj";
-    std::error_code ec;
-    if (std::filesystem::exists(p, ec)) return p.string();
-  }
-  return (std::filesystem::path(dirs.front()) / "odedstein_human_man.obj").string();
+  const std::filesystem::path dir = env && *env ? std::filesystem::path(env) : dataDir() / "meshes";
+  return (dir / kDefaultMeshFile).string();
 }
 
 std::unique_ptr<BackScene> BackScene::load(const std::string& mesh_path, std::string* error) {

@@ -14,9 +14,11 @@ class BackScene final : public SimScene {
   // Loads a standing body mesh (metres, y up, facing +z, feet at y = 0, as the SMPL-derived mesh
   // in shared/data/meshes) and bends it into a seated pose. Null and *error on a bad mesh file.
   static std::unique_ptr<BackScene> load(const std::string& mesh_path, std::string* error);
-  // Where the default body mesh is looked for: $BATH_MESH_DIR, the build's shared data folder,
-  // then ../shared/data/meshes and shared/data/meshes relative to the working directory.
+  // The default body mesh: kDefaultMeshFile in $BATH_MESH_DIR when set, else in the meshes folder of
+  // the installed data (dataDir() in devices/data_dir.h: $BATH_DATA_DIR or ../share/bathassist from
+  // the executable). Only one place is tried, so a wrong setting is reported rather than masked.
   static std::string defaultMeshPath();
+  static constexpr const char* kDefaultMeshFile = "odedstein_human_man.obj";
 
   std::string description() const override { return "simulated seated person, back to the camera"; }
   void render(double t_s, DepthRenderer& renderer, FrameTruth* truth) const override;

@@ -5,6 +5,8 @@
 #include "devices/sequence_camera.h"
 #include "devices/simulated_camera.h"
 
+#include <filesystem>
+
 #if BATH_HAVE_OPENNI2
 #include "devices/openni2/openni2_camera.h"
 #endif
@@ -40,7 +42,13 @@ std::unique_ptr<Camera> makeCamera(const std::string& spec, const CameraOptions&
   if (spec == "sim:back" || spec.rfind("sim:back:", 0) == 0) {
     const std::string mesh = spec == "sim:back" ? BackScene::defaultMeshPath() : rest("sim:back:");
     auto scene = BackScene::load(mesh, error);
-    if (!scene) return nullptr;
+    if (!scene) {
+      // The default mesh comes with the program; say which setting moves it, not only the path.
+      std::error_code ec;
+      if (spec == "sim:back" && error && !std::filesystem::exists(mesh, ec))
+        *error = "sim:back: no body mesh at " + mesh + " (it comes with the program; BATH_DATA_DIR overrides its folder)";
+      return nullptr;
+    }
     return std::make_unique<SimulatedCamera>(std::move(scene), rate, options.seed, noise);
   }
   if (spec.rfind("seq:", 0) == 0 || spec.rfind("pcd:", 0) == 0) {

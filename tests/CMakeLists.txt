@@ -3,7 +3,6 @@
 # Every file in a label's folder is picked up; adding a test never needs this file edited.
 include(GoogleTest)
 
-set(BATH_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH "Third-party test data (shared/data)")
 set(BATH_TEST_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 add_library(bath_test_support INTERFACE)
