@@ -259,6 +259,7 @@ void MainWindow::buildMenus() {
   open->setShortcut(QKeySequence::Open);
   recent_menu_ = file->addMenu(tr("Open &recent"));
   rebuildRecentMenu();
+  buildExamplesMenu(file);
   QAction* save = file->addAction(tr("&Save routine"), this, &MainWindow::saveRoutine);
   save->setShortcut(QKeySequence::Save);
   QAction* save_as = file->addAction(tr("Save routine &as…"), this, &MainWindow::saveRoutineAsDialog);

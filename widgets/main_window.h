@@ -1,6 +1,7 @@
 // The main window: the carer's three steps on the left, the live 3-D view and depth image, the state in
 // plain words, Start, and the big Stop button. Split by concern: main_window.cpp (layout, menus),
-// main_window_routine.cpp (the routine as a document), main_window_run.cpp (devices, engine, preview).
+// main_window_routine.cpp (the routine as a document), main_window_examples.cpp (File ▸ Open example),
+// main_window_run.cpp (devices, engine, preview).
 #pragma once
 
 #include "engine/depth_frame.h"
@@ -69,6 +70,8 @@ class MainWindow : public QMainWindow {
   void applyRoutine(const RoutineDocument& routine);
   const QString& routinePath() const { return routine_path_; }
   bool openRoutine(const QString& path);
+  // Opens an example routine (File ▸ Open example) as a new, unsaved routine; `title` names it to the carer.
+  bool openExample(const QString& path, const QString& title);
   bool saveRoutineAs(const QString& path);
 
  public slots:
@@ -96,6 +99,8 @@ class MainWindow : public QMainWindow {
   void beginSession();
   void onReplay(const QString& title, const std::vector<SessionSample>& samples);
   void buildMenus();
+  // File ▸ Open example, added to `file_menu` (main_window_examples.cpp).
+  void buildExamplesMenu(QMenu* file_menu);
   void buildViewLayersDock();
   void buildDevicesMenu(QMenu* menu);
   void chooseCamera(const QString& spec);
