@@ -50,7 +50,9 @@ add_custom_target(bath_package_files ALL DEPENDS ${_package_outputs})
 set(CPACK_GENERATOR DEB)
 set(CPACK_PACKAGE_NAME bathassist)
 set(CPACK_PACKAGE_VENDOR "bathassist")
-set(BATH_PACKAGE_CONTACT "bathassist developers <bathassist@localhost>" CACHE STRING
+# The project has no public address yet: the default is under the reserved .invalid domain, so it
+# names nobody by mistake. Set a real one for a package that leaves this machine.
+set(BATH_PACKAGE_CONTACT "bathassist developers <bathassist@bathassist.invalid>" CACHE STRING
     "Maintainer of the Debian package (name <address>)")
 set(CPACK_PACKAGE_CONTACT "${BATH_PACKAGE_CONTACT}")
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "${PROJECT_DESCRIPTION}")

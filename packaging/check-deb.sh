@@ -69,6 +69,13 @@ dpkg-deb -x "$deb" "$root"
 changelog_version=$(gzip -dc "$root/usr/share/doc/bathassist/changelog.gz" | sed -n '1s/^bathassist (\([^)]*\)).*/\1/p')
 [[ "$changelog_version" == "$version" ]] || fail "changelog's newest entry is $changelog_version, the package is $version"
 
+# No path of this machine's trees is compiled into the installed programs.
+for program in "$root"/usr/bin/*; do
+  for tree in "$source_dir" "$build_dir" "$shared_dir"; do
+    if grep -qF -- "$tree" "$program"; then fail "$(basename "$program") names $tree"; fi
+  done
+done
+
 # --- The manual page of bathassist-cli has every sub-command and every option each one's --help names.
 LC_ALL=C.UTF-8 MANWIDTH=200 man -l "$root/usr/share/man/man1/bathassist-cli.1.gz" >"$scratch/cli.man.txt" 2>"$scratch/man.err"
 [[ ! -s "$scratch/man.err" ]] || fail "man reports: $(cat "$scratch/man.err")"
@@ -114,11 +121,24 @@ fi
 echo "$out" | grep -q "no body mesh at $(dirname "$root")/empty/meshes/" || fail "unclear message without the mesh: $out"
 echo "== without the mesh: $out"
 if [[ "$with_gui" == 1 ]]; then
-  echo "== bathassist --routine back-waves --start --screenshot (offscreen)"
-  out=$(QT_QPA_PLATFORM=offscreen timeout 60 bathassist --routine "$root/usr/share/bathassist/examples/back-waves.bathroutine" \
-        --start --screenshot "$PWD/window.png" 2>&1) || { echo "$out"; fail "the GUI did not start and quit"; }
+  export QT_QPA_PLATFORM=offscreen
+  # Pressing Start needs the camera, the arm and the body area found on the installed mesh: wait for
+  # it (a loaded machine may take a while), then end the program.
+  echo "== bathassist --routine back-waves.bathroutine --start (offscreen)"
+  bathassist --routine "$root/usr/share/bathassist/examples/back-waves.bathroutine" --start >gui.log 2>&1 &
+  gui=$!
+  for _ in $(seq 1 300); do
+    grep -q "started the routine" gui.log && break
+    kill -0 "$gui" 2>/dev/null || { cat gui.log; fail "the GUI ended before it started the example routine"; }
+    sleep 0.2
+  done
+  kill "$gui" 2>/dev/null || true
+  wait "$gui" 2>/dev/null || true
+  grep -q "started the routine" gui.log || { cat gui.log; fail "the GUI did not start the example routine within 60 s"; }
+  echo "started the routine"
+  echo "== bathassist --screenshot window.png (offscreen)"
+  out=$(timeout 60 bathassist --screenshot "$PWD/window.png" 2>&1) || { echo "$out"; fail "the GUI did not start and quit"; }
   echo "$out"
-  echo "$out" | grep -q "started the routine" || fail "the GUI could not start the example routine"
   [[ -s window.png ]] || fail "the GUI saved no screenshot"
 fi
 echo "installed programs ok"

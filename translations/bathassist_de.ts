@@ -254,6 +254,17 @@
     </message>
 </context>
 <context>
+    <name>bath::Examples</name>
+    <message>
+        <source>Back with waves</source>
+        <translation>Rücken mit Wellen</translation>
+    </message>
+    <message>
+        <source>Back with a sensitive area</source>
+        <translation>Rücken mit empfindlicher Stelle</translation>
+    </message>
+</context>
+<context>
     <name>bath::Language</name>
     <message>
         <source>System language</source>
@@ -670,6 +681,22 @@ Plant Waschbahnen für einen Bade-Assistenzroboter anhand aktueller Tiefenbilder
     <message>
         <source>A session cannot be replayed while washing. Stop first.</source>
         <translation>Während des Waschens kann keine Sitzung wiedergegeben werden. Stoppen Sie zuerst das Waschen.</translation>
+    </message>
+    <message>
+        <source>Open &amp;example</source>
+        <translation>&amp;Beispiel öffnen</translation>
+    </message>
+    <message>
+        <source>No example routines were found in %1</source>
+        <translation>In %1 wurden keine Beispielabläufe gefunden</translation>
+    </message>
+    <message>
+        <source>Open example</source>
+        <translation>Beispiel öffnen</translation>
+    </message>
+    <message>
+        <source>Opened the example “%1”; Save routine as… keeps your own copy.</source>
+        <translation>Beispiel „%1“ geöffnet; „Ablauf speichern unter…“ bewahrt Ihre eigene Kopie auf.</translation>
     </message>
 </context>
 <context>

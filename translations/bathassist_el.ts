@@ -254,6 +254,17 @@
     </message>
 </context>
 <context>
+    <name>bath::Examples</name>
+    <message>
+        <source>Back with waves</source>
+        <translation>Πλάτη με κύματα</translation>
+    </message>
+    <message>
+        <source>Back with a sensitive area</source>
+        <translation>Πλάτη με ευαίσθητη περιοχή</translation>
+    </message>
+</context>
+<context>
     <name>bath::Language</name>
     <message>
         <source>System language</source>
@@ -670,6 +681,22 @@ Plans washing paths on live depth data for an assistive bath robot.</source>
     <message>
         <source>A session cannot be replayed while washing. Stop first.</source>
         <translation>Δεν μπορεί να γίνει αναπαραγωγή συνεδρίας κατά τη διάρκεια του πλυσίματος. Σταματήστε πρώτα το πλύσιμο.</translation>
+    </message>
+    <message>
+        <source>Open &amp;example</source>
+        <translation>Άνοιγμα &amp;παραδείγματος</translation>
+    </message>
+    <message>
+        <source>No example routines were found in %1</source>
+        <translation>Δεν βρέθηκαν παραδείγματα ρουτινών στο %1</translation>
+    </message>
+    <message>
+        <source>Open example</source>
+        <translation>Άνοιγμα παραδείγματος</translation>
+    </message>
+    <message>
+        <source>Opened the example “%1”; Save routine as… keeps your own copy.</source>
+        <translation>Άνοιξε το παράδειγμα «%1»· η «Αποθήκευση ρουτίνας ως…» κρατά το δικό σας αντίγραφο.</translation>
     </message>
 </context>
 <context>

@@ -254,6 +254,17 @@
     </message>
 </context>
 <context>
+    <name>bath::Examples</name>
+    <message>
+        <source>Back with waves</source>
+        <translation>Schiena con onde</translation>
+    </message>
+    <message>
+        <source>Back with a sensitive area</source>
+        <translation>Schiena con una zona sensibile</translation>
+    </message>
+</context>
+<context>
     <name>bath::Language</name>
     <message>
         <source>System language</source>
@@ -670,6 +681,22 @@ Pianifica i percorsi di lavaggio per un robot di assistenza al bagno, usando le 
     <message>
         <source>A session cannot be replayed while washing. Stop first.</source>
         <translation>Non si può riprodurre una sessione durante il lavaggio. Prima ferma il lavaggio.</translation>
+    </message>
+    <message>
+        <source>Open &amp;example</source>
+        <translation>Apri &amp;esempio</translation>
+    </message>
+    <message>
+        <source>No example routines were found in %1</source>
+        <translation>Nessuna routine di esempio trovata in %1</translation>
+    </message>
+    <message>
+        <source>Open example</source>
+        <translation>Apri esempio</translation>
+    </message>
+    <message>
+        <source>Opened the example “%1”; Save routine as… keeps your own copy.</source>
+        <translation>Aperto l’esempio «%1»; «Salva routine come…» conserva la tua copia.</translation>
     </message>
 </context>
 <context>

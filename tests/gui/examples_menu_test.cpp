@@ -8,6 +8,7 @@
 #include <QAction>
 #include <QDir>
 #include <QMenu>
+#include <QMenuBar>
 #include <QTemporaryDir>
 #include <QUndoStack>
 #include <QtTest>
@@ -74,9 +75,14 @@ class ExamplesMenuTest : public QObject {
 
   void the_submenu_follows_the_language() {
     bath::applyLanguage(QStringLiteral("de"), false);
-    QTRY_VERIFY(window_->findChild<QMenu*>(QStringLiteral("examplesMenu")));
+    // The menus are rebuilt on the language change; the menu bar's File menu is then the new one.
+    QTRY_COMPARE(window_->menuBar()->actions().front()->text(), QStringLiteral("&Datei"));
+    QMenu* examples = nullptr;
+    for (QAction* a : window_->menuBar()->actions().front()->menu()->actions())
+      if (a->menu() && a->menu()->objectName() == QStringLiteral("examplesMenu")) examples = a->menu();
+    QVERIFY(examples);
     QStringList titles;
-    for (QAction* a : window_->findChild<QMenu*>(QStringLiteral("examplesMenu"))->actions()) titles << a->text();
+    for (QAction* a : examples->actions()) titles << a->text();
     QVERIFY2(!titles.contains(QStringLiteral("Back with waves")), qPrintable(titles.join(QStringLiteral(", "))));
     QVERIFY(titles.contains(bath::exampleTitle(QStringLiteral("back-waves.bathroutine"))));
   }
