@@ -10,8 +10,6 @@ set(BATH_DOC_DIR share/doc/bathassist)
 install(FILES ${CMAKE_CURRENT_LIST_DIR}/copyright ${PROJECT_SOURCE_DIR}/README.md DESTINATION ${BATH_DOC_DIR})
 # The guides keep their folder, so README.md's links to docs/ and the guides' images still work.
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/ DESTINATION ${BATH_DOC_DIR}/docs)
-# The warnings lintian gives for what this package does on purpose, each with its reason.
-install(FILES ${CMAKE_CURRENT_LIST_DIR}/lintian-overrides DESTINATION share/lintian/overrides RENAME bathassist)
 
 # Debian policy: the changelog of a native package is changelog.gz, compressed with gzip -9n.
 find_program(BATH_GZIP gzip REQUIRED)
@@ -56,9 +54,8 @@ set(BATH_PACKAGE_CONTACT "bathassist developers <bathassist@bathassist.invalid>"
     "Maintainer of the Debian package (name <address>)")
 set(CPACK_PACKAGE_CONTACT "${BATH_PACKAGE_CONTACT}")
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "${PROJECT_DESCRIPTION}")
-# The first line is the synopsis; CPack indents the rest as the extended description.
-set(CPACK_DEBIAN_PACKAGE_DESCRIPTION "${PROJECT_DESCRIPTION}
-bathassist lets a carer set up a washing routine for an assistive bath robot:
+# The extended description; CPack puts the summary above it as the synopsis and indents it.
+set(CPACK_DEBIAN_PACKAGE_DESCRIPTION "bathassist lets a carer set up a washing routine for an assistive bath robot:
 a body region, a washing path in a normalised square, sensitive areas to keep
 away from, speed and repetitions. The path is fitted on the live point cloud of
 the person; on Start an engine thread follows it with a navigation-function

@@ -51,7 +51,7 @@ if ((with_gui)); then
 fi
 [[ "$depends" != *libqt5* ]] || fail "package depends on Qt 5"
 
-# --- lintian: no errors, and no warning that packaging/lintian-overrides does not explain.
+# --- lintian: no errors and no warnings.
 command -v lintian >/dev/null || fail "lintian is not installed (scripts/install-deps installs it)"
 lintian_rc=0
 lintian --info --fail-on error,warning "$deb" >lintian.log 2>&1 || lintian_rc=$?
@@ -146,8 +146,10 @@ EOS
 inside=(bash "$scratch/run-installed.sh" "$root" "$source_dir" "$with_gui")
 # A private mount namespace with empty folders mounted over the trees: the installed programs could not
 # reach a file there even through a compiled-in path.
-hide="mount -t tmpfs none '$source_dir' && mount -t tmpfs none '$build_dir'"
+# The build tree first: it usually lies inside the source tree, whose mount would hide its mount point.
+hide="mount -t tmpfs none '$build_dir'"
 [[ -d "$shared_dir" ]] && hide+=" && mount -t tmpfs none '$shared_dir'"
+hide+=" && mount -t tmpfs none '$source_dir'"
 unshare_flags=(--mount)
 [[ "$(id -u)" == 0 ]] || unshare_flags+=(--map-root-user)
 if unshare "${unshare_flags[@]}" true 2>/dev/null; then
