@@ -577,17 +577,20 @@ SurfacePose SurfacePoseEstimator::estimate(const DepthFrame& frame, const Segmen
 
   const double radius_m = windowRadius(frame, z_ref);
   const Eigen::Vector3d ref = k.backProject(pixel.x(), pixel.y(), z_ref);
+  const bool fixed = config_.fixed_window_half_px > 0;
   const double radius_px_exact = radius_m * std::max(k.fx, k.fy) / z_ref;
-  const int r_px = std::clamp(static_cast<int>(std::ceil(radius_px_exact)), 1, config_.max_window_px);
+  const int r_px = fixed ? std::min(config_.fixed_window_half_px, config_.max_window_px)
+                         : std::clamp(static_cast<int>(std::ceil(radius_px_exact)), 1, config_.max_window_px);
 
   // Gather the window: valid pixels whose 3-D point lies within the ball of radius_m around the
   // reference point. The ball, unlike a pixel square, drops the far side of a depth edge outright.
-  const float r2 = static_cast<float>(radius_m * radius_m);
+  const float r2 = fixed ? std::numeric_limits<float>::infinity() : static_cast<float>(radius_m * radius_m);
   const float rx = static_cast<float>(ref.x()), ry = static_cast<float>(ref.y()), rz = static_cast<float>(ref.z());
   const int u0 = std::max(0, pu - r_px), u1 = std::min(k.width - 1, pu + r_px);
   const int v0 = std::max(0, pv - r_px), v1 = std::min(k.height - 1, pv + r_px);
   const float edge_step = static_cast<float>(config_.edge_step_per_m);
-  const double span_px = z_ref > 2.0 * radius_m ? radius_m * std::max(k.fx, k.fy) / (z_ref - radius_m) + 1.0 : 1e9;
+  const double span_px =
+      !fixed && z_ref > 2.0 * radius_m ? radius_m * std::max(k.fx, k.fy) / (z_ref - radius_m) + 1.0 : 1e9;
   row_step = std::clamp(row_step, 1, 4);
   const WindowGeometry geo{u0, u1, v0, v1, pu, pv, rx, ry, rz, r2, edge_step, span_px, row_step};
   // Fast path: one vectorised pass of sums over the window. Most windows are clean surface, and for
@@ -597,7 +600,8 @@ SurfacePose SurfacePoseEstimator::estimate(const DepthFrame& frame, const Segmen
                                                                      : windowMoments<true>(frame, region, geo);
   int n = static_cast<int>(sums.n);
   pose.points_used = n;
-  const double expected = std::numbers::pi * radius_px_exact * radius_px_exact / row_step;
+  const double expected =
+      (fixed ? (2.0 * r_px + 1.0) * (2.0 * r_px + 1.0) : std::numbers::pi * radius_px_exact * radius_px_exact) / row_step;
   const double window_px = static_cast<double>((u1 - u0 + 1) * (v1 - v0 + 1)) / row_step;
   if (n < config_.min_points || n < config_.min_fill_fraction * std::min(expected, window_px))
     return invalid(pose, PoseStatus::TooFewPoints, "too few valid pixels in the window (hole, edge or occlusion)");

@@ -62,6 +62,10 @@ struct SurfacePoseConfig {
   double edge_step_per_m = 0.015;
   // Cap on the window's pixel radius, so a point very close to the camera stays cheap.
   int max_window_px = 40;
+  // 0: the window is the ball of `window_radius_m` (the method). k > 0: a fixed square of
+  // (2k+1) x (2k+1) pixels with no ball test, whatever the depth: the window organized-cloud PCL code
+  // usually takes, so `bathassist-cli bench` can compare like with like (capped at max_window_px).
+  int fixed_window_half_px = 0;
   // Points farther than max(trim_sigmas * plane RMS, trim_floor_m) from the plane are outliers.
   double trim_sigmas = 2.5;
   double trim_floor_m = 0.0015;

@@ -1,5 +1,7 @@
 // `bathassist-cli bench`: times the whole per-frame perception job on Kinect-v2-like frames, single
-// threaded, against the PCL way of doing the same in the same run, and counts heap allocations.
+// threaded, against the fastest stock-PCL ways of doing the same job in the same run, and counts heap
+// allocations. The ratio is meant to be able to come out badly: the PCL side uses one CropBox, reused
+// buffers and the pipeline's own window definition, and the table says when a target is missed.
 #include "cli/command.h"
 #include "cli/pcl_baseline.h"
 #include "engine/path_fit.h"
@@ -9,11 +11,14 @@
 
 #include <algorithm>
 #include <atomic>
+#include <bit>
 #include <chrono>
+#include <cstdint>
 #include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <functional>
 #include <new>
 #include <numbers>
 #include <random>
@@ -52,6 +57,12 @@ namespace {
 
 using Ms = std::chrono::duration<double, std::milli>;
 
+// The targets for the shipped pipeline (wall clock, one core) and its ratio to the fastest
+// stock PCL of the same job.
+constexpr double kTargetMedian_ms = 0.25;
+constexpr double kTargetP99_ms = 0.35;
+constexpr double kTargetRatio = 6.0;
+
 // CPU time of this thread: on a shared machine it leaves out the time the thread waited for a core,
 // which wall-clock time (what the targets are judged on) includes.
 double threadCpuMs() {
@@ -60,12 +71,19 @@ double threadCpuMs() {
   return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) * 1e-6;
 }
 
+// The one-minute load average: how busy the machine was while the figures were taken.
+double loadAverage1() {
+  double load[3] = {std::nan(""), 0.0, 0.0};
+  if (getloadavg(load, 3) < 1) return std::nan("");
+  return load[0];
+}
+
 struct Timing {
   std::string name;
   double median_ms = 0.0;
   double p99_ms = 0.0;
-  double cpu_median_ms = 0.0;
-  double mean_normal_error_deg = 0.0;
+  double cpu_median_ms = std::nan("");
+  double mean_normal_error_deg = std::nan("");
   int valid = 0;
   int total = 0;
 };
@@ -105,11 +123,160 @@ Eigen::Vector3d trueNormal(const DepthFrame& frame) {
   return frame.truth->object_pose->linear() * Eigen::Vector3d(0.0, 0.0, -1.0);
 }
 
+struct AllocCount {
+  std::uint64_t bytes = 0, count = 0;
+};
+
+// The whole job of one PathFitter configuration over `frames_n` frames; allocations counted when
+// `allocs` is given.
+Timing timePipeline(const std::string& name, const PathFitterConfig& config, const CanonicalPath& path,
+                    const std::vector<DepthFramePtr>& frames, long frames_n, AllocCount* allocs) {
+  PathFitter fitter(config, path);
+  // Warm-up: buffers reach their final size on the first frame.
+  for (int i = 0; i < 20; ++i) fitter.update(frames[static_cast<std::size_t>(i) % frames.size()], 0.5);
+  std::vector<double> wall, cpu;
+  wall.reserve(static_cast<std::size_t>(frames_n));
+  cpu.reserve(static_cast<std::size_t>(frames_n));
+  double err = 0.0;
+  int err_n = 0;
+  for (long i = 0; i < frames_n; ++i) {
+    const DepthFramePtr& frame = frames[static_cast<std::size_t>(i) % frames.size()];
+    const double s = static_cast<double>(i % 1000) / 1000.0;
+    const std::uint64_t bytes0 = g_alloc_bytes.load(std::memory_order_relaxed);
+    const std::uint64_t count0 = g_alloc_count.load(std::memory_order_relaxed);
+    const double c0 = threadCpuMs();
+    const auto t0 = std::chrono::steady_clock::now();
+    fitter.update(frame, s);
+    const auto t1 = std::chrono::steady_clock::now();
+    const double c1 = threadCpuMs();
+    if (allocs) {
+      allocs->bytes += g_alloc_bytes.load(std::memory_order_relaxed) - bytes0;
+      allocs->count += g_alloc_count.load(std::memory_order_relaxed) - count0;
+    }
+    wall.push_back(Ms(t1 - t0).count());
+    cpu.push_back(c1 - c0);
+    if (i < static_cast<long>(frames.size()))
+      for (const SurfacePose& p : fitter.preview())
+        if (p.valid()) {
+          err += angleDeg(p.normal_cam, trueNormal(*frame));
+          ++err_n;
+        }
+  }
+  Timing t{name};
+  summarise(wall, cpu, &t);
+  t.valid = fitter.validPreviewCount() + (fitter.current().valid() ? 1 : 0);
+  t.total = config.preview_points + 1;
+  t.mean_normal_error_deg = err_n ? err / err_n : std::nan("");
+  return t;
+}
+
+// `kept`: per frame of `frames`, the points the filter kept (filled on the first pass).
+Timing timePcl(PclVariant variant, PclFilter filter, const PathFitterConfig& config, double radius_m,
+               const CanonicalPath& path, const std::vector<DepthFramePtr>& frames, long frames_n,
+               std::vector<int>* kept) {
+  const int points = config.preview_points + 1;
+  PclBaseline baseline(variant, config.region.box_min, config.region.box_max, radius_m, points, path, filter);
+  for (int i = 0; i < 3; ++i) baseline.run(*frames[static_cast<std::size_t>(i)]);
+  kept->assign(frames.size(), -1);
+  std::vector<double> wall, cpu;
+  Timing t{pclVariantName(variant, filter)};
+  double err = 0.0;
+  int err_n = 0;
+  for (long i = 0; i < frames_n; ++i) {
+    const DepthFrame& frame = *frames[static_cast<std::size_t>(i) % frames.size()];
+    const double c0 = threadCpuMs();
+    const auto t0 = std::chrono::steady_clock::now();
+    const int found = baseline.run(frame);
+    const auto t1 = std::chrono::steady_clock::now();
+    cpu.push_back(threadCpuMs() - c0);
+    wall.push_back(Ms(t1 - t0).count());
+    t.valid = found;
+    if (i < static_cast<long>(frames.size())) (*kept)[static_cast<std::size_t>(i)] = baseline.keptPoints();
+    if (i < static_cast<long>(frames.size()))
+      for (int k = 0; k < points; ++k) {
+        const Eigen::Vector3d n = baseline.normal(k);
+        if (!n.allFinite()) continue;
+        err += angleDeg(n, trueNormal(frame));
+        ++err_n;
+      }
+  }
+  t.total = points;
+  t.mean_normal_error_deg = err_n ? err / err_n : std::nan("");
+  summarise(wall, cpu, &t);
+  return t;
+}
+
+// Where the pipeline's time goes, stage by stage, timed one after another on each frame.
+std::vector<Timing> timeStages(const PathFitterConfig& config, const CanonicalPath& path,
+                               const std::vector<DepthFramePtr>& frames, long frames_n) {
+  Segmenter segmenter(config.region, config.segmenter);
+  CanonicalMap map;
+  SurfacePoseEstimator estimator(config.pose);
+  Segmentation fit_region;
+  const int n = config.preview_points;
+  std::vector<Eigen::Vector2d> canonical(static_cast<std::size_t>(n)), tangent(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    const double s = n > 1 ? static_cast<double>(i) / (n - 1) : 0.0;
+    canonical[static_cast<std::size_t>(i)] = path.at(s);
+    tangent[static_cast<std::size_t>(i)] = path.tangentAt(s);
+  }
+  std::vector<std::vector<double>> samples(6);
+  double sink = 0.0;
+  for (long f = 0; f < frames_n + 5; ++f) {
+    const DepthFrame& frame = *frames[static_cast<std::size_t>(f) % frames.size()];
+    using Clock = std::chrono::steady_clock;
+    const auto t0 = Clock::now();
+    // The physical floor: one read of the whole depth image. An integer OR of the bits, because a
+    // float sum is a serial chain the compiler may not reorder and would time the adder, not memory.
+    std::uint32_t bits = 0;
+    for (float z : frame.depth_m) bits |= std::bit_cast<std::uint32_t>(z);
+    sink += bits & 1u;
+    const auto t1 = Clock::now();
+    const Segmentation& seg = segmenter.run(frame);
+    const auto t2 = Clock::now();
+    map.fit(seg, config.rotation);
+    const auto t3 = Clock::now();
+    estimator.maskEdges(frame, seg, &fit_region);
+    const auto t4 = Clock::now();
+    for (int i = 0; i < n; ++i)
+      sink += estimator
+                  .estimate(frame, &fit_region, map.toImage(canonical[static_cast<std::size_t>(i)]),
+                            map.directionToImage(tangent[static_cast<std::size_t>(i)]), EdgePixels::AlreadyMasked,
+                            config.preview_row_step)
+                  .points_used;
+    const auto t5 = Clock::now();
+    sink += estimator
+                .estimate(frame, &fit_region, map.toImage(path.at(0.5)), map.directionToImage(path.tangentAt(0.5)),
+                          EdgePixels::AlreadyMasked, 1)
+                .points_used;
+    const auto t6 = Clock::now();
+    if (f < 5) continue;  // warm-up
+    const auto stamps = {t0, t1, t2, t3, t4, t5, t6};
+    auto it = stamps.begin();
+    for (std::size_t s = 0; s < samples.size(); ++s, ++it) samples[s].push_back(Ms(*(it + 1) - *it).count());
+  }
+  const char* names[6] = {"  floor: one read of the 512x424 depth image (no work)",
+                          "  stage: segmentation (box filter) + bounding box + moments",
+                          "  stage: canonical map",
+                          "  stage: edge mask over the bounding box",
+                          "  stage: 256 preview poses",
+                          "  stage: current pose (every row)"};
+  std::vector<Timing> out;
+  for (std::size_t s = 0; s < samples.size(); ++s) {
+    Timing t{names[s]};
+    summarise(samples[s], {}, &t);
+    out.push_back(t);
+  }
+  if (sink == 12345.678) std::printf(" ");  // keeps the floor's read from being optimised away
+  return out;
+}
+
 int runBench(const Args& args) {
   if (hasFlag(args, "help")) {
     std::printf("usage: bathassist-cli bench [--frames N] [--pcl-frames N] [--radius-m R]\n"
                 "Times segmentation + bounding box + 256-pose preview + current pose per 512x424 frame,\n"
-                "single-threaded, against PCL in the same run; prints a table, then one JSON line.\n");
+                "single-threaded, against the fastest stock-PCL ways of the same job in the same run;\n"
+                "also both sides with a fixed 11x11 pixel window. Prints a table, then one JSON line.\n");
     return 0;
   }
   long frames_n = 300, pcl_frames_n = -1;
@@ -127,6 +294,7 @@ int runBench(const Args& args) {
   auto path = makeLibraryPath("sinusoid", &error);
   if (!path) return fail("bench", error);
   const std::vector<DepthFramePtr> frames = makeFrames(16);
+  const double load_before = loadAverage1();
 
   PathFitterConfig config;
   config.region.kind = RegionKind::Box;  // the paper's Cartesian filter, camera frame
@@ -134,140 +302,48 @@ int runBench(const Args& args) {
   config.region.box_max = {0.6, 0.6, 1.5};
   config.pose.window_radius_m = radius_m;
   config.preview_points = 256;
-  PathFitter fitter(config, *path);
 
-  // Warm-up: buffers reach their final size on the first frame.
-  for (int i = 0; i < 20; ++i) fitter.update(frames[static_cast<std::size_t>(i) % frames.size()], 0.5);
+  AllocCount allocs;
+  const Timing pipeline = timePipeline("bathassist pipeline (segmentation + bbox + 256-pose preview + current pose)",
+                                       config, *path, frames, frames_n, &allocs);
+  PathFitterConfig full_config = config;
+  full_config.preview_row_step = 1;
+  const Timing full =
+      timePipeline("  same job, preview windows using every row (as the PCL side does)", full_config, *path, frames,
+                   frames_n, nullptr);
+  const std::vector<Timing> stages = timeStages(config, *path, frames, frames_n);
 
-  std::vector<double> samples, cpu_samples;
-  samples.reserve(static_cast<std::size_t>(frames_n));
-  cpu_samples.reserve(static_cast<std::size_t>(frames_n));
-  double error_sum = 0.0;
-  int error_count = 0;
-  std::uint64_t alloc_bytes = 0, alloc_count = 0;
-  for (long i = 0; i < frames_n; ++i) {
-    const DepthFramePtr& frame = frames[static_cast<std::size_t>(i) % frames.size()];
-    const double s = static_cast<double>(i % 1000) / 1000.0;
-    const std::uint64_t bytes0 = g_alloc_bytes.load(std::memory_order_relaxed);
-    const std::uint64_t count0 = g_alloc_count.load(std::memory_order_relaxed);
-    const double c0 = threadCpuMs();
-    const auto t0 = std::chrono::steady_clock::now();
-    fitter.update(frame, s);
-    const auto t1 = std::chrono::steady_clock::now();
-    const double c1 = threadCpuMs();
-    alloc_bytes += g_alloc_bytes.load(std::memory_order_relaxed) - bytes0;
-    alloc_count += g_alloc_count.load(std::memory_order_relaxed) - count0;
-    samples.push_back(Ms(t1 - t0).count());
-    cpu_samples.push_back(c1 - c0);
-    if (i < static_cast<long>(frames.size())) {
-      const Eigen::Vector3d n_true = trueNormal(*frame);
-      for (const SurfacePose& p : fitter.preview())
-        if (p.valid()) {
-          error_sum += angleDeg(p.normal_cam, n_true);
-          ++error_count;
-        }
-    }
-  }
-  Timing pipeline{"bathassist pipeline (segmentation + bbox + 256-pose preview + current pose)"};
-  summarise(samples, cpu_samples, &pipeline);
-  pipeline.valid = fitter.validPreviewCount() + (fitter.current().valid() ? 1 : 0);
-  pipeline.total = 257;
-  pipeline.mean_normal_error_deg = error_count ? error_sum / error_count : std::nan("");
+  // Like with like: a fixed 11 x 11 pixel window on both sides, every row.
+  PathFitterConfig fixed_config = full_config;
+  fixed_config.pose.fixed_window_half_px = 5;
+  const Timing fixed = timePipeline("bathassist pipeline, fixed 11x11 px windows, every row", fixed_config, *path,
+                                    frames, frames_n, nullptr);
 
-  // The same job with the preview windows at full row density, as PCL computes them.
-  Timing full{"  same job, preview windows using every row (like the PCL variants)"};
-  {
-    PathFitterConfig full_config = config;
-    full_config.preview_row_step = 1;
-    PathFitter full_fitter(full_config, *path);
-    for (int i = 0; i < 5; ++i) full_fitter.update(frames[static_cast<std::size_t>(i)], 0.5);
-    std::vector<double> wall, cpu;
-    double err = 0.0;
-    int err_n = 0;
-    for (long i = 0; i < frames_n; ++i) {
-      const DepthFramePtr& frame = frames[static_cast<std::size_t>(i) % frames.size()];
-      const double c0 = threadCpuMs();
-      const auto t0 = std::chrono::steady_clock::now();
-      full_fitter.update(frame, 0.5);
-      const auto t1 = std::chrono::steady_clock::now();
-      cpu.push_back(threadCpuMs() - c0);
-      wall.push_back(Ms(t1 - t0).count());
-      if (i < static_cast<long>(frames.size()))
-        for (const SurfacePose& p : full_fitter.preview())
-          if (p.valid()) {
-            err += angleDeg(p.normal_cam, trueNormal(*frame));
-            ++err_n;
-          }
-    }
-    summarise(wall, cpu, &full);
-    full.valid = full_fitter.validPreviewCount() + (full_fitter.current().valid() ? 1 : 0);
-    full.total = 257;
-    full.mean_normal_error_deg = err_n ? err / err_n : std::nan("");
-  }
-
-  // The stages on their own, for the table.
-  Segmenter segmenter(config.region, config.segmenter);
-  CanonicalMap map;
-  std::vector<double> seg_samples, pose_samples;
-  SurfacePoseEstimator estimator(config.pose);
-  Segmentation fit_region;
-  for (long i = 0; i < frames_n; ++i) {
-    const DepthFrame& frame = *frames[static_cast<std::size_t>(i) % frames.size()];
-    const auto t0 = std::chrono::steady_clock::now();
-    const Segmentation& seg = segmenter.run(frame);
-    map.fit(seg, MapRotation::None);
-    estimator.maskEdges(frame, seg, &fit_region);
-    const auto t1 = std::chrono::steady_clock::now();
-    for (int k = 0; k < 257; ++k) {
-      const double s = k / 256.0;
-      estimator.estimate(frame, &fit_region, map.toImage(path->at(s)), map.directionToImage(path->tangentAt(s)),
-                         EdgePixels::AlreadyMasked, k < 256 ? config.preview_row_step : 1);
-    }
-    const auto t2 = std::chrono::steady_clock::now();
-    seg_samples.push_back(Ms(t1 - t0).count());
-    pose_samples.push_back(Ms(t2 - t1).count());
-  }
-  Timing seg_t{"  stage: segmentation + bbox + canonical map + edge mask"};
-  summarise(seg_samples, {}, &seg_t);
-  Timing pose_t{"  stage: 257 surface poses (256 preview + current)"};
-  summarise(pose_samples, {}, &pose_t);
-
+  // The PCL side: every stock way of the same job; the fastest is what the ratio is against. The
+  // z-only PassThrough counts only where it keeps exactly the CropBox's points on every frame.
   std::vector<Timing> pcl;
-  for (PclVariant variant : {PclVariant::CovarianceWindows, PclVariant::IntegralImageCovariance,
-                             PclVariant::IntegralImageAverage3DGradient}) {
-    PclBaseline baseline(variant, config.region.box_min, config.region.box_max, radius_m, 257, *path);
-    for (int i = 0; i < 3; ++i) baseline.run(*frames[static_cast<std::size_t>(i)]);
-    std::vector<double> pcl_samples, pcl_cpu;
-    Timing t{pclVariantName(variant)};
-    double err = 0.0;
-    int err_n = 0;
-    for (long i = 0; i < pcl_frames_n; ++i) {
-      const DepthFrame& frame = *frames[static_cast<std::size_t>(i) % frames.size()];
-      const double c0 = threadCpuMs();
-      const auto t0 = std::chrono::steady_clock::now();
-      const int found = baseline.run(frame);
-      const auto t1 = std::chrono::steady_clock::now();
-      pcl_cpu.push_back(threadCpuMs() - c0);
-      pcl_samples.push_back(Ms(t1 - t0).count());
-      t.valid = found;
-      if (i < static_cast<long>(frames.size())) {
-        const Eigen::Vector3d n_true = trueNormal(frame);
-        for (int k = 0; k < 257; ++k) {
-          const Eigen::Vector3d n = baseline.normal(k);
-          if (!n.allFinite()) continue;
-          err += angleDeg(n, n_true);
-          ++err_n;
-        }
-      }
-    }
-    t.total = 257;
-    t.mean_normal_error_deg = err_n ? err / err_n : std::nan("");
-    summarise(pcl_samples, pcl_cpu, &t);
-    pcl.push_back(t);
-  }
+  std::vector<int> crop_kept, kept;
+  pcl.push_back(timePcl(PclVariant::BallWindows, PclFilter::CropBox, config, radius_m, *path, frames, pcl_frames_n,
+                        &crop_kept));
+  for (PclVariant variant : {PclVariant::IntegralImageCovariance, PclVariant::IntegralImageAverage3DGradient})
+    pcl.push_back(timePcl(variant, PclFilter::CropBox, config, radius_m, *path, frames, pcl_frames_n, &kept));
+  Timing pass_z = timePcl(PclVariant::BallWindows, PclFilter::PassThroughZ, config, radius_m, *path, frames,
+                          pcl_frames_n, &kept);
+  const bool z_alone_suffices = kept == crop_kept;
+  if (!z_alone_suffices) pass_z.name += " (keeps other points: not the same job)";
+  Timing pcl_fixed = timePcl(PclVariant::FixedWindow11, PclFilter::CropBox, config, radius_m, *path, frames,
+                             pcl_frames_n, &kept);
+  Timing pcl_fixed_z = timePcl(PclVariant::FixedWindow11, PclFilter::PassThroughZ, config, radius_m, *path, frames,
+                               pcl_frames_n, &kept);
+  // Fastest by CPU time: on a shared machine the wall clock of a few-millisecond job mostly measures
+  // the other processes (the two agree on a quiet one).
   const Timing* best = &pcl.front();
   for (const Timing& t : pcl)
-    if (t.median_ms < best->median_ms) best = &t;
+    if (t.cpu_median_ms < best->cpu_median_ms) best = &t;
+  if (z_alone_suffices && pass_z.cpu_median_ms < best->cpu_median_ms) best = &pass_z;
+  const Timing* best_fixed =
+      z_alone_suffices && pcl_fixed_z.cpu_median_ms < pcl_fixed.cpu_median_ms ? &pcl_fixed_z : &pcl_fixed;
+  const double load_after = loadAverage1();
 
 #if defined(__x86_64__)
   const bool wide = simd::cpuHasAvx2Fma();
@@ -275,41 +351,74 @@ int runBench(const Args& args) {
   const bool wide = false;
 #endif
   std::printf("frames: 512x424 synthetic Kinect v2 (moving box, 0.5 x 0.6 m face at ~1 m, Kinect v2 noise); "
-              "window radius %.3f m; preview windows sample every %d rows, the current pose every row; "
-              "pipeline %ld frames, PCL %ld frames each; one thread; hot loops %s\n\n",
-              radius_m, config.preview_row_step, frames_n, pcl_frames_n,
-              wide ? "AVX2/FMA (8 lanes)" : "portable (4 lanes)");
-  std::printf("%-72s %10s %8s %10s %11s %9s\n", "job", "median ms", "p99 ms", "cpu ms", "normal err", "valid");
-  auto row = [](const Timing& t) {
+              "window: ball of radius %.3f m; preview windows sample every %d rows, the current pose every row; "
+              "pipeline %ld frames, PCL %ld frames each; one thread; hot loops %s; "
+              "load average %.2f before, %.2f after\n\n",
+              radius_m, config.preview_row_step, frames_n, pcl_frames_n, wide ? "AVX2/FMA (8 lanes)" : "portable (4 lanes)",
+              load_before, load_after);
+  std::printf("%-4s %-80s %10s %8s %8s %11s %9s\n", "", "job", "median ms", "p99 ms", "cpu ms", "normal err", "valid");
+  auto row = [](const char* tag, const Timing& t) {
     char cpu[32] = "";
     if (std::isfinite(t.cpu_median_ms)) std::snprintf(cpu, sizeof cpu, "%.3f", t.cpu_median_ms);
     if (t.total > 0)
-      std::printf("%-72s %10.3f %8.3f %10s %10.2f° %5d/%d\n", t.name.c_str(), t.median_ms, t.p99_ms, cpu,
+      std::printf("%-4s %-80s %10.3f %8.3f %8s %10.2f° %5d/%d\n", tag, t.name.c_str(), t.median_ms, t.p99_ms, cpu,
                   t.mean_normal_error_deg, t.valid, t.total);
     else
-      std::printf("%-72s %10.3f %8.3f %10s\n", t.name.c_str(), t.median_ms, t.p99_ms, cpu);
+      std::printf("%-4s %-80s %10.3f %8.3f %8s\n", tag, t.name.c_str(), t.median_ms, t.p99_ms, cpu);
   };
-  row(pipeline);
-  row(full);
-  row(seg_t);
-  row(pose_t);
-  for (const Timing& t : pcl) row(t);
-  const double bytes_per_frame = static_cast<double>(alloc_bytes) / static_cast<double>(frames_n);
-  const double allocs_per_frame = static_cast<double>(alloc_count) / static_cast<double>(frames_n);
+  row("[A]", pipeline);
+  row("", full);
+  for (const Timing& t : stages) row("", t);
+  for (const Timing& t : pcl) row(&t == best ? "[B]" : "", t);
+  row(&pass_z == best ? "[B]" : "", pass_z);
+  row("[C]", fixed);
+  row(best_fixed == &pcl_fixed ? "[D]" : "", pcl_fixed);
+  row(best_fixed == &pcl_fixed_z ? "[D]" : "", pcl_fixed_z);
+
   const double ratio = best->median_ms / pipeline.median_ms;
-  const bool met = pipeline.median_ms <= 0.5;
-  std::printf("\ntarget: the first row's wall-clock median (%.3f ms) against 0.5 ms: %s; its CPU-time median %.3f ms "
-              "leaves out the time the thread waited for a core\n",
-              pipeline.median_ms, met ? "met" : "NOT met", pipeline.cpu_median_ms);
-  std::printf("\nheap: %.1f bytes and %.3f allocations per frame in the warm pipeline (operator new count)\n",
+  // On a loaded machine the longer PCL frames are preempted more often than the short pipeline
+  // frames, which inflates the wall-clock ratio; the CPU-time ratio is not inflated that way, so the
+  // ratio target counts as met only when both reach it.
+  const double ratio_cpu = best->cpu_median_ms / pipeline.cpu_median_ms;
+  const double full_ratio = best->median_ms / full.median_ms;
+  const double fixed_ratio = best_fixed->median_ms / fixed.median_ms;
+  auto verdict = [](bool ok) { return ok ? "met" : "NOT met"; };
+  std::printf("\ntargets (wall clock, one core):\n");
+  std::printf("  [A] median %.3f ms <= %.2f ms: %s\n", pipeline.median_ms, kTargetMedian_ms,
+              verdict(pipeline.median_ms <= kTargetMedian_ms));
+  std::printf("  [A] p99    %.3f ms <= %.2f ms: %s\n", pipeline.p99_ms, kTargetP99_ms,
+              verdict(pipeline.p99_ms <= kTargetP99_ms));
+  const bool ratio_met = ratio >= kTargetRatio && ratio_cpu >= kTargetRatio;
+  std::printf("  ratio [B]/[A] = %.1fx wall clock, %.1fx CPU time, both >= %.0fx: %s  (the fastest stock-PCL\n"
+              "    variant of the same job; with the pipeline's preview at full row density as well: %.1fx)\n",
+              ratio, ratio_cpu, kTargetRatio, verdict(ratio_met), full_ratio);
+  std::printf("  like with like, fixed 11x11 px windows on both sides, every row: [D]/[C] = %.1fx wall clock, "
+              "%.1fx CPU time\n",
+              fixed_ratio, best_fixed->cpu_median_ms / fixed.cpu_median_ms);
+  std::printf("  [B], [D]: the fastest stock-PCL variant (one filter, reused buffers); PassThrough(z) %s\n",
+              z_alone_suffices ? "keeps the same points as the CropBox in this scene, so it competes"
+                               : "keeps other points than the CropBox here and does not compete");
+  std::printf("  the CPU-time medians (cpu ms) leave out the time the thread waited for a core; [A] %.3f ms\n",
+              pipeline.cpu_median_ms);
+  const double bytes_per_frame = static_cast<double>(allocs.bytes) / static_cast<double>(frames_n);
+  const double allocs_per_frame = static_cast<double>(allocs.count) / static_cast<double>(frames_n);
+  std::printf("\nheap: %.1f bytes and %.3f allocations per frame in the warm pipeline (operator new count)\n\n",
               bytes_per_frame, allocs_per_frame);
-  std::printf("speed-up over the best PCL variant: %.1fx (%.1fx with full-density preview windows)\n\n", ratio,
-              best->median_ms / full.median_ms);
   std::printf("{\"pipeline_median_ms\": %.4f, \"pipeline_p99_ms\": %.4f, \"pcl_best_median_ms\": %.4f, \"ratio\": %.2f, "
-              "\"pipeline_cpu_median_ms\": %.4f, \"full_density_median_ms\": %.4f, \"bytes_allocated_per_frame\": %.1f, "
-              "\"allocations_per_frame\": %.3f, \"frames\": %ld, \"avx2\": %s}\n",
-              pipeline.median_ms, pipeline.p99_ms, best->median_ms, ratio, pipeline.cpu_median_ms, full.median_ms,
-              bytes_per_frame, allocs_per_frame, frames_n, wide ? "true" : "false");
+              "\"ratio_cpu\": %.2f, \"pcl_best_variant\": \"%s\", \"pipeline_cpu_median_ms\": %.4f, "
+              "\"full_density_median_ms\": %.4f, "
+              "\"fixed_window_pipeline_median_ms\": %.4f, \"fixed_window_pcl_median_ms\": %.4f, "
+              "\"fixed_window_ratio\": %.2f, \"fixed_window_ratio_cpu\": %.2f, \"floor_median_ms\": %.4f, "
+              "\"bytes_allocated_per_frame\": %.1f, "
+              "\"allocations_per_frame\": %.3f, \"frames\": %ld, \"load_average\": %.2f, \"avx2\": %s, "
+              "\"targets_met\": %s}\n",
+              pipeline.median_ms, pipeline.p99_ms, best->median_ms, ratio, ratio_cpu, best->name.c_str(), pipeline.cpu_median_ms,
+              full.median_ms, fixed.median_ms, best_fixed->median_ms, fixed_ratio,
+              best_fixed->cpu_median_ms / fixed.cpu_median_ms, stages.front().median_ms,
+              bytes_per_frame, allocs_per_frame, frames_n, std::max(load_before, load_after), wide ? "true" : "false",
+              pipeline.median_ms <= kTargetMedian_ms && pipeline.p99_ms <= kTargetP99_ms && ratio_met
+                  ? "true"
+                  : "false");
   return 0;
 }
 

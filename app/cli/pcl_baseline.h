@@ -12,23 +12,36 @@
 
 namespace bath::cli {
 
+// Every variant converts the depth image into an organized pcl::PointXYZ cloud and applies the
+// paper's Cartesian filter with one pcl::CropBox kept organized (the fastest stock filter for a box:
+// one pass, where three PassThrough filters would copy the cloud three times). All buffers are
+// members, reused from frame to frame.
 enum class PclVariant {
-  // Organized cloud, pcl::PassThrough on z, x, y (kept organized), then per window
-  // pcl::computeMeanAndCovarianceMatrix + pcl::eigen33.
-  CovarianceWindows = 0,
-  // Organized cloud, pcl::PassThrough, then pcl::IntegralImageNormalEstimation at the window centres.
+  // Per pose the points within a ball of the pipeline's window radius around the centre pixel's
+  // point (searched in the pixel square the ball projects to), then pcl::computeMeanAndCovarianceMatrix
+  // + pcl::eigen33: the pipeline's own window definition.
+  BallWindows = 0,
+  // pcl::IntegralImageNormalEstimation at the window centres, its rectangle as wide as the ball.
   IntegralImageCovariance,
   IntegralImageAverage3DGradient,
+  // Per pose a fixed 11 x 11 pixel window (every finite point in it), then
+  // computeMeanAndCovarianceMatrix + eigen33: the like-for-like pair with the pipeline's fixed window.
+  FixedWindow11,
 };
 
-std::string pclVariantName(PclVariant variant);
+// The Cartesian filter: one pcl::CropBox on x, y and z, or one pcl::PassThrough on z alone, which a
+// PCL user takes when nothing in the scene lies beside the box within its depth range. The bench
+// counts the z-only result as the same job only when it keeps exactly the CropBox's points.
+enum class PclFilter { CropBox = 0, PassThroughZ };
+
+std::string pclVariantName(PclVariant variant, PclFilter filter = PclFilter::CropBox);
 
 class PclBaseline {
  public:
   // `box_min`/`box_max`: the camera-frame Cartesian filter; `window_radius_m`: the same surface
   // window as the pipeline; `points`: poses along `path` (the pipeline's preview plus one).
   PclBaseline(PclVariant variant, const Eigen::Vector3d& box_min, const Eigen::Vector3d& box_max,
-              double window_radius_m, int points, CanonicalPath path);
+              double window_radius_m, int points, CanonicalPath path, PclFilter filter = PclFilter::CropBox);
   ~PclBaseline();
   PclBaseline(const PclBaseline&) = delete;
   PclBaseline& operator=(const PclBaseline&) = delete;
@@ -37,6 +50,8 @@ class PclBaseline {
   int run(const DepthFrame& frame);
   // Normal (towards the camera) of pose `i` of the last run; NaN when it had none.
   Eigen::Vector3d normal(int i) const;
+  // Finite points the filter kept in the last run.
+  int keptPoints() const;
 
  private:
   struct Impl;
