@@ -369,10 +369,21 @@ void CloudView::setFrame(const DepthFramePtr& frame) {
   if (!gl_ || !frame || !frame->intrinsics.plausible()) return;
   const Intrinsics& k = frame->intrinsics;
   const DepthRange range = displayRange(*frame);
+  const DepthColourTable colours(range);
+  int stride = stride_;
+  if (stride == 0) {
+    // About 0.15 points per screen pixel: with 2-pixel points that covers the part of the view the
+    // cloud fills, and more points would cost the renderer without showing more.
+    const double view_px = std::max(1.0, static_cast<double>(gl_->width()) * gl_->height() *
+                                             gl_->devicePixelRatioF() * gl_->devicePixelRatioF());
+    const double want = std::sqrt(static_cast<double>(k.width) * k.height / (0.15 * view_px));
+    stride = std::clamp(static_cast<int>(std::lround(want)), 2, 4);
+  }
+  used_stride_ = stride;
   vtkPoints* points = cloud_->GetPoints();
   auto* xyz = vtkFloatArray::SafeDownCast(points->GetData());
   auto* rgb = vtkUnsignedCharArray::SafeDownCast(cloud_->GetPointData()->GetScalars());
-  const vtkIdType capacity = static_cast<vtkIdType>((k.width / stride_ + 1) * (k.height / stride_ + 1));
+  const vtkIdType capacity = static_cast<vtkIdType>((k.width / stride + 1) * (k.height / stride + 1));
   xyz->SetNumberOfTuples(capacity);
   rgb->SetNumberOfTuples(capacity);
   float* p = xyz->GetPointer(0);
@@ -382,14 +393,17 @@ void CloudView::setFrame(const DepthFramePtr& frame) {
   float lo[3] = {INFINITY, INFINITY, INFINITY};
   float hi[3] = {-INFINITY, -INFINITY, -INFINITY};
   vtkIdType n = 0;
-  for (int v = 0; v < k.height; v += stride_) {
-    for (int u = 0; u < k.width; u += stride_) {
+  const float inv_fx = static_cast<float>(1.0 / k.fx);
+  const float cx = static_cast<float>(k.cx);
+  for (int v = 0; v < k.height; v += stride) {
+    const float ray_v = static_cast<float>((v - k.cy) / k.fy);
+    for (int u = 0; u < k.width; u += stride) {
       const float z = frame->at(u, v);
       if (!std::isfinite(z) || z <= 0.0f) continue;
-      p[3 * n + 0] = static_cast<float>((u - k.cx) * z / k.fx);
-      p[3 * n + 1] = static_cast<float>((v - k.cy) * z / k.fy);
+      p[3 * n + 0] = (static_cast<float>(u) - cx) * inv_fx * z;
+      p[3 * n + 1] = ray_v * z;
       p[3 * n + 2] = z;
-      auto colour = depthColour(z, range);
+      auto colour = colours(z);
       if (masked) {
         if (region_mask_[static_cast<std::size_t>(v) * k.width + u]) {
           for (int a = 0; a < 3; ++a) {

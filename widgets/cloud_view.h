@@ -68,7 +68,11 @@ class CloudView : public QWidget {
 
   // Displays a frame, decimated for display only (every `display_stride` pixel in u and v).
   void setFrame(const DepthFramePtr& frame);
-  void setDisplayStride(int stride) { stride_ = std::max(1, stride); }
+  // 0 (the default): chosen by the view's size, about one point per 6 screen pixels of the view and
+  // every 2nd to 4th pixel, so a small view costs less and a large one no more than every 2nd.
+  void setDisplayStride(int stride) { stride_ = std::max(0, stride); }
+  // The stride the newest frame was drawn with.
+  int displayStride() const { return used_stride_; }
   // Region pixels of the frame (non-zero = in region) are shown bright, the rest dimmed; empty clears.
   void setRegionMask(const std::vector<std::uint8_t>& mask, int width, int height);
   // The fitted path on the body (camera frame, metres); invalid stretches are drawn red.
@@ -180,7 +184,8 @@ class CloudView : public QWidget {
   bool focused_on_region_ = false;
   std::array<double, 6> focus_bounds_{};
   std::size_t points_shown_ = 0;
-  int stride_ = 2;
+  int stride_ = 0;
+  int used_stride_ = 2;
   bool view_initialised_ = false;
 };
 

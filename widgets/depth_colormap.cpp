@@ -36,4 +36,15 @@ std::array<std::uint8_t, 3> depthColour(float depth_m, const DepthRange& range) 
           static_cast<std::uint8_t>(b * 255.0f)};
 }
 
+DepthColourTable::DepthColourTable(const DepthRange& range)
+    : near_m_(range.near_m),
+      scale_(range.far_m > range.near_m ? static_cast<float>(kSteps) / (range.far_m - range.near_m) : 0.0f) {
+  for (int i = 0; i <= kSteps; ++i) {
+    const float z = scale_ > 0.0f ? range.near_m + static_cast<float>(i) / scale_ : range.near_m;
+    rgb_[static_cast<std::size_t>(i)] = depthColour(z, range);
+    const auto& c = rgb_[static_cast<std::size_t>(i)];
+    packed_[static_cast<std::size_t>(i)] = 0xff000000u | (std::uint32_t{c[0]} << 16) | (std::uint32_t{c[1]} << 8) | c[2];
+  }
+}
+
 }  // namespace bath

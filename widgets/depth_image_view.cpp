@@ -5,6 +5,9 @@
 #include <QMouseEvent>
 #include <QPainter>
 
+#include <cmath>
+#include <cstring>
+
 namespace bath {
 namespace {
 constexpr int kMinBoxPixels = 8;  // a smaller drag is a click, not a box
@@ -22,52 +25,81 @@ void DepthImageView::setFrame(const DepthFramePtr& frame) {
   if (!frame || !frame->intrinsics.plausible()) return;
   const int w = frame->width();
   const int h = frame->height();
-  if (image_.width() != w || image_.height() != h) image_ = QImage(w, h, QImage::Format_RGB888);
-  const DepthRange range = displayRange(*frame);
+  // RGB32: the format the raster engine scales fastest, written a word per pixel.
+  if (image_.width() != w || image_.height() != h) image_ = QImage(w, h, QImage::Format_RGB32);
+  const DepthColourTable colours(displayRange(*frame));
+  constexpr QRgb kNoReturn = 0xff181818u;  // near black
   for (int v = 0; v < h; ++v) {
-    uchar* row = image_.scanLine(v);
+    auto* row = reinterpret_cast<QRgb*>(image_.scanLine(v));
+    const float* depth = frame->depth_m.data() + static_cast<std::size_t>(v) * w;
     for (int u = 0; u < w; ++u) {
-      const float z = frame->at(u, v);
-      if (!std::isfinite(z) || z <= 0.0f) {
-        row[3 * u + 0] = row[3 * u + 1] = row[3 * u + 2] = 24;  // no return: near black
-        continue;
-      }
-      const auto c = depthColour(z, range);
-      row[3 * u + 0] = c[0];
-      row[3 * u + 1] = c[1];
-      row[3 * u + 2] = c[2];
+      const float z = depth[u];
+      row[u] = std::isfinite(z) && z > 0.0f ? colours.packed(z) : kNoReturn;
     }
   }
   ++frames_shown_;
+  composed_valid_ = false;
   update();
 }
 
 void DepthImageView::setRegionMask(const std::vector<std::uint8_t>& mask, int width, int height) {
   if (mask.empty() || width <= 0 || height <= 0 || mask.size() != static_cast<std::size_t>(width) * height) {
-    region_overlay_ = QImage();
-    update();
-    return;
+    if (region_mask_.empty()) return;
+    region_mask_.clear();
+  } else {
+    if (mask == region_mask_ && width == mask_width_) return;
+    region_mask_ = mask;
   }
-  if (region_overlay_.width() != width || region_overlay_.height() != height)
-    region_overlay_ = QImage(width, height, QImage::Format_ARGB32_Premultiplied);
-  const QRgb inside = qPremultiply(qRgba(255, 255, 255, 90));
-  for (int v = 0; v < height; ++v) {
-    auto* row = reinterpret_cast<QRgb*>(region_overlay_.scanLine(v));
-    const std::uint8_t* m = mask.data() + static_cast<std::size_t>(v) * width;
-    for (int u = 0; u < width; ++u) row[u] = m[u] ? inside : 0u;
-  }
+  mask_width_ = width;
+  composed_valid_ = false;
   update();
 }
 
 void DepthImageView::setPathOverlay(const QVector<QPointF>& uv, const QVector<bool>& valid) {
+  if (uv == path_uv_ && valid == path_valid_) return;
   path_uv_ = uv;
   path_valid_ = valid;
   update();
 }
 
 void DepthImageView::setTarget(const QPointF& uv) {
+  // The engine's target arrives every tick, mostly unchanged while it is held or hidden.
+  if (uv == target_uv_) return;
   target_uv_ = uv;
   update();
+}
+
+void DepthImageView::setRegionBox(const QRect& box) {
+  if (box == region_box_) return;
+  region_box_ = box;
+  update();
+}
+
+const QImage& DepthImageView::composed() {
+  if (composed_valid_) return composed_;
+  // The region lightened into the image at its own resolution, so a paint scales one image, not two.
+  // Rows are copied into the buffer kept from the last frame: no allocation per frame.
+  if (composed_.size() != image_.size() || composed_.format() != image_.format())
+    composed_ = QImage(image_.size(), image_.format());
+  for (int v = 0; v < image_.height(); ++v)
+    std::memcpy(composed_.scanLine(v), image_.constScanLine(v), static_cast<std::size_t>(image_.bytesPerLine()));
+  const bool masked = region_mask_.size() == static_cast<std::size_t>(image_.width()) * image_.height() &&
+                      mask_width_ == image_.width();
+  if (masked) {
+    for (int v = 0; v < composed_.height(); ++v) {
+      auto* row = reinterpret_cast<QRgb*>(composed_.scanLine(v));
+      const std::uint8_t* m = region_mask_.data() + static_cast<std::size_t>(v) * mask_width_;
+      for (int u = 0; u < composed_.width(); ++u) {
+        if (!m[u]) continue;
+        // White at 90/255 over the pixel, as the overlay image used to be blended.
+        const QRgb c = row[u];
+        auto mix = [](int ch) { return ch + (255 - ch) * 90 / 255; };
+        row[u] = qRgb(mix(qRed(c)), mix(qGreen(c)), mix(qBlue(c)));
+      }
+    }
+  }
+  composed_valid_ = true;
+  return composed_;
 }
 
 QRect DepthImageView::imageRect() const {
@@ -89,6 +121,7 @@ QPointF DepthImageView::toWidget(const QPointF& p) const {
 }
 
 void DepthImageView::paintEvent(QPaintEvent*) {
+  ++paint_count_;
   QPainter painter(this);
   painter.fillRect(rect(), QColor(31, 34, 39));
   if (image_.isNull()) {
@@ -98,8 +131,7 @@ void DepthImageView::paintEvent(QPaintEvent*) {
   }
   const QRect dest = imageRect();
   painter.setRenderHint(QPainter::SmoothPixmapTransform, true);
-  painter.drawImage(dest, image_);
-  if (!region_overlay_.isNull()) painter.drawImage(dest, region_overlay_);
+  painter.drawImage(dest, composed());
   painter.setRenderHint(QPainter::Antialiasing, true);
   if (!region_box_.isEmpty()) {
     painter.setPen(QPen(QColor(255, 213, 79), 2.0, Qt::DashLine));

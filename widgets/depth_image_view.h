@@ -17,6 +17,8 @@ class DepthImageView : public QWidget {
 
   void setFrame(const DepthFramePtr& frame);
   std::uint64_t framesShown() const { return frames_shown_; }
+  // Times the view was painted (a frame, an overlay or the target moving).
+  std::uint64_t paintCount() const { return paint_count_; }
   const QImage& image() const { return image_; }
   QSize sizeHint() const override { return {512, 424}; }
   QSize minimumSizeHint() const override { return {256, 212}; }
@@ -27,7 +29,7 @@ class DepthImageView : public QWidget {
   void setPathOverlay(const QVector<QPointF>& uv, const QVector<bool>& valid);
   // The current target in image coordinates; a negative point hides it.
   void setTarget(const QPointF& uv);
-  void setRegionBox(const QRect& box) { region_box_ = box; update(); }
+  void setRegionBox(const QRect& box);
 
   // Widget position <-> image pixel.
   QPointF toImage(const QPointF& widget_pos) const;
@@ -45,9 +47,14 @@ class DepthImageView : public QWidget {
 
  private:
   QRect imageRect() const;
+  // The frame with the region lightened in, rebuilt only after the frame or the mask changed.
+  const QImage& composed();
 
   QImage image_;
-  QImage region_overlay_;
+  std::vector<std::uint8_t> region_mask_;
+  int mask_width_ = 0;
+  QImage composed_;
+  bool composed_valid_ = false;
   QVector<QPointF> path_uv_;
   QVector<bool> path_valid_;
   QPointF target_uv_{-1.0, -1.0};
@@ -56,6 +63,7 @@ class DepthImageView : public QWidget {
   QPointF drag_start_;
   QPointF drag_now_;
   std::uint64_t frames_shown_ = 0;
+  std::uint64_t paint_count_ = 0;
 };
 
 }  // namespace bath

@@ -32,7 +32,9 @@
 
 namespace bath {
 namespace {
-constexpr int kRenderPeriod_ms = 33;  // one repaint timer for every view (~30 Hz)
+// The camera is polled three times per 30 Hz frame, so every frame is picked up within a few
+// milliseconds even when a tick comes late; the engine's state, labels and charts at ~30 Hz.
+constexpr int kCameraPollPeriod_ms = 11;
 }
 
 MainWindow::MainWindow(RobotSystem& system, QWidget* parent)
@@ -51,7 +53,8 @@ MainWindow::MainWindow(RobotSystem& system, QWidget* parent)
   }
 
   render_timer_ = new QTimer(this);
-  render_timer_->setInterval(kRenderPeriod_ms);
+  render_timer_->setInterval(kCameraPollPeriod_ms);
+  render_timer_->setTimerType(Qt::PreciseTimer);
   connect(render_timer_, &QTimer::timeout, this, &MainWindow::tick);
   render_timer_->start();
 

@@ -149,6 +149,8 @@ class MainWindow : public QMainWindow {
   double preview_length_m_ = 0.0;
   std::uint64_t stops_at_start_ = 0;  // stop count when Start was last pressed
   std::deque<Clock::time_point> frame_times_;
+  Clock::time_point last_engine_poll_{};
+  Clock::time_point last_preview_{};  // when the live preview last fitted the path (at most 10 Hz)
   double fps_ = 0.0;
 };
 

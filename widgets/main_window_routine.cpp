@@ -62,6 +62,7 @@ void MainWindow::applyRoutine(const RoutineDocument& routine) {
   }
   preview_->configure(routine_, previewed);
   have_frame_ = false;  // refit the preview on the newest frame now
+  last_preview_ = {};
   if (!error.isEmpty()) statusBar()->showMessage(error, 10000);
 }
 

@@ -175,7 +175,12 @@ QString MainWindow::stateTextFor(const EngineSnapshot* newest) const {
 
 void MainWindow::tick() {
   pollCamera();
-  pollEngine();
+  // The engine's snapshot, labels and plots need no more than the display's ~30 Hz.
+  const auto now = Clock::now();
+  if (now - last_engine_poll_ >= std::chrono::milliseconds(30)) {
+    last_engine_poll_ = now;
+    pollEngine();
+  }
 }
 
 void MainWindow::pollCamera() {
@@ -195,8 +200,13 @@ void MainWindow::pollCamera() {
       const double span_s = std::chrono::duration<double>(frame_times_.back() - frame_times_.front()).count();
       fps_ = span_s > 0.0 ? static_cast<double>(frame_times_.size() - 1) / span_s : 0.0;
     }
-    const PreviewResult preview = preview_->update(frame);
-    showPreview(preview);
+    // The preview (segmentation and path fit on this thread, the engine fits its own) at most ten
+    // times a second: the drawn path moves with breathing by millimetres, while the views show
+    // every frame.
+    if (now - last_preview_ >= std::chrono::milliseconds(100)) {
+      last_preview_ = now;
+      showPreview(preview_->update(frame));
+    }
     cloud_view_->setFrame(frame);
     depth_view_->setFrame(frame);
   }

@@ -115,6 +115,7 @@ void VtkGLWidget::paintGL() {
     context()->functions()->glClear(GL_COLOR_BUFFER_BIT);
     return;
   }
+  ++frames_drawn_;
   vtkOpenGLState* state = window_->GetState();
   state->Reset();
   state->Push();

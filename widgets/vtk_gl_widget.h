@@ -5,6 +5,8 @@
 #include <QOpenGLWidget>
 
 #include <vtkNew.h>
+
+#include <cstdint>
 #include <vtkSmartPointer.h>
 
 class vtkGenericOpenGLRenderWindow;
@@ -24,6 +26,8 @@ class VtkGLWidget : public QOpenGLWidget {
   vtkGenericOpenGLRenderWindow* renderWindow() const;
   // True once OpenGL was initialised with a version VTK can draw with (3.2 core or newer).
   bool glUsable() const { return gl_usable_; }
+  // Pictures VTK has drawn into the widget so far (each paintGL with a usable context).
+  std::uint64_t framesDrawn() const { return frames_drawn_; }
 
  signals:
   // OpenGL came up but is too old or broken for VTK; the text says so for a person.
@@ -46,6 +50,7 @@ class VtkGLWidget : public QOpenGLWidget {
   vtkSmartPointer<vtkRenderer> renderer_;
   QSurface* surface_ = nullptr;
   bool gl_usable_ = false;
+  std::uint64_t frames_drawn_ = 0;
 };
 
 }  // namespace bath

@@ -1,7 +1,11 @@
 // bathassist: the carer's and researcher's desktop application.
+#include "engine/engine.h"
+#include "widgets/cloud_view.h"
+#include "widgets/depth_image_view.h"
 #include "widgets/language.h"
 #include "widgets/main_window.h"
 #include "widgets/robot_system.h"
+#include "widgets/vtk_gl_widget.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
@@ -9,6 +13,9 @@
 #include <QScreen>
 #include <QTimer>
 
+#include <sys/resource.h>
+
+#include <chrono>
 #include <cstdio>
 #include <memory>
 
@@ -80,6 +87,42 @@ int main(int argc, char** argv) {
       }
     });
     poll->start(200);
+  }
+
+  if (qEnvironmentVariableIsSet("BATH_REPORT_RATES")) {
+    // For scripts/bench-gui: once a second, what the views drew, the camera rate shown, the engine's
+    // frame-to-pose p99 and this process's CPU time (all threads), on stdout.
+    struct Counts {
+      std::chrono::steady_clock::time_point t = std::chrono::steady_clock::now();
+      std::uint64_t cloud = 0, depth = 0;
+      double cpu_s = 0.0;
+    };
+    auto cpuSeconds = [] {
+      rusage u{};
+      getrusage(RUSAGE_SELF, &u);
+      return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+             1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+    };
+    auto last = std::make_shared<Counts>();
+    last->cpu_s = cpuSeconds();
+    auto* report = new QTimer(&window);
+    QObject::connect(report, &QTimer::timeout, &window, [&window, &system, last, cpuSeconds] {
+      Counts now;
+      now.cloud = window.cloudView()->glWidget() ? window.cloudView()->glWidget()->framesDrawn() : 0;
+      now.depth = window.depthView()->paintCount();
+      now.cpu_s = cpuSeconds();
+      const double dt = std::chrono::duration<double>(now.t - last->t).count();
+      bath::EngineSnapshot snap;
+      const bool have = system.engine().snapshot(&snap);
+      std::printf("rates: camera %.1f fps, cloud view %.1f fps, depth view %.1f fps, cpu %.1f %%, engine %s, "
+                  "frame-to-pose p99 %.3f ms\n",
+                  window.framesPerSecond(), static_cast<double>(now.cloud - last->cloud) / dt,
+                  static_cast<double>(now.depth - last->depth) / dt, 100.0 * (now.cpu_s - last->cpu_s) / dt,
+                  have ? bath::engineStateName(snap.state) : "none", have ? snap.timing.frame_to_pose_p99_us / 1000.0 : 0.0);
+      std::fflush(stdout);
+      *last = now;
+    });
+    report->start(1000);
   }
 
   if (parser.isSet(screenshot_option)) {

@@ -214,6 +214,27 @@ TEST(SurfacePose, WindowCoversTheSamePatchInMetresAtAnyDistance) {
   EXPECT_NEAR(far_points / near_points, 0.25, 0.04);
 }
 
+TEST(SurfacePose, FixedPixelWindowTakesEveryPixelOfItsSquareAtAnyDistance) {
+  // The bench's like-for-like window: (2k+1)^2 pixels whatever the depth, no ball test.
+  SurfacePoseConfig config;
+  config.fixed_window_half_px = 5;
+  SurfacePoseEstimator fixed(config);
+  SurfacePoseEstimator ball;
+  std::mt19937 rng(9);
+  for (double z : {0.8, 1.6}) {
+    SyntheticBoxScene scene;
+    scene.noise = DepthNoise::None;
+    scene.box_pose = Eigen::Translation3d(0.0, 0.0, z + 0.1) * Eigen::Isometry3d::Identity();
+    const DepthFrame frame = renderSyntheticBoxScene(scene, rng);
+    const SurfacePose pose = fixed.estimate(frame, nullptr, {256.0, 212.0}, {1.0, 0.0});
+    ASSERT_TRUE(pose.valid()) << pose.reason;
+    EXPECT_EQ(pose.points_used, 121) << "at " << z << " m";
+    EXPECT_LT(angleDeg(pose.normal_cam, -Eigen::Vector3d::UnitZ()), 0.05);
+    // The ball of the method holds another number of pixels (it shrinks with distance).
+    EXPECT_NE(ball.estimate(frame, nullptr, {256.0, 212.0}, {1.0, 0.0}).points_used, 121);
+  }
+}
+
 TEST(SurfacePose, StandoffAndExtrinsicsPlaceTheToolInTheBaseFrame) {
   SyntheticBoxScene scene;
   scene.noise = DepthNoise::None;
