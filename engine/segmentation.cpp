@@ -32,8 +32,6 @@ bool parseNumbers(const std::string& text, std::size_t count, std::vector<double
   return out->size() == count;
 }
 
-bool usableDepth(float z, double near_m, double far_m) { return z >= near_m && z <= far_m; }  // NaN fails
-
 }  // namespace
 
 std::optional<RegionSpec> parseRegionSpec(const std::string& text, std::string* error) {
@@ -80,6 +78,7 @@ Segmenter::Segmenter(RegionSpec spec, SegmenterConfig config) : spec_(std::move(
 void Segmenter::resize(int width, int height) {
   const auto n = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
   if (out_.width == width && out_.height == height && out_.mask.size() == n) return;
+  previous_back_count_ = 0;  // last frame's back was in another image
   out_.width = width;
   out_.height = height;
   out_.mask.assign(n, 0);
@@ -89,6 +88,8 @@ void Segmenter::resize(int width, int height) {
   ray_v_.assign(static_cast<std::size_t>(height), 0.0f);
   row_first_.assign(static_cast<std::size_t>(height), 0);
   row_last_.assign(static_cast<std::size_t>(height), -1);
+  row_depth_m_.assign(static_cast<std::size_t>(height), 0.0);
+  facing_.assign(n, 0);
   component_sizes_.reserve(4096);
   component_depth_m_.reserve(4096);
   widths_.reserve(static_cast<std::size_t>(height));
@@ -101,6 +102,7 @@ const Segmentation& Segmenter::run(const DepthFrame& frame) {
     out_.reason = "depth frame size does not match its intrinsics";
     out_.pixel_count = 0;
     out_.bbox = {};
+    previous_back_count_ = 0;
     return out_;
   }
   resize(k.width, k.height);
@@ -127,6 +129,7 @@ const Segmentation& Segmenter::run(const DepthFrame& frame) {
       return out_;
   }
   finish();
+  rememberBack();
   return out_;
 }
 
@@ -243,7 +246,8 @@ void Segmenter::runMask(const DepthFrame& frame) {
   }
 }
 
-int Segmenter::floodFill(const DepthFrame& frame, int seed, int label, int u0, int v0, int u1, int v1) {
+int Segmenter::floodFill(const DepthFrame& frame, int seed, int label, int u0, int v0, int u1, int v1,
+                         const std::uint8_t* allowed) {
   const int w = frame.width();
   const float* depth = frame.depth_m.data();
   int* labels = labels_.data();
@@ -262,7 +266,7 @@ int Segmenter::floodFill(const DepthFrame& frame, int seed, int label, int u0, i
     auto visit = [&](int j) {
       if (labels[j] != 0) return;
       const float zj = depth[j];
-      if (!usableDepth(zj, near_m, far_m) || std::abs(zj - z) > max_step) return;
+      if (!usableDepth(zj, near_m, far_m) || std::abs(zj - z) > max_step || (allowed && allowed[j] == 0)) return;
       labels[j] = label;
       queue[tail++] = j;
     };
@@ -307,87 +311,6 @@ void Segmenter::runRect(const DepthFrame& frame) {
       for (int t = 0; t < reached; ++t) out_.mask[static_cast<std::size_t>(queue_[static_cast<std::size_t>(t)])] = 1;
       return;
     }
-  }
-}
-
-void Segmenter::runBack(const DepthFrame& frame) {
-  const int w = frame.width();
-  const int h = frame.height();
-  const auto n = static_cast<std::size_t>(w) * h;
-  std::fill(out_.mask.begin(), out_.mask.end(), std::uint8_t{0});
-  std::fill(labels_.begin(), labels_.end(), 0);
-  component_sizes_.clear();
-  component_sizes_.push_back(0);  // label 0 = unlabelled
-  std::vector<double>& mean_depth = component_depth_m_;
-  mean_depth.clear();
-  mean_depth.push_back(0.0);
-  const float* depth = frame.depth_m.data();
-  for (std::size_t i = 0; i < n; ++i) {
-    if (labels_[i] != 0 || !usableDepth(depth[i], config_.near_m, config_.far_m)) continue;
-    const int label = static_cast<int>(component_sizes_.size());
-    const int reached = floodFill(frame, static_cast<int>(i), label, 0, 0, w - 1, h - 1);
-    double sum = 0.0;
-    for (int t = 0; t < reached; ++t) sum += depth[queue_[static_cast<std::size_t>(t)]];
-    component_sizes_.push_back(reached);
-    mean_depth.push_back(sum / reached);
-  }
-  // "Near": within half a metre of the nearest sizeable surface. The wall behind a person is often the
-  // largest surface of all, so size alone would pick it.
-  const int sizeable = std::max(config_.min_pixels, static_cast<int>(n / 50));
-  double nearest = std::numeric_limits<double>::infinity();
-  for (std::size_t c = 1; c < component_sizes_.size(); ++c)
-    if (component_sizes_[c] >= sizeable) nearest = std::min(nearest, mean_depth[c]);
-  int chosen = 0;
-  for (std::size_t c = 1; c < component_sizes_.size(); ++c) {
-    if (component_sizes_[c] < sizeable || mean_depth[c] > nearest + 0.5) continue;
-    if (chosen == 0 || component_sizes_[c] > component_sizes_[static_cast<std::size_t>(chosen)]) chosen = static_cast<int>(c);
-  }
-  if (chosen == 0) return;
-
-  // Column of the body's centre line.
-  double sum_u = 0.0;
-  for (std::size_t i = 0; i < n; ++i)
-    if (labels_[i] == chosen) sum_u += static_cast<double>(i % static_cast<std::size_t>(w));
-  const int centre_u = static_cast<int>(std::lround(sum_u / component_sizes_[static_cast<std::size_t>(chosen)]));
-  // Per row keep the run that holds the centre line (or the run nearest to it): arms hanging apart
-  // from the torso are separate runs and fall away.
-  std::vector<int>& widths = widths_;
-  widths.clear();
-  for (int v = 0; v < h; ++v) {
-    const int* row = labels_.data() + static_cast<std::size_t>(v) * w;
-    int best_first = 0, best_last = -1, best_distance = w + 1;
-    for (int u = 0; u < w;) {
-      if (row[u] != chosen) {
-        ++u;
-        continue;
-      }
-      const int first = u;
-      while (u < w && row[u] == chosen) ++u;
-      const int last = u - 1;
-      const int distance = centre_u < first ? first - centre_u : (centre_u > last ? centre_u - last : 0);
-      if (distance < best_distance) {
-        best_distance = distance;
-        best_first = first;
-        best_last = last;
-      }
-    }
-    row_first_[static_cast<std::size_t>(v)] = best_first;
-    row_last_[static_cast<std::size_t>(v)] = best_last;
-    if (best_last >= best_first) widths.push_back(best_last - best_first + 1);
-  }
-  if (widths.empty()) return;
-  std::nth_element(widths.begin(), widths.begin() + static_cast<std::ptrdiff_t>(widths.size() / 2), widths.end());
-  const double torso_width = widths[widths.size() / 2];
-  const double min_width = config_.torso_min_width_fraction * torso_width;
-  auto rowWidth = [&](int v) { return row_last_[static_cast<std::size_t>(v)] - row_first_[static_cast<std::size_t>(v)] + 1; };
-  // Head and neck sit on top of the shoulders, legs below the hips: both are narrow runs at the ends.
-  int top = 0;
-  while (top < h && rowWidth(top) < min_width) ++top;
-  int bottom = h - 1;
-  while (bottom > top && rowWidth(bottom) < min_width) --bottom;
-  for (int v = top; v <= bottom; ++v) {
-    std::uint8_t* mrow = out_.mask.data() + static_cast<std::size_t>(v) * w;
-    for (int u = row_first_[static_cast<std::size_t>(v)]; u <= row_last_[static_cast<std::size_t>(v)]; ++u) mrow[u] = 1;
   }
 }
 
@@ -459,6 +382,11 @@ void Segmenter::finish() {
   if (count < config_.min_pixels || box.width() < 3 || box.height() < 3) {
     out_.status = RegionStatus::TooSmall;
     out_.reason = "region too small to be a body part (fewer valid pixels than the minimum)";
+    return;
+  }
+  if (spec_.kind == RegionKind::BackPreset && back_reason_) {
+    out_.status = RegionStatus::NotABack;
+    out_.reason = back_reason_;
     return;
   }
   out_.status = RegionStatus::Valid;

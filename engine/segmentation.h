@@ -43,7 +43,8 @@ struct RegionSpec {
 std::optional<RegionSpec> parseRegionSpec(const std::string& text, std::string* error);
 
 // Zero value = nothing found, so a default-constructed result is never mistaken for a region.
-enum class RegionStatus { Empty = 0, Valid, TooSmall, BadInput };
+// NotABack: the back preset found a surface, but not one shaped like a back (the reason says how).
+enum class RegionStatus { Empty = 0, Valid, TooSmall, BadInput, NotABack };
 
 // Inclusive pixel bounds of the region.
 struct PixelBox {
@@ -81,8 +82,24 @@ struct SegmenterConfig {
   double near_m = 0.25;
   double far_m = 3.0;
   // Back preset: rows narrower than this fraction of the torso's median width are head, neck or
-  // below the hips, and are dropped.
+  // below the hips, and are dropped; two such rows in a row split the body into bands (torso above,
+  // a seat below the hips), of which the torso is kept.
   double torso_min_width_fraction = 0.6;
+  // Back preset: only surface facing the camera belongs to the back, tilted at most this much from
+  // the viewing ray (measured over +-2 pixels). The seat seen from above, the underside of the
+  // buttocks and the flanks turning away are steeper, so they part the torso from the stool and the
+  // arms; the robot could not wash along them from the camera's side anyway.
+  double back_max_tilt_deg = 70.0;
+  // Back preset: what a back can measure across (its median row, metres) and from top to bottom.
+  // A wall, a table with boxes or a bath seen whole is wider; a hand or a tap is narrower.
+  double back_min_width_m = 0.18;
+  double back_max_width_m = 0.80;
+  double back_min_height_m = 0.15;
+  double back_max_height_m = 1.10;
+  // Back preset: a torso is rounded: across a row, the surface at 10-20 % in from each side lies
+  // farther from the camera than in the middle by at least this fraction of the width (median over
+  // the rows). Flat faces of walls, boxes and seats do not, whatever their tilt.
+  double back_min_roundness = 0.006;
   // The camera-frame box filter runs eight pixels at a time with AVX2 when the CPU has it (the same
   // mask); false forces the portable four-lane loop.
   bool use_avx2 = true;
@@ -92,7 +109,10 @@ class Segmenter {
  public:
   explicit Segmenter(RegionSpec spec = {}, SegmenterConfig config = {});
 
-  void setSpec(RegionSpec spec) { spec_ = std::move(spec); }
+  void setSpec(RegionSpec spec) {
+    spec_ = std::move(spec);
+    previous_back_count_ = 0;
+  }
   const RegionSpec& spec() const { return spec_; }
   const SegmenterConfig& config() const { return config_; }
 
@@ -107,8 +127,18 @@ class Segmenter {
   void runRect(const DepthFrame& frame);
   void runBack(const DepthFrame& frame);
   // Flood fill from `seed` over depth-continuous pixels inside [u0,u1]x[v0,v1] that are not yet
-  // labelled; writes `label` into labels_ and returns the number of pixels reached.
-  int floodFill(const DepthFrame& frame, int seed, int label, int u0, int v0, int u1, int v1);
+  // labelled (and, with `allowed`, non-zero there); writes `label` into labels_ and returns the
+  // number of pixels reached.
+  int floodFill(const DepthFrame& frame, int seed, int label, int u0, int v0, int u1, int v1,
+                const std::uint8_t* allowed = nullptr);
+  // Back preset stages (segmentation_back.cpp).
+  void markFacing(const DepthFrame& frame);
+  int chooseBackComponent(const DepthFrame& frame);
+  void keepTorsoRows(const DepthFrame& frame, int chosen);
+  const char* judgeBack(const DepthFrame& frame);
+  // After finish(): what the next frame's back preset starts from (nothing unless this was a back).
+  void rememberBack();
+  static bool usableDepth(float z, double near_m, double far_m) { return z >= near_m && z <= far_m; }  // NaN fails
   // Fills bbox, count and moments from the mask (one pass), then judges plausibility.
   void finish();
 
@@ -123,6 +153,17 @@ class Segmenter {
   std::vector<double> component_depth_m_;  // mean depth per component
   std::vector<int> widths_;
   std::vector<int> row_first_, row_last_;
+  std::vector<std::uint8_t> facing_;  // back preset: 1 = usable depth facing the camera
+  std::vector<double> row_depth_m_;   // back preset: mean depth of each row's kept run
+  std::vector<int> component_overlap_;
+  std::vector<double> scratch_, roundness_;
+  int band_top_ = -1, band_bottom_ = -1;  // rows of the torso band in this frame
+  // Back preset, from the previous frame (its mask is still in out_ until the next one is cleared):
+  // the region the person was in, so the same body keeps being chosen while they move and noise
+  // cannot swap it for another surface. Zero count = start afresh.
+  int previous_back_count_ = 0;
+  int previous_top_ = -1, previous_bottom_ = -1;
+  const char* back_reason_ = nullptr;  // set by runBack when the body found is not a back
 };
 
 }  // namespace bath
