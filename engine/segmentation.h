@@ -98,8 +98,11 @@ struct SegmenterConfig {
   double back_max_height_m = 1.10;
   // Back preset: a torso is rounded: across a row, the surface at 10-20 % in from each side lies
   // farther from the camera than in the middle by at least this fraction of the width (median over
-  // the rows). Flat faces of walls, boxes and seats do not, whatever their tilt.
-  double back_min_roundness = 0.006;
+  // the rows). Flat faces of walls, boxes and seats do not, whatever their tilt (the simulated back
+  // 0.015, five_people 0.045, the boxes room 0.0025). 0.006 separates them; the default 0 leaves
+  // the test out, because the paper's box experiments (sim:box-*) stand a box in for the back under
+  // the default region spec.
+  double back_min_roundness = 0.0;
   // The camera-frame box filter runs eight pixels at a time with AVX2 when the CPU has it (the same
   // mask); false forces the portable four-lane loop.
   bool use_avx2 = true;

@@ -268,7 +268,7 @@ const char* Segmenter::judgeBack(const DepthFrame& frame) {
   if (width_m < config_.back_min_width_m) return "no back found: the nearest surface is narrower than a back";
   if (height_m < config_.back_min_height_m) return "no back found: the nearest surface is shorter than a back";
   if (height_m > config_.back_max_height_m) return "no back found: the nearest surface is taller than a back";
-  if (!(medianOf(roundness_) >= config_.back_min_roundness))
+  if (config_.back_min_roundness > 0.0 && !(medianOf(roundness_) >= config_.back_min_roundness))
     return "no back found: the nearest surface is flat (a wall, a box or a seat), a back is rounded";
   return nullptr;
 }

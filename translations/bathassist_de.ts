@@ -138,6 +138,10 @@
         <source>time (s)</source>
         <translation>Zeit (s)</translation>
     </message>
+    <message>
+        <source>No back found: what the camera sees nearest is not shaped like a person&apos;s back (too wide, too small or flat). Seat the person with their back to the camera, or drag a box around the back.</source>
+        <translation>Keinen Rücken gefunden: Was die Kamera am nächsten sieht, hat nicht die Form eines menschlichen Rückens (zu breit, zu klein oder flach). Setzen Sie die Person mit dem Rücken zur Kamera oder ziehen Sie einen Rahmen um den Rücken.</translation>
+    </message>
 </context>
 <context>
     <name>bath::CloudView</name>

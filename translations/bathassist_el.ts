@@ -138,6 +138,10 @@
         <source>time (s)</source>
         <translation>χρόνος (δευτ.)</translation>
     </message>
+    <message>
+        <source>No back found: what the camera sees nearest is not shaped like a person&apos;s back (too wide, too small or flat). Seat the person with their back to the camera, or drag a box around the back.</source>
+        <translation>Δεν βρέθηκε πλάτη: αυτό που βλέπει η κάμερα πιο κοντά δεν έχει το σχήμα ανθρώπινης πλάτης (πολύ φαρδύ, πολύ μικρό ή επίπεδο). Καθίστε το άτομο με την πλάτη προς την κάμερα ή σύρετε ένα πλαίσιο γύρω από την πλάτη.</translation>
+    </message>
 </context>
 <context>
     <name>bath::CloudView</name>

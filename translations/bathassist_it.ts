@@ -138,6 +138,10 @@
         <source>time (s)</source>
         <translation>tempo (s)</translation>
     </message>
+    <message>
+        <source>No back found: what the camera sees nearest is not shaped like a person&apos;s back (too wide, too small or flat). Seat the person with their back to the camera, or drag a box around the back.</source>
+        <translation>Nessuna schiena trovata: ciò che la telecamera vede più vicino non ha la forma della schiena di una persona (troppo largo, troppo piccolo o piatto). Fate sedere la persona con la schiena rivolta alla telecamera, oppure tracciate un riquadro intorno alla schiena.</translation>
+    </message>
 </context>
 <context>
     <name>bath::CloudView</name>

@@ -31,6 +31,9 @@ QString regionProblem(const Segmentation& s) {
   switch (s.status) {
     case RegionStatus::TooSmall: return tr("The area found is too small to wash. Drag a larger box around it.");
     case RegionStatus::BadInput: return tr("The camera picture cannot be used right now.");
+    case RegionStatus::NotABack:
+      return tr("No back found: what the camera sees nearest is not shaped like a person's back (too wide, too "
+                "small or flat). Seat the person with their back to the camera, or drag a box around the back.");
     case RegionStatus::Empty:
     case RegionStatus::Valid: break;
   }

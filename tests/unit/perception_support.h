@@ -33,6 +33,17 @@ inline void fillRect(DepthFrame* f, int u0, int v0, int u1, int v1, float z) {
     for (int u = u0; u <= u1; ++u) f->depth_m[static_cast<std::size_t>(v) * f->width() + u] = z;
 }
 
+// Like fillRect, but rounded across as a torso is: depth z in the middle column, bulge_m farther at
+// the left and right edges (a parabola in u).
+inline void fillRounded(DepthFrame* f, int u0, int v0, int u1, int v1, float z, float bulge_m) {
+  const float centre = 0.5f * static_cast<float>(u0 + u1), half = 0.5f * static_cast<float>(u1 - u0);
+  for (int v = v0; v <= v1; ++v)
+    for (int u = u0; u <= u1; ++u) {
+      const float x = (static_cast<float>(u) - centre) / half;
+      f->depth_m[static_cast<std::size_t>(v) * f->width() + u] = z + bulge_m * x * x;
+    }
+}
+
 // Image point of a 3-D point in the camera frame.
 inline Eigen::Vector2d project(const Intrinsics& k, const Eigen::Vector3d& p) {
   return {k.fx * p.x() / p.z() + k.cx, k.fy * p.y() / p.z() + k.cy};

@@ -202,7 +202,7 @@ TEST(Segmentation, FrameWhoseSizeDisagreesWithItsIntrinsicsIsBadInput) {
 // hanging beside the torso with a gap, and a bath edge far below in the foreground.
 DepthFrame backScene() {
   DepthFrame frame = flatFrame(512, 424, 2.5f);
-  fillRect(&frame, 196, 120, 316, 330, 1.0f);  // torso 121 px wide
+  test::fillRounded(&frame, 196, 120, 316, 330, 1.0f, 0.06f);  // torso 121 px (0.33 m) wide, rounded
   fillRect(&frame, 241, 95, 271, 119, 1.01f);  // neck
   fillRect(&frame, 231, 40, 281, 94, 1.015f);  // head
   fillRect(&frame, 160, 130, 190, 320, 1.0f);  // left arm, 5 px gap to the torso
