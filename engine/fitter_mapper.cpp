@@ -209,6 +209,13 @@ bool FitterMapper::clampToRow(Eigen::Vector2d* pixel) const {
   return true;
 }
 
+Eigen::Vector2d FitterMapper::pixelOf(const Eigen::Vector2d& canonical) const {
+  if (!have_map_) return Eigen::Vector2d::Constant(std::nan(""));
+  Eigen::Matrix2d j;
+  j << map_[2], map_[4], map_[3], map_[5];
+  return Eigen::Vector2d(map_[0], map_[1]) + j * canonical.cwiseMax(0.0).cwiseMin(1.0);
+}
+
 MappedPose FitterMapper::map(const Eigen::Vector2d& point, const Eigen::Vector2d& tangent, double standoff_m) const {
   MappedPose out;
   if (status_ != MapStatus::Ok) {

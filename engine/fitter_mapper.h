@@ -55,6 +55,9 @@ class FitterMapper final : public SurfaceMapper {
   std::optional<MapResult> finishFrame() override;
   MappedPose map(const Eigen::Vector2d& point, const Eigen::Vector2d& tangent, double standoff_m) const override;
   double metresPerUnit() const override { return metres_per_unit_; }
+  // The image pixel map() looks at for a canonical point (the stabilised map), so a viewer can draw a
+  // point that has no pose where it lies; NaN before the first map.
+  Eigen::Vector2d pixelOf(const Eigen::Vector2d& canonical) const;
 
   const PathFitter& fitter() const { return *fitter_; }
 

@@ -39,6 +39,14 @@
         <source>Open the browser of recorded sessions (File ▸ Sessions…) at start.</source>
         <translation>Beim Start die Übersicht der aufgezeichneten Sitzungen öffnen (Datei ▸ Sitzungen…).</translation>
     </message>
+    <message>
+        <source>Open these docks and windows at start: plots, layers, sessions (comma-separated).</source>
+        <translation>Diese Docks und Fenster beim Start öffnen: plots, layers, sessions (durch Kommas getrennt).</translation>
+    </message>
+    <message>
+        <source>Use this language for this run only: en, el, de or it.</source>
+        <translation>Diese Sprache nur für diesen Start verwenden: en, el, de oder it.</translation>
+    </message>
 </context>
 <context>
     <name>bath</name>
@@ -134,10 +142,6 @@
         <source>Drag a box around the %1 on the depth image.</source>
         <translation>Ziehen Sie im Tiefenbild einen Rahmen um den Bereich „%1“.</translation>
     </message>
-    <message>
-        <source>time (s)</source>
-        <translation>Zeit (s)</translation>
-    </message>
 </context>
 <context>
     <name>bath::CloudView</name>
@@ -202,10 +206,6 @@
         <translation>Grüner Pfeil: zweite Tangente</translation>
     </message>
     <message>
-        <source>Thick arrows: current target</source>
-        <translation>Dicke Pfeile: aktuelles Ziel</translation>
-    </message>
-    <message>
         <source>Thin arrows: poses along the path</source>
         <translation>Dünne Pfeile: Posen entlang der Waschbahn</translation>
     </message>
@@ -237,6 +237,14 @@
         <source>The picture could not be saved to %1. Choose another folder.</source>
         <translation>Das Bild konnte nicht in %1 gespeichert werden. Wählen Sie einen anderen Ordner.</translation>
     </message>
+    <message>
+        <source>Thick arrows: the tool now, at its distance from the skin</source>
+        <translation>Dicke Pfeile: das Werkzeug jetzt, im Abstand zur Haut</translation>
+    </message>
+    <message>
+        <source>Yellow cross: where the sponge touches</source>
+        <translation>Gelbes Kreuz: wo der Schwamm die Haut berührt</translation>
+    </message>
 </context>
 <context>
     <name>bath::DepthImageView</name>
@@ -251,6 +259,57 @@
     <message>
         <source>Drag a box around the body area to wash</source>
         <translation>Ziehen Sie einen Rahmen um den Körperbereich, der gewaschen werden soll</translation>
+    </message>
+</context>
+<context>
+    <name>bath::DeviceNames</name>
+    <message>
+        <source>simulated box, standing still</source>
+        <translation>simulierte Kiste, stehend</translation>
+    </message>
+    <message>
+        <source>simulated box, turning</source>
+        <translation>simulierte Kiste, drehend</translation>
+    </message>
+    <message>
+        <source>simulated seated person, back to the camera</source>
+        <translation>simulierte sitzende Person, Rücken zur Kamera</translation>
+    </message>
+    <message>
+        <source>simulated person from %1</source>
+        <translation>simulierte Person aus %1</translation>
+    </message>
+    <message>
+        <source>recorded sequence %1</source>
+        <translation>aufgezeichnete Sequenz %1</translation>
+    </message>
+    <message>
+        <source>point cloud file %1</source>
+        <translation>Punktwolkendatei %1</translation>
+    </message>
+    <message>
+        <source>Simulated box, standing still (paper experiment 1)</source>
+        <translation>Simulierte Kiste, stehend (Experiment 1 der Veröffentlichung)</translation>
+    </message>
+    <message>
+        <source>Simulated box, turning ±15° (paper experiment 2)</source>
+        <translation>Simulierte Kiste, um ±15° drehend (Experiment 2 der Veröffentlichung)</translation>
+    </message>
+    <message>
+        <source>Simulated seated person, back to the camera (paper experiment 3)</source>
+        <translation>Simulierte sitzende Person, Rücken zur Kamera (Experiment 3 der Veröffentlichung)</translation>
+    </message>
+    <message>
+        <source>Live camera (Kinect v1, Xtion, Orbbec)</source>
+        <translation>Live-Kamera (Kinect v1, Xtion, Orbbec)</translation>
+    </message>
+    <message>
+        <source>simulated arm</source>
+        <translation>simulierter Roboterarm</translation>
+    </message>
+    <message>
+        <source>ROS 2 robot (DDS)</source>
+        <translation>ROS-2-Roboter (DDS)</translation>
     </message>
 </context>
 <context>
@@ -694,14 +753,6 @@ Plant Waschbahnen für einen Bade-Assistenzroboter anhand aktueller Tiefenbilder
         <translation>Zurück zur Live-Anzeige</translation>
     </message>
     <message>
-        <source>Tool orientation (truth dashed, executed dotted)</source>
-        <translation>Ausrichtung des Werkzeugs (Ground Truth gestrichelt, ausgeführt gepunktet)</translation>
-    </message>
-    <message>
-        <source>angle (°)</source>
-        <translation>Winkel (°)</translation>
-    </message>
-    <message>
         <source>roll</source>
         <translation>Rollen</translation>
     </message>
@@ -722,24 +773,12 @@ Plant Waschbahnen für einen Bade-Assistenzroboter anhand aktueller Tiefenbilder
         <translation>%1 (ausgeführt)</translation>
     </message>
     <message>
-        <source>Tool–surface distance (range finder)</source>
-        <translation>Abstand Werkzeug–Oberfläche (Entfernungsmesser)</translation>
-    </message>
-    <message>
-        <source>distance (cm)</source>
-        <translation>Abstand (cm)</translation>
-    </message>
-    <message>
         <source>distance</source>
         <translation>Abstand</translation>
     </message>
     <message>
         <source>Engine timing</source>
         <translation>Zeitverhalten der Verarbeitung</translation>
-    </message>
-    <message>
-        <source>time (ms)</source>
-        <translation>Zeit (ms)</translation>
     </message>
     <message>
         <source>cycle</source>
@@ -764,6 +803,18 @@ Plant Waschbahnen für einen Bade-Assistenzroboter anhand aktueller Tiefenbilder
     <message>
         <source>%1 s of %2 s</source>
         <translation>%1 s von %2 s</translation>
+    </message>
+    <message>
+        <source>Tool orientation</source>
+        <translation>Werkzeugausrichtung</translation>
+    </message>
+    <message>
+        <source>Solid: reference. Dashed: ground truth. Dotted: executed.</source>
+        <translation>Durchgezogen: Sollwert. Gestrichelt: Ground Truth. Gepunktet: ausgeführt.</translation>
+    </message>
+    <message>
+        <source>Tool–skin distance</source>
+        <translation>Abstand Werkzeug–Haut</translation>
     </message>
 </context>
 <context>

@@ -39,6 +39,14 @@
         <source>Open the browser of recorded sessions (File ▸ Sessions…) at start.</source>
         <translation>Ανοίγει κατά την εκκίνηση τον κατάλογο των καταγεγραμμένων συνεδριών (Αρχείο ▸ Συνεδρίες…).</translation>
     </message>
+    <message>
+        <source>Open these docks and windows at start: plots, layers, sessions (comma-separated).</source>
+        <translation>Άνοιγμα αυτών των πλαισίων και παραθύρων στην εκκίνηση: plots, layers, sessions (χωρισμένα με κόμμα).</translation>
+    </message>
+    <message>
+        <source>Use this language for this run only: en, el, de or it.</source>
+        <translation>Χρήση αυτής της γλώσσας μόνο για αυτή την εκτέλεση: en, el, de ή it.</translation>
+    </message>
 </context>
 <context>
     <name>bath</name>
@@ -134,10 +142,6 @@
         <source>Drag a box around the %1 on the depth image.</source>
         <translation>Σύρετε ένα πλαίσιο στην εικόνα βάθους γύρω από την περιοχή «%1».</translation>
     </message>
-    <message>
-        <source>time (s)</source>
-        <translation>χρόνος (δευτ.)</translation>
-    </message>
 </context>
 <context>
     <name>bath::CloudView</name>
@@ -202,10 +206,6 @@
         <translation>Πράσινο βέλος: δεύτερη εφαπτομένη</translation>
     </message>
     <message>
-        <source>Thick arrows: current target</source>
-        <translation>Χοντρά βέλη: τρέχων στόχος</translation>
-    </message>
-    <message>
         <source>Thin arrows: poses along the path</source>
         <translation>Λεπτά βέλη: στάσεις κατά μήκος της διαδρομής</translation>
     </message>
@@ -237,6 +237,14 @@
         <source>The picture could not be saved to %1. Choose another folder.</source>
         <translation>Δεν ήταν δυνατή η αποθήκευση της εικόνας στο %1. Επιλέξτε άλλο φάκελο.</translation>
     </message>
+    <message>
+        <source>Thick arrows: the tool now, at its distance from the skin</source>
+        <translation>Παχιά βέλη: το εργαλείο τώρα, στην απόστασή του από το δέρμα</translation>
+    </message>
+    <message>
+        <source>Yellow cross: where the sponge touches</source>
+        <translation>Κίτρινος σταυρός: εκεί που αγγίζει το σφουγγάρι</translation>
+    </message>
 </context>
 <context>
     <name>bath::DepthImageView</name>
@@ -251,6 +259,57 @@
     <message>
         <source>Drag a box around the body area to wash</source>
         <translation>Σύρετε ένα πλαίσιο γύρω από την περιοχή του σώματος που θα πλυθεί</translation>
+    </message>
+</context>
+<context>
+    <name>bath::DeviceNames</name>
+    <message>
+        <source>simulated box, standing still</source>
+        <translation>προσομοιωμένο κουτί, ακίνητο</translation>
+    </message>
+    <message>
+        <source>simulated box, turning</source>
+        <translation>προσομοιωμένο κουτί, σε περιστροφή</translation>
+    </message>
+    <message>
+        <source>simulated seated person, back to the camera</source>
+        <translation>προσομοιωμένο καθιστό άτομο, με την πλάτη στην κάμερα</translation>
+    </message>
+    <message>
+        <source>simulated person from %1</source>
+        <translation>προσομοιωμένο άτομο από %1</translation>
+    </message>
+    <message>
+        <source>recorded sequence %1</source>
+        <translation>καταγεγραμμένη ακολουθία %1</translation>
+    </message>
+    <message>
+        <source>point cloud file %1</source>
+        <translation>αρχείο νέφους σημείων %1</translation>
+    </message>
+    <message>
+        <source>Simulated box, standing still (paper experiment 1)</source>
+        <translation>Προσομοιωμένο κουτί, ακίνητο (πείραμα 1 της δημοσίευσης)</translation>
+    </message>
+    <message>
+        <source>Simulated box, turning ±15° (paper experiment 2)</source>
+        <translation>Προσομοιωμένο κουτί, περιστρέφεται ±15° (πείραμα 2 της δημοσίευσης)</translation>
+    </message>
+    <message>
+        <source>Simulated seated person, back to the camera (paper experiment 3)</source>
+        <translation>Προσομοιωμένο καθιστό άτομο, με την πλάτη στην κάμερα (πείραμα 3 της δημοσίευσης)</translation>
+    </message>
+    <message>
+        <source>Live camera (Kinect v1, Xtion, Orbbec)</source>
+        <translation>Ζωντανή κάμερα (Kinect v1, Xtion, Orbbec)</translation>
+    </message>
+    <message>
+        <source>simulated arm</source>
+        <translation>προσομοιωμένος βραχίονας</translation>
+    </message>
+    <message>
+        <source>ROS 2 robot (DDS)</source>
+        <translation>Ρομπότ ROS 2 (DDS)</translation>
     </message>
 </context>
 <context>
@@ -694,14 +753,6 @@ Plans washing paths on live depth data for an assistive bath robot.</source>
         <translation>Επιστροφή στα ζωντανά δεδομένα</translation>
     </message>
     <message>
-        <source>Tool orientation (truth dashed, executed dotted)</source>
-        <translation>Προσανατολισμός εργαλείου (αληθινός με διακεκομμένη, εκτελεσμένος με στικτή γραμμή)</translation>
-    </message>
-    <message>
-        <source>angle (°)</source>
-        <translation>γωνία (°)</translation>
-    </message>
-    <message>
         <source>roll</source>
         <translation>κύλιση</translation>
     </message>
@@ -722,24 +773,12 @@ Plans washing paths on live depth data for an assistive bath robot.</source>
         <translation>%1 (εκτελεσμένη)</translation>
     </message>
     <message>
-        <source>Tool–surface distance (range finder)</source>
-        <translation>Απόσταση εργαλείου–επιφάνειας (αποστασιόμετρο)</translation>
-    </message>
-    <message>
-        <source>distance (cm)</source>
-        <translation>απόσταση (εκ.)</translation>
-    </message>
-    <message>
         <source>distance</source>
         <translation>απόσταση</translation>
     </message>
     <message>
         <source>Engine timing</source>
         <translation>Χρονισμός επεξεργασίας</translation>
-    </message>
-    <message>
-        <source>time (ms)</source>
-        <translation>χρόνος (ms)</translation>
     </message>
     <message>
         <source>cycle</source>
@@ -764,6 +803,18 @@ Plans washing paths on live depth data for an assistive bath robot.</source>
     <message>
         <source>%1 s of %2 s</source>
         <translation>%1 δευτ. από %2 δευτ.</translation>
+    </message>
+    <message>
+        <source>Tool orientation</source>
+        <translation>Προσανατολισμός εργαλείου</translation>
+    </message>
+    <message>
+        <source>Solid: reference. Dashed: ground truth. Dotted: executed.</source>
+        <translation>Συνεχής: αναφορά. Διακεκομμένη: αληθινή. Στικτή: εκτελεσμένη.</translation>
+    </message>
+    <message>
+        <source>Tool–skin distance</source>
+        <translation>Απόσταση εργαλείου–δέρματος</translation>
     </message>
 </context>
 <context>

@@ -39,6 +39,14 @@
         <source>Open the browser of recorded sessions (File ▸ Sessions…) at start.</source>
         <translation>All&apos;avvio apre l&apos;elenco delle sessioni registrate (File ▸ Sessioni…).</translation>
     </message>
+    <message>
+        <source>Open these docks and windows at start: plots, layers, sessions (comma-separated).</source>
+        <translation>Apri questi pannelli e finestre all&apos;avvio: plots, layers, sessions (separati da virgole).</translation>
+    </message>
+    <message>
+        <source>Use this language for this run only: en, el, de or it.</source>
+        <translation>Usa questa lingua solo per questa esecuzione: en, el, de o it.</translation>
+    </message>
 </context>
 <context>
     <name>bath</name>
@@ -134,10 +142,6 @@
         <source>Drag a box around the %1 on the depth image.</source>
         <translation>Trascina un riquadro attorno alla zona «%1» sull&apos;immagine di profondità.</translation>
     </message>
-    <message>
-        <source>time (s)</source>
-        <translation>tempo (s)</translation>
-    </message>
 </context>
 <context>
     <name>bath::CloudView</name>
@@ -202,10 +206,6 @@
         <translation>Freccia verde: seconda tangente</translation>
     </message>
     <message>
-        <source>Thick arrows: current target</source>
-        <translation>Frecce spesse: obiettivo attuale</translation>
-    </message>
-    <message>
         <source>Thin arrows: poses along the path</source>
         <translation>Frecce sottili: pose lungo il percorso</translation>
     </message>
@@ -237,6 +237,14 @@
         <source>The picture could not be saved to %1. Choose another folder.</source>
         <translation>Impossibile salvare l&apos;immagine in %1. Scegli un&apos;altra cartella.</translation>
     </message>
+    <message>
+        <source>Thick arrows: the tool now, at its distance from the skin</source>
+        <translation>Frecce spesse: lo strumento ora, alla sua distanza dalla pelle</translation>
+    </message>
+    <message>
+        <source>Yellow cross: where the sponge touches</source>
+        <translation>Croce gialla: dove la spugna tocca la pelle</translation>
+    </message>
 </context>
 <context>
     <name>bath::DepthImageView</name>
@@ -251,6 +259,57 @@
     <message>
         <source>Drag a box around the body area to wash</source>
         <translation>Trascina un riquadro attorno alla zona del corpo da lavare</translation>
+    </message>
+</context>
+<context>
+    <name>bath::DeviceNames</name>
+    <message>
+        <source>simulated box, standing still</source>
+        <translation>scatola simulata, ferma</translation>
+    </message>
+    <message>
+        <source>simulated box, turning</source>
+        <translation>scatola simulata, in rotazione</translation>
+    </message>
+    <message>
+        <source>simulated seated person, back to the camera</source>
+        <translation>persona seduta simulata, di spalle alla telecamera</translation>
+    </message>
+    <message>
+        <source>simulated person from %1</source>
+        <translation>persona simulata da %1</translation>
+    </message>
+    <message>
+        <source>recorded sequence %1</source>
+        <translation>sequenza registrata %1</translation>
+    </message>
+    <message>
+        <source>point cloud file %1</source>
+        <translation>file di nuvola di punti %1</translation>
+    </message>
+    <message>
+        <source>Simulated box, standing still (paper experiment 1)</source>
+        <translation>Scatola simulata, ferma (esperimento 1 dell&apos;articolo)</translation>
+    </message>
+    <message>
+        <source>Simulated box, turning ±15° (paper experiment 2)</source>
+        <translation>Scatola simulata, ruota di ±15° (esperimento 2 dell&apos;articolo)</translation>
+    </message>
+    <message>
+        <source>Simulated seated person, back to the camera (paper experiment 3)</source>
+        <translation>Persona seduta simulata, di spalle alla telecamera (esperimento 3 dell&apos;articolo)</translation>
+    </message>
+    <message>
+        <source>Live camera (Kinect v1, Xtion, Orbbec)</source>
+        <translation>Telecamera dal vivo (Kinect v1, Xtion, Orbbec)</translation>
+    </message>
+    <message>
+        <source>simulated arm</source>
+        <translation>braccio simulato</translation>
+    </message>
+    <message>
+        <source>ROS 2 robot (DDS)</source>
+        <translation>Robot ROS 2 (DDS)</translation>
     </message>
 </context>
 <context>
@@ -694,14 +753,6 @@ Pianifica i percorsi di lavaggio per un robot di assistenza al bagno, usando le 
         <translation>Torna al tempo reale</translation>
     </message>
     <message>
-        <source>Tool orientation (truth dashed, executed dotted)</source>
-        <translation>Orientamento dell&apos;utensile (valore vero tratteggiato, eseguito punteggiato)</translation>
-    </message>
-    <message>
-        <source>angle (°)</source>
-        <translation>angolo (°)</translation>
-    </message>
-    <message>
         <source>roll</source>
         <translation>rollio</translation>
     </message>
@@ -722,24 +773,12 @@ Pianifica i percorsi di lavaggio per un robot di assistenza al bagno, usando le 
         <translation>%1 (valore eseguito)</translation>
     </message>
     <message>
-        <source>Tool–surface distance (range finder)</source>
-        <translation>Distanza utensile–superficie (telemetro)</translation>
-    </message>
-    <message>
-        <source>distance (cm)</source>
-        <translation>distanza (cm)</translation>
-    </message>
-    <message>
         <source>distance</source>
         <translation>distanza</translation>
     </message>
     <message>
         <source>Engine timing</source>
         <translation>Tempi di elaborazione</translation>
-    </message>
-    <message>
-        <source>time (ms)</source>
-        <translation>tempo (ms)</translation>
     </message>
     <message>
         <source>cycle</source>
@@ -764,6 +803,18 @@ Pianifica i percorsi di lavaggio per un robot di assistenza al bagno, usando le 
     <message>
         <source>%1 s of %2 s</source>
         <translation>%1 s di %2 s</translation>
+    </message>
+    <message>
+        <source>Tool orientation</source>
+        <translation>Orientamento dello strumento</translation>
+    </message>
+    <message>
+        <source>Solid: reference. Dashed: ground truth. Dotted: executed.</source>
+        <translation>Continua: riferimento. Tratteggiata: valore vero. Punteggiata: valore eseguito.</translation>
+    </message>
+    <message>
+        <source>Tool–skin distance</source>
+        <translation>Distanza strumento–pelle</translation>
     </message>
 </context>
 <context>
@@ -798,19 +849,19 @@ Pianifica i percorsi di lavaggio per un robot di assistenza al bagno, usando le 
     </message>
     <message>
         <source>Left upper arm</source>
-        <translation>Braccio sinistro (parte alta)</translation>
+        <translation>Braccio sinistro</translation>
     </message>
     <message>
         <source>Right upper arm</source>
-        <translation>Braccio destro (parte alta)</translation>
+        <translation>Braccio destro</translation>
     </message>
     <message>
         <source>Left lower leg</source>
-        <translation>Gamba sinistra (parte bassa)</translation>
+        <translation>Gamba sinistra</translation>
     </message>
     <message>
         <source>Right lower leg</source>
-        <translation>Gamba destra (parte bassa)</translation>
+        <translation>Gamba destra</translation>
     </message>
     <message>
         <source>Own area</source>

@@ -7,6 +7,7 @@
 #include <QLabel>
 #include <QOffscreenSurface>
 #include <QOpenGLContext>
+#include <QResizeEvent>
 #include <QStackedLayout>
 #include <QCoreApplication>
 
@@ -29,6 +30,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <numeric>
 
 namespace bath {
@@ -80,11 +82,14 @@ constexpr Rgb kPathRed{255, 23, 68};
 constexpr Rgb kViolet{206, 70, 255};  // apart from the warm colours of a near body
 constexpr Rgb kBoxWhite{240, 240, 240};
 constexpr Rgb kFrustumGrey{150, 164, 172};
-constexpr Rgb kBackground{36, 39, 45};  // between the two background gradient colours
+constexpr Rgb kBackground{36, 39, 45};
+constexpr Rgb kContactYellow{255, 213, 79};  // where the sponge touches (the depth image's region box colour)  // between the two background gradient colours
 
 constexpr std::size_t kTrailCapacity = 512;  // about 17 s at the 30 Hz display rate
 constexpr double kMaxTrail_s = 15.0;
 constexpr double kFrustumNear_m = 0.5;
+constexpr int kLegendRow_px = 17;
+constexpr int kLegendPad_px = 6;
 
 // Empties a line set without giving its memory back, so refilling it each frame does not allocate.
 void resetLines(vtkPolyData* data) {
@@ -317,6 +322,7 @@ void CloudView::applyVisibility() {
                         any_frame || layerVisible(Layer::Executed),
                         any_frame || layerVisible(Layer::Executed),
                         layerVisible(Layer::Target),
+                        layerVisible(Layer::Target),
                         layerVisible(Layer::PreviewArrows),
                         layerVisible(Layer::Executed),
                         layerVisible(Layer::Trail),
@@ -328,9 +334,26 @@ void CloudView::applyVisibility() {
   for (std::size_t i = legend_.size(); i-- > 0;) {
     const bool on = legend && i < std::size(shown) && shown[i];
     legend_[i]->SetVisibility(on);
-    if (on) legend_[i]->SetDisplayPosition(8, 6 + 17 * row++);
+    if (on) legend_[i]->SetDisplayPosition(8, kLegendPad_px + kLegendRow_px * row++);
   }
+  legend_rows_ = row;
+  layoutLegend();
   gl_->update();
+}
+
+void CloudView::layoutLegend() {
+  if (!gl_ || !legend_renderer_) return;
+  const double height_px = std::max(1, gl_->height());
+  const double strip = legend_rows_ == 0 ? 0.0
+                                          : std::min(0.6, (2 * kLegendPad_px + kLegendRow_px * legend_rows_) / height_px);
+  legend_renderer_->SetDraw(strip > 0.0);
+  if (strip > 0.0) legend_renderer_->SetViewport(0.0, 0.0, 1.0, strip);
+  gl_->renderer()->SetViewport(0.0, strip, 1.0, 1.0);
+}
+
+void CloudView::resizeEvent(QResizeEvent* event) {
+  QWidget::resizeEvent(event);
+  layoutLegend();
 }
 
 void CloudView::buildLegend() {
@@ -342,7 +365,8 @@ void CloudView::buildLegend() {
       {tr("Blue arrow: surface normal"), kBlue},
       {tr("Red arrow: tangent along the path"), kRed},
       {tr("Green arrow: second tangent"), kGreen},
-      {tr("Thick arrows: current target"), {232, 232, 232}},
+      {tr("Thick arrows: the tool now, at its distance from the skin"), {232, 232, 232}},
+      {tr("Yellow cross: where the sponge touches"), kContactYellow},
       {tr("Thin arrows: poses along the path"), {232, 232, 232}},
       {tr("Light arrows: the arm's pose now"), kLightBlue},
       {tr("Violet line: where the arm has been"), kViolet},
@@ -350,15 +374,19 @@ void CloudView::buildLegend() {
       {tr("White box: the body region"), kBoxWhite},
       {tr("Grey lines: what the camera sees"), kFrustumGrey},
   };
-  vtkRenderer* renderer = gl_->renderer();
+  // A renderer of its own under the scene's (see layoutLegend()); it takes no mouse input.
+  legend_renderer_ = vtkSmartPointer<vtkRenderer>::New();
+  legend_renderer_->SetBackground(0.08, 0.08, 0.1);
+  legend_renderer_->InteractiveOff();
+  legend_renderer_->SetDraw(false);
+  gl_->renderWindow()->AddRenderer(legend_renderer_);
+  vtkRenderer* renderer = legend_renderer_;
   for (const Entry& e : entries) {
     auto text = vtkSmartPointer<vtkTextActor>::New();
     text->SetInput(e.text.toUtf8().constData());
     vtkTextProperty* p = text->GetTextProperty();
     p->SetFontSize(13);
     p->SetColor(e.colour[0] / 255.0, e.colour[1] / 255.0, e.colour[2] / 255.0);
-    p->SetBackgroundColor(0.08, 0.08, 0.1);
-    p->SetBackgroundOpacity(0.6);
     text->SetVisibility(false);
     renderer->AddActor2D(text);
     legend_.push_back(text);
@@ -515,19 +543,6 @@ void CloudView::setPreviewPath(const std::vector<Eigen::Vector3d>& points, const
   const vtkIdType shown = lines->GetNumberOfCells();
   has_content_[static_cast<std::size_t>(Layer::PathLine)] = shown > 0;
   preview_points_shown_ = shown > 0 ? static_cast<std::size_t>(pts->GetNumberOfPoints()) : 0;
-  if (shown > 0 && !focused_on_region_) {
-    // Once the region is known, look at it rather than at the whole room.
-    double bounds[6];
-    preview_->GetBounds(bounds);
-    const double pad = 0.25;
-    for (int a = 0; a < 3; ++a) {
-      bounds[2 * a] -= pad;
-      bounds[2 * a + 1] += pad;
-    }
-    focus_bounds_ = {bounds[0], bounds[1], bounds[2], bounds[3], bounds[4], bounds[5]};
-    focused_on_region_ = true;
-    resetView();
-  }
   applyVisibility();
 }
 
@@ -555,10 +570,13 @@ void CloudView::rebuildPreviewArrows() {
   applyVisibility();
 }
 
-void CloudView::setTargetPose(const std::optional<Pose>& pose) {
+void CloudView::setTargetPose(const std::optional<Pose>& pose, double standoff_m) {
   const std::optional<Pose> next = pose && pose->isFinite() ? pose : std::nullopt;
-  if (samePose(next, target_pose_)) return;  // held targets arrive every tick: nothing to redraw
+  const double standoff = std::isfinite(standoff_m) ? std::max(0.0, standoff_m) : 0.0;
+  // Held targets arrive every tick: nothing to redraw.
+  if (samePose(next, target_pose_) && standoff == target_standoff_m_) return;
   target_pose_ = next;
+  target_standoff_m_ = standoff;
   rebuildTarget();
 }
 
@@ -567,6 +585,16 @@ void CloudView::rebuildTarget() {
   if (!gl_) return;
   resetLines(target_);
   if (target_pose_) addFrame(target_, *target_pose_, arrow_size_cm_ / 100.0, {kRed, kGreen, kBlue});
+  if (target_pose_ && target_standoff_m_ > 0.0) {
+    // The tool looks along its z at the skin: the sponge touches stand-off further on, drawn in front
+    // of the skin as the other marks.
+    const Eigen::Matrix3d r = target_pose_->rotation();
+    const Eigen::Vector3d contact = target_pose_->position + (target_standoff_m_ - kArrowLift_m) * r.col(2);
+    const double arm_m = 0.02;
+    addSegment(target_, lifted(*target_pose_), contact, kContactYellow);
+    addSegment(target_, contact - arm_m * r.col(0), contact + arm_m * r.col(0), kContactYellow);
+    addSegment(target_, contact - arm_m * r.col(1), contact + arm_m * r.col(1), kContactYellow);
+  }
   finishLines(target_);
   applyVisibility();
 }
@@ -661,25 +689,17 @@ void CloudView::resetView() {
   if (!gl_) return;
   vtkRenderer* renderer = gl_->renderer();
   vtkCamera* camera = renderer->GetActiveCamera();
-  // Camera frame: x right, y down, z forward; look from the sensor with the image upright.
+  // Camera frame: x right, y down, z forward; from the sensor with the image upright and the sensor's
+  // vertical field of view, so the view matches the depth image beside it.
   camera->SetPosition(0.0, 0.0, 0.0);
   camera->SetFocalPoint(0.0, 0.0, 1.0);
   camera->SetViewUp(0.0, -1.0, 0.0);
-  // A little from the side and above, so depth reads as depth and not as a flat picture.
-  camera->Azimuth(25.0);
-  camera->Elevation(-15.0);
-  camera->OrthogonalizeViewUp();
-  double visible[6];
-  renderer->ComputeVisiblePropBounds(visible);
-  if (focused_on_region_) {
-    renderer->ResetCamera(focus_bounds_.data());
-  } else if (visible[0] <= visible[1]) {
-    renderer->ResetCamera();
-  } else {
-    // Every layer off: frame the cloud's place all the same, so turning a layer on shows it in view.
-    double bounds[6] = {-0.5, 0.5, -0.5, 0.5, 0.5, 1.5};
-    if (points_shown_ > 0) cloud_->GetBounds(bounds);
-    renderer->ResetCamera(bounds);
+  if (frustum_k_.plausible())
+    camera->SetViewAngle(2.0 * std::atan(0.5 * frustum_k_.height / frustum_k_.fy) * 180.0 / std::numbers::pi);
+  if (layerVisible(Layer::Frustum) && has_content_[static_cast<std::size_t>(Layer::Frustum)]) {
+    double visible[6];
+    renderer->ComputeVisiblePropBounds(visible);
+    if (visible[0] <= visible[1]) renderer->ResetCamera(visible);  // along the same axis, backed off
   }
   renderer->ResetCameraClippingRange();
   gl_->update();

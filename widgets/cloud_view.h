@@ -21,6 +21,7 @@ class QLabel;
 class QStackedLayout;
 class vtkActor;
 class vtkPolyData;
+class vtkRenderer;
 class vtkTextActor;
 
 namespace bath {
@@ -78,8 +79,9 @@ class CloudView : public QWidget {
   static constexpr double kArrowLift_m = 0.015;
   // The poses along the fitted path (on the skin, camera frame); a frame is drawn at every k-th valid one.
   void setPreviewPoses(const std::vector<Pose>& poses, const std::vector<bool>& valid);
-  // The current target pose as a frame of arrows: normal blue, tangents red (x) and green (y).
-  void setTargetPose(const std::optional<Pose>& pose);
+  // The current target pose as a frame of arrows: normal blue, tangents red (x) and green (y). The pose
+  // is the tool's, `standoff_m` off the skin: then a line joins it to a cross where the sponge touches.
+  void setTargetPose(const std::optional<Pose>& pose, double standoff_m = 0.0);
   // The pose the arm reports at time_s (any steady clock, seconds); nullopt: none now. Each pose also
   // goes into the trail, which keeps the last trailSeconds().
   void setExecutedPose(const std::optional<Pose>& pose, double time_s);
@@ -107,17 +109,23 @@ class CloudView : public QWidget {
   bool savePicture(const QString& path, QString* error);
 
   QSize sizeHint() const override { return {760, 600}; }
-  QSize minimumSizeHint() const override { return {320, 240}; }
+  QSize minimumSizeHint() const override { return {220, 200}; }
 
  public slots:
-  // Looks from the camera's position along its axis, the whole cloud in view.
+  // The depth camera's own view: from its position along its axis, with its field of view (backed off
+  // along the axis when the field-of-view lines are shown, which are edge-on from there).
   void resetView();
 
  signals:
   void layersChanged();
 
+ protected:
+  void resizeEvent(QResizeEvent* event) override;
+
  private:
   void showMessage(const QString& text);
+  // The legend has its own strip under the scene, as tall as its shown rows, so it never covers points.
+  void layoutLegend();
   void rebuildPreviewArrows();
   void rebuildTarget();
   void rebuildExecuted();
@@ -147,6 +155,8 @@ class CloudView : public QWidget {
   vtkSmartPointer<vtkPolyData> box_;
   vtkSmartPointer<vtkActor> box_actor_;
   std::vector<vtkSmartPointer<vtkTextActor>> legend_;
+  vtkSmartPointer<vtkRenderer> legend_renderer_;
+  int legend_rows_ = 0;
 
   std::array<bool, kLayerCount> layers_{};
   std::array<bool, kLayerCount> has_content_{};  // the layer has something to draw
@@ -158,6 +168,7 @@ class CloudView : public QWidget {
   std::vector<bool> preview_pose_valid_;
   std::size_t preview_arrow_count_ = 0;
   std::optional<Pose> target_pose_;
+  double target_standoff_m_ = 0.0;
   std::optional<Pose> executed_;
   // The trail: a fixed ring of (position, time), oldest overwritten first.
   struct TrailSample {
@@ -177,8 +188,6 @@ class CloudView : public QWidget {
   std::vector<std::uint8_t> region_mask_;
   int mask_width_ = 0;
   std::size_t preview_points_shown_ = 0;
-  bool focused_on_region_ = false;
-  std::array<double, 6> focus_bounds_{};
   std::size_t points_shown_ = 0;
   int stride_ = 2;
   bool view_initialised_ = false;

@@ -19,7 +19,7 @@ class DepthImageView : public QWidget {
   std::uint64_t framesShown() const { return frames_shown_; }
   const QImage& image() const { return image_; }
   QSize sizeHint() const override { return {512, 424}; }
-  QSize minimumSizeHint() const override { return {256, 212}; }
+  QSize minimumSizeHint() const override { return {200, 166}; }
 
   // Region pixels (row-major, non-zero = in region) of an image of the frame's size; empty clears.
   void setRegionMask(const std::vector<std::uint8_t>& mask, int width, int height);

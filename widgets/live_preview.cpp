@@ -14,6 +14,7 @@
 namespace bath {
 namespace {
 
+// The free functions' sentences, in the context lupdate gives them.
 QString tr(const char* text) { return QCoreApplication::translate("bath", text); }
 
 constexpr int kPreviewPoses = 128;
@@ -41,6 +42,40 @@ QString regionProblem(const Segmentation& s) {
 QString dragBoxHint(const QString& preset) {
   return preset == QLatin1String("custom") ? tr("Drag a box around the area to wash on the depth image.")
                                            : tr("Drag a box around the %1 on the depth image.").arg(presetName(preset));
+}
+
+// The 3-D place of the path points that have no pose (camera frame, *xyz NaN there), so the 3-D view
+// draws them red on the body as the depth image does: the depth at their pixel, or where that pixel has
+// none (a hole, beside the body), the depth of the nearest point along the path that has one.
+void placeUnmapped(const DepthFrame& frame, const std::vector<Eigen::Vector2d>& pixels,
+                   std::vector<Eigen::Vector3d>* xyz) {
+  const Intrinsics& k = frame.intrinsics;
+  const std::size_t n = pixels.size();
+  std::vector<double> depth(n, NAN);
+  for (std::size_t i = 0; i < n; ++i) {
+    if ((*xyz)[i].allFinite()) {
+      depth[i] = (*xyz)[i].z();
+      continue;
+    }
+    const Eigen::Vector2d& px = pixels[i];
+    if (!px.allFinite()) continue;
+    const int u = static_cast<int>(std::lround(px.x()));
+    const int v = static_cast<int>(std::lround(px.y()));
+    if (u < 0 || v < 0 || u >= frame.width() || v >= frame.height()) continue;
+    const float z = frame.at(u, v);
+    if (std::isfinite(z) && z > 0.0f) depth[i] = z;
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    if ((*xyz)[i].allFinite() || !pixels[i].allFinite()) continue;
+    double z = depth[i];
+    for (std::size_t d = 1; !std::isfinite(z) && d < n; ++d) {
+      if (i >= d && std::isfinite(depth[i - d])) z = depth[i - d];
+      else if (i + d < n && std::isfinite(depth[i + d])) z = depth[i + d];
+    }
+    if (!std::isfinite(z)) continue;
+    const Eigen::Vector3d p((pixels[i].x() - k.cx) / k.fx * z, (pixels[i].y() - k.cy) / k.fy * z, z);
+    (*xyz)[i] = p - 0.012 * p.normalized();  // in front of the skin, as the reachable points
+  }
 }
 
 }  // namespace
@@ -71,7 +106,12 @@ void LivePreview::configure(const RoutineDocument& routine, const std::optional<
   }
   Routine r = *engine_routine;
   r.region_spec = spec_text;
-  auto mapper = std::make_unique<FitterMapper>();
+  // The engine's mapper, but its map is not rate-limited: the engine's limit keeps the arm from jumping
+  // while it washes, and the engine starts each routine from a fresh map, so the preview shows where it
+  // will start now (after a camera change the limited map would lag behind the new region for seconds).
+  FitterMapperConfig config;
+  config.map_max_step_px = 1e6;
+  auto mapper = std::make_unique<FitterMapper>(config);
   std::string error;
   if (!mapper->configure(r, &error)) {
     not_ready_ = QString::fromStdString(error);
@@ -110,19 +150,22 @@ PreviewResult LivePreview::update(const DepthFramePtr& frame_ptr) {
     far_m = std::max(far_m, z);
   }
   const Intrinsics& k = frame.intrinsics;
-  const CanonicalMap& map = mapper_->fitter().map();
   Eigen::Vector3d previous = Eigen::Vector3d::Constant(NAN);
+  std::vector<Eigen::Vector2d> unmapped_px(kPreviewPoses, Eigen::Vector2d::Constant(NAN));
   for (int i = 0; i < kPreviewPoses; ++i) {
     const double s = static_cast<double>(i) / (kPreviewPoses - 1);
     const Eigen::Vector2d q = path_.at(s);
     // Base frame = camera frame here (no extrinsics configured), so the pose projects straight back.
+    // Stand-off 0: the pose is where the sponge touches the skin.
     const MappedPose mp = mapper_->map(q, path_.tangentAt(s), 0.0);
     const bool ok = mp.ok() && mp.pose.position.z() > 0.0;
     const Eigen::Vector3d p = mp.pose.position;
+    // A point without a pose is drawn at the pixel the mapper looked at, on the same map.
     const Eigen::Vector2d uv = ok ? Eigen::Vector2d(k.fx * p.x() / p.z() + k.cx, k.fy * p.y() / p.z() + k.cy)
-                                  : map.toImage(q);
+                                  : mapper_->pixelOf(q);
+    if (!ok) unmapped_px[static_cast<std::size_t>(i)] = uv;
     out.path_uv.append(QPointF(uv.x(), uv.y()));
-    out.path_valid.append(ok);
+    out.path_valid.append(ok && uv.allFinite());
     // Drawn a little in front of the skin, so the line is not hidden among the body's own points.
     out.path_xyz.push_back(ok ? Eigen::Vector3d(p - 0.012 * p.normalized()) : Eigen::Vector3d::Constant(NAN));
     out.path_xyz_valid.push_back(ok);
@@ -133,16 +176,15 @@ PreviewResult LivePreview::update(const DepthFramePtr& frame_ptr) {
       previous = p;
     }
   }
+  placeUnmapped(frame, unmapped_px, &out.path_xyz);
   const int invalid = kPreviewPoses - out.valid_poses;
+  const QLocale locale;  // digits and separators of the chosen language
   out.region_text = tr("Found the %1: %2 points, %3–%4 m from the camera.")
-                        .arg(region_name_)
-                        .arg(seg.pixel_count)
-                        .arg(near_m, 0, 'f', 2)
-                        .arg(far_m, 0, 'f', 2);
+                        .arg(region_name_, locale.toString(seg.pixel_count), locale.toString(near_m, 'f', 2),
+                             locale.toString(far_m, 'f', 2));
   if (invalid > 0)
     out.region_text += QLatin1Char(' ') + tr("%1 of %2 points of the path cannot be reached safely (shown red).")
-                                               .arg(invalid)
-                                               .arg(kPreviewPoses);
+                                               .arg(locale.toString(invalid), locale.toString(kPreviewPoses));
   return out;
 }
 

@@ -8,6 +8,7 @@
 #include "engine/pose.h"
 #include "widgets/routine_document.h"
 
+#include <QCoreApplication>
 #include <QPointF>
 #include <QRect>
 #include <QString>
@@ -32,10 +33,10 @@ struct PreviewResult {
   int width = 0;
   int height = 0;
   QRect bbox;
-  QVector<QPointF> path_uv;                // fitted path in image pixels
+  QVector<QPointF> path_uv;                // fitted path in image pixels (where the sponge touches)
   QVector<bool> path_valid;                // a trustworthy pose exists there
   std::vector<Eigen::Vector3d> path_xyz;   // fitted path on the body, camera frame (m)
-  std::vector<bool> path_xyz_valid;
+  std::vector<bool> path_xyz_valid;       // false: no safe pose (drawn red where it lies on the body)
   std::vector<Pose> path_poses;            // the pose at each path point, on the skin (valid as above)
   double path_length_m = 0.0;              // length of one pass on the body
   int valid_poses = 0;
@@ -46,6 +47,9 @@ struct PreviewResult {
 std::string regionSpecFor(const RoutineDocument& routine, QString* why);
 
 class LivePreview {
+  // Its sentences are translated in the context lupdate gives its member functions.
+  Q_DECLARE_TR_FUNCTIONS(bath::LivePreview)
+
  public:
   LivePreview();
   ~LivePreview();

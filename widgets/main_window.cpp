@@ -23,7 +23,9 @@
 #include <QProgressBar>
 #include <QPushButton>
 #include <QScrollArea>
+#include <QScreen>
 #include <QShortcut>
+#include <QShowEvent>
 #include <QSplitter>
 #include <QStatusBar>
 #include <QTimer>
@@ -58,7 +60,10 @@ MainWindow::MainWindow(RobotSystem& system, QWidget* parent)
   applyRoutine(routine_);
   undo_stack_->setClean();
   updateTitle();
-  resize(1280, 800);
+  setDockOptions(QMainWindow::AnimatedDocks | QMainWindow::AllowTabbedDocks | QMainWindow::ForceTabbedDocks);
+  setCorner(Qt::BottomLeftCorner, Qt::BottomDockWidgetArea);
+  setCorner(Qt::BottomRightCorner, Qt::BottomDockWidgetArea);
+  restoreLayout();
   if (!system_.devicesProblem().empty())
     statusBar()->showMessage(QString::fromStdString(system_.devicesProblem()), 15000);
   else if (!system_.sessionsProblem().empty())
@@ -91,6 +96,7 @@ SessionBrowser* MainWindow::openSessionBrowser(bool show) {
                                                                              : defaultSessionDbPath());
     browser_ = new SessionBrowser(db, this);
     connect(browser_, &SessionBrowser::replayRequested, this, &MainWindow::onReplay);
+    browser_->setActiveSessionSource([this] { return system_.recorder().activeSession(); });
   }
   browser_->refresh(system_.recorder().activeSession());
   if (show) {
@@ -110,16 +116,18 @@ MainWindow::~MainWindow() {
 void MainWindow::buildUi() {
   auto* central = new QWidget(this);
   auto* outer = new QVBoxLayout(central);
-  outer->setContentsMargins(8, 4, 8, 4);
+  outer->setContentsMargins(8, 4, 8, 0);
 
   auto* splitter = new QSplitter(Qt::Horizontal, central);
   auto* scroll = new QScrollArea(splitter);
+  scroll->setObjectName(QStringLiteral("routineScroll"));
   scroll->setWidgetResizable(true);
   scroll->setFrameShape(QFrame::NoFrame);
   scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
   routine_panel_ = new RoutinePanel(scroll);
   scroll->setWidget(routine_panel_);
-  scroll->setMinimumWidth(routine_panel_->sizeHint().width() + 16);
+  // One width in every language (the texts wrap inside it), so the views keep their room.
+  scroll->setFixedWidth(kLeftPanelWidth_px);
   splitter->addWidget(scroll);
   connect(routine_panel_, &RoutinePanel::routineEdited, this, &MainWindow::onRoutineEdited);
   connect(routine_panel_, &RoutinePanel::drawingFinished, this, &MainWindow::onDrawingFinished);
@@ -132,34 +140,60 @@ void MainWindow::buildUi() {
   splitter->setStretchFactor(0, 0);
   splitter->setStretchFactor(1, 3);
   splitter->setStretchFactor(2, 2);
-  splitter->setSizes({380, 520, 360});
+  splitter->setSizes({kLeftPanelWidth_px, 520, 360});
   splitter->setChildrenCollapsible(false);
   outer->addWidget(splitter, 1);
+  setCentralWidget(central);
+  buildControls();
 
+  arm_label_ = new QLabel(this);
+  arm_label_->setContentsMargins(0, 0, 16, 0);
+  arm_label_->setObjectName(QStringLiteral("armLabel"));
+  statusBar()->addPermanentWidget(arm_label_);
+  camera_label_ = new QLabel(this);
+  camera_label_->setObjectName(QStringLiteral("cameraLabel"));
+  statusBar()->addPermanentWidget(camera_label_);
+  buildViewLayersDock();
+  arrangeSideDocks();
+  buildMenus();
+  state_label_->setText(stateText());
+}
+
+void MainWindow::buildControls() {
   // The bottom bar: the state in plain words and the progress, Start, and STOP — the largest control,
-  // always in the same place.
-  auto* bar = new QHBoxLayout();
+  // always in the same place. It is a dock without a title that cannot be moved or closed: the bottom
+  // dock area owns both bottom corners, so the bar runs under the side docks and STOP never moves.
+  controls_dock_ = new QDockWidget(this);
+  controls_dock_->setObjectName(QStringLiteral("controlsDock"));
+  controls_dock_->setFeatures(QDockWidget::NoDockWidgetFeatures);
+  controls_dock_->setAllowedAreas(Qt::BottomDockWidgetArea);
+  controls_dock_->setTitleBarWidget(new QWidget(controls_dock_));
+  controls_dock_->toggleViewAction()->setVisible(false);  // not offered in the docks' context menu
+  auto* panel = new QWidget(controls_dock_);
+  panel->setObjectName(QStringLiteral("controlsBar"));
+  auto* bar = new QHBoxLayout(panel);
+  bar->setContentsMargins(8, 4, 8, 4);
   auto* state_column = new QVBoxLayout();
-  state_label_ = new QLabel(central);
+  state_label_ = new QLabel(panel);
   state_label_->setObjectName(QStringLiteral("stateLabel"));
   state_label_->setStyleSheet(QStringLiteral("font-size: 15pt; font-weight: bold;"));
   state_label_->setWordWrap(true);
   state_column->addWidget(state_label_);
   auto* progress_row = new QHBoxLayout();
-  progress_ = new QProgressBar(central);
+  progress_ = new QProgressBar(panel);
   progress_->setObjectName(QStringLiteral("routineProgress"));
   progress_->setRange(0, 100);
   progress_->setFormat(tr("%p% washed"));
   progress_->setMinimumWidth(200);
   progress_row->addWidget(progress_);
-  start_hint_ = new QLabel(central);
+  start_hint_ = new QLabel(panel);
   start_hint_->setObjectName(QStringLiteral("startHint"));
   start_hint_->setWordWrap(true);
   progress_row->addWidget(start_hint_, 1);
   state_column->addLayout(progress_row);
   bar->addLayout(state_column, 1);
 
-  start_button_ = new QPushButton(tr("Start"), central);
+  start_button_ = new QPushButton(tr("Start"), panel);
   start_button_->setObjectName(QStringLiteral("startButton"));
   start_button_->setAccessibleName(tr("Start washing"));
   start_button_->setMinimumSize(150, 64);
@@ -173,7 +207,7 @@ void MainWindow::buildUi() {
   bar->addWidget(start_button_);
   bar->addSpacing(24);
 
-  stop_button_ = new QPushButton(tr("STOP"), central);
+  stop_button_ = new QPushButton(tr("STOP"), panel);
   stop_button_->setObjectName(QStringLiteral("stopButton"));
   stop_button_->setAccessibleName(tr("Stop the arm"));
   stop_button_->setToolTip(tr("Stops the arm at once (Space or Esc)"));
@@ -186,19 +220,84 @@ void MainWindow::buildUi() {
       "QPushButton:pressed { background: #8e0000; }"));
   connect(stop_button_, &QPushButton::clicked, this, &MainWindow::stopEverything);
   bar->addWidget(stop_button_);
-  outer->addLayout(bar);
-  setCentralWidget(central);
+  controls_dock_->setWidget(panel);
+  addDockWidget(Qt::BottomDockWidgetArea, controls_dock_);
+}
 
-  arm_label_ = new QLabel(this);
-  arm_label_->setContentsMargins(0, 0, 16, 0);
-  arm_label_->setObjectName(QStringLiteral("armLabel"));
-  statusBar()->addPermanentWidget(arm_label_);
-  camera_label_ = new QLabel(this);
-  camera_label_->setObjectName(QStringLiteral("cameraLabel"));
-  statusBar()->addPermanentWidget(camera_label_);
-  buildViewLayersDock();
-  buildMenus();
-  state_label_->setText(stateText());
+void MainWindow::arrangeSideDocks() {
+  // Only the right edge: a dock on each side would need the width of both.
+  for (QDockWidget* dock : {plots_dock_, layers_dock_}) dock->setAllowedAreas(Qt::RightDockWidgetArea);
+  if (!plots_dock_->isFloating() && !layers_dock_->isFloating() &&
+      dockWidgetArea(plots_dock_) == Qt::RightDockWidgetArea && dockWidgetArea(layers_dock_) == Qt::RightDockWidgetArea)
+    tabifyDockWidget(plots_dock_, layers_dock_);
+}
+
+void MainWindow::showDocks(const QStringList& names) {
+  const std::pair<QString, QDockWidget*> docks[] = {{QStringLiteral("plots"), plots_dock_},
+                                                    {QStringLiteral("layers"), layers_dock_}};
+  for (const auto& [name, dock] : docks) dock->setVisible(names.contains(name));
+  // The last one named is the tab in front.
+  for (auto it = names.crbegin(); it != names.crend(); ++it)
+    for (const auto& [name, dock] : docks)
+      if (*it == name) {
+        dock->raise();
+        return;
+      }
+}
+
+namespace {
+const QString kGeometryKey = QStringLiteral("window/geometry");
+const QString kStateKey = QStringLiteral("window/state");
+constexpr int kLayoutVersion = 2;  // bump when the docks change, so an old arrangement is not restored
+// A window manager's frame is not known before the window is first shown; this is more than the title
+// bar and borders of the common ones (Openbox, Xfwm, Mutter, KWin at 100 %).
+constexpr int kFrameAllowance_px = 40;
+}  // namespace
+
+void MainWindow::restoreLayout() {
+  QSettings settings;
+  if (!restoreGeometry(settings.value(kGeometryKey).toByteArray())) fitToScreen();
+  if (restoreState(settings.value(kStateKey).toByteArray(), kLayoutVersion)) {
+    controls_dock_->show();  // an old state must not hide STOP
+    arrangeSideDocks();
+  }
+}
+
+void MainWindow::saveLayout() const {
+  QSettings settings;
+  settings.setValue(kGeometryKey, saveGeometry());
+  settings.setValue(kStateKey, saveState(kLayoutVersion));
+}
+
+void MainWindow::fitToScreen() {
+  const QScreen* s = screen() ? screen() : QGuiApplication::primaryScreen();
+  const QRect free = s ? s->availableGeometry() : QRect(0, 0, 1280, 800);
+  resize(std::min(1280, free.width() - 8), std::min(800, free.height() - kFrameAllowance_px));
+  move(free.topLeft());
+}
+
+void MainWindow::showEvent(QShowEvent* event) {
+  QMainWindow::showEvent(event);
+  if (layout_checked_) return;
+  layout_checked_ = true;
+  // Once the window manager has framed the window: a frame larger than the free area (a taller title
+  // bar than allowed for) shrinks the window, so the status bar and STOP are never off-screen.
+  QTimer::singleShot(300, this, [this] {
+    if (isMaximized() || isFullScreen() || !screen()) return;
+    const QRect free = screen()->availableGeometry();
+    const QRect frame = frameGeometry();
+    if (free.contains(frame)) return;
+    const QSize extra = frame.size() - size();
+    resize(std::min(width(), free.width() - extra.width()), std::min(height(), free.height() - extra.height()));
+    move(std::clamp(x(), free.left(), std::max(free.left(), free.right() - frameGeometry().width())),
+         std::clamp(y(), free.top(), std::max(free.top(), free.bottom() - frameGeometry().height())));
+  });
+}
+
+void MainWindow::hideEvent(QHideEvent* event) {
+  // Hidden on closing (and on minimising): the arrangement as the carer left it.
+  if (!event->spontaneous()) saveLayout();
+  QMainWindow::hideEvent(event);
 }
 
 void MainWindow::changeEvent(QEvent* event) {
@@ -208,6 +307,8 @@ void MainWindow::changeEvent(QEvent* event) {
     delete layers_dock_;  // it controls the cloud view that is rebuilt below
     layers_dock_ = nullptr;
     delete takeCentralWidget();
+    delete controls_dock_;
+    controls_dock_ = nullptr;
     for (QLabel* label : {camera_label_, arm_label_}) {
       statusBar()->removeWidget(label);
       delete label;

@@ -15,7 +15,6 @@
 
 class QDockWidget;
 class QLabel;
-class QDockWidget;
 class QMenu;
 class QProgressBar;
 class QPushButton;
@@ -59,6 +58,13 @@ class MainWindow : public QMainWindow {
   QString stateText() const;
   PlotsPanel* plotsPanel() const { return plots_; }
   QDockWidget* plotsDock() const { return plots_dock_; }
+  // The bottom bar (state, progress, Start, STOP): a fixed dock across the whole width, below the
+  // side docks, so STOP stays in the bottom-right corner whichever docks are open.
+  QDockWidget* controlsDock() const { return controls_dock_; }
+  // Shows exactly the docks named ("plots", "layers"; others are ignored), hiding the rest.
+  void showDocks(const QStringList& names);
+  // The width of the carer's three steps on the left, the same in every language.
+  static constexpr int kLeftPanelWidth_px = 360;
   // The session browser (File ▸ Sessions…), created and refreshed on demand; shown when `show`.
   SessionBrowser* openSessionBrowser(bool show = true);
   // Showing a recorded session in the plots and the 3-D view (the engine and arm are not involved).
@@ -78,6 +84,8 @@ class MainWindow : public QMainWindow {
  protected:
   void closeEvent(QCloseEvent* event) override;
   void changeEvent(QEvent* event) override;
+  void showEvent(QShowEvent* event) override;
+  void hideEvent(QHideEvent* event) override;
 
  private slots:
   void tick();
@@ -92,6 +100,15 @@ class MainWindow : public QMainWindow {
  private:
   void buildUi();
   void buildPlotsDock();
+  // The bottom bar's widgets in controls_dock_ (rebuilt with the texts on a language change).
+  void buildControls();
+  // The side docks share the right edge as tabs, so opening one never widens the window.
+  void arrangeSideDocks();
+  // Window geometry (maximised too) and the docks' arrangement, from and to the settings.
+  void restoreLayout();
+  void saveLayout() const;
+  // First start (nothing saved): as large as the screen's free area allows, frame included.
+  void fitToScreen();
   // Begins recording a session for the routine being started (a status-bar line when it cannot).
   void beginSession();
   void onReplay(const QString& title, const std::vector<SessionSample>& samples);
@@ -134,6 +151,8 @@ class MainWindow : public QMainWindow {
   RoutinePanel* routine_panel_ = nullptr;
   PlotsPanel* plots_ = nullptr;
   QDockWidget* plots_dock_ = nullptr;
+  QDockWidget* controls_dock_ = nullptr;
+  bool layout_checked_ = false;  // the first show's check that the frame fits the screen
   SessionBrowser* browser_ = nullptr;
   bool replaying_ = false;
   QUndoStack* undo_stack_ = nullptr;

@@ -3,6 +3,7 @@
 #include "engine/routine.h"
 #include "widgets/cloud_view.h"
 #include "widgets/depth_image_view.h"
+#include "widgets/device_names.h"
 #include "widgets/live_preview.h"
 #include "widgets/plots_panel.h"
 #include "widgets/routine_document.h"
@@ -17,6 +18,7 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QLabel>
+#include <QLocale>
 #include <QMenu>
 #include <QMenuBar>
 #include <QProgressBar>
@@ -239,11 +241,14 @@ void MainWindow::pollEngine() {
     // The replayed session's pose stays in the 3-D view.
   } else if (have && snap.target_valid && (snap.state == EngineState::Running || snap.state == EngineState::Halting ||
                                     snap.state == EngineState::Faulted || snap.state == EngineState::Paused)) {
-    cloud_view_->setTargetPose(snap.target);
+    // The target is the tool's pose, stand-off off the skin along its z: the carer is shown where the
+    // sponge touches, in both views.
+    const double standoff_m = engine_routine_ ? engine_routine_->standoff_m : 0.0;
+    cloud_view_->setTargetPose(snap.target, standoff_m);
     const DepthFramePtr frame = system_.camera() ? system_.camera()->latest() : nullptr;
     if (frame) {
-      // Base frame = camera frame unless extrinsics are configured; project the target into the image.
-      const Eigen::Vector3d p = snap.target.position;
+      // Base frame = camera frame unless extrinsics are configured; project the contact into the image.
+      const Eigen::Vector3d p = snap.target.position + standoff_m * snap.target.rotation().col(2);
       const Intrinsics& k = frame->intrinsics;
       if (p.z() > 0.0) depth_view_->setTarget(QPointF(k.fx * p.x() / p.z() + k.cx, k.fy * p.y() / p.z() + k.cy));
     }
@@ -261,7 +266,7 @@ void MainWindow::pollEngine() {
   if (!system_.arm()) {
     arm_label_->setText(tr("Arm: not connected"));
   } else {
-    const QString name = QString::fromStdString(system_.arm()->description());
+    const QString name = DeviceNames::arm(system_.armSpec(), system_.arm()->description());
     const bool connected = have && snap.arm == ArmConnection::Connected;
     arm_label_->setText(!connected ? tr("Arm: %1 · not connected").arg(name)
                         : moving   ? tr("Arm: %1 · moving").arg(name)
@@ -303,10 +308,10 @@ void MainWindow::updateCameraStatus() {
     return;
   }
   const SourceStatus status = camera->status();
-  const QString name = QString::fromStdString(camera->description());
+  const QString name = DeviceNames::camera(system_.cameraSpec(), camera->description());
   switch (status.state) {
     case SourceState::Running:
-      camera_label_->setText(tr("Camera: %1 · %2 frames/s").arg(name).arg(fps_, 0, 'f', 0));
+      camera_label_->setText(tr("Camera: %1 · %2 frames/s").arg(name, QLocale().toString(fps_, 'f', 0)));
       break;
     case SourceState::Paused: camera_label_->setText(tr("Camera: %1 · paused").arg(name)); break;
     case SourceState::Ended: camera_label_->setText(tr("Camera: %1 · recording ended").arg(name)); break;
@@ -330,7 +335,7 @@ void MainWindow::buildDevicesMenu(QMenu* menu) {
     const QString spec = QString::fromStdString(help.spec);
     if (spec.contains(QLatin1String("DIR")) || spec.contains(QLatin1String("FILE"))) continue;
     const QString clean = spec.section(QLatin1Char('['), 0, 0);
-    QAction* a = cameras->addAction(QString::fromStdString(help.summary));
+    QAction* a = cameras->addAction(DeviceNames::cameraChoice(help.spec, help.summary));
     a->setCheckable(true);
     a->setChecked(clean.toStdString() == system_.cameraSpec());
     connect(a, &QAction::triggered, this, [this, clean] { chooseCamera(clean); });

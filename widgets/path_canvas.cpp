@@ -96,7 +96,12 @@ void PathCanvas::paintEvent(QPaintEvent*) {
   for (const SensitiveArea& a : areas_) drawArea(a, QColor(229, 115, 115, 110));
   if (dragging_ && mode_ == Mode::AddArea) drawArea(pending_area_, QColor(229, 115, 115, 60));
 
-  if (!path_.isEmpty()) {
+  // While drawing, the chosen path steps back (faint) so the new stroke and the hint read clearly.
+  if (!path_.isEmpty() && mode_ == Mode::Draw) {
+    p.setPen(QPen(QColor(21, 101, 192, 50), 2.0, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
+    p.setBrush(Qt::NoBrush);
+    p.drawPath(polyline(path_, map));
+  } else if (!path_.isEmpty()) {
     // The chosen path, thin and light when a planned motion is drawn over it.
     p.setPen(QPen(planned_.isEmpty() ? QColor(21, 101, 192) : QColor(144, 202, 249), planned_.isEmpty() ? 3.0 : 2.0,
                   planned_.isEmpty() ? Qt::SolidLine : Qt::DashLine, Qt::RoundCap, Qt::RoundJoin));
@@ -115,12 +120,15 @@ void PathCanvas::paintEvent(QPaintEvent*) {
     p.setPen(QPen(QColor(255, 143, 0), 3.0, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
     p.drawPath(polyline(stroke_, map));
   }
-  if (mode_ != Mode::View) {
-    p.setPen(QColor(60, 60, 60));
-    const QString hint = mode_ == Mode::Draw ? tr("Draw the washing motion with your finger or the mouse")
-                                             : tr("Press on the sensitive area and drag to its size");
-    p.drawText(s.adjusted(6, 4, -6, -4), Qt::AlignBottom | Qt::AlignHCenter | Qt::TextWordWrap, hint);
+}
+
+QString PathCanvas::hint(Mode mode) {
+  switch (mode) {
+    case Mode::Draw: return tr("Draw the washing motion with your finger or the mouse");
+    case Mode::AddArea: return tr("Press on the sensitive area and drag to its size");
+    case Mode::View: break;
   }
+  return {};
 }
 
 void PathCanvas::mousePressEvent(QMouseEvent* event) {

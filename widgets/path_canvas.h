@@ -17,6 +17,8 @@ class PathCanvas : public QWidget {
   explicit PathCanvas(QWidget* parent = nullptr);
 
   void setMode(Mode mode);
+  // What to do in a mode, in plain words (shown under the canvas, never over the path); empty in View.
+  static QString hint(Mode mode);
   Mode mode() const { return mode_; }
   // The path as chosen (library or learned from a drawing), canonical points.
   void setPath(const QVector<QPointF>& points);

@@ -7,9 +7,11 @@
 #include <QCoreApplication>
 #include <QEvent>
 #include <QFont>
+#include <QGraphicsLayout>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLegendMarker>
+#include <QLocale>
 #include <QLineSeries>
 #include <QPen>
 #include <QPushButton>
@@ -35,15 +37,26 @@ const double kNaN = std::nan("");
 QChart* makeChart(QValueAxis** x, QValueAxis** y) {
   auto* chart = new QChart();
   chart->setMargins(QMargins(4, 4, 4, 4));
+  // No white frame around each chart: the dock's height goes to the plot areas.
+  chart->layout()->setContentsMargins(0, 0, 0, 0);
+  chart->setBackgroundRoundness(0);
   chart->legend()->setAlignment(Qt::AlignBottom);
   QFont small = chart->legend()->font();
   small.setPointSizeF(small.pointSizeF() * 0.8);
   chart->legend()->setFont(small);
   chart->setAnimationOptions(QChart::NoAnimation);
+  chart->setLocalizeNumbers(true);  // decimal commas in German and Italian (the locale is set per redraw)
+  QFont title = chart->titleFont();
+  title.setBold(true);
+  chart->setTitleFont(title);
   *x = new QValueAxis(chart);
   (*x)->setLabelFormat(QStringLiteral("%.0f"));
+  // Ticks at round seconds, set with the range (fill()): never more than a 420 px chart can label.
+  (*x)->setTickType(QValueAxis::TicksDynamic);
   *y = new QValueAxis(chart);
   (*y)->setLabelFormat(QStringLiteral("%.1f"));
+  (*y)->setTickCount(5);
+  for (QValueAxis* axis : {*x, *y}) axis->setTitleVisible(false);
   chart->addAxis(*x, Qt::AlignBottom);
   chart->addAxis(*y, Qt::AlignLeft);
   return chart;
@@ -62,8 +75,27 @@ QLineSeries* addSeries(QChart* chart, QValueAxis* x, QValueAxis* y, const QColor
   return s;
 }
 
+// A round tick interval (1, 2 or 5 times a power of ten) giving at most `max_ticks` intervals over `span`.
+double niceInterval(double span, int max_ticks) {
+  const double raw = std::max(span, 1e-9) / std::max(1, max_ticks);
+  const double decade = std::pow(10.0, std::floor(std::log10(raw)));
+  for (double m : {1.0, 2.0, 5.0, 10.0})
+    if (m * decade >= raw) return m * decade;
+  return 10.0 * decade;
+}
+
+// The unit is in every tick label ("10 s", "2.5°"), not in an axis title: a chart 420 px wide and
+// 150 px tall has no room for a vertical title, and QtCharts cuts what does not fit.
+void setTimeRange(QValueAxis* axis, double t0, double t1) {
+  axis->setRange(t0, t1);
+  const double step = niceInterval(t1 - t0, 4);
+  axis->setTickAnchor(0.0);
+  axis->setTickInterval(step);
+  axis->setLabelFormat(step < 1.0 ? QStringLiteral("%.1f s") : QStringLiteral("%.0f s"));
+}
+
 // Axis range of the finite values, padded; a flat or empty series still gets a readable span.
-void fitY(QValueAxis* axis, double lo, double hi, double min_span) {
+void fitY(QValueAxis* axis, double lo, double hi, double min_span, const QString& unit) {
   if (!(lo <= hi)) {
     lo = 0.0;
     hi = min_span;
@@ -71,6 +103,8 @@ void fitY(QValueAxis* axis, double lo, double hi, double min_span) {
   const double mid = 0.5 * (lo + hi);
   const double half = std::max(0.5 * (hi - lo) * 1.1, 0.5 * min_span);
   axis->setRange(mid - half, mid + half);
+  // Four intervals: one decimal only where the span needs it.
+  axis->setLabelFormat((2.0 * half / 4.0 < 2.0 ? QStringLiteral("%.1f") : QStringLiteral("%.0f")) + unit);
 }
 
 }  // namespace
@@ -90,6 +124,11 @@ PlotsPanel::PlotsPanel(QWidget* parent) : QWidget(parent) {
   connect(live_button_, &QPushButton::clicked, this, &PlotsPanel::showLive);
   top->addWidget(live_button_);
   layout->addLayout(top);
+  // The line styles of the orientation chart (its legend names only the three angles).
+  styles_label_ = new QLabel(this);
+  styles_label_->setObjectName(QStringLiteral("plotsStyles"));
+  styles_label_->setWordWrap(true);
+  layout->addWidget(styles_label_);
 
   angles_ = makeChart(&angles_x_, &angles_y_);
   const QColor colours[3] = {QColor(0xc6, 0x28, 0x28), QColor(0x2e, 0x7d, 0x32), QColor(0x15, 0x65, 0xc0)};
@@ -104,9 +143,12 @@ PlotsPanel::PlotsPanel(QWidget* parent) : QWidget(parent) {
   distance_ = makeChart(&distance_x_, &distance_y_);
   distance_series_ = addSeries(distance_, distance_x_, distance_y_, QColor(0x6a, 0x1b, 0x9a), Qt::SolidLine);
   distance_->legend()->hide();  // one line: the title says what it is
+  // The smaller charts label three ticks: five do not fit their height.
+  distance_y_->setTickCount(3);
   timing_ = makeChart(&timing_x_, &timing_y_);
   cycle_series_ = addSeries(timing_, timing_x_, timing_y_, QColor(0x37, 0x47, 0x4f), Qt::SolidLine);
   latency_series_ = addSeries(timing_, timing_x_, timing_y_, QColor(0xef, 0x6c, 0x00), Qt::SolidLine);
+  timing_y_->setTickCount(3);
   QChart* cursor_charts[2] = {angles_, distance_};
   QValueAxis* cursor_axes[2][2] = {{angles_x_, angles_y_}, {distance_x_, distance_y_}};
   for (int i = 0; i < 2; ++i) {
@@ -117,8 +159,8 @@ PlotsPanel::PlotsPanel(QWidget* parent) : QWidget(parent) {
   for (QChart* chart : {angles_, distance_, timing_}) {
     auto* view = new QChartView(chart, this);
     view->setRenderHint(QPainter::Antialiasing);
-    view->setMinimumHeight(chart == angles_ ? 230 : 170);
-    layout->addWidget(view, chart == angles_ ? 3 : 2);
+    view->setMinimumHeight(chart == angles_ ? 190 : 150);
+    layout->addWidget(view, chart == angles_ ? 4 : 3);
     if (chart == timing_) timing_view_ = view;
   }
   timing_note_ = new QLabel(this);
@@ -148,22 +190,21 @@ PlotsPanel::PlotsPanel(QWidget* parent) : QWidget(parent) {
 
 void PlotsPanel::retranslate() {
   live_button_->setText(tr("Back to live"));
-  angles_->setTitle(tr("Tool orientation (truth dashed, executed dotted)"));
-  angles_y_->setTitleText(tr("angle (°)"));
+  // Short titles and units on every axis: a 420 px chart shows them whole in every language.
+  angles_->setTitle(tr("Tool orientation"));
+  styles_label_->setText(tr("Solid: reference. Dashed: ground truth. Dotted: executed."));
   const QString names[3] = {tr("roll"), tr("pitch"), tr("yaw")};
   for (int k = 0; k < 3; ++k) {
     angle_series_[k]->setName(names[k]);
     angle_series_[3 + k]->setName(tr("%1 truth").arg(names[k]));
     angle_series_[6 + k]->setName(tr("%1 executed").arg(names[k]));
   }
-  distance_->setTitle(tr("Tool–surface distance (range finder)"));
-  distance_y_->setTitleText(tr("distance (cm)"));
+  distance_->setTitle(tr("Tool–skin distance"));
   distance_series_->setName(tr("distance"));
   timing_->setTitle(tr("Engine timing"));
-  timing_y_->setTitleText(tr("time (ms)"));
   cycle_series_->setName(tr("cycle"));
   latency_series_->setName(tr("frame-to-pose"));
-  for (QValueAxis* x : {angles_x_, distance_x_, timing_x_}) x->setTitleText(QCoreApplication::translate("bath", "time (s)"));
+  for (QChart* chart : {angles_, distance_, timing_}) chart->setLocale(QLocale());
   timing_note_->setText(tr("This session was recorded by an older version that did not keep the engine timing."));
   slider_->setAccessibleName(tr("Replay time"));
   if (!replaying_) mode_label_->setText(liveText());
@@ -203,6 +244,8 @@ PlotsPanel::Point PlotsPanel::pointOf(const SessionSample& s, double t_s) {
 
 void PlotsPanel::appendLive(const std::vector<RecordedCycle>& cycles) {
   for (const RecordedCycle& c : cycles) {
+    // The plots begin with the first wash: the idle arm's pose before it is no data to read.
+    if (live_origin_s_ < 0.0 && !c.sample.reference) continue;
     if (live_origin_s_ < 0.0) live_origin_s_ = c.clock_s;
     const double t = c.clock_s - live_origin_s_;
     // Thin to 25 Hz, but keep every latency figure (it only exists on cycles with a new frame).
@@ -266,7 +309,8 @@ void PlotsPanel::showSession(const QString& title, std::vector<SessionSample> sa
 void PlotsPanel::onSlider(int value) {
   if (!replaying_ || session_.empty()) return;
   const SessionSample& s = session_[static_cast<std::size_t>(std::clamp(value, 0, static_cast<int>(session_.size()) - 1))];
-  slider_label_->setText(tr("%1 s of %2 s").arg(s.t_s, 0, 'f', 1).arg(session_.back().t_s, 0, 'f', 1));
+  const QLocale locale;
+  slider_label_->setText(tr("%1 s of %2 s").arg(locale.toString(s.t_s, 'f', 1), locale.toString(session_.back().t_s, 'f', 1)));
   QValueAxis* ys[2] = {angles_y_, distance_y_};
   for (int i = 0; i < 2; ++i) cursors_[i]->replace(QList<QPointF>{{s.t_s, ys[i]->min()}, {s.t_s, ys[i]->max()}});
   emit replayPose(s.reference, s.executed);
@@ -314,10 +358,11 @@ void PlotsPanel::fill(const std::deque<Point>& points, double t0, double t1) {
   distance_series_->replace(distance);
   cycle_series_->replace(cycle);
   latency_series_->replace(latency);
-  for (QValueAxis* x : {angles_x_, distance_x_, timing_x_}) x->setRange(t0, t1);
-  fitY(angles_y_, a_lo, a_hi, 5.0);
-  fitY(distance_y_, d_lo, d_hi, 1.0);
+  for (QValueAxis* x : {angles_x_, distance_x_, timing_x_}) setTimeRange(x, t0, t1);
+  fitY(angles_y_, a_lo, a_hi, 5.0, QStringLiteral("°"));
+  fitY(distance_y_, d_lo, d_hi, 1.0, QStringLiteral(" cm"));
   timing_y_->setRange(0.0, std::max(1.0, m_hi * 1.15));
+  timing_y_->setLabelFormat((m_hi * 1.15 / 4.0 < 2.0 ? QStringLiteral("%.1f") : QStringLiteral("%.0f")) + QStringLiteral(" ms"));
 }
 
 int PlotsPanel::referencePointCount() const { return static_cast<int>(angle_series_[0]->count()); }

@@ -89,6 +89,7 @@ class PlotsPanel : public QWidget {
   QLineSeries* latency_series_ = nullptr;
   QLineSeries* cursors_[2] = {};  // the slider's time in the angle and distance charts
   QLabel* mode_label_ = nullptr;
+  QLabel* styles_label_ = nullptr;
   QLabel* timing_note_ = nullptr;
   QSlider* slider_ = nullptr;
   QLabel* slider_label_ = nullptr;

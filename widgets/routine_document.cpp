@@ -1,6 +1,7 @@
 #include "widgets/routine_document.h"
 
 #include <QCoreApplication>
+#include <QLocale>
 #include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -114,9 +115,8 @@ std::optional<RoutineDocument> routineFromJson(const QJsonObject& json, QString*
   }
   if (!(r.speed_cm_s >= RoutineDocument::kMinSpeed_cm_s && r.speed_cm_s <= RoutineDocument::kMaxSpeed_cm_s))
     return fail(tr("The speed in the file (%1 cm/s) is outside the safe range of %2 to %3 cm/s.")
-                    .arg(r.speed_cm_s)
-                    .arg(RoutineDocument::kMinSpeed_cm_s)
-                    .arg(RoutineDocument::kMaxSpeed_cm_s));
+                    .arg(QLocale().toString(r.speed_cm_s), QLocale().toString(RoutineDocument::kMinSpeed_cm_s),
+                         QLocale().toString(RoutineDocument::kMaxSpeed_cm_s)));
   if (r.repetitions < 1 || r.repetitions > RoutineDocument::kMaxRepetitions)
     return fail(tr("The number of repetitions in the file (%1) must be between 1 and %2.")
                     .arg(r.repetitions)

@@ -9,6 +9,7 @@
 #include <QGridLayout>
 #include <QGroupBox>
 #include <QLabel>
+#include <QLocale>
 #include <QPainter>
 #include <QPushButton>
 #include <QSlider>
@@ -24,19 +25,8 @@ namespace {
 constexpr int kSpeedStepsPerCm = 2;  // the slider moves in 0.5 cm/s steps
 const QSize kThumbSize(40, 40);
 constexpr int kGalleryColumns = 2;
-
-QString pathLabel(const QString& name) {
-  static const QHash<QString, const char*> labels = {
-      {QStringLiteral("sinusoid"), QT_TRANSLATE_NOOP("bath::RoutinePanel", "Waves")},
-      {QStringLiteral("raster"), QT_TRANSLATE_NOOP("bath::RoutinePanel", "Rows")},
-      {QStringLiteral("spiral"), QT_TRANSLATE_NOOP("bath::RoutinePanel", "Spiral")},
-      {QStringLiteral("circles"), QT_TRANSLATE_NOOP("bath::RoutinePanel", "Circles")},
-      {QStringLiteral("stroke-vertical"), QT_TRANSLATE_NOOP("bath::RoutinePanel", "Up and down")},
-      {QStringLiteral("stroke-horizontal"), QT_TRANSLATE_NOOP("bath::RoutinePanel", "Side to side")},
-  };
-  const auto it = labels.find(name);
-  return it == labels.end() ? name : QCoreApplication::translate("bath::RoutinePanel", it.value());
-}
+// Two columns of body regions and of canvas buttons: three do not fit the panel's width in Italian or Greek.
+constexpr int kRegionColumns = 2;
 
 QGroupBox* stepBox(const QString& title, QWidget* parent) {
   auto* box = new QGroupBox(title, parent);
@@ -54,6 +44,20 @@ QVector<QPair<QString, QString>> RoutinePanel::regionPresets() {
           {QStringLiteral("left-lower-leg"), tr("Left lower leg")},
           {QStringLiteral("right-lower-leg"), tr("Right lower leg")},
           {QStringLiteral("custom"), tr("Own area")}};
+}
+
+QString RoutinePanel::pathLabel(const QString& name) {
+  static const QHash<QString, const char*> labels = {
+      {QStringLiteral("sinusoid"), QT_TRANSLATE_NOOP("bath::RoutinePanel", "Waves")},
+      {QStringLiteral("raster"), QT_TRANSLATE_NOOP("bath::RoutinePanel", "Rows")},
+      {QStringLiteral("spiral"), QT_TRANSLATE_NOOP("bath::RoutinePanel", "Spiral")},
+      {QStringLiteral("circles"), QT_TRANSLATE_NOOP("bath::RoutinePanel", "Circles")},
+      {QStringLiteral("stroke-vertical"), QT_TRANSLATE_NOOP("bath::RoutinePanel", "Up and down")},
+      {QStringLiteral("stroke-horizontal"), QT_TRANSLATE_NOOP("bath::RoutinePanel", "Side to side")},
+  };
+  if (name == QLatin1String("custom")) return tr("My own");
+  const auto it = labels.find(name);
+  return it == labels.end() ? name : QCoreApplication::translate("bath::RoutinePanel", it.value());
 }
 
 RoutinePanel::RoutinePanel(QWidget* parent) : QWidget(parent) {
@@ -76,7 +80,7 @@ RoutinePanel::RoutinePanel(QWidget* parent) : QWidget(parent) {
     b->setMinimumHeight(44);
     b->setProperty("preset", presets[i].first);
     region_group_->addButton(b, i);
-    region_grid->addWidget(b, i / 3, i % 3);
+    region_grid->addWidget(b, i / kRegionColumns, i % kRegionColumns);
   }
   region_layout->addLayout(region_grid);
   region_box->setToolTip(tr("To adjust, drag a box on the depth image."));
@@ -154,6 +158,7 @@ RoutinePanel::RoutinePanel(QWidget* parent) : QWidget(parent) {
 
   path_name_label_ = new QLabel(path_box);
   path_name_label_->setObjectName(QStringLiteral("pathNameLabel"));
+  path_name_label_->setWordWrap(true);
   path_layout->addWidget(path_name_label_);
   auto* canvas_row = new QHBoxLayout();
   canvas_row->addLayout(gallery);
@@ -161,7 +166,13 @@ RoutinePanel::RoutinePanel(QWidget* parent) : QWidget(parent) {
   canvas_->setFixedSize(196, 196);
   canvas_row->addWidget(canvas_, 1);
   path_layout->addLayout(canvas_row);
-  auto* canvas_buttons = new QHBoxLayout();
+  canvas_hint_ = new QLabel(path_box);
+  canvas_hint_->setObjectName(QStringLiteral("canvasHint"));
+  canvas_hint_->setWordWrap(true);
+  canvas_hint_->setStyleSheet(QStringLiteral("color: #5d4037; font-weight: bold;"));
+  canvas_hint_->hide();
+  path_layout->addWidget(canvas_hint_);
+  auto* canvas_buttons = new QGridLayout();
   draw_button_ = new QPushButton(tr("Draw my own"), path_box);
   draw_button_->setObjectName(QStringLiteral("drawButton"));
   draw_button_->setCheckable(true);
@@ -171,19 +182,21 @@ RoutinePanel::RoutinePanel(QWidget* parent) : QWidget(parent) {
   area_button_->setCheckable(true);
   clear_areas_button_ = new QPushButton(tr("Remove areas"), path_box);
   clear_areas_button_->setObjectName(QStringLiteral("clearAreasButton"));
+  int index = 0;
   for (QPushButton* b : {draw_button_, area_button_, clear_areas_button_}) {
     b->setMinimumHeight(44);
-    canvas_buttons->addWidget(b);
+    canvas_buttons->addWidget(b, index / 2, index % 2);
+    ++index;
   }
   path_layout->addLayout(canvas_buttons);
   layout->addWidget(path_box);
   connect(draw_button_, &QPushButton::toggled, this, [this](bool on) {
     if (on) area_button_->setChecked(false);
-    canvas_->setMode(on ? PathCanvas::Mode::Draw : PathCanvas::Mode::View);
+    setCanvasMode(on ? PathCanvas::Mode::Draw : PathCanvas::Mode::View);
   });
   connect(area_button_, &QPushButton::toggled, this, [this](bool on) {
     if (on) draw_button_->setChecked(false);
-    canvas_->setMode(on ? PathCanvas::Mode::AddArea : PathCanvas::Mode::View);
+    setCanvasMode(on ? PathCanvas::Mode::AddArea : PathCanvas::Mode::View);
   });
   connect(clear_areas_button_, &QPushButton::clicked, this, [this] {
     RoutineDocument r = routine_;
@@ -228,6 +241,7 @@ RoutinePanel::RoutinePanel(QWidget* parent) : QWidget(parent) {
   speed_layout->addWidget(new QLabel(tr("times"), speed_box), 1, 2);
   duration_label_ = new QLabel(speed_box);
   duration_label_->setObjectName(QStringLiteral("durationLabel"));
+  duration_label_->setWordWrap(true);
   speed_layout->addWidget(duration_label_, 2, 0, 1, 3);
   layout->addWidget(speed_box);
   connect(speed_slider_, &QSlider::valueChanged, this, [this](int v) {
@@ -245,6 +259,12 @@ RoutinePanel::RoutinePanel(QWidget* parent) : QWidget(parent) {
 
   setExpectedDuration(-1.0);
   refresh();
+}
+
+void RoutinePanel::setCanvasMode(PathCanvas::Mode mode) {
+  canvas_->setMode(mode);
+  canvas_hint_->setText(PathCanvas::hint(mode));
+  canvas_hint_->setVisible(mode != PathCanvas::Mode::View);
 }
 
 void RoutinePanel::emitEdit(const RoutineDocument& changed, const QString& what) {
@@ -273,7 +293,7 @@ void RoutinePanel::refresh() {
     if (chosen) path_name_label_->setText(tr("Chosen: %1").arg(b->text()));
   }
   speed_slider_->setValue(static_cast<int>(std::lround(routine_.speed_cm_s * kSpeedStepsPerCm)));
-  speed_label_->setText(tr("%1 cm/s").arg(routine_.speed_cm_s, 0, 'f', 1));
+  speed_label_->setText(tr("%1 cm/s").arg(QLocale().toString(routine_.speed_cm_s, 'f', 1)));
   repetitions_->setValue(routine_.repetitions);
   canvas_->setSensitiveAreas(routine_.sensitive_areas);
   clear_areas_button_->setEnabled(!routine_.sensitive_areas.isEmpty());

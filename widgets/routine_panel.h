@@ -2,6 +2,7 @@
 // change is reported as a whole new routine so the window can put it on the undo stack.
 #pragma once
 
+#include "widgets/path_canvas.h"
 #include "widgets/routine_document.h"
 
 #include <QWidget>
@@ -15,7 +16,6 @@ class QToolButton;
 
 namespace bath {
 
-class PathCanvas;
 
 class RoutinePanel : public QWidget {
   Q_OBJECT
@@ -39,12 +39,16 @@ class RoutinePanel : public QWidget {
 
   // Region preset identifiers and their labels, in the order shown.
   static QVector<QPair<QString, QString>> regionPresets();
+  // A washing path's name for people ("sinusoid" -> "Waves", "custom" -> "My own"), as its button says.
+  static QString pathLabel(const QString& name);
 
  signals:
   void routineEdited(const RoutineDocument& routine, const QString& what);
   void drawingFinished(const QVector<QPointF>& points, const QVector<double>& times_s);
 
  private:
+  // The canvas's mode and its hint under it.
+  void setCanvasMode(PathCanvas::Mode mode);
   void emitEdit(const RoutineDocument& changed, const QString& what);
   void refresh();
 
@@ -55,6 +59,7 @@ class RoutinePanel : public QWidget {
   QToolButton* own_path_button_ = nullptr;
   QLabel* path_name_label_ = nullptr;
   PathCanvas* canvas_ = nullptr;
+  QLabel* canvas_hint_ = nullptr;
   QPushButton* draw_button_ = nullptr;
   QPushButton* area_button_ = nullptr;
   QPushButton* clear_areas_button_ = nullptr;

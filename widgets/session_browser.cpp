@@ -2,22 +2,26 @@
 
 #include "devices/session_export.h"
 #include "devices/session_reader.h"
+#include "widgets/routine_panel.h"
 
 #include <QDateTime>
 #include <QTimeZone>
 #include <QDialogButtonBox>
 #include <QFileDialog>
+#include <QFileInfo>
 #include <QFontDatabase>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QLabel>
+#include <QLocale>
 #include <QPlainTextEdit>
 #include <QPushButton>
 #include <QSplitter>
 #include <QTabWidget>
 #include <QTableWidget>
+#include <QTimer>
 #include <QVBoxLayout>
 
 #include <algorithm>
@@ -42,7 +46,8 @@ QDateTime parseUtc(const std::string& iso) {
 QString routineName(const std::string& json) {
   const QJsonValue path = QJsonDocument::fromJson(QByteArray::fromStdString(json)).object().value(QStringLiteral("path"));
   const QString name = path.isObject() ? path.toObject().value(QStringLiteral("name")).toString() : path.toString();
-  return name.isEmpty() ? QStringLiteral("—") : name;
+  // Named as the main window names it (its path buttons), not by the library's key.
+  return name.isEmpty() ? QStringLiteral("—") : RoutinePanel::pathLabel(name);
 }
 
 QString eventKindText(SessionEventKind kind) {
@@ -77,7 +82,7 @@ SessionBrowser::SessionBrowser(const QString& db_path, QWidget* parent) : QDialo
   sessions_->verticalHeader()->hide();
   sessions_->horizontalHeader()->setStretchLastSection(true);
   connect(sessions_, &QTableWidget::itemSelectionChanged, this, [this] {
-    showEvents();
+    showEvents(true);
     updateButtons();
   });
 
@@ -132,6 +137,27 @@ SessionBrowser::SessionBrowser(const QString& db_path, QWidget* parent) : QDialo
   layout->addLayout(buttons);
   resize(980, 600);
   updateButtons();
+
+  // It follows the database by itself while shown: a run that starts, records or ends appears
+  // without pressing Refresh (the file's size and time tell whether anything was written).
+  auto* watch = new QTimer(this);
+  watch->setInterval(kWatch_ms);
+  connect(watch, &QTimer::timeout, this, [this] {
+    if (!isVisible()) return;
+    const std::int64_t active = active_source_ ? active_source_() : active_;
+    if (databaseStamp() != stamp_ || active != active_) refresh(active);
+  });
+  watch->start();
+}
+
+QString SessionBrowser::databaseStamp() const {
+  QString stamp;
+  for (const QString& file : {db_path_, db_path_ + QStringLiteral("-wal")}) {
+    const QFileInfo info(file);
+    stamp += QString::number(info.exists() ? info.size() : -1) + QLatin1Char('@') +
+             QString::number(info.exists() ? info.lastModified().toMSecsSinceEpoch() : 0) + QLatin1Char(';');
+  }
+  return stamp;
 }
 
 QString SessionBrowser::endText(const SessionInfo& info, std::int64_t active_session) {
@@ -144,19 +170,23 @@ QString SessionBrowser::endText(const SessionInfo& info, std::int64_t active_ses
 
 bool SessionBrowser::refresh(std::int64_t active_session) {
   active_ = active_session;
+  stamp_ = databaseStamp();
   const std::int64_t keep = selectedSession();
+  // Refilled without signals: the same session stays selected and its tab stays in front.
+  const QSignalBlocker block(sessions_);
   sessions_->setRowCount(0);
-  events_->setRowCount(0);
   infos_.clear();
   std::string error;
   auto reader = SessionReader::open(db_path_.toStdString(), &error);
   if (!reader) {
+    events_->setRowCount(0);
     say(tr("No sessions to show: %1").arg(QString::fromStdString(error)), true);
     updateButtons();
     return false;
   }
   infos_ = reader->sessions(&error);
   if (!error.empty()) {
+    events_->setRowCount(0);
     say(tr("The sessions could not be read: %1").arg(QString::fromStdString(error)), true);
     updateButtons();
     return false;
@@ -171,7 +201,7 @@ bool SessionBrowser::refresh(std::int64_t active_session) {
     if (!s.ended_utc.empty()) {
       const double secs = static_cast<double>(started.msecsTo(parseUtc(s.ended_utc))) / 1000.0;
       duration = secs >= 60.0 ? tr("%1 min %2 s").arg(static_cast<int>(secs) / 60).arg(static_cast<int>(secs) % 60)
-                              : tr("%1 s").arg(secs, 0, 'f', 1);
+                              : tr("%1 s").arg(QLocale().toString(secs, 'f', 1));
     }
     sessions_->setItem(row, 0, item(QString::number(s.id), true));
     sessions_->setItem(row, 1, item(started.toLocalTime().toString(QStringLiteral("yyyy-MM-dd HH:mm:ss"))));
@@ -179,17 +209,18 @@ bool SessionBrowser::refresh(std::int64_t active_session) {
     sessions_->setItem(row, 3, item(QString::fromStdString(s.camera_spec)));
     sessions_->setItem(row, 4, item(QString::fromStdString(s.arm_spec)));
     sessions_->setItem(row, 5, item(routineName(s.routine_json)));
-    sessions_->setItem(row, 6, item(QString::number(s.sample_count), true));
-    sessions_->setItem(row, 7, item(QString::number(s.event_count), true));
+    sessions_->setItem(row, 6, item(QLocale().toString(static_cast<qlonglong>(s.sample_count)), true));
+    sessions_->setItem(row, 7, item(QLocale().toString(static_cast<qlonglong>(s.event_count)), true));
     sessions_->setItem(row, 8, item(endText(s, active_session)));
   }
   sessions_->resizeColumnsToContents();
   say(infos_.empty() ? tr("No session has been recorded yet. Every run is recorded when it starts.")
                      : tr("%n session(s).", nullptr, static_cast<int>(infos_.size())),
       false);
-  if (keep == 0 || !selectSession(keep)) {
-    if (!infos_.empty()) sessions_->selectRow(0);
-  }
+  const bool kept = keep != 0 && selectSession(keep);
+  if (!kept && !infos_.empty()) sessions_->selectRow(0);
+  // The kept session's events may have grown (it is being recorded); another's are shown from the start.
+  showEvents(!kept);
   updateButtons();
   return true;
 }
@@ -211,9 +242,9 @@ std::int64_t SessionBrowser::selectedSession() const {
   return row >= 0 && row < static_cast<int>(infos_.size()) ? infos_[static_cast<std::size_t>(row)].id : 0;
 }
 
-void SessionBrowser::showEvents() {
+void SessionBrowser::showEvents(bool new_selection) {
   events_->setRowCount(0);
-  report_->clear();
+  if (new_selection) report_->clear();
   const std::int64_t id = selectedSession();
   if (id == 0) return;
   std::string error;
@@ -223,13 +254,13 @@ void SessionBrowser::showEvents() {
   events_->setRowCount(static_cast<int>(events.size()));
   for (int row = 0; row < static_cast<int>(events.size()); ++row) {
     const SessionEvent& e = events[static_cast<std::size_t>(row)];
-    events_->setItem(row, 0, item(QString::number(e.t_s, 'f', 2), true));
+    events_->setItem(row, 0, item(QLocale().toString(e.t_s, 'f', 2), true));
     events_->setItem(row, 1, item(eventKindText(e.kind)));
     events_->setItem(row, 2, item(QString::fromStdString(e.reason)));
   }
   events_->resizeColumnToContents(0);
   events_->resizeColumnToContents(1);
-  tabs_->setCurrentWidget(events_);
+  if (new_selection) tabs_->setCurrentWidget(events_);
 }
 
 std::int64_t SessionBrowser::openSelected(std::unique_ptr<SessionReader>* reader, std::string* error) {

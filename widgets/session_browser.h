@@ -9,6 +9,7 @@
 #include <QDialog>
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -31,7 +32,11 @@ class SessionBrowser : public QDialog {
   // Reads the database again; false (and a sentence in the window) when it cannot be read.
   // `active_session` (0 = none) is being recorded now: shown as such, not as ended by a crash.
   bool refresh(std::int64_t active_session);
-  bool refresh() { return refresh(active_); }
+  bool refresh() { return refresh(active_source_ ? active_source_() : active_); }
+  // Where the browser asks, on its own refreshes, which session is being recorded now.
+  void setActiveSessionSource(std::function<std::int64_t()> source) { active_source_ = std::move(source); }
+  // How often the browser looks whether the database changed, while it is shown.
+  static constexpr int kWatch_ms = 1500;
   // Selects a session by id; false when it is not listed.
   bool selectSession(std::int64_t id);
   std::int64_t selectedSession() const;
@@ -55,12 +60,17 @@ class SessionBrowser : public QDialog {
   // The selected session's id and its database opened for reading into *reader (null with *error
   // when the file cannot be opened); 0, after asking the user to choose one, when none is selected.
   std::int64_t openSelected(std::unique_ptr<SessionReader>* reader, std::string* error);
-  void showEvents();
+  // The selected session's events; a new selection also clears the report and shows the events tab.
+  void showEvents(bool new_selection);
+  // Size and time of the database and its write-ahead log: changes whenever a run writes.
+  QString databaseStamp() const;
   void say(const QString& text, bool problem);
   void updateButtons();
 
   QString db_path_;
   std::int64_t active_ = 0;
+  std::function<std::int64_t()> active_source_;
+  QString stamp_;
   std::vector<SessionInfo> infos_;
   QTableWidget* sessions_ = nullptr;
   QTableWidget* events_ = nullptr;

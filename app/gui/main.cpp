@@ -6,9 +6,12 @@
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QMessageBox>
+#include <QPainter>
+#include <QPixmap>
 #include <QScreen>
 #include <QTimer>
 
+#include <algorithm>
 #include <cstdio>
 #include <memory>
 
@@ -46,10 +49,49 @@ int main(int argc, char** argv) {
   parser.addOption(camera_option);
   parser.addOption(arm_option);
   parser.addOption(screenshot_option);
+
+  // --- Picture options (--show, --language): a picture of any state of the window, taken headless. ---
+  QCommandLineOption show_option(QStringLiteral("show"),
+                                 QObject::tr("Open these docks and windows at start: plots, layers, sessions "
+                                             "(comma-separated)."),
+                                 QStringLiteral("LIST"));
+  QCommandLineOption language_option(QStringLiteral("language"),
+                                     QObject::tr("Use this language for this run only: en, el, de or it."),
+                                     QStringLiteral("CODE"));
+  parser.addOption(show_option);
+  parser.addOption(language_option);
+  // --- end of the picture options ---
+
   parser.process(app);
+
+  // --- Picture options, applied before the window is built (its texts are set when built). ---
+  QStringList show;
+  if (parser.isSet(show_option)) {
+    show = parser.value(show_option).split(QLatin1Char(','), Qt::SkipEmptyParts);
+    for (QString& name : show) {
+      name = name.trimmed();
+      if (name != QLatin1String("plots") && name != QLatin1String("layers") && name != QLatin1String("sessions")) {
+        std::fprintf(stderr, "bathassist: --show %s: \"%s\" is not one of plots, layers, sessions\n",
+                     qPrintable(parser.value(show_option)), qPrintable(name));
+        return 2;
+      }
+    }
+  }
+  if (parser.isSet(language_option)) {
+    const QString code = parser.value(language_option);
+    bool known = false;
+    for (const bath::LanguageChoice& choice : bath::availableLanguages()) known = known || (!code.isEmpty() && choice.code == code);
+    if (!known) {
+      std::fprintf(stderr, "bathassist: --language %s: not one of en, el, de, it\n", qPrintable(code));
+      return 2;
+    }
+    bath::applyLanguage(code, /*remember=*/false);
+  }
+  // --- end of the picture options ---
 
   bath::RobotSystem system(parser.value(camera_option).toStdString(), parser.value(arm_option).toStdString());
   bath::MainWindow window(system);
+  if (parser.isSet(show_option)) window.showDocks(show);  // the picture options: only the docks named
   window.show();
   if (!system.devicesProblem().empty()) {
     QMessageBox::warning(&window, QObject::tr("Devices"),
@@ -62,7 +104,7 @@ int main(int argc, char** argv) {
                  qPrintable(parser.value(routine_option)));
     return 2;
   }
-  if (parser.isSet(sessions_option)) window.openSessionBrowser();
+  if (parser.isSet(sessions_option) || show.contains(QStringLiteral("sessions"))) window.openSessionBrowser();
   if (parser.isSet(start_option)) {
     // Press Start once it is offered (devices connected, body area found); give up after a minute.
     auto* poll = new QTimer(&window);
@@ -85,7 +127,18 @@ int main(int argc, char** argv) {
   if (parser.isSet(screenshot_option)) {
     const QString path = parser.value(screenshot_option);
     QTimer::singleShot(3000, &window, [&window, path] {
-      const bool ok = window.grab().save(path);
+      // The window, and the session browser over it where it is open (a window of its own).
+      QPixmap picture = window.grab();
+      QWidget* browser = window.findChild<QWidget*>(QStringLiteral("sessionBrowser"));
+      if (browser && browser->isVisible()) {
+        const QPixmap over = browser->grab();
+        QPoint at = browser->geometry().topLeft() - window.geometry().topLeft();
+        at.setX(std::clamp(at.x(), 0, std::max(0, picture.width() - over.width())));
+        at.setY(std::clamp(at.y(), 0, std::max(0, picture.height() - over.height())));
+        QPainter painter(&picture);
+        painter.drawPixmap(at, over);
+      }
+      const bool ok = picture.save(path);
       std::fprintf(ok ? stdout : stderr, ok ? "saved %s\n" : "could not save %s\n", qPrintable(path));
       QApplication::exit(ok ? 0 : 1);
     });
