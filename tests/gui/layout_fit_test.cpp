@@ -17,6 +17,7 @@
 #include <QGraphicsTextItem>
 #include <QLabel>
 #include <QLayout>
+#include <QProcess>
 #include <QPushButton>
 #include <QScrollArea>
 #include <QSettings>
@@ -176,6 +177,36 @@ class LayoutFitTest : public QObject {
     QCOMPARE(window.size(), QSize(1100, 700));
     QVERIFY(window.viewLayersDock()->isVisible());
     QVERIFY(!window.plotsDock()->isVisible());
+  }
+
+  void the_program_takes_a_picture_with_the_docks_and_language_asked_for() {
+    QTemporaryDir dir;
+    const QString picture = dir.filePath(QStringLiteral("window.png"));
+    QProcess program;
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.insert(QStringLiteral("QT_QPA_PLATFORM"), QStringLiteral("offscreen"));
+    env.insert(QStringLiteral("HOME"), dir.path());  // its own settings, not this test's
+    env.insert(QStringLiteral("XDG_CONFIG_HOME"), dir.filePath(QStringLiteral("config")));
+    program.setProcessEnvironment(env);
+    program.start(QStringLiteral(BATH_GUI_PATH),
+                  {QStringLiteral("--camera"), QStringLiteral("sim:box-static"), QStringLiteral("--show"),
+                   QStringLiteral("plots,layers"), QStringLiteral("--language"), QStringLiteral("de"),
+                   QStringLiteral("--screenshot"), picture});
+    QVERIFY(program.waitForFinished(60000));
+    QCOMPARE(program.exitCode(), 0);
+    const QImage image(picture);
+    QVERIFY(!image.isNull());
+    QVERIFY(image.width() >= 1000);  // the window with the plots dock beside the views
+
+    // A dock or a language it does not know is refused in one line, before any window opens.
+    for (const QStringList& bad : {QStringList{QStringLiteral("--show"), QStringLiteral("plots,graphs")},
+                                   QStringList{QStringLiteral("--language"), QStringLiteral("fr")}}) {
+      program.start(QStringLiteral(BATH_GUI_PATH), bad);
+      QVERIFY(program.waitForFinished(30000));
+      QCOMPARE(program.exitCode(), 2);
+      const QString said = QString::fromLocal8Bit(program.readAllStandardError());
+      QVERIFY2(said.contains(bad.front() + QLatin1Char(' ') + bad.back()), qPrintable(said));
+    }
   }
 
   void texts_at_run_time_are_in_the_chosen_language() {

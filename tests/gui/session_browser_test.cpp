@@ -48,6 +48,10 @@ class SessionBrowserTest : public QObject {
     QVERIFY(QTest::qWaitForWindowExposed(&window));
     window.plotsDock()->show();
 
+    // Opened before the run: it must follow the database by itself, without Refresh.
+    bath::SessionBrowser* watching = window.openSessionBrowser(true);
+    const int rows_before = watching->sessionsTable()->rowCount();
+
     QTest::mouseClick(window.routinePanel()->findChild<QPushButton*>(QStringLiteral("region_back")), Qt::LeftButton);
     QTest::mouseClick(window.routinePanel()->findChild<QToolButton*>(QStringLiteral("path_sinusoid")), Qt::LeftButton);
     QTRY_VERIFY2_WITH_TIMEOUT(window.startButton()->isEnabled(), qPrintable(window.startBlocker()), 15000);
@@ -55,6 +59,9 @@ class SessionBrowserTest : public QObject {
     const std::int64_t id = system.recorder().activeSession();
     QVERIFY(id > 0);
     QTRY_VERIFY2_WITH_TIMEOUT(commandedSpeed(system) > 1e-4, qPrintable(window.stateText()), 15000);
+    QTRY_COMPARE_WITH_TIMEOUT(watching->sessionsTable()->rowCount(), rows_before + 1,
+                              3 * bath::SessionBrowser::kWatch_ms);
+    QCOMPARE(watching->sessionsTable()->item(0, 8)->text(), QStringLiteral("recording now"));
     QTest::qWait(1500);
     // The live plots fill while washing.
     QTRY_VERIFY_WITH_TIMEOUT(window.plotsPanel()->referencePointCount() > 10, 3000);
@@ -64,6 +71,8 @@ class SessionBrowserTest : public QObject {
     QTRY_COMPARE_WITH_TIMEOUT(system.recorder().activeSession(), std::int64_t{0}, 5000);
     std::string error;
     QVERIFY2(system.recorder().flush(&error), error.c_str());
+    QTRY_COMPARE_WITH_TIMEOUT(watching->sessionsTable()->item(0, 8)->text(), QStringLiteral("stopped"),
+                              3 * bath::SessionBrowser::kWatch_ms);
 
     bath::SessionBrowser* browser = window.openSessionBrowser(false);
     QVERIFY(browser->selectSession(id));
@@ -71,9 +80,9 @@ class SessionBrowserTest : public QObject {
     const int row = table->currentRow();
     QCOMPARE(table->item(row, 0)->text(), QString::number(id));
     QCOMPARE(table->item(row, 3)->text(), QStringLiteral("sim:box-static"));
-    QCOMPARE(table->item(row, 5)->text(), QStringLiteral("sinusoid"));
+    QCOMPARE(table->item(row, 5)->text(), QStringLiteral("Waves"));  // as the path's button names it
     QCOMPARE(table->item(row, 8)->text(), QStringLiteral("stopped"));
-    QVERIFY(table->item(row, 6)->text().toInt() > 100);
+    QVERIFY(QLocale().toInt(table->item(row, 6)->text()) > 100);
     QStringList kinds;
     for (int r = 0; r < browser->eventsTable()->rowCount(); ++r) kinds << browser->eventsTable()->item(r, 1)->text();
     QVERIFY2(kinds.size() >= 2, qPrintable(kinds.join(u',')));
@@ -87,7 +96,7 @@ class SessionBrowserTest : public QObject {
     QCOMPARE(csv.readLine().trimmed(), QByteArray(bath::kSessionCsvHeader));
     int lines = 0;
     while (!csv.readLine().isEmpty()) ++lines;
-    QCOMPARE(lines, table->item(row, 6)->text().toInt());
+    QCOMPARE(lines, QLocale().toInt(table->item(row, 6)->text()));
 
     QVERIFY2(browser->showReport(), qPrintable(browser->message()));
     QVERIFY(browser->reportText().contains(QStringLiteral("session %1").arg(id)));
