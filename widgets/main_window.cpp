@@ -35,6 +35,7 @@
 namespace bath {
 namespace {
 constexpr int kRenderPeriod_ms = 33;  // one repaint timer for every view (~30 Hz)
+constexpr int kControlsHeight_px = 104;  // the bottom bar: two lines of state and the progress, or STOP
 }
 
 MainWindow::MainWindow(RobotSystem& system, QWidget* parent)
@@ -152,6 +153,10 @@ void MainWindow::buildUi() {
   statusBar()->addPermanentWidget(arm_label_);
   camera_label_ = new QLabel(this);
   camera_label_->setObjectName(QStringLiteral("cameraLabel"));
+  // A recorded sequence is named by its folder, which can be long: the status bar must not widen the
+  // window past the screen (the text is cut at the right instead).
+  arm_label_->setMaximumWidth(420);
+  camera_label_->setMaximumWidth(640);
   statusBar()->addPermanentWidget(camera_label_);
   buildViewLayersDock();
   arrangeSideDocks();
@@ -220,6 +225,8 @@ void MainWindow::buildControls() {
       "QPushButton:pressed { background: #8e0000; }"));
   connect(stop_button_, &QPushButton::clicked, this, &MainWindow::stopEverything);
   bar->addWidget(stop_button_);
+  // One height whatever the state says (up to two lines of it), so STOP never moves when it wraps.
+  panel->setFixedHeight(kControlsHeight_px);
   controls_dock_->setWidget(panel);
   addDockWidget(Qt::BottomDockWidgetArea, controls_dock_);
 }
@@ -348,8 +355,9 @@ void MainWindow::buildViewLayersDock() {
   addDockWidget(Qt::RightDockWidgetArea, layers_dock_);
   // Off by default so the carer's window stays as it is; a researcher's choice is remembered.
   layers_dock_->setVisible(QSettings().value(QStringLiteral("view3d/panelVisible"), false).toBool());
-  connect(layers_dock_, &QDockWidget::visibilityChanged, this,
-          [](bool visible) { QSettings().setValue(QStringLiteral("view3d/panelVisible"), visible); });
+  // Open or closed, not on screen or not: behind the plots' tab it is still open.
+  connect(layers_dock_->toggleViewAction(), &QAction::toggled, this,
+          [](bool open) { QSettings().setValue(QStringLiteral("view3d/panelVisible"), open); });
 }
 
 void MainWindow::buildMenus() {

@@ -159,7 +159,8 @@ PlotsPanel::PlotsPanel(QWidget* parent) : QWidget(parent) {
   for (QChart* chart : {angles_, distance_, timing_}) {
     auto* view = new QChartView(chart, this);
     view->setRenderHint(QPainter::Antialiasing);
-    view->setMinimumHeight(chart == angles_ ? 190 : 150);
+    // Small enough for both docks, tabbed, under a 1280×800 screen's title bar, menu and bottom bar.
+    view->setMinimumHeight(chart == angles_ ? 160 : 120);
     layout->addWidget(view, chart == angles_ ? 4 : 3);
     if (chart == timing_) timing_view_ = view;
   }
