@@ -387,6 +387,9 @@ void CloudView::buildLegend() {
     vtkTextProperty* p = text->GetTextProperty();
     p->SetFontSize(13);
     p->SetColor(e.colour[0] / 255.0, e.colour[1] / 255.0, e.colour[2] / 255.0);
+    // An opaque background of the strip's colour: without it the glyphs blend wrongly in a second renderer.
+    p->SetBackgroundColor(0.08, 0.08, 0.1);
+    p->SetBackgroundOpacity(1.0);
     text->SetVisibility(false);
     renderer->AddActor2D(text);
     legend_.push_back(text);
