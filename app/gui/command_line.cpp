@@ -29,6 +29,11 @@ QList<QCommandLineOption> guiOptionTable() {
           QObject::tr("Start the routine as soon as the camera, the arm and the body area are ready (as pressing Start).")),
       QCommandLineOption(QStringLiteral("sessions"),
                          QObject::tr("Open the browser of recorded sessions (File ▸ Sessions…) at start.")),
+      QCommandLineOption(QStringLiteral("show"),
+                         QObject::tr("Open these docks and windows at start: plots, layers, sessions (comma-separated)."),
+                         QStringLiteral("LIST")),
+      QCommandLineOption(QStringLiteral("language"), QObject::tr("Use this language for this run only: en, el, de or it."),
+                         QStringLiteral("CODE")),
   };
 }
 
@@ -117,6 +122,29 @@ GuiParse parseGuiCommandLine(const QStringList& arguments, GuiOptions* options, 
   options->routine = parser.value(table[3]);
   options->start = parser.isSet(table[4]);
   options->sessions = parser.isSet(table[5]);
+  if (parser.isSet(table[6])) {
+    for (QString name : parser.value(table[6]).split(QLatin1Char(','), Qt::SkipEmptyParts)) {
+      name = name.trimmed();
+      if (name != QLatin1String("plots") && name != QLatin1String("layers") && name != QLatin1String("sessions")) {
+        const std::string near = closestName(name.toStdString(), {"plots", "layers", "sessions"});
+        *message = refusal(QStringLiteral("--show %1: \"%2\" is not one of plots, layers, sessions%3")
+                               .arg(parser.value(table[6]), name,
+                                    near.empty() ? QString()
+                                                 : QStringLiteral("; did you mean %1?").arg(QString::fromStdString(near))));
+        return GuiParse::Refused;
+      }
+      options->show << name;
+    }
+  }
+  if (parser.isSet(table[7])) {
+    const QString code = parser.value(table[7]);
+    if (code != QLatin1String("en") && code != QLatin1String("el") && code != QLatin1String("de") &&
+        code != QLatin1String("it")) {
+      *message = refusal(QStringLiteral("--language %1: not one of en, el, de, it").arg(code));
+      return GuiParse::Refused;
+    }
+    options->language = code;
+  }
   return GuiParse::Run;
 }
 

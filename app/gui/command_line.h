@@ -18,6 +18,10 @@ struct GuiOptions {
   QString routine;     // empty: none
   bool start = false;
   bool sessions = false;
+  // Picture options: docks to open at start (any of plots, layers, sessions), and a language for
+  // this run only ("" = the saved one), so a picture of any state can be taken headless.
+  QStringList show;
+  QString language;
 };
 
 enum class GuiParse { Run, Help, Version, Refused };

@@ -11,12 +11,15 @@
 
 #include <QApplication>
 #include <QMessageBox>
+#include <QPainter>
+#include <QPixmap>
 #include <QScreen>
 #include <QTimer>
 
 #include <sys/resource.h>
 
 #include <chrono>
+#include <algorithm>
 #include <cstdio>
 #include <memory>
 
@@ -45,8 +48,12 @@ int main(int argc, char** argv) {
       break;
   }
 
+  // The picture options: a language for this run only, set before the window builds its texts.
+  if (!options.language.isEmpty()) bath::applyLanguage(options.language, /*remember=*/false);
+
   bath::RobotSystem system(options.camera.toStdString(), options.arm.toStdString());
   bath::MainWindow window(system);
+  if (!options.show.isEmpty()) window.showDocks(options.show);  // the picture options: only the docks named
   window.show();
   if (!system.devicesProblem().empty()) {
     bath::showMessage(&window, QMessageBox::Warning, QObject::tr("Devices"),
@@ -57,7 +64,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "bathassist: --routine %s: the routine could not be opened\n", qPrintable(options.routine));
     return 2;
   }
-  if (options.sessions) window.openSessionBrowser();
+  if (options.sessions || options.show.contains(QStringLiteral("sessions"))) window.openSessionBrowser();
   if (options.start) {
     // Press Start once it is offered (devices connected, body area found); give up after a minute.
     auto* poll = new QTimer(&window);
@@ -116,7 +123,18 @@ int main(int argc, char** argv) {
   if (!options.screenshot.isEmpty()) {
     const QString path = options.screenshot;
     QTimer::singleShot(3000, &window, [&window, path] {
-      const bool ok = window.grab().save(path);
+      // The window, and the session browser over it where it is open (a window of its own).
+      QPixmap picture = window.grab();
+      QWidget* browser = window.findChild<QWidget*>(QStringLiteral("sessionBrowser"));
+      if (browser && browser->isVisible()) {
+        const QPixmap over = browser->grab();
+        QPoint at = browser->geometry().topLeft() - window.geometry().topLeft();
+        at.setX(std::clamp(at.x(), 0, std::max(0, picture.width() - over.width())));
+        at.setY(std::clamp(at.y(), 0, std::max(0, picture.height() - over.height())));
+        QPainter painter(&picture);
+        painter.drawPixmap(at, over);
+      }
+      const bool ok = picture.save(path);
       std::fprintf(ok ? stdout : stderr, ok ? "saved %s\n" : "could not save %s\n", qPrintable(path));
       QApplication::exit(ok ? 0 : 1);
     });
