@@ -39,6 +39,14 @@
         <source>Open the browser of recorded sessions (File ▸ Sessions…) at start.</source>
         <translation>Beim Start die Übersicht der aufgezeichneten Sitzungen öffnen (Datei ▸ Sitzungen…).</translation>
     </message>
+    <message>
+        <source>Open these docks and windows at start: plots, layers, sessions (comma-separated).</source>
+        <translation>Diese Docks und Fenster beim Start öffnen: plots, layers, sessions (durch Kommas getrennt).</translation>
+    </message>
+    <message>
+        <source>Use this language for this run only: en, el, de or it.</source>
+        <translation>Diese Sprache nur für diesen Start verwenden: en, el, de oder it.</translation>
+    </message>
 </context>
 <context>
     <name>bath</name>
@@ -135,12 +143,56 @@
         <translation>Ziehen Sie im Tiefenbild einen Rahmen um den Bereich „%1“.</translation>
     </message>
     <message>
-        <source>time (s)</source>
-        <translation>Zeit (s)</translation>
-    </message>
-    <message>
         <source>No back found: what the camera sees nearest is not shaped like a person&apos;s back (too wide, too small or flat). Seat the person with their back to the camera, or drag a box around the back.</source>
         <translation>Keinen Rücken gefunden: Was die Kamera am nächsten sieht, hat nicht die Form eines menschlichen Rückens (zu breit, zu klein oder flach). Setzen Sie die Person mit dem Rücken zur Kamera oder ziehen Sie einen Rahmen um den Rücken.</translation>
+    </message>
+    <message>
+        <source>the upper part of %1</source>
+        <translation>den oberen Teil (%1)</translation>
+    </message>
+    <message>
+        <source>the lower part of %1</source>
+        <translation>den unteren Teil (%1)</translation>
+    </message>
+    <message>
+        <source>the middle of %1</source>
+        <translation>die Mitte (%1)</translation>
+    </message>
+    <message>
+        <source>the %1</source>
+        <translation>%1</translation>
+    </message>
+    <message>
+        <source>the area</source>
+        <translation>Bereich</translation>
+    </message>
+    <message>
+        <source>%L1 % skipped (the camera could not see %2)</source>
+        <translation>%L1 % ausgelassen (die Kamera konnte %2 nicht sehen)</translation>
+    </message>
+    <message>
+        <source>%L1 % gone round (the camera could not see %2)</source>
+        <translation>%L1 % umfahren (die Kamera konnte %2 nicht sehen)</translation>
+    </message>
+    <message>
+        <source>%L1 % gone round the sensitive areas</source>
+        <translation>%L1 % um die empfindlichen Stellen herum</translation>
+    </message>
+    <message>
+        <source>%L1 % washed</source>
+        <translation>%L1 % gewaschen</translation>
+    </message>
+    <message>
+        <source>%L1 % washed · %L2 % left out</source>
+        <translation>%L1 % gewaschen · %L2 % ausgelassen</translation>
+    </message>
+    <message>
+        <source>Finished: %L1 % of the path washed. The arm is holding still.</source>
+        <translation>Fertig: %L1 % des Wegs gewaschen. Der Arm steht still.</translation>
+    </message>
+    <message>
+        <source>Finished: %L1 % of the path washed; %2. The arm is holding still.</source>
+        <translation>Fertig: %L1 % des Wegs gewaschen; %2. Der Arm steht still.</translation>
     </message>
 </context>
 <context>
@@ -206,10 +258,6 @@
         <translation>Grüner Pfeil: zweite Tangente</translation>
     </message>
     <message>
-        <source>Thick arrows: current target</source>
-        <translation>Dicke Pfeile: aktuelles Ziel</translation>
-    </message>
-    <message>
         <source>Thin arrows: poses along the path</source>
         <translation>Dünne Pfeile: Posen entlang der Waschbahn</translation>
     </message>
@@ -241,6 +289,14 @@
         <source>The picture could not be saved to %1. Choose another folder.</source>
         <translation>Das Bild konnte nicht in %1 gespeichert werden. Wählen Sie einen anderen Ordner.</translation>
     </message>
+    <message>
+        <source>Thick arrows: the tool now, at its distance from the skin</source>
+        <translation>Dicke Pfeile: das Werkzeug jetzt, im Abstand zur Haut</translation>
+    </message>
+    <message>
+        <source>Yellow cross: where the sponge touches</source>
+        <translation>Gelbes Kreuz: wo der Schwamm die Haut berührt</translation>
+    </message>
 </context>
 <context>
     <name>bath::DepthImageView</name>
@@ -255,6 +311,57 @@
     <message>
         <source>Drag a box around the body area to wash</source>
         <translation>Ziehen Sie einen Rahmen um den Körperbereich, der gewaschen werden soll</translation>
+    </message>
+</context>
+<context>
+    <name>bath::DeviceNames</name>
+    <message>
+        <source>simulated box, standing still</source>
+        <translation>simulierte Kiste, stehend</translation>
+    </message>
+    <message>
+        <source>simulated box, turning</source>
+        <translation>simulierte Kiste, drehend</translation>
+    </message>
+    <message>
+        <source>simulated seated person, back to the camera</source>
+        <translation>simulierte sitzende Person, Rücken zur Kamera</translation>
+    </message>
+    <message>
+        <source>simulated person from %1</source>
+        <translation>simulierte Person aus %1</translation>
+    </message>
+    <message>
+        <source>recorded sequence %1</source>
+        <translation>aufgezeichnete Sequenz %1</translation>
+    </message>
+    <message>
+        <source>point cloud file %1</source>
+        <translation>Punktwolkendatei %1</translation>
+    </message>
+    <message>
+        <source>Simulated box, standing still (paper experiment 1)</source>
+        <translation>Simulierte Kiste, stehend (Experiment 1 der Veröffentlichung)</translation>
+    </message>
+    <message>
+        <source>Simulated box, turning ±15° (paper experiment 2)</source>
+        <translation>Simulierte Kiste, um ±15° drehend (Experiment 2 der Veröffentlichung)</translation>
+    </message>
+    <message>
+        <source>Simulated seated person, back to the camera (paper experiment 3)</source>
+        <translation>Simulierte sitzende Person, Rücken zur Kamera (Experiment 3 der Veröffentlichung)</translation>
+    </message>
+    <message>
+        <source>Live camera (Kinect v1, Xtion, Orbbec)</source>
+        <translation>Live-Kamera (Kinect v1, Xtion, Orbbec)</translation>
+    </message>
+    <message>
+        <source>simulated arm</source>
+        <translation>simulierter Roboterarm</translation>
+    </message>
+    <message>
+        <source>ROS 2 robot (DDS)</source>
+        <translation>ROS-2-Roboter (DDS)</translation>
     </message>
 </context>
 <context>
@@ -531,20 +638,12 @@ Plant Waschbahnen für einen Bade-Assistenzroboter anhand aktueller Tiefenbilder
         <translation>Fährt zum Anfang der Waschbahn…</translation>
     </message>
     <message>
-        <source>Washing — %1% done.</source>
-        <translation>Waschen — %1% erledigt.</translation>
-    </message>
-    <message>
         <source>Stopping…</source>
         <translation>Wird angehalten…</translation>
     </message>
     <message>
         <source>Paused. Press Start to continue.</source>
         <translation>Pausiert. Drücken Sie „Start“, um fortzufahren.</translation>
-    </message>
-    <message>
-        <source>Finished. The arm is holding still.</source>
-        <translation>Fertig. Der Roboterarm hält still.</translation>
     </message>
     <message>
         <source>Arm: not connected</source>
@@ -702,6 +801,54 @@ Plant Waschbahnen für einen Bade-Assistenzroboter anhand aktueller Tiefenbilder
         <source>Opened the example “%1”; Save routine as… keeps your own copy.</source>
         <translation>Beispiel „%1“ geöffnet; „Ablauf speichern unter…“ bewahrt Ihre eigene Kopie auf.</translation>
     </message>
+    <message>
+        <source>routine.bathroutine</source>
+        <translation>ablauf.bathroutine</translation>
+    </message>
+    <message>
+        <source>Stopped: the screen did not respond for a moment, so Stop could not have been pressed. Press Start to continue.</source>
+        <translation>Gestoppt: Der Bildschirm hat kurz nicht reagiert, Stopp hätte nicht gedrückt werden können. Drücken Sie Start, um fortzufahren.</translation>
+    </message>
+    <message>
+        <source>The recording has ended. Nothing is moving.</source>
+        <translation>Die Aufnahme ist zu Ende. Nichts bewegt sich.</translation>
+    </message>
+    <message>
+        <source>Stopped by you. Nothing is moving.</source>
+        <translation>Von Ihnen gestoppt. Nichts bewegt sich.</translation>
+    </message>
+    <message>
+        <source>%L1 % of the path was washed.</source>
+        <translation>%L1 % des Wegs wurden gewaschen.</translation>
+    </message>
+    <message>
+        <source>%L1 % of the path was washed; %2.</source>
+        <translation>%L1 % des Wegs wurden gewaschen; %2.</translation>
+    </message>
+    <message>
+        <source>Press Start to begin again.</source>
+        <translation>Drücken Sie Start, um neu zu beginnen.</translation>
+    </message>
+    <message>
+        <source>Washing — %L1 % of the path washed so far.</source>
+        <translation>Waschen — bisher %L1 % des Wegs gewaschen.</translation>
+    </message>
+    <message>
+        <source>The recording has ended: the arm was stopped.</source>
+        <translation>Die Aufnahme ist zu Ende: Der Arm wurde gestoppt.</translation>
+    </message>
+    <message>
+        <source>The recording has ended. Play it again or choose another camera in the Devices menu.</source>
+        <translation>Die Aufnahme ist zu Ende. Spielen Sie sie erneut ab oder wählen Sie im Menü Geräte eine andere Kamera.</translation>
+    </message>
+    <message>
+        <source>Play the recording again</source>
+        <translation>Aufnahme erneut abspielen</translation>
+    </message>
+    <message>
+        <source>Loop the recording</source>
+        <translation>Aufnahme in Schleife abspielen</translation>
+    </message>
 </context>
 <context>
     <name>bath::PathCanvas</name>
@@ -725,14 +872,6 @@ Plant Waschbahnen für einen Bade-Assistenzroboter anhand aktueller Tiefenbilder
         <translation>Zurück zur Live-Anzeige</translation>
     </message>
     <message>
-        <source>Tool orientation (truth dashed, executed dotted)</source>
-        <translation>Ausrichtung des Werkzeugs (Ground Truth gestrichelt, ausgeführt gepunktet)</translation>
-    </message>
-    <message>
-        <source>angle (°)</source>
-        <translation>Winkel (°)</translation>
-    </message>
-    <message>
         <source>roll</source>
         <translation>Rollen</translation>
     </message>
@@ -753,24 +892,12 @@ Plant Waschbahnen für einen Bade-Assistenzroboter anhand aktueller Tiefenbilder
         <translation>%1 (ausgeführt)</translation>
     </message>
     <message>
-        <source>Tool–surface distance (range finder)</source>
-        <translation>Abstand Werkzeug–Oberfläche (Entfernungsmesser)</translation>
-    </message>
-    <message>
-        <source>distance (cm)</source>
-        <translation>Abstand (cm)</translation>
-    </message>
-    <message>
         <source>distance</source>
         <translation>Abstand</translation>
     </message>
     <message>
         <source>Engine timing</source>
         <translation>Zeitverhalten der Verarbeitung</translation>
-    </message>
-    <message>
-        <source>time (ms)</source>
-        <translation>Zeit (ms)</translation>
     </message>
     <message>
         <source>cycle</source>
@@ -795,6 +922,18 @@ Plant Waschbahnen für einen Bade-Assistenzroboter anhand aktueller Tiefenbilder
     <message>
         <source>%1 s of %2 s</source>
         <translation>%1 s von %2 s</translation>
+    </message>
+    <message>
+        <source>Tool orientation</source>
+        <translation>Werkzeugausrichtung</translation>
+    </message>
+    <message>
+        <source>Solid: reference. Dashed: ground truth. Dotted: executed.</source>
+        <translation>Durchgezogen: Sollwert. Gestrichelt: Ground Truth. Gepunktet: ausgeführt.</translation>
+    </message>
+    <message>
+        <source>Tool–skin distance</source>
+        <translation>Abstand Werkzeug–Haut</translation>
     </message>
 </context>
 <context>

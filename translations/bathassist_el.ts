@@ -39,6 +39,14 @@
         <source>Open the browser of recorded sessions (File ▸ Sessions…) at start.</source>
         <translation>Ανοίγει κατά την εκκίνηση τον κατάλογο των καταγεγραμμένων συνεδριών (Αρχείο ▸ Συνεδρίες…).</translation>
     </message>
+    <message>
+        <source>Open these docks and windows at start: plots, layers, sessions (comma-separated).</source>
+        <translation>Άνοιγμα αυτών των πλαισίων και παραθύρων στην εκκίνηση: plots, layers, sessions (χωρισμένα με κόμμα).</translation>
+    </message>
+    <message>
+        <source>Use this language for this run only: en, el, de or it.</source>
+        <translation>Χρήση αυτής της γλώσσας μόνο για αυτή την εκτέλεση: en, el, de ή it.</translation>
+    </message>
 </context>
 <context>
     <name>bath</name>
@@ -135,12 +143,56 @@
         <translation>Σύρετε ένα πλαίσιο στην εικόνα βάθους γύρω από την περιοχή «%1».</translation>
     </message>
     <message>
-        <source>time (s)</source>
-        <translation>χρόνος (δευτ.)</translation>
-    </message>
-    <message>
         <source>No back found: what the camera sees nearest is not shaped like a person&apos;s back (too wide, too small or flat). Seat the person with their back to the camera, or drag a box around the back.</source>
         <translation>Δεν βρέθηκε πλάτη: αυτό που βλέπει η κάμερα πιο κοντά δεν έχει το σχήμα ανθρώπινης πλάτης (πολύ φαρδύ, πολύ μικρό ή επίπεδο). Καθίστε το άτομο με την πλάτη προς την κάμερα ή σύρετε ένα πλαίσιο γύρω από την πλάτη.</translation>
+    </message>
+    <message>
+        <source>the upper part of %1</source>
+        <translation>το πάνω μέρος (%1)</translation>
+    </message>
+    <message>
+        <source>the lower part of %1</source>
+        <translation>το κάτω μέρος (%1)</translation>
+    </message>
+    <message>
+        <source>the middle of %1</source>
+        <translation>τη μέση (%1)</translation>
+    </message>
+    <message>
+        <source>the %1</source>
+        <translation>%1</translation>
+    </message>
+    <message>
+        <source>the area</source>
+        <translation>περιοχή</translation>
+    </message>
+    <message>
+        <source>%L1 % skipped (the camera could not see %2)</source>
+        <translation>%L1 % παραλείφθηκε (η κάμερα δεν έβλεπε %2)</translation>
+    </message>
+    <message>
+        <source>%L1 % gone round (the camera could not see %2)</source>
+        <translation>%L1 % παρακάμφθηκε (η κάμερα δεν έβλεπε %2)</translation>
+    </message>
+    <message>
+        <source>%L1 % gone round the sensitive areas</source>
+        <translation>%L1 % γύρω από τα ευαίσθητα σημεία</translation>
+    </message>
+    <message>
+        <source>%L1 % washed</source>
+        <translation>%L1 % πλύθηκε</translation>
+    </message>
+    <message>
+        <source>%L1 % washed · %L2 % left out</source>
+        <translation>%L1 % πλύθηκε · %L2 % παραλείφθηκε</translation>
+    </message>
+    <message>
+        <source>Finished: %L1 % of the path washed. The arm is holding still.</source>
+        <translation>Τέλος: πλύθηκε το %L1 % της διαδρομής. Ο βραχίονας μένει ακίνητος.</translation>
+    </message>
+    <message>
+        <source>Finished: %L1 % of the path washed; %2. The arm is holding still.</source>
+        <translation>Τέλος: πλύθηκε το %L1 % της διαδρομής· %2. Ο βραχίονας μένει ακίνητος.</translation>
     </message>
 </context>
 <context>
@@ -206,10 +258,6 @@
         <translation>Πράσινο βέλος: δεύτερη εφαπτομένη</translation>
     </message>
     <message>
-        <source>Thick arrows: current target</source>
-        <translation>Χοντρά βέλη: τρέχων στόχος</translation>
-    </message>
-    <message>
         <source>Thin arrows: poses along the path</source>
         <translation>Λεπτά βέλη: στάσεις κατά μήκος της διαδρομής</translation>
     </message>
@@ -241,6 +289,14 @@
         <source>The picture could not be saved to %1. Choose another folder.</source>
         <translation>Δεν ήταν δυνατή η αποθήκευση της εικόνας στο %1. Επιλέξτε άλλο φάκελο.</translation>
     </message>
+    <message>
+        <source>Thick arrows: the tool now, at its distance from the skin</source>
+        <translation>Παχιά βέλη: το εργαλείο τώρα, στην απόστασή του από το δέρμα</translation>
+    </message>
+    <message>
+        <source>Yellow cross: where the sponge touches</source>
+        <translation>Κίτρινος σταυρός: εκεί που αγγίζει το σφουγγάρι</translation>
+    </message>
 </context>
 <context>
     <name>bath::DepthImageView</name>
@@ -255,6 +311,57 @@
     <message>
         <source>Drag a box around the body area to wash</source>
         <translation>Σύρετε ένα πλαίσιο γύρω από την περιοχή του σώματος που θα πλυθεί</translation>
+    </message>
+</context>
+<context>
+    <name>bath::DeviceNames</name>
+    <message>
+        <source>simulated box, standing still</source>
+        <translation>προσομοιωμένο κουτί, ακίνητο</translation>
+    </message>
+    <message>
+        <source>simulated box, turning</source>
+        <translation>προσομοιωμένο κουτί, σε περιστροφή</translation>
+    </message>
+    <message>
+        <source>simulated seated person, back to the camera</source>
+        <translation>προσομοιωμένο καθιστό άτομο, με την πλάτη στην κάμερα</translation>
+    </message>
+    <message>
+        <source>simulated person from %1</source>
+        <translation>προσομοιωμένο άτομο από %1</translation>
+    </message>
+    <message>
+        <source>recorded sequence %1</source>
+        <translation>καταγεγραμμένη ακολουθία %1</translation>
+    </message>
+    <message>
+        <source>point cloud file %1</source>
+        <translation>αρχείο νέφους σημείων %1</translation>
+    </message>
+    <message>
+        <source>Simulated box, standing still (paper experiment 1)</source>
+        <translation>Προσομοιωμένο κουτί, ακίνητο (πείραμα 1 της δημοσίευσης)</translation>
+    </message>
+    <message>
+        <source>Simulated box, turning ±15° (paper experiment 2)</source>
+        <translation>Προσομοιωμένο κουτί, περιστρέφεται ±15° (πείραμα 2 της δημοσίευσης)</translation>
+    </message>
+    <message>
+        <source>Simulated seated person, back to the camera (paper experiment 3)</source>
+        <translation>Προσομοιωμένο καθιστό άτομο, με την πλάτη στην κάμερα (πείραμα 3 της δημοσίευσης)</translation>
+    </message>
+    <message>
+        <source>Live camera (Kinect v1, Xtion, Orbbec)</source>
+        <translation>Ζωντανή κάμερα (Kinect v1, Xtion, Orbbec)</translation>
+    </message>
+    <message>
+        <source>simulated arm</source>
+        <translation>προσομοιωμένος βραχίονας</translation>
+    </message>
+    <message>
+        <source>ROS 2 robot (DDS)</source>
+        <translation>Ρομπότ ROS 2 (DDS)</translation>
     </message>
 </context>
 <context>
@@ -531,20 +638,12 @@ Plans washing paths on live depth data for an assistive bath robot.</source>
         <translation>Μετακίνηση στην αρχή της διαδρομής…</translation>
     </message>
     <message>
-        <source>Washing — %1% done.</source>
-        <translation>Πλύσιμο — ολοκληρώθηκε το %1%.</translation>
-    </message>
-    <message>
         <source>Stopping…</source>
         <translation>Σταματά…</translation>
     </message>
     <message>
         <source>Paused. Press Start to continue.</source>
         <translation>Σε παύση. Πατήστε Έναρξη για να συνεχίσετε.</translation>
-    </message>
-    <message>
-        <source>Finished. The arm is holding still.</source>
-        <translation>Τέλος. Ο βραχίονας μένει ακίνητος.</translation>
     </message>
     <message>
         <source>Arm: not connected</source>
@@ -702,6 +801,54 @@ Plans washing paths on live depth data for an assistive bath robot.</source>
         <source>Opened the example “%1”; Save routine as… keeps your own copy.</source>
         <translation>Άνοιξε το παράδειγμα «%1»· η «Αποθήκευση ρουτίνας ως…» κρατά το δικό σας αντίγραφο.</translation>
     </message>
+    <message>
+        <source>routine.bathroutine</source>
+        <translation>πρόγραμμα.bathroutine</translation>
+    </message>
+    <message>
+        <source>Stopped: the screen did not respond for a moment, so Stop could not have been pressed. Press Start to continue.</source>
+        <translation>Σταμάτησε: η οθόνη δεν αποκρίθηκε για λίγο, οπότε η Διακοπή δεν θα μπορούσε να πατηθεί. Πατήστε Έναρξη για να συνεχίσετε.</translation>
+    </message>
+    <message>
+        <source>The recording has ended. Nothing is moving.</source>
+        <translation>Η εγγραφή τελείωσε. Τίποτα δεν κινείται.</translation>
+    </message>
+    <message>
+        <source>Stopped by you. Nothing is moving.</source>
+        <translation>Σταματήσατε εσείς. Τίποτα δεν κινείται.</translation>
+    </message>
+    <message>
+        <source>%L1 % of the path was washed.</source>
+        <translation>Πλύθηκε το %L1 % της διαδρομής.</translation>
+    </message>
+    <message>
+        <source>%L1 % of the path was washed; %2.</source>
+        <translation>Πλύθηκε το %L1 % της διαδρομής· %2.</translation>
+    </message>
+    <message>
+        <source>Press Start to begin again.</source>
+        <translation>Πατήστε Έναρξη για να ξεκινήσετε ξανά.</translation>
+    </message>
+    <message>
+        <source>Washing — %L1 % of the path washed so far.</source>
+        <translation>Πλύσιμο — έχει πλυθεί το %L1 % της διαδρομής.</translation>
+    </message>
+    <message>
+        <source>The recording has ended: the arm was stopped.</source>
+        <translation>Η εγγραφή τελείωσε: ο βραχίονας σταμάτησε.</translation>
+    </message>
+    <message>
+        <source>The recording has ended. Play it again or choose another camera in the Devices menu.</source>
+        <translation>Η εγγραφή τελείωσε. Παίξτε την ξανά ή επιλέξτε άλλη κάμερα από το μενού Συσκευές.</translation>
+    </message>
+    <message>
+        <source>Play the recording again</source>
+        <translation>Αναπαραγωγή της εγγραφής ξανά</translation>
+    </message>
+    <message>
+        <source>Loop the recording</source>
+        <translation>Επανάληψη της εγγραφής</translation>
+    </message>
 </context>
 <context>
     <name>bath::PathCanvas</name>
@@ -725,14 +872,6 @@ Plans washing paths on live depth data for an assistive bath robot.</source>
         <translation>Επιστροφή στα ζωντανά δεδομένα</translation>
     </message>
     <message>
-        <source>Tool orientation (truth dashed, executed dotted)</source>
-        <translation>Προσανατολισμός εργαλείου (αληθινός με διακεκομμένη, εκτελεσμένος με στικτή γραμμή)</translation>
-    </message>
-    <message>
-        <source>angle (°)</source>
-        <translation>γωνία (°)</translation>
-    </message>
-    <message>
         <source>roll</source>
         <translation>κύλιση</translation>
     </message>
@@ -753,24 +892,12 @@ Plans washing paths on live depth data for an assistive bath robot.</source>
         <translation>%1 (εκτελεσμένη)</translation>
     </message>
     <message>
-        <source>Tool–surface distance (range finder)</source>
-        <translation>Απόσταση εργαλείου–επιφάνειας (αποστασιόμετρο)</translation>
-    </message>
-    <message>
-        <source>distance (cm)</source>
-        <translation>απόσταση (εκ.)</translation>
-    </message>
-    <message>
         <source>distance</source>
         <translation>απόσταση</translation>
     </message>
     <message>
         <source>Engine timing</source>
         <translation>Χρονισμός επεξεργασίας</translation>
-    </message>
-    <message>
-        <source>time (ms)</source>
-        <translation>χρόνος (ms)</translation>
     </message>
     <message>
         <source>cycle</source>
@@ -795,6 +922,18 @@ Plans washing paths on live depth data for an assistive bath robot.</source>
     <message>
         <source>%1 s of %2 s</source>
         <translation>%1 δευτ. από %2 δευτ.</translation>
+    </message>
+    <message>
+        <source>Tool orientation</source>
+        <translation>Προσανατολισμός εργαλείου</translation>
+    </message>
+    <message>
+        <source>Solid: reference. Dashed: ground truth. Dotted: executed.</source>
+        <translation>Συνεχής: αναφορά. Διακεκομμένη: αληθινή. Στικτή: εκτελεσμένη.</translation>
+    </message>
+    <message>
+        <source>Tool–skin distance</source>
+        <translation>Απόσταση εργαλείου–δέρματος</translation>
     </message>
 </context>
 <context>

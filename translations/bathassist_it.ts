@@ -39,6 +39,14 @@
         <source>Open the browser of recorded sessions (File ▸ Sessions…) at start.</source>
         <translation>All&apos;avvio apre l&apos;elenco delle sessioni registrate (File ▸ Sessioni…).</translation>
     </message>
+    <message>
+        <source>Open these docks and windows at start: plots, layers, sessions (comma-separated).</source>
+        <translation>Apri questi pannelli e finestre all&apos;avvio: plots, layers, sessions (separati da virgole).</translation>
+    </message>
+    <message>
+        <source>Use this language for this run only: en, el, de or it.</source>
+        <translation>Usa questa lingua solo per questa esecuzione: en, el, de o it.</translation>
+    </message>
 </context>
 <context>
     <name>bath</name>
@@ -135,12 +143,56 @@
         <translation>Trascina un riquadro attorno alla zona «%1» sull&apos;immagine di profondità.</translation>
     </message>
     <message>
-        <source>time (s)</source>
-        <translation>tempo (s)</translation>
-    </message>
-    <message>
         <source>No back found: what the camera sees nearest is not shaped like a person&apos;s back (too wide, too small or flat). Seat the person with their back to the camera, or drag a box around the back.</source>
         <translation>Nessuna schiena trovata: ciò che la telecamera vede più vicino non ha la forma della schiena di una persona (troppo largo, troppo piccolo o piatto). Fate sedere la persona con la schiena rivolta alla telecamera, oppure tracciate un riquadro intorno alla schiena.</translation>
+    </message>
+    <message>
+        <source>the upper part of %1</source>
+        <translation>la parte alta (%1)</translation>
+    </message>
+    <message>
+        <source>the lower part of %1</source>
+        <translation>la parte bassa (%1)</translation>
+    </message>
+    <message>
+        <source>the middle of %1</source>
+        <translation>il centro (%1)</translation>
+    </message>
+    <message>
+        <source>the %1</source>
+        <translation>%1</translation>
+    </message>
+    <message>
+        <source>the area</source>
+        <translation>zona</translation>
+    </message>
+    <message>
+        <source>%L1 % skipped (the camera could not see %2)</source>
+        <translation>%L1 % saltato (la telecamera non vedeva %2)</translation>
+    </message>
+    <message>
+        <source>%L1 % gone round (the camera could not see %2)</source>
+        <translation>%L1 % aggirato (la telecamera non vedeva %2)</translation>
+    </message>
+    <message>
+        <source>%L1 % gone round the sensitive areas</source>
+        <translation>%L1 % intorno alle zone sensibili</translation>
+    </message>
+    <message>
+        <source>%L1 % washed</source>
+        <translation>%L1 % lavato</translation>
+    </message>
+    <message>
+        <source>%L1 % washed · %L2 % left out</source>
+        <translation>%L1 % lavato · %L2 % tralasciato</translation>
+    </message>
+    <message>
+        <source>Finished: %L1 % of the path washed. The arm is holding still.</source>
+        <translation>Finito: lavato il %L1 % del percorso. Il braccio resta fermo.</translation>
+    </message>
+    <message>
+        <source>Finished: %L1 % of the path washed; %2. The arm is holding still.</source>
+        <translation>Finito: lavato il %L1 % del percorso; %2. Il braccio resta fermo.</translation>
     </message>
 </context>
 <context>
@@ -206,10 +258,6 @@
         <translation>Freccia verde: seconda tangente</translation>
     </message>
     <message>
-        <source>Thick arrows: current target</source>
-        <translation>Frecce spesse: obiettivo attuale</translation>
-    </message>
-    <message>
         <source>Thin arrows: poses along the path</source>
         <translation>Frecce sottili: pose lungo il percorso</translation>
     </message>
@@ -241,6 +289,14 @@
         <source>The picture could not be saved to %1. Choose another folder.</source>
         <translation>Impossibile salvare l&apos;immagine in %1. Scegli un&apos;altra cartella.</translation>
     </message>
+    <message>
+        <source>Thick arrows: the tool now, at its distance from the skin</source>
+        <translation>Frecce spesse: lo strumento ora, alla sua distanza dalla pelle</translation>
+    </message>
+    <message>
+        <source>Yellow cross: where the sponge touches</source>
+        <translation>Croce gialla: dove la spugna tocca la pelle</translation>
+    </message>
 </context>
 <context>
     <name>bath::DepthImageView</name>
@@ -255,6 +311,57 @@
     <message>
         <source>Drag a box around the body area to wash</source>
         <translation>Trascina un riquadro attorno alla zona del corpo da lavare</translation>
+    </message>
+</context>
+<context>
+    <name>bath::DeviceNames</name>
+    <message>
+        <source>simulated box, standing still</source>
+        <translation>scatola simulata, ferma</translation>
+    </message>
+    <message>
+        <source>simulated box, turning</source>
+        <translation>scatola simulata, in rotazione</translation>
+    </message>
+    <message>
+        <source>simulated seated person, back to the camera</source>
+        <translation>persona seduta simulata, di spalle alla telecamera</translation>
+    </message>
+    <message>
+        <source>simulated person from %1</source>
+        <translation>persona simulata da %1</translation>
+    </message>
+    <message>
+        <source>recorded sequence %1</source>
+        <translation>sequenza registrata %1</translation>
+    </message>
+    <message>
+        <source>point cloud file %1</source>
+        <translation>file di nuvola di punti %1</translation>
+    </message>
+    <message>
+        <source>Simulated box, standing still (paper experiment 1)</source>
+        <translation>Scatola simulata, ferma (esperimento 1 dell&apos;articolo)</translation>
+    </message>
+    <message>
+        <source>Simulated box, turning ±15° (paper experiment 2)</source>
+        <translation>Scatola simulata, ruota di ±15° (esperimento 2 dell&apos;articolo)</translation>
+    </message>
+    <message>
+        <source>Simulated seated person, back to the camera (paper experiment 3)</source>
+        <translation>Persona seduta simulata, di spalle alla telecamera (esperimento 3 dell&apos;articolo)</translation>
+    </message>
+    <message>
+        <source>Live camera (Kinect v1, Xtion, Orbbec)</source>
+        <translation>Telecamera dal vivo (Kinect v1, Xtion, Orbbec)</translation>
+    </message>
+    <message>
+        <source>simulated arm</source>
+        <translation>braccio simulato</translation>
+    </message>
+    <message>
+        <source>ROS 2 robot (DDS)</source>
+        <translation>Robot ROS 2 (DDS)</translation>
     </message>
 </context>
 <context>
@@ -531,20 +638,12 @@ Pianifica i percorsi di lavaggio per un robot di assistenza al bagno, usando le 
         <translation>Spostamento all&apos;inizio del percorso…</translation>
     </message>
     <message>
-        <source>Washing — %1% done.</source>
-        <translation>Lavaggio — %1% completato.</translation>
-    </message>
-    <message>
         <source>Stopping…</source>
         <translation>Arresto in corso…</translation>
     </message>
     <message>
         <source>Paused. Press Start to continue.</source>
         <translation>In pausa. Premi Avvia per continuare.</translation>
-    </message>
-    <message>
-        <source>Finished. The arm is holding still.</source>
-        <translation>Finito. Il braccio resta fermo.</translation>
     </message>
     <message>
         <source>Arm: not connected</source>
@@ -702,6 +801,54 @@ Pianifica i percorsi di lavaggio per un robot di assistenza al bagno, usando le 
         <source>Opened the example “%1”; Save routine as… keeps your own copy.</source>
         <translation>Aperto l’esempio «%1»; «Salva routine come…» conserva la tua copia.</translation>
     </message>
+    <message>
+        <source>routine.bathroutine</source>
+        <translation>routine.bathroutine</translation>
+    </message>
+    <message>
+        <source>Stopped: the screen did not respond for a moment, so Stop could not have been pressed. Press Start to continue.</source>
+        <translation>Fermato: lo schermo non ha risposto per un momento, quindi Stop non si sarebbe potuto premere. Premere Avvia per continuare.</translation>
+    </message>
+    <message>
+        <source>The recording has ended. Nothing is moving.</source>
+        <translation>La registrazione è finita. Nulla si muove.</translation>
+    </message>
+    <message>
+        <source>Stopped by you. Nothing is moving.</source>
+        <translation>Fermato da lei. Nulla si muove.</translation>
+    </message>
+    <message>
+        <source>%L1 % of the path was washed.</source>
+        <translation>È stato lavato il %L1 % del percorso.</translation>
+    </message>
+    <message>
+        <source>%L1 % of the path was washed; %2.</source>
+        <translation>È stato lavato il %L1 % del percorso; %2.</translation>
+    </message>
+    <message>
+        <source>Press Start to begin again.</source>
+        <translation>Premere Avvia per ricominciare.</translation>
+    </message>
+    <message>
+        <source>Washing — %L1 % of the path washed so far.</source>
+        <translation>Lavaggio — finora lavato il %L1 % del percorso.</translation>
+    </message>
+    <message>
+        <source>The recording has ended: the arm was stopped.</source>
+        <translation>La registrazione è finita: il braccio è stato fermato.</translation>
+    </message>
+    <message>
+        <source>The recording has ended. Play it again or choose another camera in the Devices menu.</source>
+        <translation>La registrazione è finita. Riproducetela di nuovo o scegliete un&apos;altra telecamera nel menu Dispositivi.</translation>
+    </message>
+    <message>
+        <source>Play the recording again</source>
+        <translation>Riproduci di nuovo la registrazione</translation>
+    </message>
+    <message>
+        <source>Loop the recording</source>
+        <translation>Riproduci la registrazione in ciclo</translation>
+    </message>
 </context>
 <context>
     <name>bath::PathCanvas</name>
@@ -725,14 +872,6 @@ Pianifica i percorsi di lavaggio per un robot di assistenza al bagno, usando le 
         <translation>Torna al tempo reale</translation>
     </message>
     <message>
-        <source>Tool orientation (truth dashed, executed dotted)</source>
-        <translation>Orientamento dell&apos;utensile (valore vero tratteggiato, eseguito punteggiato)</translation>
-    </message>
-    <message>
-        <source>angle (°)</source>
-        <translation>angolo (°)</translation>
-    </message>
-    <message>
         <source>roll</source>
         <translation>rollio</translation>
     </message>
@@ -753,24 +892,12 @@ Pianifica i percorsi di lavaggio per un robot di assistenza al bagno, usando le 
         <translation>%1 (valore eseguito)</translation>
     </message>
     <message>
-        <source>Tool–surface distance (range finder)</source>
-        <translation>Distanza utensile–superficie (telemetro)</translation>
-    </message>
-    <message>
-        <source>distance (cm)</source>
-        <translation>distanza (cm)</translation>
-    </message>
-    <message>
         <source>distance</source>
         <translation>distanza</translation>
     </message>
     <message>
         <source>Engine timing</source>
         <translation>Tempi di elaborazione</translation>
-    </message>
-    <message>
-        <source>time (ms)</source>
-        <translation>tempo (ms)</translation>
     </message>
     <message>
         <source>cycle</source>
@@ -795,6 +922,18 @@ Pianifica i percorsi di lavaggio per un robot di assistenza al bagno, usando le 
     <message>
         <source>%1 s of %2 s</source>
         <translation>%1 s di %2 s</translation>
+    </message>
+    <message>
+        <source>Tool orientation</source>
+        <translation>Orientamento dello strumento</translation>
+    </message>
+    <message>
+        <source>Solid: reference. Dashed: ground truth. Dotted: executed.</source>
+        <translation>Continua: riferimento. Tratteggiata: valore vero. Punteggiata: valore eseguito.</translation>
+    </message>
+    <message>
+        <source>Tool–skin distance</source>
+        <translation>Distanza strumento–pelle</translation>
     </message>
 </context>
 <context>

@@ -13,7 +13,7 @@
 namespace bath {
 namespace {
 
-QString tr(const char* text) { return QCoreApplication::translate("WashSummary", text); }
+QString tr(const char* text) { return QCoreApplication::translate("bath", text); }
 
 // Where on the area a loss lay, from its canonical y (0 = the top of the area).
 QString partOf(double canonical_y, const QString& region) {
