@@ -44,6 +44,7 @@ void BoxScene::render(double t_s, DepthRenderer& renderer, FrameTruth* truth) co
   renderer.draw(box_, box.cast<float>());
   if (truth) {
     truth->object_pose = face;
+    truth->object_face_size_m = faceSize_m();
     truth->description = "box front face centre and orientation (normal = -R.col(2)) in the camera frame";
   }
 }

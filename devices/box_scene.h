@@ -21,6 +21,8 @@ class BoxScene final : public SimScene {
   Eigen::Isometry3d frontFacePose(double t_s) const;
   // The rotation of the box at time t_s: about y for the first half of each cycle, then about z.
   Eigen::Matrix3d rotationAt(double t_s) const;
+  // Width and height of the front face (m), along the box's x and y edges.
+  Eigen::Vector2d faceSize_m() const { return 2.0 * half_extents_m_.head<2>().cast<double>(); }
 
   static constexpr double kFrontDistance_m = 1.0;
   static constexpr double kWallDistance_m = 1.8;

@@ -1,5 +1,6 @@
 #include "devices/session_export.h"
 
+#include "engine/engine_state.h"
 #include "engine/latency_histogram.h"
 
 #include <cmath>
@@ -9,7 +10,9 @@
 #include <map>
 #include <memory>
 #include <numbers>
+#include <optional>
 #include <sstream>
+#include <string_view>
 
 namespace bath {
 namespace {
@@ -21,20 +24,33 @@ void writeValue(std::ostream& out, double v) {
   if (std::isfinite(v)) out << v;
 }
 
-// The reference and truth rotation matrices of a sample, when both exist.
-bool comparison(const SessionSample& s, Eigen::Matrix3d* ref, Eigen::Matrix3d* truth) {
-  if (!s.reference || !s.truth_normal) return false;
-  *ref = s.reference->orientation.normalized().toRotationMatrix();
-  *truth = TableOne::truthFrame(*s.truth_normal, *ref);
-  return true;
+// The truth frame a pose of the sample is judged against: the object's own frame when the sample
+// has it (yaw judged), else the true normal with the pose's own tangent (yaw not judged).
+struct Judged {
+  Eigen::Matrix3d pose;
+  Eigen::Matrix3d truth;
+  bool yaw = false;
+};
+std::optional<Judged> judged(const SessionSample& s, const std::optional<Pose>& pose) {
+  if (!pose || !s.truth_normal) return std::nullopt;
+  Judged out;
+  out.pose = pose->orientation.normalized().toRotationMatrix();
+  out.yaw = s.truth_tangent.has_value();
+  out.truth = out.yaw ? toolFrame(*s.truth_normal, *s.truth_tangent)
+                      : TableOne::normalOnlyTruthFrame(*s.truth_normal, out.pose);
+  return out;
 }
 
-// The sample's distance, or the reference's distance from the true plane when none was measured.
-double sampleDistance_m(const SessionSample& s) {
-  if (std::isfinite(s.distance_m)) return s.distance_m;
+// The reference's distance from the true surface plane.
+double referenceDistance_m(const SessionSample& s) {
   if (s.reference && s.truth_normal && s.truth_point)
     return TableOne::surfaceDistance_m(s.reference->position, *s.truth_point, *s.truth_normal);
   return std::nan("");
+}
+
+// The executed pose counts while the plan runs (not on the approach to its start, nor held).
+bool executedJudged(const SessionSample& s) {
+  return s.executed && std::string_view(s.state) == engineStateName(EngineState::Running) && s.path_fraction > 0.0;
 }
 
 std::string printf1(const char* format, ...) __attribute__((format(printf, 1, 2)));
@@ -59,14 +75,15 @@ std::string percentiles(const LatencyHistogram& h, const char* what) {
 const char* const kSessionCsvHeader =
     "seq,t_s,frame,path_fraction,state,ref_x,ref_y,ref_z,ref_qx,ref_qy,ref_qz,ref_qw,"
     "exe_x,exe_y,exe_z,exe_qx,exe_qy,exe_qz,exe_qw,truth_nx,truth_ny,truth_nz,truth_px,truth_py,truth_pz,"
+    "truth_tx,truth_ty,truth_tz,"
     "distance_m,roll_ref_deg,pitch_ref_deg,yaw_ref_deg,roll_truth_deg,pitch_truth_deg,yaw_truth_deg,"
-    "roll_err_deg,pitch_err_deg,yaw_err_deg,cycle_ms,latency_ms";
+    "roll_err_deg,pitch_err_deg,yaw_err_deg,exe_roll_err_deg,exe_pitch_err_deg,exe_yaw_err_deg,cycle_ms,latency_ms";
 
 SampleAngles sampleAngles(const SessionSample& s) {
   SampleAngles out;
-  Eigen::Matrix3d ref, truth;
   if (s.reference) out.reference = rollPitchYaw(s.reference->orientation.normalized().toRotationMatrix());
-  if (comparison(s, &ref, &truth)) out.truth = rollPitchYaw(truth);
+  // The truth of the plots: the object's own frame, or (without one) the normal with the reference's tangent.
+  if (const auto j = judged(s, s.reference ? s.reference : s.executed)) out.truth = rollPitchYaw(j->truth);
   if (s.executed) out.executed = rollPitchYaw(s.executed->orientation.normalized().toRotationMatrix());
   return out;
 }
@@ -90,9 +107,9 @@ bool writeSessionCsv(const std::string& path, const std::vector<SessionSample>& 
     for (const auto* pose : {&s.reference, &s.executed})
       for (int k = 0; k < 7; ++k)
         writeValue(csv, !*pose ? nan : k < 3 ? (*pose)->position[k] : (*pose)->orientation.coeffs()[k - 3]);
-    for (const auto* v : {&s.truth_normal, &s.truth_point})
+    for (const auto* v : {&s.truth_normal, &s.truth_point, &s.truth_tangent})
       for (int k = 0; k < 3; ++k) writeValue(csv, *v ? (**v)[k] : nan);
-    writeValue(csv, sampleDistance_m(s));
+    writeValue(csv, std::isfinite(s.distance_m) ? s.distance_m : referenceDistance_m(s));
     const SampleAngles a = sampleAngles(s);
     const double ref[] = {a.reference ? a.reference->roll_rad : nan, a.reference ? a.reference->pitch_rad : nan,
                           a.reference ? a.reference->yaw_rad : nan};
@@ -100,7 +117,14 @@ bool writeSessionCsv(const std::string& path, const std::vector<SessionSample>& 
                           a.truth ? a.truth->yaw_rad : nan};
     for (double v : ref) writeValue(csv, v * kDegPerRad);
     for (double v : tru) writeValue(csv, v * kDegPerRad);
-    for (int k = 0; k < 3; ++k) writeValue(csv, a.truth ? angleDifference_rad(ref[k], tru[k]) * kDegPerRad : nan);
+    // Errors as Table I counts them (errorAngles, about the truth's own axes); yaw only where the
+    // truth is the object's frame. Then the executed pose against the same truth.
+    for (const auto& j : {judged(s, s.reference), judged(s, s.executed)}) {
+      const RollPitchYaw e = j ? errorAngles(j->pose, j->truth) : RollPitchYaw{};
+      writeValue(csv, j ? e.roll_rad * kDegPerRad : nan);
+      writeValue(csv, j ? e.pitch_rad * kDegPerRad : nan);
+      writeValue(csv, j && j->yaw ? e.yaw_rad * kDegPerRad : nan);
+    }
     writeValue(csv, s.cycle_ms);
     writeValue(csv, s.latency_ms);
     csv << '\n';
@@ -116,13 +140,14 @@ bool writeSessionCsv(const std::string& path, const std::vector<SessionSample>& 
 std::string sessionReportText(const SessionInfo& info, const std::vector<SessionSample>& samples,
                               const std::vector<SessionEvent>& events, const std::string& csv_line,
                               bool* has_table) {
-  TableOne table;
+  TableOne reference, executed;
   long without_reference = 0, without_truth = 0;
   for (const SessionSample& s : samples) {
-    Eigen::Matrix3d ref, truth;
-    if (!s.reference) ++without_reference;
+    if (!s.reference && !s.executed) ++without_reference;
     else if (!s.truth_normal) ++without_truth;
-    if (comparison(s, &ref, &truth)) table.add(ref, truth, sampleDistance_m(s));
+    if (const auto j = judged(s, s.reference)) reference.add(j->pose, j->truth, referenceDistance_m(s), j->yaw);
+    if (executedJudged(s))
+      if (const auto j = judged(s, s.executed)) executed.add(j->pose, j->truth, s.distance_m, j->yaw);
   }
   const long long id = static_cast<long long>(info.id);
   std::string out;
@@ -156,18 +181,26 @@ std::string sessionReportText(const SessionInfo& info, const std::vector<Session
     if (latency->count() > 0) out += "frame-to-pose " + percentiles(*latency, "frames") + "\n";
   }
   if (!csv_line.empty()) out += csv_line + "\n";
-  const TableOneRow& row = table.row();
-  if (has_table) *has_table = row.samples() > 0;
-  if (row.samples() == 0) {
-    out += "no Table I: no sample of this session has both a reference pose and ground truth\n";
+  const TableOneRow& ref_row = reference.row();
+  const TableOneRow& exe_row = executed.row();
+  if (has_table) *has_table = ref_row.samples() > 0 || exe_row.samples() > 0;
+  if (ref_row.samples() == 0 && exe_row.samples() == 0) {
+    out += "no Table I: no sample of this session has both a pose and ground truth\n";
     return out;
   }
-  out += TableOne::format("session " + std::to_string(id), row, paperTableOne(info.experiment));
-  out += printf1(
-      "{\"session\":%lld,\"experiment\":\"%s\",\"roll_mae_deg\":%.4f,\"pitch_mae_deg\":%.4f,\"yaw_mae_deg\":%.4f,"
-      "\"distance_mean_cm\":%.4f,\"distance_std_cm\":%.4f,\"samples\":%ld}\n",
-      id, info.experiment.c_str(), row.roll_abs_deg.mean, row.pitch_abs_deg.mean, row.yaw_abs_deg.mean,
-      row.distance_cm.mean, row.distance_cm.stddev(), row.samples());
+  // Reference: the fitted pose against the truth, its distance from the true plane. Executed: the
+  // arm's pose while the plan ran against the same truth, its distance the range finder's reading.
+  out += TableOne::formatHeader();
+  if (ref_row.samples() > 0) out += TableOne::formatRow("reference", ref_row);
+  if (exe_row.samples() > 0) out += TableOne::formatRow("executed", exe_row);
+  if (const PaperTableOneRow* paper = paperTableOne(info.experiment)) out += TableOne::formatPaperRow(*paper);
+  if (!ref_row.yawJudged() && !exe_row.yawJudged())
+    out += "yaw n/a: the truth knows no object frame here (normals only), so only roll and pitch are judged\n";
+  for (const auto& [name, row] : {std::pair<const char*, const TableOneRow*>{"reference", &ref_row}, {"executed", &exe_row}}) {
+    if (row->samples() == 0) continue;
+    out += printf1("{\"session\":%lld,\"experiment\":\"%s\",\"row\":\"%s\",", id, info.experiment.c_str(), name) +
+           TableOne::jsonFields(*row) + printf1(",\"samples\":%ld}\n", row->samples());
+  }
   return out;
 }
 

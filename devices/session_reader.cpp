@@ -215,7 +215,8 @@ std::optional<SessionInfo> SessionReader::session(std::int64_t id, std::string* 
 
 std::vector<SessionSample> SessionReader::samples(std::int64_t session_id, std::string* error) {
   std::vector<SessionSample> out;
-  // A database of schema 1 (opened read-only, so not migrated) has no timing columns: they read as NULL.
+  // A database of an older schema (opened read-only, so not migrated) lacks the newer columns: they
+  // read as NULL (schema 2 has no truth tangent, schema 1 no timing either).
   const std::string columns =
       "SELECT seq, t_s, frame, path_fraction, state,"
       " ref_x, ref_y, ref_z, ref_qx, ref_qy, ref_qz, ref_qw,"
@@ -223,8 +224,11 @@ std::vector<SessionSample> SessionReader::samples(std::int64_t session_id, std::
       " truth_nx, truth_ny, truth_nz, truth_px, truth_py, truth_pz, distance_m, ";
   const std::string rest = " FROM samples WHERE session_id = ? ORDER BY seq";
   sqlite3_stmt* st = nullptr;
-  if (sqlite3_prepare_v2(db_, (columns + "cycle_ms, latency_ms" + rest).c_str(), -1, &st, nullptr) != SQLITE_OK &&
-      sqlite3_prepare_v2(db_, (columns + "NULL, NULL" + rest).c_str(), -1, &st, nullptr) != SQLITE_OK) {
+  if (sqlite3_prepare_v2(db_, (columns + "cycle_ms, latency_ms, truth_tx, truth_ty, truth_tz" + rest).c_str(), -1, &st,
+                         nullptr) != SQLITE_OK &&
+      sqlite3_prepare_v2(db_, (columns + "cycle_ms, latency_ms, NULL, NULL, NULL" + rest).c_str(), -1, &st, nullptr) !=
+          SQLITE_OK &&
+      sqlite3_prepare_v2(db_, (columns + "NULL, NULL, NULL, NULL, NULL" + rest).c_str(), -1, &st, nullptr) != SQLITE_OK) {
     *error = "session database " + path_ + ": " + sqlite3_errmsg(db_);
     return out;
   }
@@ -245,6 +249,7 @@ std::vector<SessionSample> SessionReader::samples(std::int64_t session_id, std::
     s.distance_m = real(st, 25);
     s.cycle_ms = real(st, 26);
     s.latency_ms = real(st, 27);
+    s.truth_tangent = vector3(st, 28);
     out.push_back(s);
   }
   if (rc != SQLITE_DONE) *error = "session database " + path_ + ": " + sqlite3_errmsg(db_);

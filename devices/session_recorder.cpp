@@ -1,6 +1,7 @@
 #include "devices/session_recorder.h"
 
 #include "engine/frame_truth_probe.h"
+#include "engine/table_one.h"
 
 #include <algorithm>
 #include <chrono>
@@ -172,6 +173,14 @@ void SessionRecorder::convert(const CycleRecord& r) {
         s.truth_normal = truth->normal;
         s.truth_point = truth->point;
       }
+      // A rigid object's own frame replaces the pixel's: the face normal, and the path's heading on
+      // the face (the truth of the frame the map was built from, at most a frame period old).
+      if (const FrameTruth* frame_truth = r.frame->truth.get())
+        if (const auto face = objectFace(*frame_truth, config_.camera_to_base)) {
+          s.truth_normal = face->normal;
+          s.truth_tangent = TableOne::faceTangent(*face, r.canonical_tangent);
+          if (!s.truth_point) s.truth_point = face->centre;
+        }
     }
   }
   if (r.executed_valid) s.executed = r.executed;

@@ -48,6 +48,9 @@ struct SessionSample {
   std::optional<Pose> executed;   // the arm's measured pose
   std::optional<Eigen::Vector3d> truth_normal;  // true surface normal under the reference pixel
   std::optional<Eigen::Vector3d> truth_point;   // true surface point under the reference pixel
+  // On a rigid object (the box scenes): truth_normal is the face's normal and this the direction the
+  // path heads on the face itself (engine/table_one.h); none where only per-pixel normals are known.
+  std::optional<Eigen::Vector3d> truth_tangent;
   double distance_m = std::numeric_limits<double>::quiet_NaN();  // tool-surface distance, NaN = none
   // Engine timing of the cycle (schema 2; NaN in sessions recorded before): start to the command
   // handed to the arm, and frame-to-pose latency on cycles that picked up a new frame.

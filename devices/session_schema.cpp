@@ -32,6 +32,7 @@ CREATE TABLE IF NOT EXISTS samples(
   distance_m    REAL,
   cycle_ms      REAL,
   latency_ms    REAL,
+  truth_tx REAL, truth_ty REAL, truth_tz REAL,
   PRIMARY KEY(session_id, seq)
 ) WITHOUT ROWID;
 CREATE TABLE IF NOT EXISTS events(
@@ -58,10 +59,14 @@ bool checkSessionSchemaVersion(sqlite3* db, std::string* error) {
   std::string sql;
   if (version == 0) {
     sql = stamp;  // a new database: kSessionSchemaSql has just created the current tables
-  } else if (version == 1) {
-    sql = "BEGIN IMMEDIATE;"
-          "ALTER TABLE samples ADD COLUMN cycle_ms REAL;"
-          "ALTER TABLE samples ADD COLUMN latency_ms REAL;" +
+  } else if (version == 1 || version == 2) {
+    const std::string timing = version == 1 ? "ALTER TABLE samples ADD COLUMN cycle_ms REAL;"
+                                              "ALTER TABLE samples ADD COLUMN latency_ms REAL;"
+                                            : "";
+    sql = "BEGIN IMMEDIATE;" + timing +
+          "ALTER TABLE samples ADD COLUMN truth_tx REAL;"
+          "ALTER TABLE samples ADD COLUMN truth_ty REAL;"
+          "ALTER TABLE samples ADD COLUMN truth_tz REAL;" +
           stamp + "COMMIT;";
   } else {
     *error = "sessions database of schema version " + std::to_string(version) +

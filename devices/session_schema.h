@@ -9,8 +9,9 @@ struct sqlite3;
 namespace bath {
 
 // Version stored in PRAGMA user_version; bumped when a column is added or changes meaning.
-// 1: the first; 2: samples.cycle_ms and samples.latency_ms (engine timing) added.
-constexpr int kSessionSchemaVersion = 2;
+// 1: the first; 2: samples.cycle_ms and samples.latency_ms (engine timing) added; 3: samples.truth_tx,
+// truth_ty, truth_tz (the object's own in-plane direction of the path, for the yaw of Table I) added.
+constexpr int kSessionSchemaVersion = 3;
 
 // Idempotent: creates what is missing (a new database gets the current columns).
 extern const char* const kSessionSchemaSql;

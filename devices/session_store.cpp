@@ -230,8 +230,9 @@ bool SessionStore::commit(const Batch& batch) {
         "INSERT OR REPLACE INTO samples(session_id, seq, t_s, frame, path_fraction, state,"
         " ref_x, ref_y, ref_z, ref_qx, ref_qy, ref_qz, ref_qw,"
         " exe_x, exe_y, exe_z, exe_qx, exe_qy, exe_qz, exe_qw,"
-        " truth_nx, truth_ny, truth_nz, truth_px, truth_py, truth_pz, distance_m, cycle_ms, latency_ms)"
-        " VALUES(?,?,?,?,?,?, ?,?,?,?,?,?,?, ?,?,?,?,?,?,?, ?,?,?,?,?,?, ?,?,?)";
+        " truth_nx, truth_ny, truth_nz, truth_px, truth_py, truth_pz, distance_m, cycle_ms, latency_ms,"
+        " truth_tx, truth_ty, truth_tz)"
+        " VALUES(?,?,?,?,?,?, ?,?,?,?,?,?,?, ?,?,?,?,?,?,?, ?,?,?,?,?,?, ?,?,?, ?,?,?)";
     ok = sqlite3_prepare_v2(db_, sql, -1, &st, nullptr) == SQLITE_OK;
     for (std::size_t i = 0; ok && i < batch.samples.size(); ++i) {
       const SessionSample& s = batch.samples[i];
@@ -249,6 +250,7 @@ bool SessionStore::commit(const Batch& batch) {
       bindReal(st, 27, s.distance_m);
       bindReal(st, 28, s.cycle_ms);
       bindReal(st, 29, s.latency_ms);
+      bindVector(st, 30, s.truth_tangent);
       ok = sqlite3_step(st) == SQLITE_DONE;
       sqlite3_reset(st);
     }

@@ -12,7 +12,7 @@ constexpr double kSubStep_s = 0.002;
 
 }  // namespace
 
-SimulatedArm::SimulatedArm(SimulatedArmConfig config) : config_(std::move(config)) {
+SimulatedArm::SimulatedArm(SimulatedArmConfig config) : config_(std::move(config)), range_rng_(config_.range_seed) {
   executed_ = config_.initial_pose;
   last_command_.pose = executed_;
 }
@@ -80,24 +80,44 @@ void SimulatedArm::advanceLocked(Clock::time_point now) {
   }
 }
 
-double SimulatedArm::rangeLocked() const {
+double SimulatedArm::rangeLocked() {
   if (!config_.surface) return std::nan("");
   const DepthFramePtr frame = config_.surface();
   if (!frame || !frame->intrinsics.plausible()) return std::nan("");
   const Intrinsics& k = frame->intrinsics;
+  const std::size_t pixels = static_cast<std::size_t>(k.width) * static_cast<std::size_t>(k.height);
+  const std::vector<float>* true_depth =
+      frame->truth && frame->truth->depth_m.size() == pixels ? &frame->truth->depth_m : nullptr;
   const Eigen::Isometry3d base_to_camera = config_.camera_to_base.inverse();
   const Eigen::Vector3d origin = base_to_camera * executed_.position;
   const Eigen::Vector3d axis = base_to_camera.linear() * executed_.rotation().col(2);
-  // March along the tool axis until the ray passes behind the observed surface.
+  // Whether the point at distance d along the tool axis lies behind the observed surface.
+  const auto behind = [&](double d) {
+    const Eigen::Vector3d p = origin + d * axis;
+    if (p.z() <= 0.05) return false;
+    const long u = std::lround(k.fx * p.x() / p.z() + k.cx);
+    const long v = std::lround(k.fy * p.y() / p.z() + k.cy);
+    if (u < 0 || v < 0 || u >= k.width || v >= k.height) return false;
+    const std::size_t idx = static_cast<std::size_t>(v) * static_cast<std::size_t>(k.width) + static_cast<std::size_t>(u);
+    const float z = true_depth ? (*true_depth)[idx] : frame->depth_m[idx];
+    return std::isfinite(z) && z > 0.0f && p.z() >= z;
+  };
+  // March along the tool axis until the ray passes behind the surface, then bisect the last step
+  // (the step alone would bias every reading long by up to its length).
   constexpr double kStep_m = 0.002;
   for (double d = 0.0; d <= config_.range_max_m; d += kStep_m) {
-    const Eigen::Vector3d p = origin + d * axis;
-    if (p.z() <= 0.05) continue;
-    const int u = static_cast<int>(std::lround(k.fx * p.x() / p.z() + k.cx));
-    const int v = static_cast<int>(std::lround(k.fy * p.y() / p.z() + k.cy));
-    if (u < 0 || v < 0 || u >= k.width || v >= k.height) continue;
-    const float z = frame->at(u, v);
-    if (std::isfinite(z) && p.z() >= z) return d;
+    if (!behind(d)) continue;
+    double lo = std::max(0.0, d - kStep_m), hi = d;
+    for (int i = 0; i < 12; ++i) {
+      const double mid = 0.5 * (lo + hi);
+      (behind(mid) ? hi : lo) = mid;
+    }
+    double reading = 0.5 * (lo + hi);
+    if (config_.range_noise_std_m > 0.0)
+      reading += std::normal_distribution<double>(0.0, config_.range_noise_std_m)(range_rng_);
+    // Outside its range the sensor reports nothing, as the HC-SR04's echo times out.
+    if (reading < config_.range_min_m || reading > config_.range_max_m) return std::nan("");
+    return reading;
   }
   return std::nan("");
 }

@@ -9,6 +9,7 @@
 
 #include <functional>
 #include <mutex>
+#include <random>
 
 namespace bath {
 
@@ -22,7 +23,13 @@ struct SimulatedArmConfig {
   // Surface for the range finder: the newest depth frame and where its camera sits in the base frame.
   std::function<DepthFramePtr()> surface;
   Eigen::Isometry3d camera_to_base = Eigen::Isometry3d::Identity();
+  // The range finder is an HC-SR04 (the paper's): it reads 2-400 cm, about 0.3 cm accurate
+  // (Gaussian noise of that standard deviation, from `range_seed`; 0 = exact). It sees the true
+  // surface when the frame carries it (an ultrasonic ranger does not share the camera's noise).
+  double range_min_m = 0.02;
   double range_max_m = 4.0;
+  double range_noise_std_m = 0.003;
+  unsigned range_seed = 1;
 };
 
 class SimulatedArm final : public Arm {
@@ -43,7 +50,7 @@ class SimulatedArm final : public Arm {
 
  private:
   void advanceLocked(Clock::time_point now);
-  double rangeLocked() const;
+  double rangeLocked();
 
   SimulatedArmConfig config_;
   mutable std::mutex mutex_;  // engine thread and test/monitor threads; held for microseconds
@@ -55,6 +62,7 @@ class SimulatedArm final : public Arm {
   Clock::time_point sim_time_{};
   Pose executed_;
   Eigen::Vector3d velocity_m_s_ = Eigen::Vector3d::Zero();
+  std::mt19937 range_rng_;
 };
 
 }  // namespace bath

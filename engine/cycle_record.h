@@ -28,6 +28,7 @@ struct CycleRecord {
   bool executed_valid = false;
   double range_m = std::numeric_limits<double>::quiet_NaN();
   double progress = 0.0;
+  Eigen::Vector2d canonical_tangent = Eigen::Vector2d::UnitX();  // the motion's heading (canonical, unit)
   double standoff_m = 0.0;  // of the loaded routine
   double cycle_us = 0.0;    // work of this cycle
   double frame_to_pose_us = std::numeric_limits<double>::quiet_NaN();  // only on a cycle with a new frame

@@ -49,6 +49,9 @@ struct FrameTruth {
   std::vector<float> depth_m;
   // Pose of the scene's rigid object (camera frame), when there is one (the box scenes).
   std::optional<Eigen::Isometry3d> object_pose;
+  // Width and height (m) of the object's face the camera sees, along object_pose's x and y axes
+  // (the box's edges): with the pose, the face's own frame that Table I judges poses against.
+  std::optional<Eigen::Vector2d> object_face_size_m;
   std::string description;
 };
 

@@ -314,6 +314,7 @@ void Engine::runCycleScheduled(Clock::time_point now, Clock::time_point schedule
   snap->progress = sample.progress;
   snap->approached = approached_;
   snap->canonical_target = sample.point;
+  snap->canonical_tangent = sample.tangent;
   snap->preview_path = preview_;
   snap->frames = frames_seen_;
   const auto real_end = Clock::now();
@@ -339,6 +340,7 @@ void Engine::recordCycle(const EngineSnapshot& snap, double cycle_us, double fra
   r.executed_valid = snap.executed_valid;
   r.range_m = snap.range_m;
   r.progress = snap.progress;
+  r.canonical_tangent = snap.canonical_tangent;
   r.standoff_m = routine_ ? routine_->standoff_m : 0.0;
   r.cycle_us = cycle_us;
   r.frame_to_pose_us = frame_to_pose_us;

@@ -36,6 +36,9 @@ struct EngineSnapshot {
   double progress = 0.0;
   bool approached = false;  // the arm reached the routine's start; the plan is running
   Eigen::Vector2d canonical_target = Eigen::Vector2d::Constant(0.5);
+  // The tool heading in canonical space there (unit): with the object's own frame it gives the
+  // tangent the tool should have on the true surface (engine/table_one.h).
+  Eigen::Vector2d canonical_tangent = Eigen::Vector2d::UnitX();
   // The remaining path mapped to 3-D (base frame), refreshed when a new frame arrives.
   std::shared_ptr<const std::vector<Eigen::Vector3d>> preview_path;
 

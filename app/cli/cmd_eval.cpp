@@ -1,11 +1,17 @@
 // `bathassist-cli eval`: reproduces the paper's Table I on the simulated box scenes (Experiments 1
-// and 2): the sinusoid is fitted on every frame with a 0.20 m stand-off, and each reference pose is
-// compared with the ground truth the renderer knows (true normal and surface point under the pose's
-// pixel). Frames are rendered on this thread as fast as they can be, not at 30 Hz; optionally the
-// whole evaluation is recorded as a session (--record-db).
+// and 2), two rows per experiment (engine/table_one.h for the conventions):
+//   reference: the sinusoid is fitted on every frame with a 0.20 m stand-off, and each reference pose
+//     is compared with the box's own frame at that frame's time (face normal, and the path's heading
+//     on the face by the box's own edges), its distance taken from the face plane;
+//   executed: a real run of the experiment (engine, planner, safety filter, the simulated arm with
+//     its limits and lag) on a simulated clock; the arm's pose each cycle against the box as it is
+//     then, the distance read by the simulated HC-SR04 along the tool axis (devices/executed_experiment.h).
+// Frames are rendered on this thread as fast as they can be, not at 30 Hz; optionally the whole
+// evaluation (both rows' samples) is recorded as a session (--record-db).
 #include "cli/command.h"
 #include "devices/box_scene.h"
 #include "devices/depth_renderer.h"
+#include "devices/executed_experiment.h"
 #include "devices/kinect_noise_model.h"
 #include "devices/session_store.h"
 #include "engine/path_fit.h"
@@ -18,6 +24,7 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 
 namespace bath::cli {
@@ -25,16 +32,20 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: bathassist-cli eval --experiment static-box|moving-box [--frames N] [--seed S] [--points K]\n"
-    "                           [--map principal-axis|axis-aligned] [--record-db FILE]\n"
+    "                           [--map principal-axis|axis-aligned] [--executed-s S] [--arm-lag-s L]\n"
+    "                           [--record-db FILE]\n"
     "  --frames N      frames to evaluate (default 600). The moving box's 40 s cycle is sampled evenly\n"
     "                  by N frames (every frame of it from N = 1200 on); the static box uses frames 0..N-1.\n"
     "  --seed S        sensor noise seed (default 1)\n"
     "  --points K      reference poses along the sinusoid per frame (default 16)\n"
     "  --map M         canonical map: follow the region's principal axis (default) or the paper's\n"
     "                  axis-aligned bounding box\n"
+    "  --executed-s S  simulated seconds of the executed run (default 42: the moving box's 40 s cycle\n"
+    "                  after the approach); 0 = reference row only\n"
+    "  --arm-lag-s L   the simulated arm's tracking time constant (default 0.05 s)\n"
     "  --record-db F   record the evaluation as a session into the database F (see `report`)\n"
-    "Prints Table I (MAE ± std of roll/pitch/yaw in degrees, distance mean ± std in cm) beside the\n"
-    "paper's, then one JSON line.\n";
+    "Prints Table I (MAE ± std of roll/pitch/yaw in degrees, distance mean ± std in cm), the reference\n"
+    "and executed rows beside the paper's, then one JSON line per row.\n";
 
 constexpr double kRate_hz = 30.0;
 constexpr double kStandoff_m = 0.20;
@@ -75,6 +86,11 @@ int runEval(const Args& args) {
   if (optionValue(args, "frames", &text) && !parseInt(text, "--frames", &frames_n)) return 2;
   if (optionValue(args, "seed", &text) && !parseInt(text, "--seed", &seed)) return 2;
   if (optionValue(args, "points", &text) && !parseInt(text, "--points", &points)) return 2;
+  double executed_s = 42.0, arm_lag_s = SimulatedArmConfig{}.lag_s;
+  if (optionValue(args, "executed-s", &text) && !parseDouble(text, "--executed-s", &executed_s)) return 2;
+  if (optionValue(args, "arm-lag-s", &text) && !parseDouble(text, "--arm-lag-s", &arm_lag_s)) return 2;
+  if (!(executed_s >= 0.0 && executed_s <= 3600.0)) return fail("eval", "--executed-s must be between 0 and 3600");
+  if (!(arm_lag_s >= 0.005 && arm_lag_s <= 2.0)) return fail("eval", "--arm-lag-s must be between 0.005 and 2");
   if (frames_n < 1 || frames_n > 1000000) return fail("eval", "--frames must be between 1 and 1000000");
   if (seed < 0 || seed > 0xffffffffL) return fail("eval", "--seed must be between 0 and 4294967295");
   if (points < 1 || points > 10000) return fail("eval", "--points must be between 1 and 10000");
@@ -95,13 +111,14 @@ int runEval(const Args& args) {
     SessionInfo info;
     info.experiment = experiment;
     info.camera_spec = camera_spec;
-    info.arm_spec = "none";
+    info.arm_spec = executed_s > 0.0 ? "sim" : "none";
     char settings[256];
     std::snprintf(settings, sizeof settings,
                   "{\"frames\":%ld,\"seed\":%ld,\"points\":%ld,\"standoff_m\":%.2f,\"noise\":\"kinect-v2\","
-                  "\"path\":\"sinusoid\",\"region\":\"box:-0.6,0.6,-0.6,0.6,0.5,1.5\",\"map\":\"%s\"}",
+                  "\"path\":\"sinusoid\",\"region\":\"box:-0.6,0.6,-0.6,0.6,0.5,1.5\",\"map\":\"%s\","
+                  "\"executed_s\":%.1f,\"arm_lag_s\":%.3f}",
                   frames_n, seed, points, kStandoff_m,
-                  rotation == MapRotation::PrincipalAxis ? "principal-axis" : "axis-aligned");
+                  rotation == MapRotation::PrincipalAxis ? "principal-axis" : "axis-aligned", executed_s, arm_lag_s);
     info.settings_json = settings;
     info.routine_json = "{\"path\":\"sinusoid\"}";
     session_id = store->beginSession(info, &error);
@@ -132,7 +149,9 @@ int runEval(const Args& args) {
     frame->sequence = sequence;
     frame->stamp = Clock::now();
     renderer.clear();
-    scene.render(t_s, renderer, nullptr);
+    FrameTruth truth;
+    scene.render(t_s, renderer, &truth);
+    const std::optional<ObjectFace> face = objectFace(truth);
     noise.apply(k, renderer.depth_m(), renderer.normals(), &frame->depth_m);
     const auto t1 = std::chrono::steady_clock::now();
     fitter.update(frame, 0.0);
@@ -155,19 +174,12 @@ int runEval(const Args& args) {
         continue;
       }
       sample.reference = pose.tool_cam;
-      const int u = static_cast<int>(std::lround(pose.pixel.x()));
-      const int v = static_cast<int>(std::lround(pose.pixel.y()));
-      Eigen::Vector3d true_normal = Eigen::Vector3d::Constant(std::nan(""));
-      Eigen::Vector3d true_point = true_normal;
-      if (u >= 0 && v >= 0 && u < k.width && v < k.height) {
-        const std::size_t idx = static_cast<std::size_t>(v) * k.width + u;
-        true_normal = renderer.normals()[idx].cast<double>();
-        true_point = k.backProject(u, v, renderer.depth_m()[idx]);
-      }
-      if (table.addPose(pose, true_normal, true_point)) {
-        sample.truth_normal = true_normal;
-        sample.truth_point = true_point;
-        sample.distance_m = TableOne::surfaceDistance_m(pose.tool_cam.position, true_point, true_normal);
+      // The truth is the box's own frame at this frame's time, never anything the fit computed.
+      const Eigen::Vector2d heading = fitter.path().tangentAt(s);
+      if (face && table.addPose(pose, *face, heading)) {
+        sample.truth_normal = face->normal;
+        sample.truth_point = face->centre;
+        sample.truth_tangent = TableOne::faceTangent(*face, heading);
       } else {
         ++no_truth;
       }
@@ -180,28 +192,75 @@ int runEval(const Args& args) {
 
   const TableOneRow& row = table.row();
   if (row.samples() == 0) return fail("eval", "no valid reference pose in " + std::to_string(frames_n) + " frames");
+
+  // The executed row: the same experiment run by the engine and the simulated arm.
+  ExecutedExperimentResult run;
+  if (executed_s > 0.0) {
+    ExecutedExperimentConfig ec;
+    ec.camera_spec = camera_spec;
+    ec.seed = static_cast<unsigned>(seed);
+    ec.duration_s = executed_s;
+    ec.arm.lag_s = arm_lag_s;
+    ec.arm.range_seed = static_cast<unsigned>(seed);
+    ec.keep_samples = record;
+    auto routine = routineForPath("sinusoid", &error);
+    if (!routine) return fail("eval", error);
+    routine->standoff_m = kStandoff_m;
+    routine->region_spec = "box:-0.6,0.6,-0.6,0.6,0.5,1.5";  // the Cartesian filter of boxFitterConfig
+    routine->repetitions = 1000;  // back and forth for as long as the run lasts
+    ec.routine = *routine;
+    const auto truth_scene = std::make_shared<BoxScene>(motion);
+    ec.object_face = [truth_scene](double t) -> std::optional<ObjectFace> {
+      FrameTruth truth;
+      truth.object_pose = truth_scene->frontFacePose(t);
+      truth.object_face_size_m = truth_scene->faceSize_m();
+      return objectFace(truth);
+    };
+    if (!runExecutedExperiment(ec, &run, &error)) return fail("eval", error);
+    if (store)
+      for (SessionSample sample : run.samples) {
+        sample.session_id = session_id;
+        sample.seq = seq++;
+        store->pushSample(sample);
+      }
+  }
+  const TableOneRow& exe = run.executed.row();
+
   const PaperTableOneRow* paper = paperTableOne(experiment);
   std::cout << "Table I, " << experiment << ": " << frames_n << " frames, " << points
             << " poses per frame, stand-off 0.20 m, Kinect v2 noise seed " << seed << "\n";
-  std::cout << TableOne::format("bathassist", row, paper);
-  std::printf("invalid poses (not compared): %ld, without ground truth: %ld\n", invalid, no_truth);
+  std::cout << TableOne::formatHeader() << TableOne::formatRow("reference", row);
+  if (executed_s > 0.0) std::cout << TableOne::formatRow("executed", exe);
+  if (paper) std::cout << TableOne::formatPaperRow(*paper);
+  std::printf("reference: invalid poses (not compared): %ld, without ground truth: %ld; normal error p50 %.3f, "
+              "p95 %.3f, max %.3f deg\n",
+              invalid, no_truth, row.normalErrorQuantile_deg(0.5), row.normalErrorQuantile_deg(0.95),
+              row.normalErrorQuantile_deg(1.0));
+  if (executed_s > 0.0)
+    std::printf("executed: %.1f s simulated, plan from %.2f s, %ld of %ld cycles judged, %ld halts, arm lag %.3f s, "
+                "range readings %ld; normal error p50 %.3f, p95 %.3f, max %.3f deg\n",
+                executed_s, run.plan_start_s, run.judged_cycles, run.cycles, run.halts, arm_lag_s, exe.distance_cm.count,
+                exe.normalErrorQuantile_deg(0.5), exe.normalErrorQuantile_deg(0.95), exe.normalErrorQuantile_deg(1.0));
   std::printf("time per frame: render+noise %.2f ms, perception (segment + %ld poses) %.2f ms\n",
               timing.render_ms / frames_n, points, timing.perception_ms / frames_n);
-  const bool beats = paper && TableOne::beatsPaper(row, *paper, kStandoff_m * 100.0);
-  std::printf("better than the paper on every figure: %s\n", beats ? "yes" : "no");
+  // The reference's distance is its stand-off by construction; only its angles are compared.
+  const bool ref_beats = paper && TableOne::anglesBeatPaper(row, *paper);
+  const bool exe_beats = paper && executed_s > 0.0 && TableOne::beatsPaper(exe, *paper, kStandoff_m * 100.0);
+  std::printf("reference angles better than the paper's: %s\n", ref_beats ? "yes" : "no");
+  if (executed_s > 0.0) std::printf("executed row better than the paper on every figure: %s\n", exe_beats ? "yes" : "no");
 
   if (store) {
-    const double end_t = static_cast<double>((frames_n - 1) * stride) / kRate_hz;
+    const double end_t = std::max(static_cast<double>((frames_n - 1) * stride) / kRate_hz, executed_s);
     store->pushEvent({session_id, end_t, SessionEventKind::Stop, "completed"});
     store->endSession(session_id, "completed");
     if (!store->flush(&error)) return fail("eval", "--record-db: " + error);
     std::printf("recorded session %lld into %s\n", static_cast<long long>(session_id), db_path.c_str());
   }
-  std::printf(
-      "{\"experiment\":\"%s\",\"roll_mae_deg\":%.4f,\"pitch_mae_deg\":%.4f,\"yaw_mae_deg\":%.4f,"
-      "\"distance_mean_cm\":%.4f,\"distance_std_cm\":%.4f,\"frames\":%ld}\n",
-      experiment.c_str(), row.roll_abs_deg.mean, row.pitch_abs_deg.mean, row.yaw_abs_deg.mean, row.distance_cm.mean,
-      row.distance_cm.stddev(), frames_n);
+  std::printf("{\"experiment\":\"%s\",\"row\":\"reference\",%s,\"frames\":%ld}\n", experiment.c_str(),
+              TableOne::jsonFields(row).c_str(), frames_n);
+  if (executed_s > 0.0)
+    std::printf("{\"experiment\":\"%s\",\"row\":\"executed\",%s,\"frames\":%ld}\n", experiment.c_str(),
+                TableOne::jsonFields(exe).c_str(), run.judged_cycles);
   return 0;
 }
 

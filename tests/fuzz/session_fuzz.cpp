@@ -70,7 +70,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       if (!sample.reference || !sample.truth_normal) continue;
       const Eigen::Matrix3d ref = sample.reference->orientation.normalized().toRotationMatrix();
       if (!ref.allFinite()) std::abort();
-      table.add(ref, bath::TableOne::truthFrame(*sample.truth_normal, ref), sample.distance_m);
+      table.add(ref, bath::TableOne::normalOnlyTruthFrame(*sample.truth_normal, ref), sample.distance_m, false);
     }
     for (const auto& e : reader->events(s.id, &why))
       if (!validUtf8(e.reason)) std::abort();

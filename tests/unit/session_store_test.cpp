@@ -42,6 +42,7 @@ SessionSample sampleWithEverything(std::int64_t session, std::int64_t seq) {
   s.executed = exe;
   s.truth_normal = Eigen::Vector3d(0.0, 0.0, -1.0);
   s.truth_point = Eigen::Vector3d(0.1, -0.2, 1.0);
+  s.truth_tangent = Eigen::Vector3d(0.8, 0.6, 0.0);
   s.distance_m = 0.2;
   s.cycle_ms = 0.04 + 0.0001 * static_cast<double>(seq);
   if (seq % 3 == 0) s.latency_ms = 0.09;
@@ -105,6 +106,8 @@ TEST(SessionStore, ASessionItsSamplesAndEventsReadBackAsWritten) {
   EXPECT_TRUE(got.reference->orientation.isApprox(want.reference->orientation, 1e-15));
   EXPECT_TRUE(got.executed->position.isApprox(want.executed->position, 1e-15));
   EXPECT_TRUE(got.truth_normal->isApprox(*want.truth_normal));
+  ASSERT_TRUE(got.truth_tangent);
+  EXPECT_TRUE(got.truth_tangent->isApprox(*want.truth_tangent));
   EXPECT_DOUBLE_EQ(got.distance_m, 0.2);
   EXPECT_DOUBLE_EQ(got.cycle_ms, want.cycle_ms);
   EXPECT_DOUBLE_EQ(got.latency_ms, 0.09);
@@ -114,6 +117,7 @@ TEST(SessionStore, ASessionItsSamplesAndEventsReadBackAsWritten) {
   EXPECT_FALSE(last.reference);
   EXPECT_FALSE(last.executed);
   EXPECT_FALSE(last.truth_normal);
+  EXPECT_FALSE(last.truth_tangent);
   EXPECT_TRUE(std::isnan(last.distance_m));
   EXPECT_TRUE(std::isnan(last.cycle_ms));
   EXPECT_EQ(last.frame, -1);
@@ -268,10 +272,12 @@ TEST(SessionStore, AVersionOneDatabaseIsReadUnchangedAndUpgradedWhenRecordedInto
   ASSERT_EQ(old_samples.size(), 2u) << error;
   EXPECT_TRUE(std::isnan(old_samples[0].cycle_ms));
   EXPECT_TRUE(std::isnan(old_samples[0].path_fraction));  // NULL stays unknown
+  EXPECT_FALSE(old_samples[1].truth_tangent);              // schema 1 knew no object frame
   const auto new_samples = reader->samples(id, &error);
   ASSERT_EQ(new_samples.size(), 10u) << error;
   EXPECT_DOUBLE_EQ(new_samples[3].cycle_ms, sampleWithEverything(id, 3).cycle_ms);
   EXPECT_DOUBLE_EQ(new_samples[3].latency_ms, 0.09);
+  EXPECT_TRUE(new_samples[3].truth_tangent);
 }
 
 TEST(SessionStore, ADatabaseOfANewerSchemaIsRefusedAndLeftAlone) {

@@ -1,0 +1,65 @@
+// The executed row of Table I can fail: an arm that lags more tracks the object worse, and the
+// range finder reads the stand-off along the tool axis.
+#include "devices/box_scene.h"
+#include "devices/executed_experiment.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+
+namespace bath {
+namespace {
+
+ExecutedExperimentConfig boxRun(double lag_s) {
+  ExecutedExperimentConfig c;
+  c.camera_spec = "sim:box-moving";
+  c.duration_s = 9.0;  // the approach, then about 7 s of the plan while the box turns about y
+  c.arm.lag_s = lag_s;
+  std::string error;
+  auto routine = routineForPath("sinusoid", &error);
+  EXPECT_TRUE(routine) << error;
+  routine->standoff_m = 0.20;
+  routine->region_spec = "box:-0.6,0.6,-0.6,0.6,0.5,1.5";
+  routine->repetitions = 100;
+  c.routine = *routine;
+  const auto scene = std::make_shared<BoxScene>(BoxMotion::Moving);
+  c.object_face = [scene](double t) {
+    FrameTruth truth;
+    truth.object_pose = scene->frontFacePose(t);
+    truth.object_face_size_m = scene->faceSize_m();
+    return objectFace(truth);
+  };
+  return c;
+}
+
+double meanAngleError(const TableOneRow& row) {
+  return (row.roll_abs_deg.mean + row.pitch_abs_deg.mean + row.yaw_abs_deg.mean) / 3.0;
+}
+
+TEST(ExecutedExperiment, AnArmLagging50MsMoreTracksTheObjectWorse) {
+  ExecutedExperimentResult fast, slow;
+  std::string error;
+  ASSERT_TRUE(runExecutedExperiment(boxRun(0.05), &fast, &error)) << error;
+  ASSERT_TRUE(runExecutedExperiment(boxRun(0.10), &slow, &error)) << error;
+  ASSERT_GT(fast.judged_cycles, 300);
+  ASSERT_GT(slow.judged_cycles, 300);
+  ASSERT_TRUE(fast.executed.row().yawJudged());
+  const double e_fast = meanAngleError(fast.executed.row()), e_slow = meanAngleError(slow.executed.row());
+  EXPECT_GT(e_slow, e_fast * 1.2) << "lag 0.05 s: " << e_fast << " deg, lag 0.10 s: " << e_slow << " deg";
+  // The HC-SR04 along the tool axis reads about the stand-off.
+  EXPECT_NEAR(fast.executed.row().distance_cm.mean, 20.0, 1.0);
+  EXPECT_GT(fast.executed.row().distance_cm.count, fast.judged_cycles / 2);
+}
+
+TEST(ExecutedExperiment, ARealCameraIsRefused) {
+  ExecutedExperimentConfig c = boxRun(0.05);
+  c.camera_spec = "pcd:/nonexistent";
+  ExecutedExperimentResult r;
+  std::string error;
+  EXPECT_FALSE(runExecutedExperiment(c, &r, &error));
+  EXPECT_FALSE(error.empty());
+}
+
+}  // namespace
+}  // namespace bath
