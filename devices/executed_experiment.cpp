@@ -6,6 +6,7 @@
 #include "engine/engine_factory.h"
 #include "engine/frame_truth_probe.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -79,6 +80,30 @@ bool runExecutedExperiment(const ExecutedExperimentConfig& config, ExecutedExper
     // No reference here: the reference row of an evaluation is the fitter's, recorded on its own.
     sample.distance_m = snap.range_m;
     const Eigen::Matrix3d executed = snap.executed.orientation.normalized().toRotationMatrix();
+    // The engine's reference, against the truth of the frame it was mapped from.
+    std::optional<SurfaceTruth> under_reference;
+    if (snap.target_valid && latest) {
+      const Eigen::Matrix3d target = snap.target.orientation.normalized().toRotationMatrix();
+      std::optional<ObjectFace> face_then;
+      if (config.object_face) face_then = config.object_face(static_cast<double>(sequence) / config.camera_rate_hz);
+      under_reference = truthUnderTool(*latest, snap.target, config.routine.standoff_m, Eigen::Isometry3d::Identity());
+      if (face_then) {
+        result->reference.add(target, TableOne::objectTruthFrame(*face_then, snap.canonical_tangent),
+                              TableOne::surfaceDistance_m(snap.target.position, face_then->centre, face_then->normal));
+      } else if (under_reference) {
+        const double d = under_reference->point
+                             ? TableOne::surfaceDistance_m(snap.target.position, *under_reference->point, under_reference->normal)
+                             : std::nan("");
+        result->reference.add(target, TableOne::normalOnlyTruthFrame(under_reference->normal, target), d, false);
+      }
+      if (under_reference) {
+        const RollPitchYaw a = rollPitchYaw(executed);
+        const RollPitchYaw b = rollPitchYaw(toolFrame(under_reference->normal, target.col(0)));
+        const double tilt = std::max(std::abs(angleDifference_rad(a.roll_rad, b.roll_rad)),
+                                     std::abs(angleDifference_rad(a.pitch_rad, b.pitch_rad)));
+        result->legacy_max_tilt_deg = std::max(result->legacy_max_tilt_deg, tilt * 180.0 / 3.14159265358979323846);
+      }
+    }
     bool judged = false;
     if (config.object_face) {
       // The object as it is at this instant (the arm acts now, not when the frame was taken).

@@ -36,6 +36,14 @@ struct ExecutedExperimentConfig {
 
 struct ExecutedExperimentResult {
   TableOne executed;        // the row
+  // The engine's own reference in the same run (the smoothed mapped target the safety filter
+  // tracks) against the truth of the frame it was mapped from: the face then, or the true normal
+  // where the target's tool axis meets the surface.
+  TableOne reference;
+  // The comparison before issue 16, for the record: the executed pose against toolFrame(the true
+  // normal under the reference, the reference's tangent) by differences of base-frame Euler angles.
+  // Its worst roll or pitch error (deg) shows what a heading lag at a turn did to it on steep skin.
+  double legacy_max_tilt_deg = 0.0;
   long cycles = 0;          // engine cycles run
   long judged_cycles = 0;   // cycles that counted (plan running, executed pose, truth known)
   long halts = 0;           // halt and rejection events of the engine

@@ -31,7 +31,7 @@ namespace bath::cli {
 namespace {
 
 constexpr const char* kUsage =
-    "usage: bathassist-cli eval --experiment static-box|moving-box [--frames N] [--seed S] [--points K]\n"
+    "usage: bathassist-cli eval --experiment static-box|moving-box|back [--frames N] [--seed S] [--points K]\n"
     "                           [--map principal-axis|axis-aligned] [--executed-s S] [--arm-lag-s L]\n"
     "                           [--record-db FILE]\n"
     "  --frames N      frames to evaluate (default 600). The moving box's 40 s cycle is sampled evenly\n"
@@ -40,6 +40,8 @@ constexpr const char* kUsage =
     "  --points K      reference poses along the sinusoid per frame (default 16)\n"
     "  --map M         canonical map: follow the region's principal axis (default) or the paper's\n"
     "                  axis-aligned bounding box\n"
+    "  back            sim:back, the engine's reference and the executed pose against the mesh's true\n"
+    "                  normals (no object frame: yaw n/a), with p50/p95/max of the normal error\n"
     "  --executed-s S  simulated seconds of the executed run (default 42: the moving box's 40 s cycle\n"
     "                  after the approach); 0 = reference row only\n"
     "  --arm-lag-s L   the simulated arm's tracking time constant (default 0.05 s)\n"
@@ -70,6 +72,46 @@ struct EvalTiming {
   double perception_ms = 0.0;
 };
 
+// Experiment 3 on sim:back: no object frame, so both rows are judged by their normals against the
+// mesh's true normals (yaw n/a), with percentiles of the normal error: the reference is the engine's
+// own mapped target in the same run (the per-frame fit needs the engine's edge handling of a body).
+int runBack(double executed_s, double arm_lag_s, long seed) {
+  std::string error;
+  ExecutedExperimentConfig ec;
+  ec.camera_spec = "sim:back";
+  ec.seed = static_cast<unsigned>(seed);
+  ec.duration_s = executed_s;
+  ec.arm.lag_s = arm_lag_s;
+  ec.arm.range_seed = static_cast<unsigned>(seed);
+  auto routine = routineForPath("sinusoid", &error);
+  if (!routine) return fail("eval", error);
+  routine->standoff_m = kStandoff_m;
+  routine->region_spec = "preset:back";
+  routine->repetitions = 1000;
+  ec.routine = *routine;
+  ExecutedExperimentResult run;
+  if (!runExecutedExperiment(ec, &run, &error)) return fail("eval", error);
+  const TableOneRow& ref = run.reference.row();
+  const TableOneRow& exe = run.executed.row();
+  if (exe.samples() == 0) return fail("eval", "back: no executed cycle could be judged");
+  std::cout << "Table I, back (sim:back): " << executed_s << " s simulated, stand-off 0.20 m, sinusoid, Kinect v2 noise seed "
+            << seed << "\n";
+  std::cout << TableOne::formatHeader() << TableOne::formatRow("reference (engine)", ref)
+            << TableOne::formatRow("executed", exe);
+  for (const auto& [name, row] : {std::pair<const char*, const TableOneRow*>{"reference", &ref}, {"executed", &exe}})
+    std::printf("%s normal error: p50 %.3f, p95 %.3f, max %.3f deg over %ld poses\n", name,
+                row->normalErrorQuantile_deg(0.5), row->normalErrorQuantile_deg(0.95), row->normalErrorQuantile_deg(1.0),
+                row->samples());
+  std::printf("plan from %.2f s, %ld of %ld cycles judged, %ld halts, arm lag %.3f s; the comparison before issue 16 "
+              "(base-frame Euler differences against the reference's tangent) peaked at %.1f deg of roll or pitch\n",
+              run.plan_start_s, run.judged_cycles, run.cycles, run.halts, arm_lag_s, run.legacy_max_tilt_deg);
+  std::printf("{\"experiment\":\"back\",\"row\":\"reference\",%s,\"frames\":%ld}\n", TableOne::jsonFields(ref).c_str(),
+              ref.samples());
+  std::printf("{\"experiment\":\"back\",\"row\":\"executed\",%s,\"frames\":%ld}\n", TableOne::jsonFields(exe).c_str(),
+              exe.samples());
+  return 0;
+}
+
 int runEval(const Args& args) {
   if (hasFlag(args, "help")) {
     std::cout << kUsage;
@@ -77,11 +119,11 @@ int runEval(const Args& args) {
   }
   std::string experiment, text, db_path;
   if (!optionValue(args, "experiment", &experiment))
-    return fail("eval", "--experiment static-box|moving-box is required (see --help)");
+    return fail("eval", "--experiment static-box|moving-box|back is required (see --help)");
   BoxMotion motion = BoxMotion::Static;
   if (experiment == "moving-box") motion = BoxMotion::Moving;
-  else if (experiment != "static-box")
-    return fail("eval", "--experiment: unknown experiment '" + experiment + "' (static-box or moving-box)");
+  else if (experiment != "static-box" && experiment != "back")
+    return fail("eval", "--experiment: unknown experiment '" + experiment + "' (static-box, moving-box or back)");
   long frames_n = 600, seed = 1, points = 16;
   if (optionValue(args, "frames", &text) && !parseInt(text, "--frames", &frames_n)) return 2;
   if (optionValue(args, "seed", &text) && !parseInt(text, "--seed", &seed)) return 2;
@@ -95,6 +137,11 @@ int runEval(const Args& args) {
   if (seed < 0 || seed > 0xffffffffL) return fail("eval", "--seed must be between 0 and 4294967295");
   if (points < 1 || points > 10000) return fail("eval", "--points must be between 1 and 10000");
   const bool record = optionValue(args, "record-db", &db_path);
+  if (experiment == "back") {
+    if (record) return fail("eval", "--record-db: the back experiment is not recorded (record a `run` instead)");
+    if (!(executed_s > 0.0)) return fail("eval", "--executed-s: the back experiment needs a run of more than 0 s");
+    return runBack(executed_s, arm_lag_s, seed);
+  }
   MapRotation rotation = MapRotation::PrincipalAxis;
   if (optionValue(args, "map", &text)) {
     if (text == "axis-aligned") rotation = MapRotation::None;
@@ -264,7 +311,7 @@ int runEval(const Args& args) {
   return 0;
 }
 
-const Registrar kReg{"eval", "reproduce the paper's Table I on the simulated box (static-box, moving-box)", &runEval};
+const Registrar kReg{"eval", "reproduce the paper's Table I, reference and executed rows (static-box, moving-box, back)", &runEval};
 
 }  // namespace
 }  // namespace bath::cli
