@@ -320,6 +320,7 @@ void Engine::runCycleScheduled(Clock::time_point now, Clock::time_point schedule
   snap->tally = sample.tally;
   snap->approached = approached_;
   snap->canonical_target = sample.point;
+  snap->canonical_tangent = sample.tangent;
   snap->preview_path = preview_;
   snap->frames = frames_seen_;
   const auto real_end = Clock::now();
@@ -346,6 +347,7 @@ void Engine::recordCycle(const EngineSnapshot& snap, double cycle_us, double fra
   r.range_m = snap.range_m;
   r.progress = snap.progress;
   r.tally = snap.tally;
+  r.canonical_tangent = snap.canonical_tangent;
   r.standoff_m = routine_ ? routine_->standoff_m : 0.0;
   r.cycle_us = cycle_us;
   r.frame_to_pose_us = frame_to_pose_us;

@@ -1,11 +1,17 @@
 // `bathassist-cli eval`: reproduces the paper's Table I on the simulated box scenes (Experiments 1
-// and 2): the sinusoid is fitted on every frame with a 0.20 m stand-off, and each reference pose is
-// compared with the ground truth the renderer knows (true normal and surface point under the pose's
-// pixel). Frames are rendered on this thread as fast as they can be, not at 30 Hz; optionally the
-// whole evaluation is recorded as a session (--record-db).
+// and 2), two rows per experiment (engine/table_one.h for the conventions):
+//   reference: the sinusoid is fitted on every frame with a 0.20 m stand-off, and each reference pose
+//     is compared with the box's own frame at that frame's time (face normal, and the path's heading
+//     on the face by the box's own edges), its distance taken from the face plane;
+//   executed: a real run of the experiment (engine, planner, safety filter, the simulated arm with
+//     its limits and lag) on a simulated clock; the arm's pose each cycle against the box as it is
+//     then, the distance read by the simulated HC-SR04 along the tool axis (devices/executed_experiment.h).
+// Frames are rendered on this thread as fast as they can be, not at 30 Hz; optionally the whole
+// evaluation (both rows' samples) is recorded as a session (--record-db).
 #include "cli/command.h"
 #include "devices/box_scene.h"
 #include "devices/depth_renderer.h"
+#include "devices/executed_experiment.h"
 #include "devices/kinect_noise_model.h"
 #include "devices/session_store.h"
 #include "engine/path_fit.h"
@@ -18,6 +24,7 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 
 namespace bath::cli {
@@ -46,13 +53,55 @@ struct EvalTiming {
   double perception_ms = 0.0;
 };
 
+// Experiment 3 on sim:back: no object frame, so both rows are judged by their normals against the
+// mesh's true normals (yaw n/a), with percentiles of the normal error: the reference is the engine's
+// own mapped target in the same run (the per-frame fit needs the engine's edge handling of a body).
+int runBack(double executed_s, double arm_lag_s, long seed) {
+  std::string error;
+  ExecutedExperimentConfig ec;
+  ec.camera_spec = "sim:back";
+  ec.seed = static_cast<unsigned>(seed);
+  ec.duration_s = executed_s;
+  ec.arm.lag_s = arm_lag_s;
+  ec.arm.range_seed = static_cast<unsigned>(seed);
+  auto routine = routineForPath("sinusoid", &error);
+  if (!routine) return fail("eval", error);
+  routine->standoff_m = kStandoff_m;
+  routine->region_spec = "preset:back";
+  routine->repetitions = 1000;
+  ec.routine = *routine;
+  ExecutedExperimentResult run;
+  if (!runExecutedExperiment(ec, &run, &error)) return fail("eval", error);
+  const TableOneRow& ref = run.reference.row();
+  const TableOneRow& exe = run.executed.row();
+  if (exe.samples() == 0) return fail("eval", "back: no executed cycle could be judged");
+  std::cout << "Table I, back (sim:back): " << executed_s << " s simulated, stand-off 0.20 m, sinusoid, Kinect v2 noise seed "
+            << seed << "\n";
+  std::cout << TableOne::formatHeader() << TableOne::formatRow("reference (engine)", ref)
+            << TableOne::formatRow("executed", exe);
+  for (const auto& [name, row] : {std::pair<const char*, const TableOneRow*>{"reference", &ref}, {"executed", &exe}})
+    std::printf("%s normal error: p50 %.3f, p95 %.3f, max %.3f deg over %ld poses\n", name,
+                row->normalErrorQuantile_deg(0.5), row->normalErrorQuantile_deg(0.95), row->normalErrorQuantile_deg(1.0),
+                row->samples());
+  std::printf("plan from %.2f s, %ld of %ld cycles judged, %ld halts, arm lag %.3f s; the comparison before issue 16 "
+              "(base-frame Euler differences against the reference's tangent) peaked at %.1f deg of roll or pitch\n",
+              run.plan_start_s, run.judged_cycles, run.cycles, run.halts, arm_lag_s, run.legacy_max_tilt_deg);
+  std::printf("{\"experiment\":\"back\",\"row\":\"reference\",%s,\"frames\":%ld}\n", TableOne::jsonFields(ref).c_str(),
+              ref.samples());
+  std::printf("{\"experiment\":\"back\",\"row\":\"executed\",%s,\"frames\":%ld}\n", TableOne::jsonFields(exe).c_str(),
+              exe.samples());
+  return 0;
+}
+
 CommandSpec evalSpec() {
-  return CommandSpec("eval", "reproduce the paper's Table I on the simulated box (static-box, moving-box)")
+  return CommandSpec("eval", "reproduce the paper's Table I, reference and executed rows (static-box, moving-box, back)")
       .describe(
-          "Prints Table I (MAE ± std of roll/pitch/yaw in degrees, distance mean ± std in cm) beside the\n"
-          "paper's, then one JSON line.")
-      .choice("experiment", "static-box|moving-box", {"static-box", "moving-box"},
-              "the paper's experiment 1 (static box) or 2 (moving box)")
+          "Prints Table I (MAE ± std of roll/pitch/yaw in degrees, distance mean ± std in cm), the reference\n"
+          "and executed rows beside the paper's, then one JSON line per row.")
+      .choice("experiment", "static-box|moving-box|back", {"static-box", "moving-box", "back"},
+              "the paper's experiment 1 (static box) or 2 (moving box); back: sim:back, the engine's\n"
+              "reference and the executed pose against the mesh's true normals (no object frame: yaw n/a),\n"
+              "with p50/p95/max of the normal error")
       .required()
       .integer("frames", "N", Range::closed(1, 1000000),
                "frames to evaluate (default 600). The moving box's 40 s cycle is sampled evenly\n"
@@ -62,6 +111,12 @@ CommandSpec evalSpec() {
       .choice("map", "M", {"principal-axis", "axis-aligned"},
               "canonical map: follow the region's principal axis (default) or the paper's\n"
               "axis-aligned bounding box")
+      .real("executed-s", "S", Range::closed(0.0, 3600.0),
+            "simulated seconds of the executed run (default 42: the moving box's 40 s cycle\n"
+            "after the approach); 0 = reference row only")
+      .unit("s")
+      .real("arm-lag-s", "L", Range::closed(0.005, 2.0), "the simulated arm's tracking time constant (default 0.05 s)")
+      .unit("s")
       .text("record-db", "FILE", "record the evaluation as a session into the database FILE (see `report`)")
       .files();
 }
@@ -74,6 +129,13 @@ int runEval(const ParsedArgs& args) {
   const long points = static_cast<long>(args.integer("points", 16));
   const bool record = args.has("record-db");
   const std::string db_path = args.text("record-db");
+  const double executed_s = args.real("executed-s", 42.0);
+  const double arm_lag_s = args.real("arm-lag-s", SimulatedArmConfig{}.lag_s);
+  if (experiment == "back") {
+    if (record) return fail("eval", "--record-db: the back experiment is not recorded (record a `run` instead)");
+    if (!(executed_s > 0.0)) return fail("eval", "--executed-s: the back experiment needs a run of more than 0 s");
+    return runBack(executed_s, arm_lag_s, seed);
+  }
   const MapRotation rotation = args.text("map", "principal-axis") == "axis-aligned" ? MapRotation::None
                                                                                       : MapRotation::PrincipalAxis;
 
@@ -87,13 +149,14 @@ int runEval(const ParsedArgs& args) {
     SessionInfo info;
     info.experiment = experiment;
     info.camera_spec = camera_spec;
-    info.arm_spec = "none";
+    info.arm_spec = executed_s > 0.0 ? "sim" : "none";
     char settings[256];
     std::snprintf(settings, sizeof settings,
                   "{\"frames\":%ld,\"seed\":%ld,\"points\":%ld,\"standoff_m\":%.2f,\"noise\":\"kinect-v2\","
-                  "\"path\":\"sinusoid\",\"region\":\"box:-0.6,0.6,-0.6,0.6,0.5,1.5\",\"map\":\"%s\"}",
+                  "\"path\":\"sinusoid\",\"region\":\"box:-0.6,0.6,-0.6,0.6,0.5,1.5\",\"map\":\"%s\","
+                  "\"executed_s\":%.1f,\"arm_lag_s\":%.3f}",
                   frames_n, seed, points, kStandoff_m,
-                  rotation == MapRotation::PrincipalAxis ? "principal-axis" : "axis-aligned");
+                  rotation == MapRotation::PrincipalAxis ? "principal-axis" : "axis-aligned", executed_s, arm_lag_s);
     info.settings_json = settings;
     info.routine_json = "{\"path\":\"sinusoid\"}";
     session_id = store->beginSession(info, &error);
@@ -124,7 +187,9 @@ int runEval(const ParsedArgs& args) {
     frame->sequence = sequence;
     frame->stamp = Clock::now();
     renderer.clear();
-    scene.render(t_s, renderer, nullptr);
+    FrameTruth truth;
+    scene.render(t_s, renderer, &truth);
+    const std::optional<ObjectFace> face = objectFace(truth);
     noise.apply(k, renderer.depth_m(), renderer.normals(), &frame->depth_m);
     const auto t1 = std::chrono::steady_clock::now();
     fitter.update(frame, 0.0);
@@ -147,19 +212,12 @@ int runEval(const ParsedArgs& args) {
         continue;
       }
       sample.reference = pose.tool_cam;
-      const int u = static_cast<int>(std::lround(pose.pixel.x()));
-      const int v = static_cast<int>(std::lround(pose.pixel.y()));
-      Eigen::Vector3d true_normal = Eigen::Vector3d::Constant(std::nan(""));
-      Eigen::Vector3d true_point = true_normal;
-      if (u >= 0 && v >= 0 && u < k.width && v < k.height) {
-        const std::size_t idx = static_cast<std::size_t>(v) * k.width + u;
-        true_normal = renderer.normals()[idx].cast<double>();
-        true_point = k.backProject(u, v, renderer.depth_m()[idx]);
-      }
-      if (table.addPose(pose, true_normal, true_point)) {
-        sample.truth_normal = true_normal;
-        sample.truth_point = true_point;
-        sample.distance_m = TableOne::surfaceDistance_m(pose.tool_cam.position, true_point, true_normal);
+      // The truth is the box's own frame at this frame's time, never anything the fit computed.
+      const Eigen::Vector2d heading = fitter.path().tangentAt(s);
+      if (face && table.addPose(pose, *face, heading)) {
+        sample.truth_normal = face->normal;
+        sample.truth_point = face->centre;
+        sample.truth_tangent = TableOne::faceTangent(*face, heading);
       } else {
         ++no_truth;
       }
@@ -172,28 +230,75 @@ int runEval(const ParsedArgs& args) {
 
   const TableOneRow& row = table.row();
   if (row.samples() == 0) return fail("eval", "no valid reference pose in " + std::to_string(frames_n) + " frames");
+
+  // The executed row: the same experiment run by the engine and the simulated arm.
+  ExecutedExperimentResult run;
+  if (executed_s > 0.0) {
+    ExecutedExperimentConfig ec;
+    ec.camera_spec = camera_spec;
+    ec.seed = static_cast<unsigned>(seed);
+    ec.duration_s = executed_s;
+    ec.arm.lag_s = arm_lag_s;
+    ec.arm.range_seed = static_cast<unsigned>(seed);
+    ec.keep_samples = record;
+    auto routine = routineForPath("sinusoid", &error);
+    if (!routine) return fail("eval", error);
+    routine->standoff_m = kStandoff_m;
+    routine->region_spec = "box:-0.6,0.6,-0.6,0.6,0.5,1.5";  // the Cartesian filter of boxFitterConfig
+    routine->repetitions = 1000;  // back and forth for as long as the run lasts
+    ec.routine = *routine;
+    const auto truth_scene = std::make_shared<BoxScene>(motion);
+    ec.object_face = [truth_scene](double t) -> std::optional<ObjectFace> {
+      FrameTruth truth;
+      truth.object_pose = truth_scene->frontFacePose(t);
+      truth.object_face_size_m = truth_scene->faceSize_m();
+      return objectFace(truth);
+    };
+    if (!runExecutedExperiment(ec, &run, &error)) return fail("eval", error);
+    if (store)
+      for (SessionSample sample : run.samples) {
+        sample.session_id = session_id;
+        sample.seq = seq++;
+        store->pushSample(sample);
+      }
+  }
+  const TableOneRow& exe = run.executed.row();
+
   const PaperTableOneRow* paper = paperTableOne(experiment);
   std::cout << "Table I, " << experiment << ": " << frames_n << " frames, " << points
             << " poses per frame, stand-off 0.20 m, Kinect v2 noise seed " << seed << "\n";
-  std::cout << TableOne::format("bathassist", row, paper);
-  std::printf("invalid poses (not compared): %ld, without ground truth: %ld\n", invalid, no_truth);
+  std::cout << TableOne::formatHeader() << TableOne::formatRow("reference", row);
+  if (executed_s > 0.0) std::cout << TableOne::formatRow("executed", exe);
+  if (paper) std::cout << TableOne::formatPaperRow(*paper);
+  std::printf("reference: invalid poses (not compared): %ld, without ground truth: %ld; normal error p50 %.3f, "
+              "p95 %.3f, max %.3f deg\n",
+              invalid, no_truth, row.normalErrorQuantile_deg(0.5), row.normalErrorQuantile_deg(0.95),
+              row.normalErrorQuantile_deg(1.0));
+  if (executed_s > 0.0)
+    std::printf("executed: %.1f s simulated, plan from %.2f s, %ld of %ld cycles judged, %ld halts, arm lag %.3f s, "
+                "range readings %ld; normal error p50 %.3f, p95 %.3f, max %.3f deg\n",
+                executed_s, run.plan_start_s, run.judged_cycles, run.cycles, run.halts, arm_lag_s, exe.distance_cm.count,
+                exe.normalErrorQuantile_deg(0.5), exe.normalErrorQuantile_deg(0.95), exe.normalErrorQuantile_deg(1.0));
   std::printf("time per frame: render+noise %.2f ms, perception (segment + %ld poses) %.2f ms\n",
               timing.render_ms / frames_n, points, timing.perception_ms / frames_n);
-  const bool beats = paper && TableOne::beatsPaper(row, *paper, kStandoff_m * 100.0);
-  std::printf("better than the paper on every figure: %s\n", beats ? "yes" : "no");
+  // The reference's distance is its stand-off by construction; only its angles are compared.
+  const bool ref_beats = paper && TableOne::anglesBeatPaper(row, *paper);
+  const bool exe_beats = paper && executed_s > 0.0 && TableOne::beatsPaper(exe, *paper, kStandoff_m * 100.0);
+  std::printf("reference angles better than the paper's: %s\n", ref_beats ? "yes" : "no");
+  if (executed_s > 0.0) std::printf("executed row better than the paper on every figure: %s\n", exe_beats ? "yes" : "no");
 
   if (store) {
-    const double end_t = static_cast<double>((frames_n - 1) * stride) / kRate_hz;
+    const double end_t = std::max(static_cast<double>((frames_n - 1) * stride) / kRate_hz, executed_s);
     store->pushEvent({session_id, end_t, SessionEventKind::Stop, "completed"});
     store->endSession(session_id, "completed");
     if (!store->flush(&error)) return fail("eval", "--record-db: " + error);
     std::printf("recorded session %lld into %s\n", static_cast<long long>(session_id), db_path.c_str());
   }
-  std::printf(
-      "{\"experiment\":\"%s\",\"roll_mae_deg\":%.4f,\"pitch_mae_deg\":%.4f,\"yaw_mae_deg\":%.4f,"
-      "\"distance_mean_cm\":%.4f,\"distance_std_cm\":%.4f,\"frames\":%ld}\n",
-      experiment.c_str(), row.roll_abs_deg.mean, row.pitch_abs_deg.mean, row.yaw_abs_deg.mean, row.distance_cm.mean,
-      row.distance_cm.stddev(), frames_n);
+  std::printf("{\"experiment\":\"%s\",\"row\":\"reference\",%s,\"frames\":%ld}\n", experiment.c_str(),
+              TableOne::jsonFields(row).c_str(), frames_n);
+  if (executed_s > 0.0)
+    std::printf("{\"experiment\":\"%s\",\"row\":\"executed\",%s,\"frames\":%ld}\n", experiment.c_str(),
+                TableOne::jsonFields(exe).c_str(), run.judged_cycles);
   return 0;
 }
 
