@@ -27,6 +27,9 @@ constexpr double kMaxTransfer = 0.3;
 constexpr double kMinTravelBetweenSkips = 0.05;  // canonical units q must cover between two skips
 // Longer unseen stretches (canonical units) are skipped rather than gone round.
 constexpr double kUnseenMaxDetourLength = 0.25;
+// How far from a path point the sponge still washes it (half a washing sponge's width): the tally
+// counts a detour round an unseen patch as washed where the commanded point stays this close.
+constexpr double kSpongeReach_m = 0.03;
 // New unmappable points this close to an existing temporary obstacle grow it instead.
 constexpr double kUnseenMergeDistance = 0.1;
 
@@ -97,7 +100,8 @@ MotionSample PlannerMotion::step(const MotionStepInput& input) {
   const double clock_before = planner_->routineClock_s();
   const double covered_before = pathFraction(clock_before);
   const PlanSample s = planner_->step(input.dt_s);
-  tallyStep(covered_before, pathFraction(planner_->routineClock_s()), input.arm_following, s.target);
+  tallyStep(covered_before, pathFraction(planner_->routineClock_s()), input.arm_following, s.target, s.q,
+            input.metres_per_unit);
   // A whole pass gone by with the arm never able to follow: the passes repeat the same ground, so
   // nothing of the rest can be seen either. End here rather than hold the arm for the rest.
   unfollowed_s_ = input.arm_following ? 0.0 : unfollowed_s_ + (planner_->routineClock_s() - clock_before);
@@ -142,7 +146,8 @@ double PlannerMotion::pathFraction(double clock_s) const {
   return std::clamp((t.pass + (backwards ? 1.0 - t.along : t.along)) / reps, 0.0, 1.0);
 }
 
-void PlannerMotion::tallyStep(double from, double to, bool arm_following, const Eigen::Vector2d& target) {
+void PlannerMotion::tallyStep(double from, double to, bool arm_following, const Eigen::Vector2d& target,
+                              const Eigen::Vector2d& q, double metres_per_unit) {
   const double covered = to - from;
   if (!(covered > 0.0)) return;
   if (!arm_following) {
@@ -155,8 +160,11 @@ void PlannerMotion::tallyStep(double from, double to, bool arm_following, const 
       tally_.addLost(WashLoss::Sensitive, covered, target);
       return;
     }
+  // Round an unseen patch the sponge still passes over the path wherever the commanded point stays
+  // within its reach of the target; the rest of the detour (the patch itself) is not washed.
+  const bool within_reach = metres_per_unit > 0.0 && (q - target).norm() * metres_per_unit <= kSpongeReach_m;
   for (const Unseen& u : unseen_)
-    if (u.disk.contains(target)) {
+    if (u.disk.contains(target) && !within_reach) {
       tally_.addLost(WashLoss::UnseenDetour, covered, target);
       return;
     }

@@ -57,8 +57,10 @@ class PlannerMotion final : public MotionSource {
   // The fraction of the routine's path length (all passes) the timed target has covered at `clock_s`.
   double pathFraction(double clock_s) const;
   // Books the path covered by the target since `from` (a path fraction) as washed, or as left out
-  // (the arm was not following, or the target crossed an obstacle the commanded point went round).
-  void tallyStep(double from, double to, bool arm_following, const Eigen::Vector2d& target);
+  // (the arm was not following, or the target crossed a sensitive area, or an unseen patch the
+  // commanded point went round farther than the sponge reaches).
+  void tallyStep(double from, double to, bool arm_following, const Eigen::Vector2d& target, const Eigen::Vector2d& q,
+                 double metres_per_unit);
   // Forward direction of the path's chord around arc fraction `along`.
   Eigen::Vector2d chord(double along) const;
   struct Unseen {

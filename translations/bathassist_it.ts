@@ -968,19 +968,19 @@ Pianifica i percorsi di lavaggio per un robot di assistenza al bagno, usando le 
     </message>
     <message>
         <source>Left upper arm</source>
-        <translation>Braccio sinistro (parte alta)</translation>
+        <translation>Braccio sinistro</translation>
     </message>
     <message>
         <source>Right upper arm</source>
-        <translation>Braccio destro (parte alta)</translation>
+        <translation>Braccio destro</translation>
     </message>
     <message>
         <source>Left lower leg</source>
-        <translation>Gamba sinistra (parte bassa)</translation>
+        <translation>Gamba sinistra</translation>
     </message>
     <message>
         <source>Right lower leg</source>
-        <translation>Gamba destra (parte bassa)</translation>
+        <translation>Gamba destra</translation>
     </message>
     <message>
         <source>Own area</source>

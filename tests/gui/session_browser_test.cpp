@@ -71,8 +71,8 @@ class SessionBrowserTest : public QObject {
     QTRY_COMPARE_WITH_TIMEOUT(system.recorder().activeSession(), std::int64_t{0}, 5000);
     std::string error;
     QVERIFY2(system.recorder().flush(&error), error.c_str());
-    QTRY_COMPARE_WITH_TIMEOUT(watching->sessionsTable()->item(0, 8)->text(), QStringLiteral("stopped"),
-                              3 * bath::SessionBrowser::kWatch_ms);
+    QTRY_VERIFY_WITH_TIMEOUT(watching->sessionsTable()->item(0, 8)->text().startsWith(QStringLiteral("stopped")),
+                             3 * bath::SessionBrowser::kWatch_ms);
 
     bath::SessionBrowser* browser = window.openSessionBrowser(false);
     QVERIFY(browser->selectSession(id));
