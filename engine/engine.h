@@ -10,7 +10,7 @@
 // (SurfaceMapper, default WindowPcaMapper) are injected; the planner and the fitter plug in there.
 #pragma once
 
-#include "devices/arm.h"
+#include "engine/arm_port.h"
 #include "engine/cycle_record.h"
 #include "engine/engine_command.h"
 #include "engine/engine_event.h"

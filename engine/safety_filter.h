@@ -4,7 +4,7 @@
 // or a controlled halt that ramps the velocity to exactly zero and holds.
 #pragma once
 
-#include "devices/arm.h"
+#include "engine/arm_port.h"
 #include "engine/pose.h"
 #include "engine/safety_config.h"
 #include "engine/surface_mapper.h"

@@ -197,7 +197,7 @@ void MainWindow::buildControls() {
   progress_->setObjectName(QStringLiteral("routineProgress"));
   progress_->setRange(0, 100);
   progress_->setFormat(tr("%p% washed"));
-  progress_->setMinimumWidth(200);
+  progress_->setMinimumWidth(300);  // room for "64 % washed · 36 % left out" in every language
   progress_row->addWidget(progress_);
   start_hint_ = new QLabel(panel);
   start_hint_->setObjectName(QStringLiteral("startHint"));

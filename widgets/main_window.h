@@ -143,6 +143,7 @@ class MainWindow : public QMainWindow {
   // The same, from a snapshot the caller already read (null: none yet).
   void updateStartButtonFor(const EngineSnapshot* newest);
   QString stateTextFor(const EngineSnapshot* newest) const;
+  void setStateText(const QString& text);
   void updateTitle();
   void rememberRecent(const QString& path);
   void rebuildRecentMenu();

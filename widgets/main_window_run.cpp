@@ -71,7 +71,20 @@ void MainWindow::stopEverything() {
   // First and unconditionally: the engine's stop is an atomic latch its next cycle acts on.
   system_.engine().stop();
   updateStartButton();
-  state_label_->setText(stateText());
+  setStateText(stateText());
+}
+
+void MainWindow::setStateText(const QString& text) {
+  if (state_label_->text() == text) return;
+  // A long sentence (the end of a wash with its reasons) gets a smaller type so that all of it fits
+  // the bar's three lines; the short ones stay large.
+  const bool long_text = text.size() > 110;
+  if (long_text != state_label_->property("longText").toBool()) {
+    state_label_->setProperty("longText", long_text);
+    state_label_->setStyleSheet(long_text ? QStringLiteral("font-size: 12pt; font-weight: bold;")
+                                          : QStringLiteral("font-size: 15pt; font-weight: bold;"));
+  }
+  state_label_->setText(text);
 }
 
 bool MainWindow::armCanMove() const {
@@ -316,7 +329,7 @@ void MainWindow::pollEngine() {
   progress_->setValue(washedPercent(tally));
   progress_->setFormat(progressBarText(tally));
   updateStartButtonFor(have ? &snap : nullptr);
-  state_label_->setText(stateTextFor(have ? &snap : nullptr));
+  setStateText(stateTextFor(have ? &snap : nullptr));
   if (!system_.arm()) {
     arm_label_->setText(tr("Arm: not connected"));
   } else {

@@ -55,8 +55,9 @@ QString lossesText(const WashTally& tally, const QString& region_preset) {
 }
 
 QString progressBarText(const WashTally& tally) {
-  int left_out = 0;
-  for (int i = 0; i < static_cast<int>(WashLoss::kCount); ++i) left_out += lostPercent(tally, static_cast<WashLoss>(i));
+  // Rounded up as a whole (not part by part), so washed and left out add up to 100 at the end.
+  const double not_washed = std::clamp(tally.notWashed(), 0.0, 1.0);
+  const int left_out = not_washed > 1e-6 ? static_cast<int>(std::ceil(100.0 * not_washed - 1e-6)) : 0;
   if (left_out == 0) return tr("%L1 % washed").arg(washedPercent(tally));
   return tr("%L1 % washed · %L2 % left out").arg(washedPercent(tally)).arg(left_out);
 }
