@@ -21,9 +21,6 @@ constexpr double kUnseenClearance = 0.03;
 constexpr double kUnseenMaxRadius = 0.2;
 // An unseen stretch ends where this many mappable preview points follow in a row.
 constexpr std::size_t kStableAfter = 3;
-// A skip moves q straight to the first mappable point after the stretch only when that is this
-// close (canonical units); otherwise the pass ends before the stretch.
-constexpr double kMaxTransfer = 0.3;
 constexpr double kMinTravelBetweenSkips = 0.05;  // canonical units q must cover between two skips
 // Longer unseen stretches (canonical units) are skipped rather than gone round.
 constexpr double kUnseenMaxDetourLength = 0.25;
@@ -322,7 +319,10 @@ std::string PlannerMotion::avoidUnmappable(const std::vector<Eigen::Vector2d>& p
   // Skip it: from the last mappable point before the stretch to the first one after it.
   Skip skip;
   skip.from_s = preview_times_s_[first - 1];
-  if (after < n && (points[after] - points[first - 1]).norm() <= kMaxTransfer) {
+  // Seen ground after the stretch: the clock moves on to it. A far one is crossed the way a plan
+  // moving on alone crosses unseen ground (the arm holds until the target maps again); ending the
+  // pass instead would throw away the seen rest of it, all of the routine's rest on its last pass.
+  if (after < n) {
     skip.to_s = preview_times_s_[after];
   } else {
     // The stretch runs to the end of this pass, or too far from where it began to cross over.
