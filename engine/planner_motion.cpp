@@ -102,8 +102,7 @@ MotionSample PlannerMotion::step(const MotionStepInput& input) {
   // A whole pass gone by with the arm never able to follow: the passes repeat the same ground, so
   // nothing of the rest can be seen either. End here rather than hold the arm for the rest.
   unfollowed_s_ = input.arm_following ? 0.0 : unfollowed_s_ + (planner_->routineClock_s() - clock_before);
-  const double pass_s = planner_->timing().totalDuration_s() / std::max(1, planner_->timing().spec().repetitions);
-  if (unfollowed_s_ >= pass_s && !planner_->finished()) {
+  if (unfollowed_s_ >= passDuration_s() && !planner_->finished()) {
     finished_early_ = true;
     skip_.reset();
     tally_.addLost(WashLoss::Unseen, 1.0 - pathFraction(planner_->routineClock_s()), s.target);
@@ -133,6 +132,11 @@ MotionSample PlannerMotion::step(const MotionStepInput& input) {
   const double max_turn = kMaxHeadingRate_rad_s * input.dt_s;
   heading_rad_ += std::clamp(turn, -max_turn, max_turn);
   return current();
+}
+
+double PlannerMotion::passDuration_s() const {
+  const PathTiming& timing = planner_->timing();
+  return timing.totalDuration_s() / std::max(1, timing.spec().repetitions);
 }
 
 double PlannerMotion::pathFraction(double clock_s) const {
@@ -203,8 +207,7 @@ std::vector<Eigen::Vector2d> PlannerMotion::preview(int max_points) const {
   const double now_s = planner_->routineClock_s();
   // The rest of the current pass (one pass ahead for a closed path run forwards): the whole
   // remaining routine would draw every repetition on top of each other.
-  const int reps = std::max(1, timing.spec().repetitions);
-  const double pass_s = total_s / reps;
+  const double pass_s = passDuration_s();
   double end_s = now_s + pass_s;
   if (timing.order() == RepetitionOrder::BackAndForth && pass_s > 0.0)
     end_s = std::min(end_s, (std::floor(now_s / pass_s + 1e-9) + 1.0) * pass_s);
@@ -325,12 +328,11 @@ std::string PlannerMotion::avoidUnmappable(const std::vector<Eigen::Vector2d>& p
   if (after < n) {
     skip.to_s = preview_times_s_[after];
   } else {
-    // The stretch runs to the end of this pass, or too far from where it began to cross over.
+    // No seen ground in the rest of this pass: the stretch runs to its end.
     measure(n);
     const PathTiming& timing = planner_->timing();
     const double total_s = timing.totalDuration_s();
-    const int reps = std::max(1, timing.spec().repetitions);
-    const double pass_s = total_s / reps;
+    const double pass_s = passDuration_s();
     const double pass_end_s = pass_s > 0.0 ? (std::floor(skip.from_s / pass_s + 1e-9) + 1.0) * pass_s : total_s;
     if (pass_end_s >= total_s - 1e-9) skip.finish = true;
     // A back-and-forth pass retraces this one: the same point comes back at the mirrored time.

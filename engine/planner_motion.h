@@ -54,6 +54,8 @@ class PlannerMotion final : public MotionSource {
   const PlanSample* planSample() const { return planner_ ? &planner_->current() : nullptr; }
 
  private:
+  // One pass's share of the routine clock.
+  double passDuration_s() const;
   // The fraction of the routine's path length (all passes) the timed target has covered at `clock_s`.
   double pathFraction(double clock_s) const;
   // Books the path covered by the target since `from` (a path fraction) as washed, or as left out

@@ -1,5 +1,7 @@
 #include "widgets/live_preview.h"
 
+#include "widgets/wash_summary.h"
+
 #include "engine/fitter_mapper.h"
 #include "engine/routine.h"
 #include "engine/segmentation.h"
@@ -20,11 +22,8 @@ QString tr(const char* text) { return QCoreApplication::translate("bath", text);
 constexpr int kPreviewPoses = 128;
 
 QString presetName(const QString& preset) {
-  // Inside a sentence the name is lower case, except in German, where nouns keep their capital.
-  const bool keep_case = QLocale().language() == QLocale::German;
-  for (const auto& p : RoutinePanel::regionPresets())
-    if (p.first == preset) return keep_case ? p.second : p.second.toLower();
-  return preset;
+  const QString name = presetNameInSentence(preset);
+  return name.isEmpty() ? preset : name;
 }
 
 // The segmenter's reasons are short engineering phrases; say them in the carer's words.

@@ -33,12 +33,16 @@ int lostPercent(const WashTally& tally, WashLoss why) {
   return f > 1e-6 ? static_cast<int>(std::ceil(100.0 * f - 1e-6)) : 0;
 }
 
-QString regionNameInSentence(const QString& preset) {
-  // Inside a sentence the name is lower case, except in German, where nouns keep their capital.
+QString presetNameInSentence(const QString& preset) {
   const bool keep_case = QLocale().language() == QLocale::German;
   for (const auto& p : RoutinePanel::regionPresets())
-    if (p.first == preset) return tr("the %1").arg(keep_case ? p.second : p.second.toLower());
-  return tr("the area");
+    if (p.first == preset) return keep_case ? p.second : p.second.toLower();
+  return {};
+}
+
+QString regionNameInSentence(const QString& preset) {
+  const QString name = presetNameInSentence(preset);
+  return name.isEmpty() ? tr("the area") : tr("the %1").arg(name);
 }
 
 QString lossesText(const WashTally& tally, const QString& region_preset) {

@@ -12,7 +12,10 @@ namespace bath {
 
 int washedPercent(const WashTally& tally);
 int lostPercent(const WashTally& tally, WashLoss why);
-// A region preset's name inside a sentence ("the back", "the left arm").
+// A region preset's name inside a sentence: lower case, except in German, where nouns keep their
+// capital ("back", "left upper arm"); empty for a preset that is not in the list.
+QString presetNameInSentence(const QString& preset);
+// The same with its article ("the back"), or "the area" for a preset that is not in the list.
 QString regionNameInSentence(const QString& preset);
 // "19 % skipped (the camera could not see the lower part of the back); 5 % gone round the
 // sensitive areas" — empty when everything was washed.
