@@ -43,7 +43,9 @@ bool runExecutedExperiment(const ExecutedExperimentConfig& config, ExecutedExper
   EngineConfig engine_config;
   engine_config.rate_hz = config.engine_rate_hz;
   engine_config.camera_rate_hz = config.camera_rate_hz;
-  const auto engine = makeMethodEngine(engine_config, frames, &arm);
+  MethodEngineOptions engine_options = config.engine;
+  engine_options.camera_to_base = Eigen::Isometry3d::Identity();
+  const auto engine = makeMethodEngine(engine_config, frames, &arm, engine_options);
   engine->loadRoutine(config.routine);
   engine->start();
 
@@ -86,7 +88,8 @@ bool runExecutedExperiment(const ExecutedExperimentConfig& config, ExecutedExper
       const Eigen::Matrix3d target = snap.target.orientation.normalized().toRotationMatrix();
       std::optional<ObjectFace> face_then;
       if (config.object_face) face_then = config.object_face(static_cast<double>(sequence) / config.camera_rate_hz);
-      under_reference = truthUnderTool(*latest, snap.target, config.routine.standoff_m, Eigen::Isometry3d::Identity());
+      const double patch = config.truth_patch_radius_m;
+      under_reference = truthUnderTool(*latest, snap.target, config.routine.standoff_m, Eigen::Isometry3d::Identity(), patch);
       if (face_then) {
         result->reference.add(target, TableOne::objectTruthFrame(*face_then, snap.canonical_tangent),
                               TableOne::surfaceDistance_m(snap.target.position, face_then->centre, face_then->normal));
@@ -96,9 +99,13 @@ bool runExecutedExperiment(const ExecutedExperimentConfig& config, ExecutedExper
                              : std::nan("");
         result->reference.add(target, TableOne::normalOnlyTruthFrame(under_reference->normal, target), d, false);
       }
-      if (under_reference) {
+      // The single pixel's facet normal under the target: the *_facet row and the old comparison.
+      const auto facet = truthUnderTool(*latest, snap.target, config.routine.standoff_m, Eigen::Isometry3d::Identity());
+      if (facet && !face_then)
+        result->reference_facet.add(target, TableOne::normalOnlyTruthFrame(facet->normal, target), std::nan(""), false);
+      if (facet) {
         const RollPitchYaw a = rollPitchYaw(executed);
-        const RollPitchYaw b = rollPitchYaw(toolFrame(under_reference->normal, target.col(0)));
+        const RollPitchYaw b = rollPitchYaw(toolFrame(facet->normal, target.col(0)));
         const double tilt = std::max(std::abs(angleDifference_rad(a.roll_rad, b.roll_rad)),
                                      std::abs(angleDifference_rad(a.pitch_rad, b.pitch_rad)));
         result->legacy_max_tilt_deg = std::max(result->legacy_max_tilt_deg, tilt * 180.0 / 3.14159265358979323846);
@@ -117,8 +124,11 @@ bool runExecutedExperiment(const ExecutedExperimentConfig& config, ExecutedExper
       }
     } else if (latest) {
       // No object frame: the true normal where the executed tool axis meets the surface.
-      if (const auto truth = truthUnderTool(*latest, snap.executed, config.routine.standoff_m, Eigen::Isometry3d::Identity())) {
+      if (const auto truth = truthUnderTool(*latest, snap.executed, config.routine.standoff_m, Eigen::Isometry3d::Identity(),
+                                            config.truth_patch_radius_m)) {
         result->executed.add(executed, TableOne::normalOnlyTruthFrame(truth->normal, executed), snap.range_m, false);
+        if (const auto facet = truthUnderTool(*latest, snap.executed, config.routine.standoff_m, Eigen::Isometry3d::Identity()))
+          result->executed_facet.add(executed, TableOne::normalOnlyTruthFrame(facet->normal, executed), std::nan(""), false);
         sample.truth_normal = truth->normal;
         sample.truth_point = truth->point;
         judged = true;

@@ -10,6 +10,7 @@
 
 #include "devices/session_records.h"
 #include "devices/simulated_arm.h"
+#include "engine/engine_factory.h"
 #include "engine/routine.h"
 #include "engine/table_one.h"
 
@@ -28,10 +29,17 @@ struct ExecutedExperimentConfig {
   double camera_rate_hz = 30.0;
   Routine routine;          // the washing routine the engine runs
   SimulatedArmConfig arm;   // limits, lag, range finder; its surface and start are set by the run
+  // The engine's canonical map and tool heading (engine/engine_factory.h); camera_to_base is set
+  // by the run (the simulated camera is the base).
+  MethodEngineOptions engine;
   // The object's face at scene time t_s, when the scene has a rigid object (BoxScene); empty: the
   // per-pixel truth of the newest frame is used, normals only.
   std::function<std::optional<ObjectFace>(double t_s)> object_face;
   bool keep_samples = false;  // fill ExecutedExperimentResult::samples (for a session)
+  // Without an object frame, the truth normal is the mean over this radius of the surface around
+  // the point under the tool axis (engine/frame_truth_probe.h: the mesh's facet normals jump from
+  // facet to facet); the single pixel's facet normal is judged beside it (the *_facet rows).
+  double truth_patch_radius_m = 0.03;
 };
 
 struct ExecutedExperimentResult {
@@ -40,6 +48,8 @@ struct ExecutedExperimentResult {
   // tracks) against the truth of the frame it was mapped from: the face then, or the true normal
   // where the target's tool axis meets the surface.
   TableOne reference;
+  // Without an object frame: the same two comparisons against the single pixel's facet normal.
+  TableOne reference_facet, executed_facet;
   // The comparison before issue 16, for the record: the executed pose against toolFrame(the true
   // normal under the reference, the reference's tangent) by differences of base-frame Euler angles.
   // Its worst roll or pitch error (deg) shows what a heading lag at a turn did to it on steep skin.

@@ -173,6 +173,13 @@ MapResult FitterMapper::segment(const DepthFramePtr& frame) {
 }
 
 SurfacePose FitterMapper::poseAtPixel(const Eigen::Vector2d& pixel, const Eigen::Vector2d& image_direction) const {
+  if (segmented_ && config_.fitter.face_plane_map) {
+    // The plane map is a homography: the image segment from the pixel along the direction is the
+    // image of a canonical segment, whose direction the fitter maps back onto the same image line.
+    const PlaneMap& plane = fitter_->planeMap();
+    const Eigen::Vector2d q_frame = plane.toCanonical(pixel);
+    return fitter_->poseAt(q_frame, plane.toCanonical(pixel + image_direction) - q_frame);
+  }
   if (segmented_) {
     // The fitter's own map of this frame is affine, so its inverse gives the canonical point and
     // direction it expects.
@@ -234,12 +241,25 @@ MappedPose FitterMapper::map(const Eigen::Vector2d& point, const Eigen::Vector2d
   // is affine too, so its inverse turns them back into the canonical point and direction it expects.
   Eigen::Matrix2d j;
   j << map_[2], map_[4], map_[3], map_[5];
-  const Eigen::Vector2d pixel = Eigen::Vector2d(map_[0], map_[1]) + j * q;
-  SurfacePose p = poseAtPixel(pixel, j * dir);
+  Eigen::Vector2d pixel = Eigen::Vector2d(map_[0], map_[1]) + j * q;
+  Eigen::Vector2d image_dir = j * dir;
+  if (config_.fitter.face_plane_map) {
+    // The face's plane map of the newest segmented frame, not stabilised: a rigid face's plane
+    // fitted to thousands of points moves by well under a millimetre from frame to frame.
+    const PlaneMap& plane = fitter_->planeMap();
+    pixel = plane.toImage(q);
+    image_dir = plane.directionToImage(q, dir);
+    if (!pixel.allFinite() || !image_dir.allFinite()) {
+      out.status = MapStatus::RegionLost;
+      out.reason = "region lost: no flat face for the plane map";
+      return out;
+    }
+  }
+  SurfacePose p = poseAtPixel(pixel, image_dir);
   if (!p.valid() && p.status != PoseStatus::NoRegion) {
     Eigen::Vector2d clamped = pixel;
     if (clampToRow(&clamped)) {
-      const SurfacePose retry = poseAtPixel(clamped, j * dir);
+      const SurfacePose retry = poseAtPixel(clamped, image_dir);
       if (retry.valid()) p = retry;
     }
   }

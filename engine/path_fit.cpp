@@ -33,15 +33,17 @@ SurfacePose PathFitter::fitAt(const Eigen::Vector2d& canonical, const Eigen::Vec
     pose.reason = seg.reason;
     return pose;
   }
-  if (!map_.valid()) {
+  const bool plane = config_.face_plane_map;
+  if (plane ? !plane_map_.valid() : !map_.valid()) {
     pose.status = PoseStatus::NoRegion;
-    pose.reason = "region too thin for the canonical map";
+    pose.reason = plane ? "no flat face in the region for the plane map" : "region too thin for the canonical map";
     return pose;
   }
-  const Eigen::Vector2d pixel = map_.toImage(canonical);
+  const Eigen::Vector2d pixel = plane ? plane_map_.toImage(canonical) : map_.toImage(canonical);
   pose.pixel = pixel;
-  return estimator_.estimate(*frame_, &fit_region_, pixel, map_.directionToImage(canonical_direction),
-                             EdgePixels::AlreadyMasked, row_step);
+  const Eigen::Vector2d direction = plane ? plane_map_.directionToImage(canonical, canonical_direction)
+                                          : map_.directionToImage(canonical_direction);
+  return estimator_.estimate(*frame_, &fit_region_, pixel, direction, EdgePixels::AlreadyMasked, row_step);
 }
 
 SurfacePose PathFitter::poseAtFraction(double s) { return poseAt(path_.at(s), path_.tangentAt(s)); }
@@ -51,6 +53,7 @@ void PathFitter::update(DepthFramePtr frame, double current_fraction) {
   valid_preview_ = 0;
   if (!frame_) {
     map_ = CanonicalMap();
+    plane_map_.reset();
     for (auto& p : preview_) p = poseAt(Eigen::Vector2d::Zero(), Eigen::Vector2d::UnitX());
     current_ = poseAt(Eigen::Vector2d::Zero(), Eigen::Vector2d::UnitX());
     return;
@@ -59,8 +62,14 @@ void PathFitter::update(DepthFramePtr frame, double current_fraction) {
   if (seg.valid()) {
     map_.fit(seg, config_.rotation);
     map_.inset(config_.edge_inset_fraction);
+    if (config_.face_plane_map) {
+      plane_map_.fit(*frame_, seg);
+      plane_map_.inset(config_.edge_inset_fraction);
+    }
+  } else {
+    map_ = CanonicalMap();
+    plane_map_.reset();
   }
-  else map_ = CanonicalMap();
   // The edge test once per pixel here, instead of once per pixel per overlapping window.
   estimator_.maskEdges(*frame_, seg, &fit_region_);
   for (std::size_t i = 0; i < preview_.size(); ++i) {

@@ -13,6 +13,7 @@
 #include "engine/canonical_map.h"
 #include "engine/canonical_path.h"
 #include "engine/depth_frame.h"
+#include "engine/plane_map.h"
 #include "engine/segmentation.h"
 #include "engine/surface_pose.h"
 
@@ -34,6 +35,9 @@ struct PathFitterConfig {
   // The canonical square maps onto the region's box shrunk by this fraction on every side, so the path
   // can stay on the body rather than on its edge. 0 = the paper's map onto the bounding box itself.
   double edge_inset_fraction = 0.0;
+  // true: the canonical square maps onto the face's own plane in 3-D (engine/plane_map.h: a
+  // homography in the image, for flat faces such as the paper's box) instead of the image map above.
+  bool face_plane_map = false;
 };
 
 class PathFitter {
@@ -52,6 +56,7 @@ class PathFitter {
 
   const Segmentation& segmentation() const { return segmenter_.result(); }
   const CanonicalMap& map() const { return map_; }
+  const PlaneMap& planeMap() const { return plane_map_; }
   const std::vector<SurfacePose>& preview() const { return preview_; }
   // Arc-length fraction of each preview pose.
   const std::vector<double>& previewFractions() const { return preview_fractions_; }
@@ -68,6 +73,7 @@ class PathFitter {
   CanonicalPath path_;
   Segmenter segmenter_;
   CanonicalMap map_;
+  PlaneMap plane_map_;  // fitted only with config_.face_plane_map
   SurfacePoseEstimator estimator_;
   DepthFramePtr frame_;
   Segmentation fit_region_;  // the region without its edge pixels: what the windows fit

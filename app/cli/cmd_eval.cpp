@@ -8,7 +8,13 @@
 //     then, the distance read by the simulated HC-SR04 along the tool axis (devices/executed_experiment.h).
 // Frames are rendered on this thread as fast as they can be, not at 30 Hz; optionally the whole
 // evaluation (both rows' samples) is recorded as a session (--record-db).
+// The canonical map is by default the face's plane in 3-D (engine/plane_map.h), and the tool's
+// heading the region's canonical x axis, as the paper's reference frame (the face's PCA axes) was:
+// see docs/researcher-guide.md for why, and --map / --heading for the alternatives.
+// real-box: the same reference row on recorded frames of a real box (a seq:/pcd: source and a
+// region), the truth the PCA of the whole segmented front face, as the paper did.
 #include "cli/command.h"
+#include "devices/camera.h"
 #include "devices/box_scene.h"
 #include "devices/depth_renderer.h"
 #include "devices/executed_experiment.h"
@@ -16,6 +22,7 @@
 #include "devices/session_store.h"
 #include "engine/path_fit.h"
 #include "engine/path_library.h"
+#include "engine/plane_map.h"
 #include "engine/table_one.h"
 
 #include <algorithm>
@@ -33,7 +40,38 @@ namespace {
 constexpr double kRate_hz = 30.0;
 constexpr double kStandoff_m = 0.20;
 
-PathFitterConfig boxFitterConfig(MapRotation rotation) {
+// --map: the image map (axis-aligned or along the region's principal axis) or the face's plane.
+struct MapChoice {
+  MapRotation rotation = MapRotation::PrincipalAxis;
+  bool face_plane = true;
+  const char* name = "plane";
+};
+
+MapChoice mapChoice(const std::string& name) {
+  if (name == "axis-aligned") return {MapRotation::None, false, "axis-aligned"};
+  if (name == "principal-axis") return {MapRotation::PrincipalAxis, false, "principal-axis"};
+  return {MapRotation::PrincipalAxis, true, "plane"};
+}
+
+// The canonical heading the reference is fitted with at arc fraction s: the path's own, or the
+// region's x axis (ToolHeading::RegionAxis, what the engine's tool then holds).
+Eigen::Vector2d referenceHeading(const PathFitter& fitter, double s, ToolHeading heading) {
+  return heading == ToolHeading::AlongPath ? fitter.path().tangentAt(s) : Eigen::Vector2d::UnitX();
+}
+
+// The fitted face of a frame as the truth's ObjectFace (real-box: the PCA of the whole face).
+ObjectFace faceOf(const PlaneMap& plane) {
+  ObjectFace face;
+  face.normal = plane.normal();
+  face.edge_x = plane.axisX();
+  face.edge_y = plane.axisY();
+  face.centre = plane.centre();
+  face.width_m = plane.width_m();
+  face.height_m = plane.height_m();
+  return face;
+}
+
+PathFitterConfig boxFitterConfig(const MapChoice& map) {
   PathFitterConfig config;
   // The paper's Cartesian filter: everything within 0.6 m of the optical axis between 0.5 and 1.5 m,
   // which keeps the box and drops the wall behind it (1.8 m).
@@ -42,7 +80,8 @@ PathFitterConfig boxFitterConfig(MapRotation rotation) {
   config.region.box_max = {0.6, 0.6, 1.5};
   // The box turned about the optical axis is a tilted rectangle in the image: the map follows its
   // principal axis (method.md), or the sinusoid's ends would leave the face for the wall behind it.
-  config.rotation = rotation;
+  config.rotation = map.rotation;
+  config.face_plane_map = map.face_plane;
   config.pose.standoff_m = kStandoff_m;
   config.preview_points = 0;  // only the reference poses are evaluated
   return config;
@@ -56,9 +95,10 @@ struct EvalTiming {
 // Experiment 3 on sim:back: no object frame, so both rows are judged by their normals against the
 // mesh's true normals (yaw n/a), with percentiles of the normal error: the reference is the engine's
 // own mapped target in the same run (the per-frame fit needs the engine's edge handling of a body).
-int runBack(double executed_s, double arm_lag_s, long seed) {
+int runBack(double executed_s, double arm_lag_s, long seed, ToolHeading heading) {
   std::string error;
   ExecutedExperimentConfig ec;
+  ec.engine.heading = heading;
   ec.camera_spec = "sim:back";
   ec.seed = static_cast<unsigned>(seed);
   ec.duration_s = executed_s;
@@ -76,13 +116,19 @@ int runBack(double executed_s, double arm_lag_s, long seed) {
   const TableOneRow& exe = run.executed.row();
   if (exe.samples() == 0) return fail("eval", "back: no executed cycle could be judged");
   std::cout << "Table I, back (sim:back): " << executed_s << " s simulated, stand-off 0.20 m, sinusoid, Kinect v2 noise seed "
-            << seed << "\n";
+            << seed << ", heading " << (heading == ToolHeading::AlongPath ? "path" : "region-axis") << "\n";
   std::cout << TableOne::formatHeader() << TableOne::formatRow("reference (engine)", ref)
             << TableOne::formatRow("executed", exe);
-  for (const auto& [name, row] : {std::pair<const char*, const TableOneRow*>{"reference", &ref}, {"executed", &exe}})
+  const TableOneRow& ref_facet = run.reference_facet.row();
+  const TableOneRow& exe_facet = run.executed_facet.row();
+  for (const auto& [name, row] : {std::pair<const char*, const TableOneRow*>{"reference", &ref}, {"executed", &exe},
+                                  {"reference vs facet", &ref_facet}, {"executed vs facet", &exe_facet}})
     std::printf("%s normal error: p50 %.3f, p95 %.3f, max %.3f deg over %ld poses\n", name,
                 row->normalErrorQuantile_deg(0.5), row->normalErrorQuantile_deg(0.95), row->normalErrorQuantile_deg(1.0),
                 row->samples());
+  std::printf("truth: the mean of the mesh's normals over %.0f mm of surface around the point under the tool axis; "
+              "\"vs facet\": the one pixel's facet normal there\n",
+              ec.truth_patch_radius_m * 1000.0);
   std::printf("plan from %.2f s, %ld of %ld cycles judged, %ld halts, arm lag %.3f s; the comparison before issue 16 "
               "(base-frame Euler differences against the reference's tangent) peaked at %.1f deg of roll or pitch\n",
               run.plan_start_s, run.judged_cycles, run.cycles, run.halts, arm_lag_s, run.legacy_max_tilt_deg);
@@ -93,30 +139,103 @@ int runBack(double executed_s, double arm_lag_s, long seed) {
   return 0;
 }
 
+// real-box: the reference row on recorded frames, each frame's truth the PCA of its whole
+// segmented front face (the paper's "same procedure ... using the total amount of points
+// constituting the front side"). No executed row: there is no arm on recorded frames.
+int runRealBox(const std::string& camera_spec, const std::string& region_text, long frames_n, long points,
+               const MapChoice& map, ToolHeading heading) {
+  std::string error;
+  auto region = parseRegionSpec(region_text, &error);
+  if (!region) return fail("eval", "--region: " + error);
+  auto camera = makeCamera(camera_spec, &error);
+  if (!camera) return fail("eval", "--camera: " + error);
+  const std::vector<DepthFramePtr> frames = grabFrames(*camera, frames_n, &error);
+  if (frames.empty()) return fail("eval", "--camera " + camera_spec + ": " + (error.empty() ? "no frame" : error));
+  PathFitterConfig config;
+  config.region = *region;
+  config.rotation = map.rotation;
+  config.face_plane_map = map.face_plane;
+  config.pose.standoff_m = kStandoff_m;
+  config.pose.max_window_px = 120;  // the windows grow on a structured-light sensor's depth steps
+  config.preview_points = 0;
+  PathFitter fitter(config, makeSinusoid({}));
+  PlaneMap truth_face;
+  TableOne table;
+  long invalid = 0, no_face = 0;
+  for (std::size_t f = 0; f < frames.size(); ++f) {
+    fitter.update(frames[f], 0.0);
+    truth_face.fit(*frames[f], fitter.segmentation());
+    const double offset = std::fmod(static_cast<double>(f) * 0.6180339887498949, 1.0);
+    for (long i = 0; i < points; ++i) {
+      const double s = std::fmod((static_cast<double>(i) + offset) / static_cast<double>(points), 1.0);
+      const Eigen::Vector2d d = referenceHeading(fitter, s, heading);
+      const SurfacePose pose = fitter.poseAt(fitter.path().at(s), d);
+      if (!pose.valid()) {
+        ++invalid;
+        continue;
+      }
+      if (!truth_face.valid() || !table.addPose(pose, faceOf(truth_face), d)) ++no_face;
+    }
+  }
+  const TableOneRow& row = table.row();
+  if (row.samples() == 0)
+    return fail("eval", "real-box: no valid reference pose on a found face in " + std::to_string(frames.size()) +
+                            " frames (" + (fitter.segmentation().valid() ? "" : fitter.segmentation().reason) + ")");
+  const PaperTableOneRow* paper = paperTableOne("static-box");
+  std::cout << "Table I, real-box (" << camera_spec << ", region " << region_text << "): " << frames.size()
+            << " frames, " << points << " poses per frame, stand-off 0.20 m, map " << map.name << ", heading "
+            << (heading == ToolHeading::AlongPath ? "path" : "region-axis") << "\n";
+  std::cout << TableOne::formatHeader() << TableOne::formatRow("reference", row) << TableOne::formatPaperRow(*paper);
+  std::printf("truth: each frame's whole face (RANSAC + area-weighted PCA of %d points, RMS %.2f mm, %.3f x %.3f m); "
+              "invalid poses (not compared): %ld, no face: %ld; normal error p50 %.3f, p95 %.3f, max %.3f deg\n",
+              truth_face.inliers(), truth_face.rms_m() * 1000.0, truth_face.width_m(), truth_face.height_m(), invalid,
+              no_face, row.normalErrorQuantile_deg(0.5), row.normalErrorQuantile_deg(0.95),
+              row.normalErrorQuantile_deg(1.0));
+  if (map.face_plane)
+    std::printf("note: with --map plane the map is the truth's own face fit (as the paper's reference and truth came "
+                "from the same points), so the yaw judges how the windows' planes turn the heading; --map "
+                "principal-axis judges an image map against the face\n");
+  std::printf("executed row: none (recorded frames, no arm); the paper's row shown is its static box\n");
+  std::printf("{\"experiment\":\"real-box\",\"row\":\"reference\",%s,\"frames\":%zu}\n",
+              TableOne::jsonFields(row).c_str(), frames.size());
+  return 0;
+}
+
 CommandSpec evalSpec() {
-  return CommandSpec("eval", "reproduce the paper's Table I, reference and executed rows (static-box, moving-box, back)")
+  return CommandSpec("eval",
+                     "reproduce the paper's Table I, reference and executed rows (static-box, moving-box, back, real-box)")
       .describe(
           "Prints Table I (MAE ± std of roll/pitch/yaw in degrees, distance mean ± std in cm), the reference\n"
           "and executed rows beside the paper's, then one JSON line per row.")
-      .choice("experiment", "static-box|moving-box|back", {"static-box", "moving-box", "back"},
+      .choice("experiment", "static-box|moving-box|back|real-box", {"static-box", "moving-box", "back", "real-box"},
               "the paper's experiment 1 (static box) or 2 (moving box); back: sim:back, the engine's\n"
               "reference and the executed pose against the mesh's true normals (no object frame: yaw n/a),\n"
-              "with p50/p95/max of the normal error")
+              "with p50/p95/max of the normal error; real-box: recorded frames of a real box (--camera,\n"
+              "--region), the truth the PCA of the whole front face, reference row only")
       .required()
       .integer("frames", "N", Range::closed(1, 1000000),
-               "frames to evaluate (default 600). The moving box's 40 s cycle is sampled evenly\n"
-               "by N frames (every frame of it from N = 1200 on); the static box uses frames 0..N-1.")
+               "frames to evaluate (default 600; real-box: every frame of the source up to N, default 3).\n"
+               "The moving box's 40 s cycle is sampled evenly by N frames (every frame of it from\n"
+               "N = 1200 on); the static box uses frames 0..N-1.")
       .integer("seed", "S", Range::closed(0, 4294967295.0), "sensor noise seed (default 1)")
-      .integer("points", "K", Range::closed(1, 10000), "reference poses along the sinusoid per frame (default 16)")
-      .choice("map", "M", {"principal-axis", "axis-aligned"},
-              "canonical map: follow the region's principal axis (default) or the paper's\n"
-              "axis-aligned bounding box")
+      .integer("points", "K", Range::closed(1, 10000),
+               "reference poses along the sinusoid per frame (default 16; real-box 128)")
+      .choice("map", "M", {"plane", "principal-axis", "axis-aligned"},
+              "canonical map: the face's plane in 3-D (default; a homography in the image), the\n"
+              "image map along the region's principal axis, or the paper's axis-aligned bounding box")
+      .choice("heading", "H", {"region-axis", "path"},
+              "the tool's heading about the normal: held along the region's x axis, as the paper's\n"
+              "PCA frame was (default), or along the path (as `run` washes)")
       .real("executed-s", "S", Range::closed(0.0, 3600.0),
             "simulated seconds of the executed run (default 42: the moving box's 40 s cycle\n"
             "after the approach); 0 = reference row only")
       .unit("s")
       .real("arm-lag-s", "L", Range::closed(0.005, 2.0), "the simulated arm's tracking time constant (default 0.05 s)")
       .unit("s")
+      .text("camera", "SPEC", "real-box: the depth source (default seq:../shared/data/pcl_grabber_boxes)")
+      .words(cameraWords())
+      .text("region", "SPEC", "real-box: the face's region (default rect:135,150,375,305: the big box's whole front face)")
+      .words({"rect:", "box:"})
       .text("record-db", "FILE", "record the evaluation as a session into the database FILE (see `report`)")
       .files();
 }
@@ -131,13 +250,26 @@ int runEval(const ParsedArgs& args) {
   const std::string db_path = args.text("record-db");
   const double executed_s = args.real("executed-s", 42.0);
   const double arm_lag_s = args.real("arm-lag-s", SimulatedArmConfig{}.lag_s);
+  const ToolHeading heading =
+      args.text("heading", "region-axis") == "path" ? ToolHeading::AlongPath : ToolHeading::RegionAxis;
+  if (experiment != "real-box" && (args.has("camera") || args.has("region")))
+    return fail("eval", std::string(args.has("camera") ? "--camera" : "--region") + ": only for --experiment real-box");
+  if (experiment == "real-box") {
+    if (record) return fail("eval", "--record-db: the real-box experiment is not recorded");
+    if (args.has("executed-s") || args.has("arm-lag-s"))
+      return fail("eval", "--executed-s/--arm-lag-s: real-box has no executed row (recorded frames, no arm)");
+    return runRealBox(args.text("camera", "seq:../shared/data/pcl_grabber_boxes"),
+                      args.text("region", "rect:135,150,375,305"), static_cast<long>(args.integer("frames", 3)),
+                      static_cast<long>(args.integer("points", 128)), mapChoice(args.text("map", "plane")),
+                      heading);
+  }
   if (experiment == "back") {
     if (record) return fail("eval", "--record-db: the back experiment is not recorded (record a `run` instead)");
     if (!(executed_s > 0.0)) return fail("eval", "--executed-s: the back experiment needs a run of more than 0 s");
-    return runBack(executed_s, arm_lag_s, seed);
+    if (args.has("map")) return fail("eval", "--map: the back experiment uses the engine's map of a body (no flat face)");
+    return runBack(executed_s, arm_lag_s, seed, heading);
   }
-  const MapRotation rotation = args.text("map", "principal-axis") == "axis-aligned" ? MapRotation::None
-                                                                                      : MapRotation::PrincipalAxis;
+  const MapChoice map = mapChoice(args.text("map", "plane"));
 
   const char* camera_spec = motion == BoxMotion::Static ? "sim:box-static" : "sim:box-moving";
   std::string error;
@@ -154,9 +286,9 @@ int runEval(const ParsedArgs& args) {
     std::snprintf(settings, sizeof settings,
                   "{\"frames\":%ld,\"seed\":%ld,\"points\":%ld,\"standoff_m\":%.2f,\"noise\":\"kinect-v2\","
                   "\"path\":\"sinusoid\",\"region\":\"box:-0.6,0.6,-0.6,0.6,0.5,1.5\",\"map\":\"%s\","
-                  "\"executed_s\":%.1f,\"arm_lag_s\":%.3f}",
-                  frames_n, seed, points, kStandoff_m,
-                  rotation == MapRotation::PrincipalAxis ? "principal-axis" : "axis-aligned", executed_s, arm_lag_s);
+                  "\"heading\":\"%s\",\"executed_s\":%.1f,\"arm_lag_s\":%.3f}",
+                  frames_n, seed, points, kStandoff_m, map.name,
+                  heading == ToolHeading::AlongPath ? "path" : "region-axis", executed_s, arm_lag_s);
     info.settings_json = settings;
     info.routine_json = "{\"path\":\"sinusoid\"}";
     session_id = store->beginSession(info, &error);
@@ -168,7 +300,7 @@ int runEval(const ParsedArgs& args) {
   const Intrinsics k = Intrinsics::kinectV2();
   DepthRenderer renderer(k);
   KinectNoiseModel noise(static_cast<std::uint64_t>(seed));
-  PathFitter fitter(boxFitterConfig(rotation), makeSinusoid({}));
+  PathFitter fitter(boxFitterConfig(map), makeSinusoid({}));
   TableOne table;
   // The moving box turns through its whole cycle (y, then z) in 40 s = 1200 frames at 30 Hz; fewer
   // frames sample that cycle evenly rather than only its first seconds.
@@ -198,7 +330,8 @@ int runEval(const ParsedArgs& args) {
     const double offset = std::fmod(static_cast<double>(f) * 0.6180339887498949, 1.0);
     for (long i = 0; i < points; ++i) {
       const double s = std::fmod((static_cast<double>(i) + offset) / static_cast<double>(points), 1.0);
-      const SurfacePose pose = fitter.poseAtFraction(s);
+      const Eigen::Vector2d heading_s = referenceHeading(fitter, s, heading);
+      const SurfacePose pose = fitter.poseAt(fitter.path().at(s), heading_s);
       SessionSample sample;
       sample.session_id = session_id;
       sample.seq = seq++;
@@ -213,11 +346,10 @@ int runEval(const ParsedArgs& args) {
       }
       sample.reference = pose.tool_cam;
       // The truth is the box's own frame at this frame's time, never anything the fit computed.
-      const Eigen::Vector2d heading = fitter.path().tangentAt(s);
-      if (face && table.addPose(pose, *face, heading)) {
+      if (face && table.addPose(pose, *face, heading_s)) {
         sample.truth_normal = face->normal;
         sample.truth_point = face->centre;
-        sample.truth_tangent = TableOne::faceTangent(*face, heading);
+        sample.truth_tangent = TableOne::faceTangent(*face, heading_s);
       } else {
         ++no_truth;
       }
@@ -241,6 +373,9 @@ int runEval(const ParsedArgs& args) {
     ec.arm.lag_s = arm_lag_s;
     ec.arm.range_seed = static_cast<unsigned>(seed);
     ec.keep_samples = record;
+    ec.engine.map_rotation = map.rotation;
+    ec.engine.face_plane_map = map.face_plane;
+    ec.engine.heading = heading;
     auto routine = routineForPath("sinusoid", &error);
     if (!routine) return fail("eval", error);
     routine->standoff_m = kStandoff_m;
@@ -266,7 +401,8 @@ int runEval(const ParsedArgs& args) {
 
   const PaperTableOneRow* paper = paperTableOne(experiment);
   std::cout << "Table I, " << experiment << ": " << frames_n << " frames, " << points
-            << " poses per frame, stand-off 0.20 m, Kinect v2 noise seed " << seed << "\n";
+            << " poses per frame, stand-off 0.20 m, Kinect v2 noise seed " << seed << ", map " << map.name
+            << ", heading " << (heading == ToolHeading::AlongPath ? "path" : "region-axis") << "\n";
   std::cout << TableOne::formatHeader() << TableOne::formatRow("reference", row);
   if (executed_s > 0.0) std::cout << TableOne::formatRow("executed", exe);
   if (paper) std::cout << TableOne::formatPaperRow(*paper);

@@ -21,38 +21,6 @@
 namespace bath::cli {
 namespace {
 
-// Collects up to `count` distinct frames from a live/simulated/recorded camera.
-std::vector<DepthFramePtr> grabFrames(Camera& camera, long count, std::string* error) {
-  std::vector<DepthFramePtr> frames;
-  camera.start();
-  std::uint64_t last_sequence = 0;
-  bool have_last = false;
-  auto last_new = std::chrono::steady_clock::now();
-  while (static_cast<long>(frames.size()) < count) {
-    DepthFramePtr frame = camera.latest();
-    if (frame && (!have_last || frame->sequence != last_sequence)) {
-      frames.push_back(frame);
-      last_sequence = frame->sequence;
-      have_last = true;
-      last_new = std::chrono::steady_clock::now();
-      continue;
-    }
-    const SourceStatus status = camera.status();
-    if (status.state == SourceState::Error) {
-      *error = "camera: " + status.message;
-      break;
-    }
-    if (status.state == SourceState::Ended) break;
-    if (std::chrono::steady_clock::now() - last_new > std::chrono::seconds(10)) {
-      *error = "camera: no new frame for 10 s";
-      break;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(1));
-  }
-  camera.stop();
-  return frames;
-}
-
 void writeNumber(std::ostream& out, double v) {
   if (std::isfinite(v)) out << v;
   else out << "nan";

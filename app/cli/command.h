@@ -4,10 +4,15 @@
 #pragma once
 
 #include "cli/options.h"
+#include "engine/depth_frame.h"
 #include "engine/obstacle.h"
 
 #include <string>
 #include <vector>
+
+namespace bath {
+class Camera;
+}
 
 namespace bath::cli {
 
@@ -41,5 +46,10 @@ bool parseEllipseOption(const std::string& option, const std::string& text, Obst
 // Completion words: the fixed part of every camera spec ("sim:back", "seq:") and the library paths.
 std::vector<std::string> cameraWords();
 std::vector<std::string> pathWords();
+
+// Collects up to `count` distinct frames from a live, simulated or recorded camera (started and
+// stopped here); stops early at the source's end, and on an error or 10 s without a new frame with
+// *error set.
+std::vector<DepthFramePtr> grabFrames(Camera& camera, long count, std::string* error);
 
 }  // namespace bath::cli

@@ -1,12 +1,14 @@
-// Option values shared by several sub-commands: obstacles (`run`, `plan`) and the words the bash
-// completion offers for --camera and --path.
+// Option values shared by several sub-commands: obstacles (`run`, `plan`), the words the bash
+// completion offers for --camera and --path, and reading a few frames off a camera (`fit`, `eval`).
 #include "cli/command.h"
 
 #include "devices/camera.h"
 #include "engine/path_library.h"
 
+#include <chrono>
 #include <numbers>
 #include <sstream>
+#include <thread>
 
 namespace bath::cli {
 namespace {
@@ -91,6 +93,37 @@ std::vector<std::string> pathWords() {
   std::vector<std::string> words;
   for (const PathInfo& p : libraryPaths()) words.push_back(p.name);
   return words;
+}
+
+std::vector<DepthFramePtr> grabFrames(Camera& camera, long count, std::string* error) {
+  std::vector<DepthFramePtr> frames;
+  camera.start();
+  std::uint64_t last_sequence = 0;
+  bool have_last = false;
+  auto last_new = std::chrono::steady_clock::now();
+  while (static_cast<long>(frames.size()) < count) {
+    DepthFramePtr frame = camera.latest();
+    if (frame && (!have_last || frame->sequence != last_sequence)) {
+      frames.push_back(frame);
+      last_sequence = frame->sequence;
+      have_last = true;
+      last_new = std::chrono::steady_clock::now();
+      continue;
+    }
+    const SourceStatus status = camera.status();
+    if (status.state == SourceState::Error) {
+      *error = "camera: " + status.message;
+      break;
+    }
+    if (status.state == SourceState::Ended) break;
+    if (std::chrono::steady_clock::now() - last_new > std::chrono::seconds(10)) {
+      *error = "camera: no new frame for 10 s";
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  camera.stop();
+  return frames;
 }
 
 }  // namespace bath::cli

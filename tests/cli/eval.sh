@@ -3,7 +3,7 @@
 # a short run (against the box's own frame); a recorded evaluation reports the same figures from the
 # database; bad arguments give one clear line and exit code 2.
 set -euo pipefail
-: "${BATH_CLI:?}" "${BATH_WORK_DIR:?}"
+: "${BATH_CLI:?}" "${BATH_WORK_DIR:?}" "${BATH_SHARED_DATA_DIR:?}"
 mkdir -p "$BATH_WORK_DIR"
 db="$BATH_WORK_DIR/eval_sessions.db"
 rm -f "$db" "$db-wal" "$db-shm"
@@ -39,11 +39,29 @@ check() {
   echo "$ref" > "$BATH_WORK_DIR/eval_$1.ref.json"
   echo "$exe" > "$BATH_WORK_DIR/eval_$1.exe.json"
 }
-# Static box: the reference beats the paper on every angle. Moving box: roll and pitch do, the yaw
-# does not (about 0.45° against the paper's 0.284°: the image-space map does not follow the
-# perspective of a face turned about y, see docs/researcher-guide.md); bound at 0.8°.
+# The reference beats the paper on every angle of both experiments, the moving box's yaw included
+# now that the map is the face's own plane (the image-space map gave about 0.45° against 0.284°).
 check static-box 0.673 0.767 0.537
-check moving-box 0.721 1.01 0.8
+check moving-box 0.721 1.01 0.284
+# The executed tool holds the face's x axis (the paper's frame): its yaw follows the box within a
+# degree; along the path it turned at each crest of the sinusoid (22-27° before).
+for name in static-box moving-box; do
+  y=$(json yaw_mae_deg "$(cat "$BATH_WORK_DIR/eval_$name.exe.json")")
+  awk -v y="$y" -v n="$name" 'BEGIN { if (!(y < 1.0)) { print n ": executed yaw MAE " y " not below 1 deg"; exit 1 } }'
+done
+# The image map against the face's plane map: the same run shows the perspective error as yaw, so
+# the column can fail.
+aff=$("$BATH_CLI" eval --experiment moving-box --frames 60 --seed 3 --executed-s 0 --map principal-axis | grep '"row":"reference"')
+awk -v y="$(json yaw_mae_deg "$aff")" -v p="$(json yaw_mae_deg "$(cat "$BATH_WORK_DIR/eval_moving-box.ref.json")")" 'BEGIN {
+  if (!(y > p + 0.1)) { print "principal-axis map yaw " y " not above the plane map'"'"'s " p; exit 1 } }'
+
+# The real box (the PCL grabber frames): the reference row against each frame's whole-face PCA.
+real=$("$BATH_CLI" eval --experiment real-box --camera "seq:$BATH_SHARED_DATA_DIR/pcl_grabber_boxes")
+echo "$real"
+rb=$(grep '^{"experiment":"real-box","row":"reference",' <<< "$real") || { echo "no real-box JSON line"; exit 1; }
+[[ $(json frames "$rb") == 3 ]] || { echo "real-box: not 3 frames in $rb"; exit 1; }
+awk -v r="$(json roll_mae_deg "$rb")" -v p="$(json pitch_mae_deg "$rb")" -v y="$(json yaw_mae_deg "$rb")" 'BEGIN {
+  if (!(r > 0 && r < 3 && p > 0 && p < 3 && y > 0 && y < 3)) { print "real-box angles out of bounds: " r " " p " " y; exit 1 } }'
 
 # Both evaluations are sessions 1 and 2, ended, with 60 x 16 reference samples plus the executed cycles.
 list=$("$BATH_CLI" sessions --db "$db")
@@ -105,6 +123,11 @@ expect_fail "--experiment" eval --experiment person
 expect_fail "--frames" eval --experiment static-box --frames 0
 expect_fail "--arm-lag-s" eval --experiment static-box --arm-lag-s 0
 expect_fail "--executed-s" eval --experiment static-box --executed-s -1
+expect_fail "--camera" eval --experiment static-box --camera sim:back
+expect_fail "--executed-s" eval --experiment real-box --executed-s 5
+expect_fail "--map" eval --experiment back --map plane
+expect_fail "--heading" eval --experiment static-box --heading sideways
+expect_fail "--camera" eval --experiment real-box --camera "seq:$BATH_WORK_DIR/no-such-folder"
 expect_fail "--session" report --session 99 --db "$db"
 expect_fail "no such file" report --session 1 --db "$BATH_WORK_DIR/missing.db"
 expect_fail "no such file" sessions --db "$BATH_WORK_DIR/missing.db"

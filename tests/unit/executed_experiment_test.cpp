@@ -55,6 +55,29 @@ TEST(ExecutedExperiment, AnArmLagging50MsMoreTracksTheObjectWorse) {
   EXPECT_GT(fast.executed.row().distance_cm.count, fast.judged_cycles / 2);
 }
 
+// The yaw column: with the tool held along the face's x axis (the paper's frame) the arm's heading
+// follows the box; with the tool heading along the sinusoid it turns at each crest of the wave at
+// the planner's 1 rad/s and lags behind, which the same column shows as a much larger error.
+TEST(ExecutedExperiment, TheToolsHeadingShowsInTheYawColumn) {
+  ExecutedExperimentConfig axis = boxRun(0.05), along_path = boxRun(0.05);
+  for (ExecutedExperimentConfig* c : {&axis, &along_path}) {
+    c->engine.map_rotation = MapRotation::PrincipalAxis;
+    c->engine.face_plane_map = true;
+  }
+  axis.engine.heading = ToolHeading::RegionAxis;
+  along_path.engine.heading = ToolHeading::AlongPath;
+  ExecutedExperimentResult a, p;
+  std::string error;
+  ASSERT_TRUE(runExecutedExperiment(axis, &a, &error)) << error;
+  ASSERT_TRUE(runExecutedExperiment(along_path, &p, &error)) << error;
+  ASSERT_TRUE(a.executed.row().yawJudged());
+  ASSERT_TRUE(p.executed.row().yawJudged());
+  EXPECT_LT(a.executed.row().yaw_abs_deg.mean, 0.5);
+  EXPECT_GT(p.executed.row().yaw_abs_deg.mean, 3.0 * a.executed.row().yaw_abs_deg.mean + 0.5);
+  // The plane map's reference follows the turning face's own axis too.
+  EXPECT_LT(a.reference.row().yaw_abs_deg.mean, 0.5);
+}
+
 TEST(ExecutedExperiment, ARealCameraIsRefused) {
   ExecutedExperimentConfig c = boxRun(0.05);
   c.camera_spec = "pcd:/nonexistent";
