@@ -53,19 +53,17 @@ void FitterMapper::rebuild(const RegionSpec& region, const CanonicalPath& path) 
   history_.reserve(static_cast<std::size_t>(std::max(1, config_.map_median_frames)));
   history_next_ = 0;
   have_map_ = false;
+  stable_ = CanonicalMap();
 }
 
 void FitterMapper::stabiliseMap(const CanonicalMap& fitted) {
-  const Eigen::Vector2d origin = fitted.toImage(Eigen::Vector2d::Zero());
-  const Eigen::Matrix2d& j = fitted.jacobian();
-  MapParams raw;
-  raw << origin.x(), origin.y(), j(0, 0), j(1, 0), j(0, 1), j(1, 1);
+  const MapParams raw = fitted.params();
   const auto n = static_cast<std::size_t>(std::max(1, config_.map_median_frames));
   if (history_.size() < n) history_.push_back(raw);
   else history_[history_next_] = raw;
   history_next_ = (history_next_ + 1) % n;
   MapParams median;
-  for (int k = 0; k < 6; ++k) {
+  for (int k = 0; k < CanonicalMap::kParamCount; ++k) {
     scratch_.clear();
     for (const MapParams& h : history_) scratch_.push_back(h[k]);
     auto mid = scratch_.begin() + static_cast<std::ptrdiff_t>(scratch_.size() / 2);
@@ -75,10 +73,15 @@ void FitterMapper::stabiliseMap(const CanonicalMap& fitted) {
   if (!have_map_) {
     map_ = median;
     have_map_ = true;
-    return;
+  } else {
+    const double step = std::max(0.0, config_.map_max_step_px);
+    for (int k = 0; k < 6; ++k) map_[k] += std::clamp(median[k] - map_[k], -step, step);
+    // A row's ends are fractions of the box's width: the same step in pixels.
+    const double width_px = std::max(1.0, std::hypot(map_[2], map_[3]));
+    for (int k = 6; k < CanonicalMap::kParamCount; ++k)
+      map_[k] += std::clamp(median[k] - map_[k], -step / width_px, step / width_px);
   }
-  const double step = std::max(0.0, config_.map_max_step_px);
-  for (int k = 0; k < 6; ++k) map_[k] += std::clamp(median[k] - map_[k], -step, step);
+  stable_ = CanonicalMap::fromParams(map_);
 }
 
 bool FitterMapper::configure(const Routine& routine, std::string* error) {
@@ -140,6 +143,11 @@ MapResult FitterMapper::segment(const DepthFramePtr& frame) {
     return {status_, reason_};
   }
   stabiliseMap(cmap);
+  if (!stable_.valid()) {
+    status_ = MapStatus::RegionLost;
+    reason_ = "region lost: too thin for the canonical map";
+    return {status_, reason_};
+  }
   // Metres per canonical unit: the map's pixel extents at the region's mean depth.
   double z_sum = 0.0;
   long n = 0;
@@ -162,9 +170,9 @@ MapResult FitterMapper::segment(const DepthFramePtr& frame) {
   mean_depth_m_ = z;
   focal_px_ = frame->intrinsics.fx;
   const Intrinsics& k = frame->intrinsics;
-  Eigen::Matrix2d j;
-  j << map_[2], map_[4], map_[3], map_[5];
-  const double width_m = std::hypot(j(0, 0) / k.fx, j(1, 0) / k.fy) * z;
+  const Eigen::Matrix2d& j = stable_.jacobian();
+  // A canonical unit across spans a row's width, on average the profile's mean share of the box.
+  const double width_m = std::hypot(j(0, 0) / k.fx, j(1, 0) / k.fy) * z * stable_.meanRowWidth();
   const double height_m = std::hypot(j(0, 1) / k.fx, j(1, 1) / k.fy) * z;
   metres_per_unit_ = 0.5 * (width_m + height_m);
   status_ = MapStatus::Ok;
@@ -173,13 +181,7 @@ MapResult FitterMapper::segment(const DepthFramePtr& frame) {
 }
 
 SurfacePose FitterMapper::poseAtPixel(const Eigen::Vector2d& pixel, const Eigen::Vector2d& image_direction) const {
-  if (segmented_) {
-    // The fitter's own map of this frame is affine, so its inverse gives the canonical point and
-    // direction it expects.
-    const CanonicalMap& frame_map = fitter_->map();
-    const Eigen::Vector2d q_frame = frame_map.toCanonical(pixel);
-    return fitter_->poseAt(q_frame, frame_map.toCanonical(pixel + image_direction) - q_frame);
-  }
+  if (segmented_) return fitter_->poseAtPixel(pixel, image_direction);
   SurfacePose p = estimator_->estimate(*frame_, &fresh_region_, pixel, image_direction, EdgePixels::AlreadyMasked, 1);
   p.pixel = pixel;
   // The region may have moved since it was segmented: a window far off its depth is not trusted.
@@ -211,9 +213,7 @@ bool FitterMapper::clampToRow(Eigen::Vector2d* pixel) const {
 
 Eigen::Vector2d FitterMapper::pixelOf(const Eigen::Vector2d& canonical) const {
   if (!have_map_) return Eigen::Vector2d::Constant(std::nan(""));
-  Eigen::Matrix2d j;
-  j << map_[2], map_[4], map_[3], map_[5];
-  return Eigen::Vector2d(map_[0], map_[1]) + j * canonical.cwiseMax(0.0).cwiseMin(1.0);
+  return stable_.toImage(canonical.cwiseMax(0.0).cwiseMin(1.0));
 }
 
 MappedPose FitterMapper::map(const Eigen::Vector2d& point, const Eigen::Vector2d& tangent, double standoff_m) const {
@@ -230,16 +230,14 @@ MappedPose FitterMapper::map(const Eigen::Vector2d& point, const Eigen::Vector2d
   }
   const Eigen::Vector2d q = point.cwiseMax(0.0).cwiseMin(1.0);
   const Eigen::Vector2d dir = tangent.norm() > 1e-9 ? tangent : Eigen::Vector2d::UnitX();
-  // The stabilised map gives the pixel and the image direction; the fitter's own map of this frame
-  // is affine too, so its inverse turns them back into the canonical point and direction it expects.
-  Eigen::Matrix2d j;
-  j << map_[2], map_[4], map_[3], map_[5];
-  const Eigen::Vector2d pixel = Eigen::Vector2d(map_[0], map_[1]) + j * q;
-  SurfacePose p = poseAtPixel(pixel, j * dir);
+  // The stabilised map gives the pixel and the image direction.
+  const Eigen::Vector2d pixel = stable_.toImage(q);
+  const Eigen::Vector2d image_dir = stable_.directionToImage(q, dir);
+  SurfacePose p = poseAtPixel(pixel, image_dir);
   if (!p.valid() && p.status != PoseStatus::NoRegion) {
     Eigen::Vector2d clamped = pixel;
     if (clampToRow(&clamped)) {
-      const SurfacePose retry = poseAtPixel(clamped, j * dir);
+      const SurfacePose retry = poseAtPixel(clamped, image_dir);
       if (retry.valid()) p = retry;
     }
   }

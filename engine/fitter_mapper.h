@@ -31,7 +31,7 @@ struct FitterMapperConfig {
   // The canonical map follows the region through a median of this many frames (a segmentation that
   // flickers for a frame or two, e.g. the hips of a back, does not move it) ...
   int map_median_frames = 7;
-  // ... and moves by at most this many pixels per frame (origin and each extent), so the target
+  // ... and moves by at most this many pixels per frame (origin, each extent, each row's ends), so the target
   // under a fixed canonical point never jumps by more than the safety filter's step rule allows.
   double map_max_step_px = 2.0;
   // true: update() leaves the segmentation of a new frame to finishFrame() (see the top of this
@@ -42,6 +42,7 @@ struct FitterMapperConfig {
     PathFitterConfig c;
     c.region.kind = RegionKind::BackPreset;
     c.preview_points = 0;
+    c.shape = MapShape::Rows;  // the whole square on the body (engine/canonical_map.h)
     return c;
   }
 };
@@ -75,8 +76,7 @@ class FitterMapper final : public SurfaceMapper {
   // otherwise on the new depth inside the previous segmentation.
   SurfacePose poseAtPixel(const Eigen::Vector2d& pixel, const Eigen::Vector2d& image_direction) const;
 
-  // Affine canonical -> image map, parameters (origin u, origin v, J00, J10, J01, J11).
-  using MapParams = Eigen::Matrix<double, 6, 1>;
+  using MapParams = CanonicalMap::Params;
 
   FitterMapperConfig config_;
   // poseAt() reuses the estimator's scratch buffers, so map() (const in the seam) needs it mutable;
@@ -90,7 +90,8 @@ class FitterMapper final : public SurfaceMapper {
   std::vector<MapParams> history_;  // ring of the recent fitted maps
   std::size_t history_next_ = 0;
   bool have_map_ = false;
-  MapParams map_ = MapParams::Zero();  // the stabilised map
+  MapParams map_ = MapParams::Zero();  // the stabilised map's parameters ...
+  CanonicalMap stable_;                 // ... and the map they make
   std::vector<double> scratch_;
   // The newest frame, and whether the fitter has segmented it yet (finishFrame()).
   DepthFramePtr frame_;

@@ -1,6 +1,7 @@
 #include "engine/path_fit.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace bath {
 
@@ -21,6 +22,17 @@ SurfacePose PathFitter::poseAt(const Eigen::Vector2d& canonical, const Eigen::Ve
 
 SurfacePose PathFitter::fitAt(const Eigen::Vector2d& canonical, const Eigen::Vector2d& canonical_direction,
                               int row_step) {
+  if (frame_ && segmenter_.result().valid() && !map_.valid()) {
+    SurfacePose pose;
+    pose.status = PoseStatus::NoRegion;
+    pose.reason = "region too thin for the canonical map";
+    return pose;
+  }
+  return poseAtPixel(map_.toImage(canonical), map_.directionToImage(canonical, canonical_direction), row_step);
+}
+
+SurfacePose PathFitter::poseAtPixel(const Eigen::Vector2d& pixel, const Eigen::Vector2d& image_direction,
+                                    int row_step) {
   SurfacePose pose;
   if (!frame_) {
     pose.status = PoseStatus::NoRegion;
@@ -33,15 +45,27 @@ SurfacePose PathFitter::fitAt(const Eigen::Vector2d& canonical, const Eigen::Vec
     pose.reason = seg.reason;
     return pose;
   }
-  if (!map_.valid()) {
-    pose.status = PoseStatus::NoRegion;
-    pose.reason = "region too thin for the canonical map";
-    return pose;
-  }
-  const Eigen::Vector2d pixel = map_.toImage(canonical);
+  pose = estimator_.estimate(*frame_, &fit_region_, pixel, image_direction, EdgePixels::AlreadyMasked, row_step);
   pose.pixel = pixel;
-  return estimator_.estimate(*frame_, &fit_region_, pixel, map_.directionToImage(canonical_direction),
-                             EdgePixels::AlreadyMasked, row_step);
+  return pose;
+}
+
+double windowRadiusPx(const DepthFrame& frame, const Segmentation& seg, const SurfacePoseEstimator& estimator) {
+  // Every 8th pixel of the box each way: a few hundred depths, enough for a mean.
+  double sum = 0.0;
+  int n = 0;
+  for (int v = seg.bbox.v_min; v <= seg.bbox.v_max; v += 8)
+    for (int u = seg.bbox.u_min; u <= seg.bbox.u_max; u += 8) {
+      const auto i = static_cast<std::size_t>(v) * seg.width + static_cast<std::size_t>(u);
+      const float z = frame.depth_m[i];
+      if (seg.mask[i] && z > 0.0f && std::isfinite(z)) {
+        sum += z;
+        ++n;
+      }
+    }
+  if (n == 0) return 0.0;
+  const double z = sum / n;
+  return estimator.windowRadius(frame, z) * frame.intrinsics.fx / z;
 }
 
 SurfacePose PathFitter::poseAtFraction(double s) { return poseAt(path_.at(s), path_.tangentAt(s)); }
@@ -57,7 +81,8 @@ void PathFitter::update(DepthFramePtr frame, double current_fraction) {
   }
   const Segmentation& seg = segmenter_.run(*frame_);
   if (seg.valid()) {
-    map_.fit(seg, config_.rotation);
+    map_.fit(seg, config_.rotation, config_.shape,
+             config_.shape == MapShape::Rows ? windowRadiusPx(*frame_, seg, estimator_) : 0.0);
     map_.inset(config_.edge_inset_fraction);
   }
   else map_ = CanonicalMap();

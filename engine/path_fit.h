@@ -26,6 +26,10 @@ struct PathFitterConfig {
   RegionSpec region;
   SegmenterConfig segmenter;
   MapRotation rotation = MapRotation::None;
+  // Box: the paper's map onto the bounding box. Rows: each canonical row spans the region's own extent
+  // on it, a window's radius inside the edge (engine/canonical_map.h), so the whole square lies on
+  // the body; the engine uses it.
+  MapShape shape = MapShape::Box;
   SurfacePoseConfig pose;
   int preview_points = 256;  // poses evenly spaced in arc length along the whole path
   // The preview is drawn, not followed: its windows sample every n-th row, which halves their cost
@@ -35,6 +39,10 @@ struct PathFitterConfig {
   // can stay on the body rather than on its edge. 0 = the paper's map onto the bounding box itself.
   double edge_inset_fraction = 0.0;
 };
+
+// A window's radius in pixels at the region's typical depth (a sample of its depths): the margin the
+// Rows map keeps inside the region's edge. 0 without depth.
+double windowRadiusPx(const DepthFrame& frame, const Segmentation& region, const SurfacePoseEstimator& estimator);
 
 class PathFitter {
  public:
@@ -49,6 +57,9 @@ class PathFitter {
   SurfacePose poseAt(const Eigen::Vector2d& canonical, const Eigen::Vector2d& canonical_direction);
   // Pose at arc-length fraction s of the path.
   SurfacePose poseAtFraction(double s);
+  // Pose at an image point, the path heading `image_direction` there (pixels, any length), on the
+  // newest frame and its region: for a caller with a map of its own (FitterMapper's stabilised one).
+  SurfacePose poseAtPixel(const Eigen::Vector2d& pixel, const Eigen::Vector2d& image_direction, int row_step = 1);
 
   const Segmentation& segmentation() const { return segmenter_.result(); }
   const CanonicalMap& map() const { return map_; }

@@ -222,6 +222,9 @@ std::vector<Eigen::Vector2d> PlannerMotion::preview(int max_points) const {
     // Where the target crosses an obstacle, the commanded point goes round it: show it outside.
     for (const Obstacle& o : obstacles)
       if (o.contains(p)) p = o.pushedOutside(p, 0.05);
+    // The commanded point stays in the square (its boundary bounds the navigation function), so a
+    // point pushed past an edge is looked at on the edge, not off the region where it maps as unseen.
+    p = p.cwiseMax(0.0).cwiseMin(1.0);
     points.push_back(p);
     preview_times_s_.push_back(now_s + (end_s - now_s) * i / (max_points - 1));
   }

@@ -358,6 +358,10 @@ void MainWindow::updateStartButtonFor(const EngineSnapshot* newest) {
     why = tr("Waiting for the arm to connect.");
   } else if (snap.state == EngineState::Running || snap.state == EngineState::Halting) {
     why = tr("Washing is under way.");
+  } else if (snap.state == EngineState::Faulted && snap.halt_reason != HaltReason::ArmDisconnected &&
+             snap.halt_reason != HaltReason::OperatorLost && snap.halt_reason != HaltReason::StopCommand) {
+    // A hold that ends by itself: Start would do nothing a carer could see, so it is not offered.
+    why = tr("The arm is holding still and goes on by itself. Press STOP to end the wash.");
   } else if (recordingEnded()) {
     why = tr("The recording has ended. Play it again or choose another camera in the Devices menu.");
   } else if (!engine_routine_) {

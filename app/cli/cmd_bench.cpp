@@ -234,19 +234,21 @@ std::vector<Timing> timeStages(const PathFitterConfig& config, const CanonicalPa
     const auto t1 = Clock::now();
     const Segmentation& seg = segmenter.run(frame);
     const auto t2 = Clock::now();
-    map.fit(seg, config.rotation);
+    map.fit(seg, config.rotation, config.shape,
+            config.shape == MapShape::Rows ? windowRadiusPx(frame, seg, estimator) : 0.0);
     const auto t3 = Clock::now();
     estimator.maskEdges(frame, seg, &fit_region);
     const auto t4 = Clock::now();
     for (int i = 0; i < n; ++i)
       sink += estimator
                   .estimate(frame, &fit_region, map.toImage(canonical[static_cast<std::size_t>(i)]),
-                            map.directionToImage(tangent[static_cast<std::size_t>(i)]), EdgePixels::AlreadyMasked,
+                            map.directionToImage(canonical[static_cast<std::size_t>(i)], tangent[static_cast<std::size_t>(i)]),
+                            EdgePixels::AlreadyMasked,
                             config.preview_row_step)
                   .points_used;
     const auto t5 = Clock::now();
     sink += estimator
-                .estimate(frame, &fit_region, map.toImage(path.at(0.5)), map.directionToImage(path.tangentAt(0.5)),
+                .estimate(frame, &fit_region, map.toImage(path.at(0.5)), map.directionToImage(path.at(0.5), path.tangentAt(0.5)),
                           EdgePixels::AlreadyMasked, 1)
                 .points_used;
     const auto t6 = Clock::now();

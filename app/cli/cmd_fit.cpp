@@ -85,6 +85,9 @@ CommandSpec fitSpec() {
       .real("standoff-m", "D", Range::closed(-2.0, 2.0), "tool distance along the normal (default 0)")
       .unit("m")
       .flag("rotate", "rotate the canonical square to the region's principal axis")
+      .choice("map-shape", "S", {"rows", "box"},
+              "rows (default, as the engine): each row of the square spans the region's own extent on\n"
+              "it, a window inside its edge; box: the paper's map onto the bounding box")
       .footnote(
           "CSV columns: frame,index,u,v,x,y,z,nx,ny,nz,tx,ty,tz,qx,qy,qz,qw,valid (camera frame, metres;\n"
           "n the unit normal towards the camera, t the unit tangent, q the tool frame z = -n, x = t).");
@@ -119,6 +122,7 @@ int runFit(const ParsedArgs& args) {
     config.region = *region;
   }
   config.rotation = args.flag("rotate") ? MapRotation::PrincipalAxis : MapRotation::None;
+  config.shape = args.text("map-shape", "rows") == "box" ? MapShape::Box : MapShape::Rows;
   config.pose.window_radius_m = radius_m;
   config.pose.standoff_m = standoff_m;
   // Large windows close to the camera may need more than the default pixel radius.

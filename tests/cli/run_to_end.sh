@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # bathassist-cli run to the routine's end, judged by its JSON line: a routine over the simulated
-# back runs to its end and washes at least 60 % of its path (measured 71-89 %: the sinusoid's crests
-# reach past the torso at the sides, where the tool goes round or skips; the issue asks 95 %, see the
-# researcher guide), and what was washed and left out add up to the whole path; a
-# sensitive area on the path is reported as gone round, never hidden in a "washed" figure. Either check can fail: the first if the
-# planner skips or ends early, the second if the tally counts what was gone round as washed.
+# back runs to its end and washes at least 95 % of its path (the issue's bound; measured 100 % on the
+# engine's region-shaped map, where every canonical point lies on the body — on the paper's bounding
+# box map the sinusoid's crests ran beside the lower back and 71-89 % was washed), and what was
+# washed and left out add up to the whole path; a sensitive area on the path is reported as gone
+# round, never hidden in a "washed" figure. Either check can fail: the first if the planner skips or
+# ends early, or the map leaves the body, the second if the tally counts what was gone round as washed.
 set -u
 : "${BATH_CLI:?}" "${BATH_WORK_DIR:?}"
 work="$BATH_WORK_DIR/run_to_end"
@@ -22,7 +23,7 @@ rc=$?
 json=$(printf '%s\n' "$out" | tail -1)
 printf '%s\n' "$json" | grep -q '^{"state":' || fail "the last line is not the JSON summary: $json"
 [ "$(field "$json" state)" = "finished" ] || fail "the routine did not run to its end: $json"
-ge "$(field "$json" washed_fraction)" 0.6 || fail "less than 60 % of the path washed: $json"
+ge "$(field "$json" washed_fraction)" 0.95 || fail "less than 95 % of the path washed: $json"
 # What was washed and what was left out add up to the whole path at the end, whatever the split.
 total=$(awk -v a="$(field "$json" washed_fraction)" -v b="$(field "$json" skipped_fraction)" 'BEGIN { print a + b }')
 ge "$total" 0.999 && ge 1.001 "$total" || fail "washed + skipped = $total, not the whole path: $json"

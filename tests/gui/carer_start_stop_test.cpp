@@ -1,6 +1,7 @@
 // The moment that matters: the carer presses Start, poses stream to the (simulated) arm, and Space
 // stops it — the commanded velocity reaches zero and stays there, and the screen says what happened.
 #include "devices/arm.h"
+#include "devices/camera.h"
 #include "engine/engine.h"
 #include "widgets/main_window.h"
 #include "widgets/robot_system.h"
@@ -64,6 +65,36 @@ class CarerStartStopTest : public QObject {
     // The screen says what to do next, and Start is offered again.
     QVERIFY(state->text().contains(QStringLiteral("Start")));
     QTRY_VERIFY_WITH_TIMEOUT(start->isEnabled(), 3000);
+  }
+  // A hold that ends by itself (the camera picture stops coming) does not offer Start: pressing it
+  // would do nothing a carer could see. The screen says the arm goes on by itself, and it does.
+  void a_hold_that_resumes_by_itself_does_not_offer_start() {
+    QCoreApplication::setOrganizationName(QStringLiteral("bathassist-tests"));
+    bath::RobotSystem system("sim:box-static", "sim");
+    QVERIFY2(system.devicesProblem().empty(), system.devicesProblem().c_str());
+    bath::MainWindow window(system);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QTest::mouseClick(window.routinePanel()->findChild<QPushButton*>(QStringLiteral("region_back")), Qt::LeftButton);
+    QTest::mouseClick(window.routinePanel()->findChild<QToolButton*>(QStringLiteral("path_sinusoid")), Qt::LeftButton);
+    QPushButton* start = window.startButton();
+    QTRY_VERIFY2_WITH_TIMEOUT(start->isEnabled(), qPrintable(window.startBlocker()), 15000);
+    QTest::mouseClick(start, Qt::LeftButton);
+    QTRY_VERIFY2_WITH_TIMEOUT(commandedSpeed(system) > 1e-4, qPrintable(window.stateText()), 15000);
+
+    system.camera()->setPaused(true);
+    bath::EngineSnapshot snap;
+    QTRY_VERIFY_WITH_TIMEOUT(system.engine().snapshot(&snap) && snap.state == bath::EngineState::Faulted &&
+                                 snap.halt_reason == bath::HaltReason::StaleCamera,
+                             5000);
+    QTRY_VERIFY_WITH_TIMEOUT(window.startBlocker().contains(QStringLiteral("goes on by itself")), 2000);
+    QVERIFY(!start->isEnabled());
+    QVERIFY(window.stopButton()->isEnabled());
+
+    system.camera()->setPaused(false);
+    QTRY_VERIFY_WITH_TIMEOUT(system.engine().snapshot(&snap) && snap.state == bath::EngineState::Running, 10000);
+    QTest::mouseClick(window.stopButton(), Qt::LeftButton);
+    QTRY_VERIFY_WITH_TIMEOUT(commandedSpeed(system) == 0.0, 2000);
   }
 };
 

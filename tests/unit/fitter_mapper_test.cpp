@@ -100,9 +100,10 @@ TEST(FitterMapper, MapsTheBoxFaceWithItsTrueNormalAndTheStandoff) {
   const Eigen::Vector3d surface = p.pose.position + 0.2 * p.pose.rotation().col(2);
   EXPECT_NEAR(n.dot(surface - frame->truth->object_pose->translation()), 0.0, 0.005);
   EXPECT_GT(p.pose.rotation().col(0).x(), 0.9) << "tool x follows the canonical +x tangent";
-  // The front face is 0.4 m x 0.3 m: about 0.35 m per canonical unit.
-  EXPECT_GT(mapper.metresPerUnit(), 0.3);
-  EXPECT_LT(mapper.metresPerUnit(), 0.42);
+  // The front face is 0.4 m x 0.3 m, less a 3 cm window radius on every side on the engine's Rows map:
+  // 0.34 m x 0.24 m, about 0.29 m per canonical unit.
+  EXPECT_GT(mapper.metresPerUnit(), 0.25);
+  EXPECT_LT(mapper.metresPerUnit(), 0.33);
 }
 
 TEST(FitterMapper, AppliesTheCameraToBaseExtrinsics) {
