@@ -849,6 +849,10 @@ Plant Waschbahnen für einen Bade-Assistenzroboter anhand aktueller Tiefenbilder
         <source>Loop the recording</source>
         <translation>Aufnahme in Schleife abspielen</translation>
     </message>
+    <message>
+        <source>The arm is holding still and goes on by itself. Press STOP to end the wash.</source>
+        <translation>Der Arm hält still und macht von selbst weiter. Drücken Sie STOPP, um das Waschen zu beenden.</translation>
+    </message>
 </context>
 <context>
     <name>bath::PathCanvas</name>

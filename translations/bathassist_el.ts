@@ -849,6 +849,10 @@ Plans washing paths on live depth data for an assistive bath robot.</source>
         <source>Loop the recording</source>
         <translation>Επανάληψη της εγγραφής</translation>
     </message>
+    <message>
+        <source>The arm is holding still and goes on by itself. Press STOP to end the wash.</source>
+        <translation>Ο βραχίονας μένει ακίνητος και συνεχίζει μόνος του. Πατήστε ΣΤΟΠ για να τελειώσει το πλύσιμο.</translation>
+    </message>
 </context>
 <context>
     <name>bath::PathCanvas</name>

@@ -849,6 +849,10 @@ Pianifica i percorsi di lavaggio per un robot di assistenza al bagno, usando le 
         <source>Loop the recording</source>
         <translation>Riproduci la registrazione in ciclo</translation>
     </message>
+    <message>
+        <source>The arm is holding still and goes on by itself. Press STOP to end the wash.</source>
+        <translation>Il braccio resta fermo e riprende da solo. Premete STOP per terminare il lavaggio.</translation>
+    </message>
 </context>
 <context>
     <name>bath::PathCanvas</name>
