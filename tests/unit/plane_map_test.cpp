@@ -89,7 +89,7 @@ TEST(PlaneMap, CanonicalLinesRunAlongTheFacesOwnEdgesWhereTheImageAffineMapsDoNo
     for (double x : {0.2, 0.5, 0.8}) {
       const Eigen::Vector2d q(x, y), d(1.0, 0.0);
       worst_plane = std::max(worst_plane, headingOffEdge_deg(s, plane.toImage(q), plane.directionToImage(q, d)));
-      worst_affine = std::max(worst_affine, headingOffEdge_deg(s, affine.toImage(q), affine.directionToImage(d)));
+      worst_affine = std::max(worst_affine, headingOffEdge_deg(s, affine.toImage(q), affine.directionToImage(q, d)));
       // And the canonical point lands where it should on the face: x widths and y heights in.
       const Eigen::Vector2d on_face = onTrueFace(s, plane.toImage(q));
       EXPECT_NEAR(on_face.x(), (x - 0.5) * 0.40, 0.006) << x << "," << y;
