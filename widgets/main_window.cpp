@@ -47,6 +47,8 @@ MainWindow::MainWindow(RobotSystem& system, QWidget* parent)
   setWindowIcon(QIcon(QStringLiteral(":/icons/bathassist.svg")));
   undo_stack_ = new QUndoStack(this);
   connect(undo_stack_, &QUndoStack::cleanChanged, this, &MainWindow::updateTitle);
+  // The plan for RViz2 when it was asked for last time (Devices menu).
+  if (QSettings().value(QLatin1String(kPublishPlanSetting), false).toBool()) system_.setPublishPlan(true, nullptr);
   buildPlotsDock();
   buildUi();
   // Before anything else can open a window: Stop from every window, focus and menu.

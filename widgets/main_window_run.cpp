@@ -23,6 +23,8 @@
 #include <QMenuBar>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QSettings>
+#include <QSignalBlocker>
 #include <QStatusBar>
 
 #include <cmath>
@@ -299,6 +301,9 @@ void MainWindow::pollEngine() {
   }
   EngineSnapshot snap;
   const bool have = system_.engine().snapshot(&snap);
+  // The plan for RViz2: a copy for the publisher's own thread (the engine's snapshot has one reader).
+  if (have && system_.publishingPlan())
+    system_.offerPlan(snap, engine_routine_ ? engine_routine_->region_spec : std::string());
   const bool moving = have && (snap.state == EngineState::Running || snap.state == EngineState::Halting);
   routine_panel_->setEditable(!moving);
   if (replaying_) {
@@ -444,6 +449,22 @@ void MainWindow::buildDevicesMenu(QMenu* menu) {
   dds->setCheckable(true);
   dds->setChecked(system_.armSpec() == "dds");
   connect(dds, &QAction::triggered, this, [this] { chooseArm(QStringLiteral("dds")); });
+  // The plan for RViz2; always on while the camera or the arm is ROS 2.
+  menu->addSeparator();
+  QAction* plan = menu->addAction(tr("Publish the plan to ROS 2"));
+  plan->setObjectName(QStringLiteral("publishPlanAction"));
+  plan->setCheckable(true);
+  plan->setChecked(system_.publishingPlan());
+  plan->setEnabled(!system_.planPublishedByItself());
+  connect(plan, &QAction::toggled, this, [this, plan](bool on) {
+    QSettings().setValue(QLatin1String(kPublishPlanSetting), on);
+    std::string error;
+    if (!system_.setPublishPlan(on, &error)) {
+      const QSignalBlocker quiet(plan);
+      plan->setChecked(false);
+      showProblem(tr("ROS 2"), tr("The plan cannot be published to ROS 2: %1").arg(QString::fromStdString(error)));
+    }
+  });
 }
 
 void MainWindow::chooseCamera(const QString& spec) {

@@ -1,6 +1,14 @@
 #include "widgets/robot_system.h"
 
 #include "engine/engine_factory.h"
+#if BATH_HAVE_DDS
+#include "devices/dds/dds_domain.h"
+#include "devices/dds/ros2_plan_publisher.h"
+#else
+namespace bath {
+class Ros2PlanPublisher {};  // no DDS in this build: never made
+}  // namespace bath
+#endif
 
 namespace bath {
 namespace {
@@ -32,9 +40,11 @@ RobotSystem::RobotSystem(const std::string& camera_spec, const std::string& arm_
     if (!arm_) problem_ += (problem_.empty() ? "" : "; ") + std::string("arm: ") + error;
   }
   rebuildEngine();
+  reopenPlanPublisher();
 }
 
 RobotSystem::~RobotSystem() {
+  plan_.reset();
   if (engine_) {
     engine_->stop();
     engine_->stopThread();
@@ -80,6 +90,7 @@ bool RobotSystem::setCamera(const std::string& spec, std::string* error) {
     engine_->stop();
     engine_->stopThread();
   }
+  plan_.reset();  // it reads the old camera's frames
   if (camera_) camera_->stop();
   camera_ = std::move(camera);
   camera_->start();
@@ -94,6 +105,7 @@ bool RobotSystem::setCamera(const std::string& spec, std::string* error) {
     problem_.clear();
   }
   rebuildEngine();
+  reopenPlanPublisher();
   return true;
 }
 
@@ -113,7 +125,65 @@ bool RobotSystem::setArm(const std::string& spec, std::string* error) {
   arm_spec_ = spec;
   problem_ = camera_ ? std::string() : problem_;
   rebuildEngine();
+  reopenPlanPublisher();
   return true;
+}
+
+bool RobotSystem::planPublishedByItself() const {
+  return camera_spec_.rfind("ros2:", 0) == 0 || arm_spec_ == "dds";
+}
+
+bool RobotSystem::setPublishPlan(bool on, std::string* error) {
+  plan_wanted_ = on;
+  reopenPlanPublisher();
+  if (!plan_problem_.empty() && error) *error = plan_problem_;
+  return plan_problem_.empty();
+}
+
+void RobotSystem::offerPlan(const EngineSnapshot& snapshot, const std::string& region_spec) {
+#if BATH_HAVE_DDS
+  if (!plan_) return;
+  plan_->setRegionSpec(region_spec);
+  std::lock_guard lock(plan_mutex_);
+  plan_snapshot_ = snapshot;
+  plan_ready_ = true;
+#else
+  (void)snapshot;
+  (void)region_spec;
+#endif
+}
+
+// Opened with the devices: the camera's frames give the region and the transform's child frame.
+// Opening creates a DDS participant (no waiting on peers); publishing is on the publisher's thread.
+void RobotSystem::reopenPlanPublisher() {
+  plan_.reset();
+  plan_problem_.clear();
+  {
+    std::lock_guard lock(plan_mutex_);
+    plan_ready_ = false;
+  }
+  if (!plan_wanted_ && !planPublishedByItself()) return;
+#if BATH_HAVE_DDS
+  Ros2PlanOptions options;
+  if (!DdsDomain::rosDomainFromEnvironment(&options.domain_id, &plan_problem_)) return;
+  Camera* cam = camera_.get();
+  std::string error;
+  plan_ = Ros2PlanPublisher::open(
+      options,
+      [this](EngineSnapshot* out) {
+        std::lock_guard lock(plan_mutex_);
+        if (plan_ready_) *out = plan_snapshot_;
+        return plan_ready_;
+      },
+      &error, [cam] { return cam ? cam->latest() : nullptr; });
+  if (!plan_) {
+    plan_problem_ = error;
+    return;
+  }
+  plan_->start();
+#else
+  plan_problem_ = "this build has no ROS 2 / DDS support";
+#endif
 }
 
 }  // namespace bath

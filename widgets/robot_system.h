@@ -8,9 +8,15 @@
 #include "engine/engine.h"
 
 #include <memory>
+#include <mutex>
 #include <string>
 
 namespace bath {
+
+class Ros2PlanPublisher;
+
+// The window's setting (QSettings key) that asks for the plan to be published to ROS 2.
+inline constexpr const char* kPublishPlanSetting = "devices/publishPlanToRos2";
 
 class RobotSystem {
  public:
@@ -44,8 +50,22 @@ class RobotSystem {
   bool loopRecordings() const { return camera_options_.loop == LoopMode::Loop; }
   bool setArm(const std::string& spec, std::string* error);
 
+  // The plan for RViz2 (devices/dds/ros2_plan_publisher.h): published while the camera or the arm
+  // is ROS 2, or when asked for (the Devices menu, remembered by the window). The publisher runs
+  // on its own thread; the GUI only hands it copies through offerPlan().
+  bool planPublishedByItself() const;
+  // false and *error when the publisher cannot be opened (or this build has no DDS).
+  bool setPublishPlan(bool on, std::string* error);
+  bool publishingPlan() const { return plan_ != nullptr; }
+  // Why the plan is not published although it should be; empty otherwise.
+  const std::string& planProblem() const { return plan_problem_; }
+  // The newest engine snapshot and the routine's region spec, for the publisher's next round.
+  // Cheap (a copy under a lock the publisher holds only as long); never waits on DDS.
+  void offerPlan(const EngineSnapshot& snapshot, const std::string& region_spec);
+
  private:
   void rebuildEngine();
+  void reopenPlanPublisher();
 
   std::string camera_spec_;
   CameraOptions camera_options_;
@@ -56,6 +76,12 @@ class RobotSystem {
   std::unique_ptr<Camera> camera_;
   std::unique_ptr<Arm> arm_;
   std::unique_ptr<Engine> engine_;
+  bool plan_wanted_ = false;
+  std::string plan_problem_;
+  std::mutex plan_mutex_;  // plan_snapshot_, plan_ready_
+  EngineSnapshot plan_snapshot_;
+  bool plan_ready_ = false;
+  std::unique_ptr<Ros2PlanPublisher> plan_;  // last member: stopped and destroyed first
 };
 
 }  // namespace bath

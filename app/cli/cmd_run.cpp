@@ -84,7 +84,7 @@ bath::cli::CommandSpec runSpec() {
       .files()
       .flag("no-session", "record nothing")
       .flag("rviz", "publish the plan for RViz2 (rt/bathassist/preview_path, preview_poses, target,\n"
-                    "rt/tf_static); on by itself with --arm dds or a ros2: camera")
+                    "region, rt/tf_static); on by itself with --arm dds or a ros2: camera")
       .notTogether("session-db", "no-session")
       .footnote("DDS runs loopback-only with multicast off unless CYCLONEDDS_URI is set.");
 }
@@ -238,8 +238,11 @@ int runCommand(const bath::cli::ParsedArgs& args) {
           if (plan_ready) *out = plan_snapshot;
           return plan_ready;
         },
-        &error);
-    if (plan) plan->start();
+        &error, [cam] { return cam->latest(); });
+    if (plan) {
+      plan->setRegionSpec(routine->region_spec);
+      plan->start();
+    }
     else std::cerr << "bathassist-cli run: not publishing the plan for RViz2: " << error << "\n";
   }
 #else

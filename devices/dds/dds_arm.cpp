@@ -1,8 +1,8 @@
 #include "devices/dds/dds_arm.h"
 
 #include "devices/dds/dds_domain.h"
+#include "devices/dds/ros2_samples.h"
 #include "devices/dds/ros2_type_hash.h"
-#include "ros2_msgs.h"
 
 #include <dds/ddsi/ddsi_cdrstream.h>
 
@@ -14,14 +14,6 @@
 
 namespace bath {
 namespace {
-
-void stampNow(builtin_interfaces_msg_dds__Time_* stamp) {
-  // ROS 2 stamps are system-clock time (MoveIt Servo halts on stale stamps).
-  const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
-                      std::chrono::system_clock::now().time_since_epoch()).count();
-  stamp->sec = static_cast<int32_t>(ns / 1000000000LL);
-  stamp->nanosec = static_cast<uint32_t>(ns % 1000000000LL);
-}
 
 // Reliable/volatile, keep-last 10 (the ROS 2 default profile), XCDR1 only (Humble reads no XCDR2).
 // A zero blocking time: a writer whose history is full drops the sample rather than stall the
@@ -58,27 +50,13 @@ std::optional<Pose> decodeExecutedPose(const std::uint8_t* data, std::size_t siz
     if (error) *error = std::string("executed pose: ") + why;
     return std::nullopt;
   };
-  // Encapsulation identifier (big-endian on the wire): 0x0000 CDR_BE, 0x0001 CDR_LE; then 2 option bytes.
-  if (size < 4) return fail("shorter than the 4-byte encapsulation header");
-  if (size - 4 > 0xffffffffu) return fail("implausibly large message");
-  const unsigned id = (static_cast<unsigned>(data[0]) << 8) | data[1];
-  if (id != 0x0000 && id != 0x0001) return fail("not XCDR1 (unknown encapsulation identifier)");
-  const bool little_endian = id == 0x0001;
-  const bool bswap = little_endian != (DDSRT_ENDIAN == DDSRT_LITTLE_ENDIAN);
-  // normalize() byte-swaps in place and reads 8-byte values: a private, aligned copy.
-  std::vector<std::uint64_t> aligned((size - 4 + 7) / 8 + 1, 0);
-  std::memcpy(aligned.data(), data + 4, size - 4);
-  auto* payload = reinterpret_cast<char*>(aligned.data());
-  const auto payload_size = static_cast<std::uint32_t>(size - 4);
   const std::uint32_t* ops = geometry_msgs_msg_dds__PoseStamped__desc.m_ops;
-  std::uint32_t offset = 0;
-  if (!dds_stream_normalize_data(payload, &offset, payload_size, bswap, DDS_DATA_REPRESENTATION_XCDR1, ops))
-    return fail("malformed geometry_msgs/PoseStamped");
-  dds_istream_t is;
-  dds_istream_init(&is, payload_size, payload, DDS_DATA_REPRESENTATION_XCDR1);
   geometry_msgs_msg_dds__PoseStamped_ msg{};
-  dds_stream_read(&is, reinterpret_cast<char*>(&msg), ops);
-  dds_istream_fini(&is);
+  std::string why;
+  if (!ros2::decodeSerialized(data, size, ops, &msg, &why)) {
+    if (error) *error = "executed pose: " + (why == "malformed" ? std::string("malformed geometry_msgs/PoseStamped") : why);
+    return std::nullopt;
+  }
   const std::optional<Pose> pose = poseFromMessage(msg);
   dds_stream_free_sample(&msg, ops);
   if (!pose) return fail("not a finite pose with a non-zero quaternion");
@@ -150,7 +128,7 @@ void DdsArm::command(const ArmCommand& cmd) {
   }
   if (target_writer_ <= 0) return;
   geometry_msgs_msg_dds__PoseStamped_ msg{};
-  stampNow(&msg.header.stamp);
+  ros2::stampNow(&msg.header.stamp);
   msg.header.frame_id = const_cast<char*>(options_.dds_frame_id.c_str());
   msg.pose.position.x = cmd.pose.position.x();
   msg.pose.position.y = cmd.pose.position.y();

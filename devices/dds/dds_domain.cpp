@@ -15,6 +15,20 @@ std::string DdsDomain::loopbackConfig() {
          "</Domain></CycloneDDS>";
 }
 
+bool DdsDomain::rosDomainFromEnvironment(int* domain_id, std::string* error) {
+  *domain_id = 0;
+  const char* domain = std::getenv("ROS_DOMAIN_ID");
+  if (domain == nullptr || *domain == '\0') return true;
+  char* end = nullptr;
+  const long id = std::strtol(domain, &end, 10);
+  if (*end != '\0' || id < 0 || id > 232) {
+    if (error) *error = std::string("ROS_DOMAIN_ID \"") + domain + "\" is not 0..232";
+    return false;
+  }
+  *domain_id = static_cast<int>(id);
+  return true;
+}
+
 dds_entity_t DdsDomain::createParticipant(int domain_id, dds_entity_t* owned_domain, std::string* error) {
   *owned_domain = 0;
   const char* uri = std::getenv("CYCLONEDDS_URI");

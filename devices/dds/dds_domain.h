@@ -17,6 +17,8 @@ class DdsDomain {
   static dds_entity_t createParticipant(int domain_id, dds_entity_t* owned_domain, std::string* error);
   // The configuration used when CYCLONEDDS_URI is not set.
   static std::string loopbackConfig();
+  // The ROS 2 domain from ROS_DOMAIN_ID (0 when unset); false and *error when it is not 0..232.
+  static bool rosDomainFromEnvironment(int* domain_id, std::string* error);
 };
 
 }  // namespace bath

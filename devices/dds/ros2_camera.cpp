@@ -7,7 +7,6 @@
 #include <cctype>
 #include <chrono>
 #include <cstdio>
-#include <cstdlib>
 
 namespace bath {
 namespace {
@@ -57,14 +56,8 @@ bool Ros2Camera::parseSpec(const std::string& spec, Ros2CameraOptions* options, 
   if (topic.front() != '/') topic = "/" + topic;
   options->image_topic = topic;
   options->info_topic = cameraInfoTopicFor(topic);
-  const char* domain = std::getenv("ROS_DOMAIN_ID");
-  options->domain_id = 0;
-  if (domain != nullptr && *domain != '\0') {
-    char* end = nullptr;
-    const long id = std::strtol(domain, &end, 10);
-    if (*end != '\0' || id < 0 || id > 232) return fail(std::string("ROS_DOMAIN_ID \"") + domain + "\" is not 0..232");
-    options->domain_id = static_cast<int>(id);
-  }
+  std::string why;
+  if (!DdsDomain::rosDomainFromEnvironment(&options->domain_id, &why)) return fail(why);
   return true;
 }
 

@@ -26,6 +26,13 @@ void distort(const std::vector<double>& d, double x, double y, double* xd, doubl
   *yd = y * radial + p1 * (r2 + 2.0 * y * y) + 2.0 * p2 * x * y;
 }
 
+bool isColourEncoding(const std::string& e) {
+  for (const char* colour : {"rgb8", "bgr8", "rgba8", "bgra8", "rgb16", "bgr16", "rgba16", "bgra16", "mono8", "mono16",
+                             "yuv422", "yuv422_yuy2", "bayer_rggb8", "bayer_bggr8", "bayer_gbrg8", "bayer_grbg8"})
+    if (e == colour) return true;
+  return false;
+}
+
 }  // namespace
 
 bool Ros2DepthConverter::setCameraInfo(const Ros2CameraInfo& info, std::string* error) {
@@ -105,6 +112,12 @@ DepthFramePtr Ros2DepthConverter::convert(const Ros2ImageView& image, Clock::tim
   int bytes_per_px = 0;
   if (image.encoding == "16UC1") bytes_per_px = 2;
   else if (image.encoding == "32FC1") bytes_per_px = 4;
+  else if (isColourEncoding(image.encoding))
+    // Frames carry depth only (engine/depth_frame.h has no colour channel): a colour stream is
+    // refused by name rather than read and thrown away.
+    return fail("image encoding \"" + image.encoding +
+                "\" is a colour image; bathassist reads depth only (16UC1 in mm or 32FC1 in m): give the "
+                "depth topic, e.g. ros2:/camera/depth/image_rect_raw");
   else
     return fail("image encoding \"" + image.encoding + "\" is not depth (16UC1 in mm or 32FC1 in m)");
   const auto w = static_cast<std::uint32_t>(intrinsics_.width), h = static_cast<std::uint32_t>(intrinsics_.height);

@@ -5,6 +5,7 @@
 #include "devices/dds/ros2_image.h"
 #include "ros2_msgs.h"
 
+#include <chrono>
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -41,6 +42,14 @@ inline Ros2CameraInfo cameraInfo(const sensor_msgs_msg_dds__CameraInfo_& m) {
   c.roi_width = m.roi.width;
   c.roi_height = m.roi.height;
   return c;
+}
+
+// A ROS 2 stamp now: system-clock time, as ROS 2 nodes stamp (MoveIt Servo halts on stale stamps).
+inline void stampNow(builtin_interfaces_msg_dds__Time_* stamp) {
+  const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
+                      std::chrono::system_clock::now().time_since_epoch()).count();
+  stamp->sec = static_cast<int32_t>(ns / 1000000000LL);
+  stamp->nanosec = static_cast<uint32_t>(ns % 1000000000LL);
 }
 
 // Decodes a serialized sample (encapsulation header + XCDR1) of the type described by `ops` into

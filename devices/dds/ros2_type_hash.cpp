@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <map>
 #include <set>
 
@@ -215,6 +217,15 @@ std::string sha256Hex(const std::string& bytes) {
   }
   return hex;
 }
+
+Ros2Layout ros2LayoutFor(const char* ros_distro) {
+  if (ros_distro == nullptr || *ros_distro == '\0') return Ros2Layout::Humble;
+  for (const char* older : {"foxy", "galactic", "humble"})
+    if (std::strcmp(ros_distro, older) == 0) return Ros2Layout::Humble;
+  return Ros2Layout::Jazzy;
+}
+
+Ros2Layout ros2LayoutFromEnvironment() { return ros2LayoutFor(std::getenv("ROS_DISTRO")); }
 
 std::string ros2TypeDescriptionJson(const std::string& type_name, Ros2Layout layout) {
   const std::map<std::string, Type> types = registry(layout);

@@ -20,6 +20,11 @@ namespace bath {
 // inserted texture and mesh-file fields. Humble is the layout sent on the wire.
 enum class Ros2Layout { Humble, Jazzy };
 
+// The layout of the ROS 2 the lab runs, from the ROS_DISTRO a sourced ROS 2 environment sets:
+// foxy, galactic, humble or unset = Humble; iron, jazzy, kilted, rolling and any newer = Jazzy.
+Ros2Layout ros2LayoutFor(const char* ros_distro);
+Ros2Layout ros2LayoutFromEnvironment();
+
 // The JSON text that is hashed, for a type such as "std_msgs/msg/String"; empty when the type is
 // not one of the described ones.
 std::string ros2TypeDescriptionJson(const std::string& type_name, Ros2Layout layout = Ros2Layout::Humble);

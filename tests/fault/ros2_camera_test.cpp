@@ -187,7 +187,8 @@ TEST_P(Ros2CameraBad, GivesItsMessageAndNoFrame) {
 
 INSTANTIATE_TEST_SUITE_P(
     Streams, Ros2CameraBad,
-    ::testing::Values(BadCase{{"--encoding", "rgb8"}, "encoding \"rgb8\" is not depth (16UC1 in mm or 32FC1 in m)"},
+    ::testing::Values(BadCase{{"--encoding", "rgb8"}, "encoding \"rgb8\" is a colour image; bathassist reads depth only"},
+                      BadCase{{"--encoding", "8UC3"}, "encoding \"8UC3\" is not depth (16UC1 in mm or 32FC1 in m)"},
                       BadCase{{"--info-width", "80"}, "image is 64x48 but camera_info describes 80x48"},
                       BadCase{{"--no-info"}, "images without camera_info: nothing on /camera/depth/camera_info"}));
 
@@ -244,7 +245,7 @@ TEST(Ros2Camera, TheEngineNeverMovesTheArmOnBadFrames) {
   auto cam = openCamera();
   ASSERT_TRUE(cam);
   cam->start();
-  ASSERT_TRUE(waitStatus(*cam, "is not depth", 20s)) << cam->status().message;
+  ASSERT_TRUE(waitStatus(*cam, "is a colour image", 20s)) << cam->status().message;
   LiveRig rig(cam.get());
   EXPECT_EQ(rig.run(1.0), 0.0);
   EXPECT_EQ(rig.snap().halt_reason, HaltReason::StaleCamera) << rig.snap().message;
@@ -300,6 +301,45 @@ TEST(Ros2PlanPublisher, APeerReceivesThePreviewPathInTheBaseFrame) {
   EXPECT_NE(peer.output().find("path poses=12 frame=bath_base"), std::string::npos) << peer.output();
   EXPECT_GT(pub->rounds(), 0u);
 }
+
+// A flat surface 1 m in front of the camera, 128x96; the box region cuts a 0.4 x 0.3 m patch.
+DepthFramePtr planeFrame() {
+  auto f = std::make_shared<DepthFrame>();
+  f->intrinsics = {128, 96, 100.0, 100.0, 63.5, 47.5};
+  f->depth_m.assign(128 * 96, 1.0f);
+  f->sequence = 1;
+  f->stamp = Clock::now();
+  return f;
+}
+
+// The region as a visualization_msgs/Marker, read by the peer in the layout it was sent in.
+class Ros2RegionMarker : public ::testing::TestWithParam<Ros2Layout> {};
+
+TEST_P(Ros2RegionMarker, APeerReceivesTheClosedOutlineInTheBaseFrame) {
+  const bool jazzy = GetParam() == Ros2Layout::Jazzy;
+  CameraPeer peer({jazzy ? "--marker-jazzy" : "--listen-marker", "--count", "1", "--linger", "20"});
+  ASSERT_TRUE(peer.started());
+  Ros2PlanOptions o;
+  o.domain_id = testDomain();
+  o.base_frame = "bath_base";
+  o.marker_layout = GetParam();
+  const DepthFramePtr frame = planeFrame();
+  std::string error;
+  auto pub = Ros2PlanPublisher::open(o, [](EngineSnapshot*) { return false; }, &error, [frame] { return frame; });
+  ASSERT_TRUE(pub) << error;
+  pub->setRegionSpec("box:-0.2,0.2,-0.15,0.15,0.5,1.5");
+  pub->start();
+  const auto t0 = Clock::now();
+  while (peer.output().find("marker ") == std::string::npos && Clock::now() - t0 < 20s)
+    std::this_thread::sleep_for(50ms);
+  // Rows 33..62 every 4 and the last (9 rows): 9 down the left, 9 up the right, 1 to close.
+  EXPECT_NE(peer.output().find("marker type=4 action=0 points=19 frame=bath_base ns=bathassist_region closed=1 text=\"\""),
+            std::string::npos)
+      << peer.output();
+  EXPECT_GT(pub->regionsPublished(), 0u);
+}
+
+INSTANTIATE_TEST_SUITE_P(Layouts, Ros2RegionMarker, ::testing::Values(Ros2Layout::Humble, Ros2Layout::Jazzy));
 
 // The acceptance: fitting on frames that came over ROS 2 gives the poses fitting on the
 // same recorded frames gives (within 0.1 deg and 1 mm). The peer publishes the frames as 32FC1.
@@ -381,6 +421,7 @@ TEST(Ros2TypeHashOnTheWire, EndpointsAnnounceTheirRihs01Hash) {
   Ros2PlanOptions o;
   o.domain_id = testDomain();
   o.camera_frame = "cam_optical";
+  o.marker_layout = Ros2Layout::Jazzy;
   std::string error;
   auto pub = Ros2PlanPublisher::open(o, [](EngineSnapshot*) { return false; }, &error);
   ASSERT_TRUE(pub) << error;
@@ -393,6 +434,8 @@ TEST(Ros2TypeHashOnTheWire, EndpointsAnnounceTheirRihs01Hash) {
       "typehash=RIHS01_1957a5bb3cee5da65c4e52e52b65a93df227efce4c20f8458b36e73066ca334b;",
       "endpoint rt/bathassist/target "
       "typehash=RIHS01_10f3786d7d40fd2b54367835614bff85d4ad3b5dab62bf8bca0cc232d73b4cd8;",
+      "endpoint rt/bathassist/region "
+      "typehash=RIHS01_45b13ccf791f225962bf74e746f9644518855d783a6f42ba0cc14fde2b4f3ce0;",
       "endpoint rt/tf_static typehash=RIHS01_",
   };
   auto all = [&] {

@@ -26,4 +26,10 @@ if(BATH_HAVE_DDS)
       BATH_DDS_CAMERA_PEER_PATH="$<TARGET_FILE:bath_dds_camera_peer>")
     add_dependencies(bath_fault_tests bath_dds_camera_peer)
   endif()
+  # The GUI test of the plan for RViz2 listens with the same peer.
+  if(TARGET gui_ros2_plan_test)
+    target_compile_definitions(gui_ros2_plan_test PRIVATE
+      BATH_DDS_CAMERA_PEER_PATH="$<TARGET_FILE:bath_dds_camera_peer>")
+    add_dependencies(gui_ros2_plan_test bath_dds_camera_peer)
+  endif()
 endif()

@@ -7,10 +7,14 @@
  *
  * usage: bath_dds_camera_peer [--domain N] [--topic T] [--encoding E] [--width W] [--height H]
  *   [--info-width W] [--info-height H] [--no-info] [--plumb-bob K1] [--frame-id ID] [--rate HZ]
- *   [--count N] [--linger S] [--listen-path] [--print-typehash] [--frames FILE [--repeat N] [--loop]]
+ *   [--count N] [--linger S] [--listen-path] [--listen-marker | --marker-jazzy] [--print-typehash]
+ *   [--frames FILE | --recording DIR [--repeat N] [--loop]]
  * --count frames are sent (0 = until killed); then the peer stays alive for --linger seconds
  * without sending (a stream that stops). With --listen-path it prints "path poses=N frame=F" for
- * the first Path received. --frames FILE publishes a recorded sequence instead of the pattern, as
+ * the first Path received; with --listen-marker "marker type=T action=A points=N frame=F" for the
+ * first region Marker with points (rt/bathassist/region, Humble layout; --marker-jazzy: the Iron /
+ * Jazzy layout). --recording DIR publishes
+ * the frames of a bathassist recording (docs/recording-format.md) the same way. --frames FILE publishes a recorded sequence instead of the pattern, as
  * 32FC1: FILE holds "BATHF32" and a NUL, uint32 width, height, count, double fx fy cx cy, then
  * count frames of width x height float32 metres (NaN = no return); frame i is stamped i + 1 s and
  * sent --repeat times (default 3: best-effort may lose a large sample); --loop starts again at the
@@ -63,6 +67,66 @@ static void pollPath(dds_entity_t reader, int* reported) {
   }
 }
 
+/* Reports the first region Marker with points; `jazzy` = the sample has the Iron / Jazzy layout. */
+static void pollMarker(dds_entity_t reader, int jazzy, int* reported) {
+  void* samples[1] = {NULL};
+  dds_sample_info_t info[1];
+  while (!*reported && dds_take(reader, samples, info, 1, 1) > 0) {
+    if (info[0].valid_data) {
+      const visualization_msgs_msg_dds__Marker_* h = (const visualization_msgs_msg_dds__Marker_*)samples[0];
+      const peer_jazzy_Marker_* j = (const peer_jazzy_Marker_*)samples[0];
+      const uint32_t n = jazzy ? j->points._length : h->points._length;
+      const geometry_msgs_msg_dds__Point_* p = jazzy ? j->points._buffer : h->points._buffer;
+      if (n > 0) {
+        const int closed = p[0].x == p[n - 1].x && p[0].y == p[n - 1].y && p[0].z == p[n - 1].z;
+        printf("marker type=%d action=%d points=%u frame=%s ns=%s closed=%d text=\"%s\"\n", jazzy ? j->type : h->type,
+               jazzy ? j->action : h->action, n, jazzy ? j->header.frame_id : h->header.frame_id,
+               jazzy ? j->ns : h->ns, closed, jazzy ? j->text : h->text);
+        fflush(stdout);
+        *reported = 1;
+      }
+    }
+    dds_return_loan(reader, samples, 1);
+  }
+}
+
+/* Reads a bathassist recording folder (manifest.txt + raw float32 frames) into *frames. */
+static int readRecording(const char* dir, unsigned* width, unsigned* height, uint32_t* count, double k[4],
+                         float** frames) {
+  char path[4096];
+  snprintf(path, sizeof path, "%s/manifest.txt", dir);
+  FILE* manifest = fopen(path, "r");
+  if (!manifest) return 0;
+  char line[8192], file[4096];
+  char* names[4096];
+  uint32_t n = 0;
+  while (fgets(line, sizeof line, manifest)) {
+    unsigned long long index, sequence, time_ns;
+    if (sscanf(line, "width %u", width) == 1 || sscanf(line, "height %u", height) == 1 ||
+        sscanf(line, "fx %lf", &k[0]) == 1 || sscanf(line, "fy %lf", &k[1]) == 1 || sscanf(line, "cx %lf", &k[2]) == 1 ||
+        sscanf(line, "cy %lf", &k[3]) == 1)
+      continue;
+    if (sscanf(line, "frame %llu %llu %llu %4095s", &index, &sequence, &time_ns, file) == 4 && n < 4096) {
+      names[n] = malloc(strlen(file) + 1);
+      strcpy(names[n++], file);
+    }
+  }
+  fclose(manifest);
+  const size_t px = (size_t)*width * *height;
+  if (n == 0 || px == 0) return 0;
+  *frames = malloc(px * n * 4);
+  int ok = *frames != NULL;
+  for (uint32_t i = 0; i < n; ++i) {
+    snprintf(path, sizeof path, "%s/%s", dir, names[i]);
+    FILE* in = ok ? fopen(path, "rb") : NULL;
+    ok = in && fread(*frames + px * i, 4, px, in) == px;
+    if (in) fclose(in);
+    free(names[i]);
+  }
+  *count = n;
+  return ok;
+}
+
 /* Prints the topic and USER_DATA of every endpoint discovered on the built-in topic `reader`. */
 static void pollEndpoints(dds_entity_t reader) {
   void* samples[8] = {NULL};
@@ -87,7 +151,7 @@ static void pollEndpoints(dds_entity_t reader) {
 }
 
 int main(int argc, char** argv) {
-  int domain = 0, no_info = 0, listen_path = 0, print_typehash = 0, loop = 0;
+  int domain = 0, no_info = 0, listen_path = 0, listen_marker = 0, marker_jazzy = 0, print_typehash = 0, loop = 0;
   const char* topic = "/camera/depth/image_rect_raw";
   const char* encoding = "16UC1";
   const char* frame_id = "camera_depth_optical_frame";
@@ -95,6 +159,7 @@ int main(int argc, char** argv) {
   double k1 = 0.0, rate = 30.0, linger_s = 0.0;
   long count = 0, repeat = 3;
   const char* frames_path = NULL;
+  const char* recording_dir = NULL;
   for (int i = 1; i < argc; ++i) {
     const int v = i + 1 < argc;
     if (!strcmp(argv[i], "--domain") && v) domain = atoi(argv[++i]);
@@ -111,6 +176,9 @@ int main(int argc, char** argv) {
     else if (!strcmp(argv[i], "--count") && v) count = atol(argv[++i]);
     else if (!strcmp(argv[i], "--linger") && v) linger_s = atof(argv[++i]);
     else if (!strcmp(argv[i], "--listen-path")) listen_path = 1;
+    else if (!strcmp(argv[i], "--listen-marker")) listen_marker = 1;
+    else if (!strcmp(argv[i], "--marker-jazzy")) listen_marker = marker_jazzy = 1;
+    else if (!strcmp(argv[i], "--recording") && v) recording_dir = argv[++i];
     else if (!strcmp(argv[i], "--print-typehash")) print_typehash = 1;
     else if (!strcmp(argv[i], "--frames") && v) frames_path = argv[++i];
     else if (!strcmp(argv[i], "--repeat") && v) repeat = atol(argv[++i]);
@@ -143,6 +211,13 @@ int main(int argc, char** argv) {
     fclose(in);
     encoding = "32FC1";
   }
+  if (recording_dir) {
+    if (!readRecording(recording_dir, &width, &height, &recorded_n, recorded_k, &recorded)) {
+      fprintf(stderr, "bath_dds_camera_peer: %s: not a readable bathassist recording\n", recording_dir);
+      return 2;
+    }
+    encoding = "32FC1";
+  }
   if (info_width == 0) info_width = width;
   if (info_height == 0) info_height = height;
   const char* uri = getenv("CYCLONEDDS_URI");
@@ -173,7 +248,7 @@ int main(int argc, char** argv) {
   dds_qset_data_representation(qos, 1, &xcdr1);
   const dds_entity_t image_writer = dds_create_writer(pp, image_topic, qos, NULL);
   const dds_entity_t info_writer = dds_create_writer(pp, info_topic, qos, NULL);
-  dds_entity_t path_reader = 0;
+  dds_entity_t path_reader = 0, marker_reader = 0;
   if (listen_path) {
     const dds_entity_t path_topic =
         dds_create_topic(pp, &nav_msgs_msg_dds__Path__desc, "rt/bathassist/preview_path", NULL, NULL);
@@ -184,18 +259,35 @@ int main(int argc, char** argv) {
     path_reader = dds_create_reader(pp, path_topic, rq, NULL);
     dds_delete_qos(rq);
   }
+  /* The Jazzy layout under the ROS 2 type name: a copy of its descriptor with that name. */
+  const dds_topic_descriptor_t* j = &peer_jazzy_Marker__desc;
+  const dds_topic_descriptor_t jazzy_desc = {j->m_size, j->m_align, j->m_flagset, j->m_nkeys,
+                                             visualization_msgs_msg_dds__Marker__desc.m_typename, j->m_keys, j->m_nops,
+                                             j->m_ops, j->m_meta, j->type_information, j->type_mapping,
+                                             j->restrict_data_representation};
+  if (listen_marker) {
+    const dds_entity_t marker_topic =
+        dds_create_topic(pp, marker_jazzy ? &jazzy_desc : &visualization_msgs_msg_dds__Marker__desc,
+                         "rt/bathassist/region", NULL, NULL);
+    dds_qos_t* rq = dds_create_qos();
+    dds_qset_reliability(rq, DDS_RELIABILITY_RELIABLE, DDS_MSECS(100));
+    dds_qset_history(rq, DDS_HISTORY_KEEP_LAST, 1);
+    dds_qset_data_representation(rq, 1, &xcdr1);
+    marker_reader = dds_create_reader(pp, marker_topic, rq, NULL);
+    dds_delete_qos(rq);
+  }
   dds_delete_qos(qos);
   dds_entity_t subs_reader = 0, pubs_reader = 0;
   if (print_typehash) {
     subs_reader = dds_create_reader(pp, DDS_BUILTIN_TOPIC_DCPSSUBSCRIPTION, NULL, NULL);
     pubs_reader = dds_create_reader(pp, DDS_BUILTIN_TOPIC_DCPSPUBLICATION, NULL, NULL);
   }
-  if (image_writer < 0 || info_writer < 0 || path_reader < 0) {
+  if (image_writer < 0 || info_writer < 0 || path_reader < 0 || marker_reader < 0) {
     fprintf(stderr, "bath_dds_camera_peer: cannot create the writers or the reader\n");
     return 2;
   }
   const int is_float = strcmp(encoding, "32FC1") == 0;
-  const unsigned bpp = is_float ? 4u : (strcmp(encoding, "rgb8") == 0 || strcmp(encoding, "bgr8") == 0 ? 3u : 2u);
+  const unsigned bpp = is_float ? 4u : (strcmp(encoding, "rgb8") == 0 || strcmp(encoding, "bgr8") == 0 || strcmp(encoding, "8UC3") == 0 ? 3u : 2u);
   const unsigned step = width * bpp;
   uint8_t* data = calloc((size_t)step * height, 1);
   for (unsigned v = 0; v < height; ++v)
@@ -244,7 +336,7 @@ int main(int argc, char** argv) {
   const double p[12] = {k[0], 0, k[2], 0, 0, k[4], k[5], 0, 0, 0, 1, 0};
   memcpy(info.p, p, sizeof p);
 
-  int reported = 0;
+  int reported = 0, marker_reported = 0;
   if (recorded) {
     long sent = 0;
     do {
@@ -256,6 +348,8 @@ int main(int argc, char** argv) {
           image.data._buffer = (uint8_t*)(recorded + (size_t)i * width * height);
           dds_write(info_writer, &info);
           dds_write(image_writer, &image);
+          if (listen_path) pollPath(path_reader, &reported);
+          if (listen_marker) pollMarker(marker_reader, marker_jazzy, &marker_reported);
           sleepSeconds(1.0 / rate);
         }
     } while (loop);
@@ -267,6 +361,7 @@ int main(int argc, char** argv) {
     if (!no_info) dds_write(info_writer, &info);
     dds_write(image_writer, &image);
     if (listen_path) pollPath(path_reader, &reported);
+    if (listen_marker) pollMarker(marker_reader, marker_jazzy, &marker_reported);
     if (print_typehash) {
       pollEndpoints(subs_reader);
       pollEndpoints(pubs_reader);
@@ -275,6 +370,7 @@ int main(int argc, char** argv) {
   }
   for (double t = 0.0; t < linger_s; t += 0.01) {
     if (listen_path) pollPath(path_reader, &reported);
+    if (listen_marker) pollMarker(marker_reader, marker_jazzy, &marker_reported);
     if (print_typehash) {
       pollEndpoints(subs_reader);
       pollEndpoints(pubs_reader);

@@ -1,9 +1,11 @@
-// ROS 2 depth images and camera_info to frames (no DDS needed), and the RIHS01 type hashes
-// against the values ROS 2 itself publishes.
+// ROS 2 depth images and camera_info to frames (no DDS needed), the region outline the plan
+// publisher sends as a Marker, and the RIHS01 type hashes against the values ROS 2 itself publishes.
 #if BATH_HAVE_DDS
 
 #include "devices/dds/ros2_image.h"
+#include "devices/dds/ros2_plan_publisher.h"
 #include "devices/dds/ros2_type_hash.h"
+#include "engine/segmentation.h"
 
 #include <gtest/gtest.h>
 
@@ -106,7 +108,12 @@ TEST(Ros2Image, BadImagesGiveTheirMessageAndNoFrame) {
   ASSERT_TRUE(c.setCameraInfo(info(), &error));
   im.view.encoding = "bgr8";
   EXPECT_FALSE(c.convert(im.view, Clock::now(), 0, &error));
-  EXPECT_EQ(error, "image encoding \"bgr8\" is not depth (16UC1 in mm or 32FC1 in m)");
+  EXPECT_EQ(error,
+            "image encoding \"bgr8\" is a colour image; bathassist reads depth only (16UC1 in mm or 32FC1 in m): "
+            "give the depth topic, e.g. ros2:/camera/depth/image_rect_raw");
+  im.view.encoding = "8UC3";
+  EXPECT_FALSE(c.convert(im.view, Clock::now(), 0, &error));
+  EXPECT_EQ(error, "image encoding \"8UC3\" is not depth (16UC1 in mm or 32FC1 in m)");
   im = image16(8, 7);
   EXPECT_FALSE(c.convert(im.view, Clock::now(), 0, &error));
   EXPECT_EQ(error, "image is 8x7 but camera_info describes 8x6");
@@ -311,6 +318,50 @@ TEST(Ros2TypeHash, TheHashedTextIsTheCanonicalJson) {
             "{\"type_description\": {\"type_name\": \"std_msgs/msg/String\", \"fields\": [{\"name\": \"data\", "
             "\"type\": {\"type_id\": 17, \"capacity\": 0, \"string_capacity\": 0, \"nested_type_name\": \"\"}}]}, "
             "\"referenced_type_descriptions\": []}");
+}
+
+// The outline of a region: each sampled row's first and last pixel, down the left and up the right.
+TEST(Ros2RegionOutline, FollowsTheRowExtentsOfTheRegionAndCloses) {
+  DepthFrame f;
+  f.intrinsics = {40, 30, 50.0, 50.0, 19.5, 14.5};
+  f.depth_m.assign(40 * 30, 1.0f);
+  // A region that narrows towards the bottom: row v spans u = 5 + v/2 .. 30 - v/2, rows 4..20.
+  Segmentation seg;
+  seg.width = 40;
+  seg.height = 30;
+  seg.mask.assign(40 * 30, 0);
+  for (int v = 4; v <= 20; ++v)
+    for (int u = 5 + v / 2; u <= 30 - v / 2; ++u) seg.mask[static_cast<std::size_t>(v) * 40 + u] = 1;
+  f.depth_m[static_cast<std::size_t>(8) * 40 + 9] = DepthFrame::kNoReturn;  // row 8's first pixel has no depth
+  seg.bbox = {7, 28, 4, 20};
+  seg.status = RegionStatus::Valid;
+  const std::vector<Eigen::Vector3d> outline = regionOutline(seg, f, 4);
+  // Rows 4, 8, 12, 16, 20: five down the left, five up the right, and back to the start.
+  ASSERT_EQ(outline.size(), 11u);
+  EXPECT_TRUE(outline.front().isApprox(f.intrinsics.backProject(7, 4, 1.0)));
+  EXPECT_TRUE(outline[1].isApprox(f.intrinsics.backProject(10, 8, 1.0)));  // 9 has no depth
+  EXPECT_TRUE(outline[4].isApprox(f.intrinsics.backProject(15, 20, 1.0)));
+  EXPECT_TRUE(outline[5].isApprox(f.intrinsics.backProject(20, 20, 1.0)));
+  EXPECT_TRUE(outline[9].isApprox(f.intrinsics.backProject(28, 4, 1.0)));
+  EXPECT_TRUE(outline.back().isApprox(outline.front()));
+  // A step past the height still takes the first and the last row.
+  EXPECT_EQ(regionOutline(seg, f, 100).size(), 5u);
+  // No valid region, or a frame of another size: no outline.
+  seg.status = RegionStatus::TooSmall;
+  EXPECT_TRUE(regionOutline(seg, f, 4).empty());
+  seg.status = RegionStatus::Valid;
+  f.intrinsics.width = 39;
+  EXPECT_TRUE(regionOutline(seg, f, 4).empty());
+}
+
+TEST(Ros2TypeHash, TheLayoutFollowsRosDistro) {
+  EXPECT_EQ(ros2LayoutFor(nullptr), Ros2Layout::Humble);
+  EXPECT_EQ(ros2LayoutFor(""), Ros2Layout::Humble);
+  EXPECT_EQ(ros2LayoutFor("humble"), Ros2Layout::Humble);
+  EXPECT_EQ(ros2LayoutFor("foxy"), Ros2Layout::Humble);
+  EXPECT_EQ(ros2LayoutFor("iron"), Ros2Layout::Jazzy);
+  EXPECT_EQ(ros2LayoutFor("jazzy"), Ros2Layout::Jazzy);
+  EXPECT_EQ(ros2LayoutFor("rolling"), Ros2Layout::Jazzy);
 }
 
 }  // namespace
