@@ -10,6 +10,7 @@
 #include "engine/routine.h"
 #include "engine/segmentation.h"
 #if BATH_HAVE_DDS
+#include "devices/dds/dds_domain.h"
 #include "devices/dds/ros2_plan_publisher.h"
 #endif
 
@@ -66,7 +67,7 @@ bath::cli::CommandSpec runSpec() {
       .unit("Hz")
       .text("log", "FILE", "one line per second (state, poses, timing, memory) plus every engine event")
       .files()
-      .integer("domain", "N", Range::closed(0, 232), "DDS domain id (default 0)")
+      .integer("domain", "N", Range::closed(0, 232), "DDS domain id (default $ROS_DOMAIN_ID, else 0), for the arm and the plan")
       .text("frame-id", "ID", "DDS header frame (default base_link)")
       .text("region", "SPEC",
             "segmentation (overrides the routine's region_spec, default preset:back):\n"
@@ -116,7 +117,16 @@ int runCommand(const bath::cli::ParsedArgs& args) {
   const std::string log_file = args.text("log");
   const double duration_s = args.real("duration", 86400.0);
   const double rate_hz = args.real("rate", 100.0);
-  const long long domain = args.integer("domain", 0);
+  // ROS 2's convention: the domain is ROS_DOMAIN_ID unless given (a ros2: camera always reads it).
+  long long domain = args.integer("domain", 0);
+#if BATH_HAVE_DDS
+  if (!args.has("domain")) {
+    int env_domain = 0;
+    std::string why;
+    if (!DdsDomain::rosDomainFromEnvironment(&env_domain, &why)) return cli::fail(kName, why);
+    domain = env_domain;
+  }
+#endif
 
   // Depth frames (~0.9 MB each, 30 a second) are recycled from the heap and the heap is never
   // trimmed: no mmap/munmap (and no page faults) on the engine thread when it drops the last

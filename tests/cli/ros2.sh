@@ -34,7 +34,9 @@ compare=$(paste -d, "$work/seq.csv" "$work/ros2.csv" | awk -F, 'NR > 1 {
   if ($18 != $36) { bad = 1; print "validity differs at row " NR }
   if ($18 == 1) {
     mm = 1000 * sqrt(($5 - $23)^2 + ($6 - $24)^2 + ($7 - $25)^2)
-    d = $14 * $32 + $15 * $33 + $16 * $34 + $17 * $35; if (d < 0) d = -d; if (d > 1) d = 1
+    # |q1 . q2| / (|q1| |q2|): the CSV rounds the components, so they are normalised first.
+    d = ($14 * $32 + $15 * $33 + $16 * $34 + $17 * $35) / sqrt(($14^2 + $15^2 + $16^2 + $17^2) * ($32^2 + $33^2 + $34^2 + $35^2))
+    if (d < 0) d = -d; if (d > 1) d = 1
     deg = 2 * atan2(sqrt(1 - d * d), d) * 180 / 3.14159265358979
     if (mm > worst_mm) worst_mm = mm; if (deg > worst_deg) worst_deg = deg; n++
   }
