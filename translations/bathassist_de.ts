@@ -849,6 +849,18 @@ Plant Waschbahnen für einen Bade-Assistenzroboter anhand aktueller Tiefenbilder
         <source>Loop the recording</source>
         <translation>Aufnahme in Schleife abspielen</translation>
     </message>
+    <message>
+        <source>Publish the plan to ROS 2</source>
+        <translation>Den Plan an ROS 2 veröffentlichen</translation>
+    </message>
+    <message>
+        <source>ROS 2</source>
+        <translation>ROS 2</translation>
+    </message>
+    <message>
+        <source>The plan cannot be published to ROS 2: %1</source>
+        <translation>Der Plan kann nicht an ROS 2 veröffentlicht werden: %1</translation>
+    </message>
 </context>
 <context>
     <name>bath::PathCanvas</name>

@@ -849,6 +849,18 @@ Plans washing paths on live depth data for an assistive bath robot.</source>
         <source>Loop the recording</source>
         <translation>Επανάληψη της εγγραφής</translation>
     </message>
+    <message>
+        <source>Publish the plan to ROS 2</source>
+        <translation>Δημοσίευση του σχεδίου στο ROS 2</translation>
+    </message>
+    <message>
+        <source>ROS 2</source>
+        <translation>ROS 2</translation>
+    </message>
+    <message>
+        <source>The plan cannot be published to ROS 2: %1</source>
+        <translation>Το σχέδιο δεν μπορεί να δημοσιευτεί στο ROS 2: %1</translation>
+    </message>
 </context>
 <context>
     <name>bath::PathCanvas</name>

@@ -849,6 +849,18 @@ Pianifica i percorsi di lavaggio per un robot di assistenza al bagno, usando le 
         <source>Loop the recording</source>
         <translation>Riproduci la registrazione in ciclo</translation>
     </message>
+    <message>
+        <source>Publish the plan to ROS 2</source>
+        <translation>Pubblica il piano su ROS 2</translation>
+    </message>
+    <message>
+        <source>ROS 2</source>
+        <translation>ROS 2</translation>
+    </message>
+    <message>
+        <source>The plan cannot be published to ROS 2: %1</source>
+        <translation>Il piano non può essere pubblicato su ROS 2: %1</translation>
+    </message>
 </context>
 <context>
     <name>bath::PathCanvas</name>
