@@ -67,6 +67,20 @@ static void pollPath(dds_entity_t reader, int* reported) {
   }
 }
 
+/* A reader of one of the plan topics: reliable, keep-last 1, XCDR1 (a negative handle on failure). */
+static dds_entity_t planReader(dds_entity_t pp, const dds_topic_descriptor_t* desc, const char* name) {
+  const dds_entity_t topic = dds_create_topic(pp, desc, name, NULL, NULL);
+  if (topic < 0) return topic;
+  dds_qos_t* rq = dds_create_qos();
+  dds_qset_reliability(rq, DDS_RELIABILITY_RELIABLE, DDS_MSECS(100));
+  dds_qset_history(rq, DDS_HISTORY_KEEP_LAST, 1);
+  const dds_data_representation_id_t xcdr1 = DDS_DATA_REPRESENTATION_XCDR1;
+  dds_qset_data_representation(rq, 1, &xcdr1);
+  const dds_entity_t reader = dds_create_reader(pp, topic, rq, NULL);
+  dds_delete_qos(rq);
+  return reader;
+}
+
 /* Reports the first region Marker with points; `jazzy` = the sample has the Iron / Jazzy layout. */
 static void pollMarker(dds_entity_t reader, int jazzy, int* reported) {
   void* samples[1] = {NULL};
@@ -249,33 +263,16 @@ int main(int argc, char** argv) {
   const dds_entity_t image_writer = dds_create_writer(pp, image_topic, qos, NULL);
   const dds_entity_t info_writer = dds_create_writer(pp, info_topic, qos, NULL);
   dds_entity_t path_reader = 0, marker_reader = 0;
-  if (listen_path) {
-    const dds_entity_t path_topic =
-        dds_create_topic(pp, &nav_msgs_msg_dds__Path__desc, "rt/bathassist/preview_path", NULL, NULL);
-    dds_qos_t* rq = dds_create_qos();
-    dds_qset_reliability(rq, DDS_RELIABILITY_RELIABLE, DDS_MSECS(100));
-    dds_qset_history(rq, DDS_HISTORY_KEEP_LAST, 1);
-    dds_qset_data_representation(rq, 1, &xcdr1);
-    path_reader = dds_create_reader(pp, path_topic, rq, NULL);
-    dds_delete_qos(rq);
-  }
+  if (listen_path) path_reader = planReader(pp, &nav_msgs_msg_dds__Path__desc, "rt/bathassist/preview_path");
   /* The Jazzy layout under the ROS 2 type name: a copy of its descriptor with that name. */
   const dds_topic_descriptor_t* j = &peer_jazzy_Marker__desc;
   const dds_topic_descriptor_t jazzy_desc = {j->m_size, j->m_align, j->m_flagset, j->m_nkeys,
                                              visualization_msgs_msg_dds__Marker__desc.m_typename, j->m_keys, j->m_nops,
                                              j->m_ops, j->m_meta, j->type_information, j->type_mapping,
                                              j->restrict_data_representation};
-  if (listen_marker) {
-    const dds_entity_t marker_topic =
-        dds_create_topic(pp, marker_jazzy ? &jazzy_desc : &visualization_msgs_msg_dds__Marker__desc,
-                         "rt/bathassist/region", NULL, NULL);
-    dds_qos_t* rq = dds_create_qos();
-    dds_qset_reliability(rq, DDS_RELIABILITY_RELIABLE, DDS_MSECS(100));
-    dds_qset_history(rq, DDS_HISTORY_KEEP_LAST, 1);
-    dds_qset_data_representation(rq, 1, &xcdr1);
-    marker_reader = dds_create_reader(pp, marker_topic, rq, NULL);
-    dds_delete_qos(rq);
-  }
+  if (listen_marker)
+    marker_reader = planReader(pp, marker_jazzy ? &jazzy_desc : &visualization_msgs_msg_dds__Marker__desc,
+                               "rt/bathassist/region");
   dds_delete_qos(qos);
   dds_entity_t subs_reader = 0, pubs_reader = 0;
   if (print_typehash) {
