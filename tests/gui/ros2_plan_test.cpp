@@ -7,6 +7,7 @@
 #include "widgets/routine_panel.h"
 
 #include <QAction>
+#include <QElapsedTimer>
 #include <QProcess>
 #include <QPushButton>
 #include <QSettings>
@@ -48,7 +49,14 @@ class Ros2PlanTest : public QObject {
     QVERIFY(publish);
     QVERIFY(publish->isEnabled());
     QVERIFY(!publish->isChecked());
+    // Opening the publisher (a DDS participant, no waiting on peers) is the only DDS work on the GUI
+    // thread; it must stay well inside the screen watchdog's 1 s, after which the arm would halt.
+    QElapsedTimer opening;
+    opening.start();
     publish->trigger();
+    const qint64 opening_ms = opening.elapsed();
+    qInfo("opening the plan publisher on the GUI thread took %lld ms", static_cast<long long>(opening_ms));
+    QVERIFY2(opening_ms < 500, qPrintable(QString::number(opening_ms)));
     QVERIFY(publish->isChecked());
     QVERIFY2(system.publishingPlan(), system.planProblem().c_str());
     QCOMPARE(QSettings().value(QLatin1String(bath::kPublishPlanSetting)).toBool(), true);
