@@ -861,6 +861,10 @@ Plant Waschbahnen für einen Bade-Assistenzroboter anhand aktueller Tiefenbilder
         <source>The plan cannot be published to ROS 2: %1</source>
         <translation>Der Plan kann nicht an ROS 2 veröffentlicht werden: %1</translation>
     </message>
+    <message>
+        <source>The arm is holding still and goes on by itself. Press STOP to end the wash.</source>
+        <translation>Der Arm hält still und macht von selbst weiter. Drücken Sie STOPP, um das Waschen zu beenden.</translation>
+    </message>
 </context>
 <context>
     <name>bath::PathCanvas</name>

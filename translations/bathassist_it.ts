@@ -861,6 +861,10 @@ Pianifica i percorsi di lavaggio per un robot di assistenza al bagno, usando le 
         <source>The plan cannot be published to ROS 2: %1</source>
         <translation>Il piano non può essere pubblicato su ROS 2: %1</translation>
     </message>
+    <message>
+        <source>The arm is holding still and goes on by itself. Press STOP to end the wash.</source>
+        <translation>Il braccio resta fermo e riprende da solo. Premete STOP per terminare il lavaggio.</translation>
+    </message>
 </context>
 <context>
     <name>bath::PathCanvas</name>
