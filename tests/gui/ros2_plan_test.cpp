@@ -21,7 +21,8 @@ class Ros2PlanTest : public QObject {
  private slots:
   void the_gui_publishes_the_path_and_the_region_to_a_ros2_peer() {
 #if BATH_HAVE_DDS && defined(BATH_DDS_CAMERA_PEER_PATH)
-    QCoreApplication::setOrganizationName(QStringLiteral("bathassist-tests"));
+    // Settings of its own: other GUI tests running meanwhile must not see the plan setting on.
+    QCoreApplication::setOrganizationName(QStringLiteral("bathassist-tests-ros2"));
     QSettings().setValue(QLatin1String(bath::kPublishPlanSetting), false);
     // A domain of this test's own (the fault tests use 10..199).
     const QByteArray domain = QByteArray::number(200 + static_cast<int>(getpid() % 30));
