@@ -265,11 +265,15 @@ TEST(Ros2Camera, TheEngineHaltsWhenTheStreamStops) {
   while (moving < 0.01 && Clock::now() - t0 < 3s) moving = std::max(moving, rig.run(0.05));
   ASSERT_GT(moving, 0.01) << rig.snap().message;
   // ... and is halted for good once they stop (150 frames at 30 Hz: 5 s after the peer started).
+  // A loaded machine can starve the stream for 100 ms before that (a stale halt that clears when
+  // frames come again), so the halt is judged once the camera says the stream has stopped.
   const auto t1 = Clock::now();
-  while (rig.snap().halt_reason != HaltReason::StaleCamera && Clock::now() - t1 < 10s) rig.run(0.05);
-  EXPECT_EQ(rig.snap().halt_reason, HaltReason::StaleCamera) << rig.snap().message;
+  while (cam->status().message.find("stream stopped") == std::string::npos && Clock::now() - t1 < 15s) rig.run(0.05);
+  ASSERT_NE(cam->status().message.find("stream stopped"), std::string::npos) << cam->status().message;
   rig.run(0.3);  // decelerating to zero
-  EXPECT_EQ(rig.run(1.0), 0.0);
+  EXPECT_EQ(rig.snap().halt_reason, HaltReason::StaleCamera) << rig.snap().message;
+  EXPECT_EQ(rig.run(1.0), 0.0) << rig.snap().message;
+  EXPECT_EQ(rig.snap().halt_reason, HaltReason::StaleCamera) << rig.snap().message;
 }
 
 TEST(Ros2PlanPublisher, APeerReceivesThePreviewPathInTheBaseFrame) {
