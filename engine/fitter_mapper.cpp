@@ -230,9 +230,17 @@ MappedPose FitterMapper::map(const Eigen::Vector2d& point, const Eigen::Vector2d
   }
   const Eigen::Vector2d q = point.cwiseMax(0.0).cwiseMin(1.0);
   const Eigen::Vector2d dir = tangent.norm() > 1e-9 ? tangent : Eigen::Vector2d::UnitX();
-  // The stabilised map gives the pixel and the image direction.
-  const Eigen::Vector2d pixel = stable_.toImage(q);
-  const Eigen::Vector2d image_dir = stable_.directionToImage(q, dir);
+  // The stabilised map gives the pixel and the image direction; with face_plane_map the face's plane
+  // map of the newest segmented frame does, not stabilised: a rigid face's plane fitted to thousands
+  // of points moves by well under a millimetre from frame to frame.
+  const bool plane = config_.fitter.face_plane_map;
+  const Eigen::Vector2d pixel = plane ? fitter_->planeMap().toImage(q) : stable_.toImage(q);
+  const Eigen::Vector2d image_dir = plane ? fitter_->planeMap().directionToImage(q, dir) : stable_.directionToImage(q, dir);
+  if (plane && !(pixel.allFinite() && image_dir.allFinite())) {
+    out.status = MapStatus::RegionLost;
+    out.reason = "region lost: no flat face for the plane map";
+    return out;
+  }
   SurfacePose p = poseAtPixel(pixel, image_dir);
   if (!p.valid() && p.status != PoseStatus::NoRegion) {
     Eigen::Vector2d clamped = pixel;

@@ -22,6 +22,16 @@ SurfacePose PathFitter::poseAt(const Eigen::Vector2d& canonical, const Eigen::Ve
 
 SurfacePose PathFitter::fitAt(const Eigen::Vector2d& canonical, const Eigen::Vector2d& canonical_direction,
                               int row_step) {
+  if (config_.face_plane_map) {
+    if (frame_ && segmenter_.result().valid() && !plane_map_.valid()) {
+      SurfacePose pose;
+      pose.status = PoseStatus::NoRegion;
+      pose.reason = "no flat face in the region for the plane map";
+      return pose;
+    }
+    return poseAtPixel(plane_map_.toImage(canonical), plane_map_.directionToImage(canonical, canonical_direction),
+                       row_step);
+  }
   if (frame_ && segmenter_.result().valid() && !map_.valid()) {
     SurfacePose pose;
     pose.status = PoseStatus::NoRegion;
@@ -75,6 +85,7 @@ void PathFitter::update(DepthFramePtr frame, double current_fraction) {
   valid_preview_ = 0;
   if (!frame_) {
     map_ = CanonicalMap();
+    plane_map_.reset();
     for (auto& p : preview_) p = poseAt(Eigen::Vector2d::Zero(), Eigen::Vector2d::UnitX());
     current_ = poseAt(Eigen::Vector2d::Zero(), Eigen::Vector2d::UnitX());
     return;
@@ -84,8 +95,14 @@ void PathFitter::update(DepthFramePtr frame, double current_fraction) {
     map_.fit(seg, config_.rotation, config_.shape,
              config_.shape == MapShape::Rows ? windowRadiusPx(*frame_, seg, estimator_) : 0.0);
     map_.inset(config_.edge_inset_fraction);
+    if (config_.face_plane_map) {
+      plane_map_.fit(*frame_, seg);
+      plane_map_.inset(config_.edge_inset_fraction);
+    }
+  } else {
+    map_ = CanonicalMap();
+    plane_map_.reset();
   }
-  else map_ = CanonicalMap();
   // The edge test once per pixel here, instead of once per pixel per overlapping window.
   estimator_.maskEdges(*frame_, seg, &fit_region_);
   for (std::size_t i = 0; i < preview_.size(); ++i) {
