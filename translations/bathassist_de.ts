@@ -850,6 +850,18 @@ Plant Waschbahnen für einen Bade-Assistenzroboter anhand aktueller Tiefenbilder
         <translation>Aufnahme in Schleife abspielen</translation>
     </message>
     <message>
+        <source>Publish the plan to ROS 2</source>
+        <translation>Den Plan an ROS 2 veröffentlichen</translation>
+    </message>
+    <message>
+        <source>ROS 2</source>
+        <translation>ROS 2</translation>
+    </message>
+    <message>
+        <source>The plan cannot be published to ROS 2: %1</source>
+        <translation>Der Plan kann nicht an ROS 2 veröffentlicht werden: %1</translation>
+    </message>
+    <message>
         <source>The arm is holding still and goes on by itself. Press STOP to end the wash.</source>
         <translation>Der Arm hält still und macht von selbst weiter. Drücken Sie STOPP, um das Waschen zu beenden.</translation>
     </message>

@@ -850,6 +850,18 @@ Plans washing paths on live depth data for an assistive bath robot.</source>
         <translation>Επανάληψη της εγγραφής</translation>
     </message>
     <message>
+        <source>Publish the plan to ROS 2</source>
+        <translation>Δημοσίευση του σχεδίου στο ROS 2</translation>
+    </message>
+    <message>
+        <source>ROS 2</source>
+        <translation>ROS 2</translation>
+    </message>
+    <message>
+        <source>The plan cannot be published to ROS 2: %1</source>
+        <translation>Το σχέδιο δεν μπορεί να δημοσιευτεί στο ROS 2: %1</translation>
+    </message>
+    <message>
         <source>The arm is holding still and goes on by itself. Press STOP to end the wash.</source>
         <translation>Ο βραχίονας μένει ακίνητος και συνεχίζει μόνος του. Πατήστε ΣΤΟΠ για να τελειώσει το πλύσιμο.</translation>
     </message>

@@ -850,6 +850,18 @@ Pianifica i percorsi di lavaggio per un robot di assistenza al bagno, usando le 
         <translation>Riproduci la registrazione in ciclo</translation>
     </message>
     <message>
+        <source>Publish the plan to ROS 2</source>
+        <translation>Pubblica il piano su ROS 2</translation>
+    </message>
+    <message>
+        <source>ROS 2</source>
+        <translation>ROS 2</translation>
+    </message>
+    <message>
+        <source>The plan cannot be published to ROS 2: %1</source>
+        <translation>Il piano non può essere pubblicato su ROS 2: %1</translation>
+    </message>
+    <message>
         <source>The arm is holding still and goes on by itself. Press STOP to end the wash.</source>
         <translation>Il braccio resta fermo e riprende da solo. Premete STOP per terminare il lavaggio.</translation>
     </message>
