@@ -80,7 +80,53 @@ void KinectNoiseModel::apply(const Intrinsics& intrinsics, const std::vector<flo
   const double q = params_.quantum_m;
   const float qf = static_cast<float>(q), inv_q = q > 0 ? static_cast<float>(1.0 / q) : 0.0f;
   const float half_pi = std::numbers::pi_v<float> / 2.0f;
-  constexpr int kDu[4] = {1, -1, 0, 0}, kDv[4] = {0, 0, 1, -1};
+  // Pass 1, in image order: everything that depends only on the source pixel (range, depth edge,
+  // incidence, axial sigma), so the random pass below reads a byte and two floats per pixel instead
+  // of a ray and a normal scattered over megabytes. The same expressions as before, so the same bits.
+  const std::size_t n = clean.size();
+  code_.resize(n);
+  sigma_.resize(n);
+  keep_.resize(n);
+  for (int v = 0; v < h; ++v) {
+    const std::size_t row = static_cast<std::size_t>(v) * w;
+    const float* up = v > 0 ? clean.data() + row - w : nullptr;
+    const float* down = v + 1 < h ? clean.data() + row + w : nullptr;
+    const float* mid = clean.data() + row;
+    for (int u = 0; u < w; ++u) {
+      const std::size_t s = row + static_cast<std::size_t>(u);
+      const float z = mid[u];
+      if (!(z >= min_z && z <= max_z)) {
+        code_[s] = 0;
+        continue;
+      }
+      // Depth edges: mixed returns are discarded by the sensor's own filter. NaN neighbours count.
+      bool at_edge = false;
+      if (u + 1 < w && !(std::abs(mid[u + 1] - z) <= jump)) at_edge = true;
+      if (u > 0 && !(std::abs(mid[u - 1] - z) <= jump)) at_edge = true;
+      if (down && !(std::abs(down[u] - z) <= jump)) at_edge = true;
+      if (up && !(std::abs(up[u] - z) <= jump)) at_edge = true;
+      std::uint8_t code = static_cast<std::uint8_t>(kInRange | (at_edge ? kAtEdge : 0));
+      // Incidence angle between the viewing ray and the normal.
+      const float cos_theta = std::abs(rays_[s].dot(normals[s]));
+      if (cos_theta <= cos_none) {
+        code_[s] = static_cast<std::uint8_t>(code | kNoReturn);
+        continue;
+      }
+      if (cos_theta < cos_start) {
+        code = static_cast<std::uint8_t>(code | kGrazing);
+        keep_[s] = (cos_theta - cos_none) / (cos_start - cos_none);
+      }
+      // The same formula as axialSigma_m, in float with a fast acos: this runs 200 000 times a frame.
+      const float theta = fastAcos(std::min(cos_theta, 1.0f));
+      const float rest = half_pi - theta;
+      sigma_[s] = (1.5f - 0.5f * z + 0.3f * z * z + 0.1f * z * std::sqrt(z) * theta * theta / (rest * rest)) * 1e-3f;
+      code_[s] = code;
+    }
+  }
+  // Pass 2: one draw per pixel picks its source (lateral noise), further draws only where the
+  // source needs them, in the order the model always drew them.
+  const std::uint8_t* codes = code_.data();
+  float* o = out->data();
   for (int v = 0; v < h; ++v) {
     for (int u = 0; u < w; ++u) {
       // Lateral noise: the return comes from a neighbouring point of the surface.
@@ -88,28 +134,13 @@ void KinectNoiseModel::apply(const Intrinsics& intrinsics, const std::vector<flo
       const int su = std::clamp(u + lateral_table_[bits >> (64 - kTableBits)], 0, w - 1);
       const int sv = std::clamp(v + lateral_table_[(bits >> 8) & ((std::uint64_t{1} << kTableBits) - 1)], 0, h - 1);
       const std::size_t s = static_cast<std::size_t>(sv) * w + su;
-      const float z = clean[s];
-      if (!(z >= min_z && z <= max_z)) continue;
-      // Depth edges: mixed returns are discarded by the sensor's own filter.
-      bool at_edge = false;
-      for (int k = 0; k < 4; ++k) {
-        const int nu = su + kDu[k], nv = sv + kDv[k];
-        if (nu < 0 || nv < 0 || nu >= w || nv >= h) continue;
-        const float zn = clean[static_cast<std::size_t>(nv) * w + nu];
-        if (!(std::abs(zn - z) <= jump)) at_edge = true;  // NaN neighbour counts as an edge
-      }
-      if (at_edge && uniform01() < params_.edge_drop_probability) continue;
-      // Incidence angle between the viewing ray and the normal.
-      const float cos_theta = std::abs(rays_[s].dot(normals[s]));
-      if (cos_theta <= cos_none) continue;
-      if (cos_theta < cos_start && uniform01() > (cos_theta - cos_none) / (cos_start - cos_none)) continue;
-      // The same formula as axialSigma_m, in float with a fast acos: this runs 200 000 times a frame.
-      const float theta = fastAcos(std::min(cos_theta, 1.0f));
-      const float rest = half_pi - theta;
-      const float sigma_m =
-          (1.5f - 0.5f * z + 0.3f * z * z + 0.1f * z * std::sqrt(z) * theta * theta / (rest * rest)) * 1e-3f;
-      const float noisy = z + sigma_m * gaussian();
-      (*out)[static_cast<std::size_t>(v) * w + u] = q > 0 ? std::floor(noisy * inv_q + 0.5f) * qf : noisy;
+      const std::uint8_t code = codes[s];
+      if (code == 0) continue;
+      if ((code & kAtEdge) && uniform01() < params_.edge_drop_probability) continue;
+      if (code & kNoReturn) continue;
+      if ((code & kGrazing) && uniform01() > keep_[s]) continue;
+      const float noisy = clean[s] + sigma_[s] * gaussian();
+      o[static_cast<std::size_t>(v) * w + u] = q > 0 ? std::floor(noisy * inv_q + 0.5f) * qf : noisy;
     }
   }
 }

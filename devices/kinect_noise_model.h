@@ -49,6 +49,12 @@ class KinectNoiseModel {
   std::vector<std::int8_t> lateral_table_;         // whole-pixel lateral offsets, same distribution
   std::vector<Eigen::Vector3f> rays_;       // unit viewing ray per pixel
   Intrinsics ray_intrinsics_;
+  // Per source pixel of the clean image, rebuilt each frame by apply(): what the sensor does with a
+  // return from there (kInRange..kGrazing bits), its axial sigma and, at grazing incidence, the
+  // chance that the return is kept.
+  static constexpr std::uint8_t kInRange = 1, kAtEdge = 2, kNoReturn = 4, kGrazing = 8;
+  std::vector<std::uint8_t> code_;
+  std::vector<float> sigma_, keep_;
 };
 
 }  // namespace bath
