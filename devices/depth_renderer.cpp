@@ -5,6 +5,20 @@
 #include <limits>
 
 namespace bath {
+namespace {
+// std::ceil / std::floor to int without a library call on x86-64 before SSE4.1; the same values for
+// every |x| < 1e9 (a pixel position; the clamp only keeps the conversion defined).
+inline int ceilToInt(float x) {
+  x = std::clamp(x, -1e9f, 1e9f);
+  const int i = static_cast<int>(x);
+  return i + (x > static_cast<float>(i) ? 1 : 0);
+}
+inline int floorToInt(float x) {
+  x = std::clamp(x, -1e9f, 1e9f);
+  const int i = static_cast<int>(x);
+  return i - (x < static_cast<float>(i) ? 1 : 0);
+}
+}  // namespace
 
 DepthRenderer::DepthRenderer(const Intrinsics& intrinsics) : intrinsics_(intrinsics) { clear(); }
 
@@ -22,35 +36,48 @@ void DepthRenderer::draw(const TriangleMesh& mesh, const Eigen::Isometry3f& mesh
   const float cx = static_cast<float>(intrinsics_.cx);
   const float cy = static_cast<float>(intrinsics_.cy);
 
-  camera_vertices_.resize(mesh.vertices.size());
-  for (std::size_t i = 0; i < mesh.vertices.size(); ++i) camera_vertices_[i] = mesh_to_camera * mesh.vertices[i];
+  // Per vertex, once: the camera-frame point, its screen position and 1/z (the same expressions the
+  // triangles used to evaluate three times each, so the same bits).
+  const std::size_t nv = mesh.vertices.size();
+  camera_vertices_.resize(nv);
+  screen_.resize(nv);
+  for (std::size_t i = 0; i < nv; ++i) {
+    const Eigen::Vector3f p = mesh_to_camera * mesh.vertices[i];
+    camera_vertices_[i] = p;
+    if (p.z() < kNear_m) {
+      screen_[i] = {0.0f, 0.0f, 0.0f, false};
+      continue;
+    }
+    screen_[i] = {fx * p.x() / p.z() + cx, fy * p.y() / p.z() + cy, 1.0f / p.z(), true};
+  }
 
   for (const auto& tri : mesh.triangles) {
+    const ScreenVertex& s0 = screen_[static_cast<std::size_t>(tri[0])];
+    const ScreenVertex& s1 = screen_[static_cast<std::size_t>(tri[1])];
+    const ScreenVertex& s2 = screen_[static_cast<std::size_t>(tri[2])];
+    if (!s0.in_front || !s1.in_front || !s2.in_front) continue;
+    // Screen positions; pixel (u, v) has its centre at integer coordinates (as backProject assumes).
+    const float u0 = s0.u, v0 = s0.v, u1 = s1.u, v1 = s1.v, u2 = s2.u, v2 = s2.v;
+    const float signed_area = (u1 - u0) * (v2 - v0) - (u2 - u0) * (v1 - v0);
+    if (std::abs(signed_area) < 1e-12f) continue;
+    const int umin = std::max(0, ceilToInt(std::min({u0, u1, u2})));
+    const int umax = std::min(width - 1, floorToInt(std::max({u0, u1, u2})));
+    const int vmin = std::max(0, ceilToInt(std::min({v0, v1, v2})));
+    const int vmax = std::min(height - 1, floorToInt(std::max({v0, v1, v2})));
+    if (umin > umax || vmin > vmax) continue;  // covers no pixel centre
     const Eigen::Vector3f& p0 = camera_vertices_[static_cast<std::size_t>(tri[0])];
     const Eigen::Vector3f& p1 = camera_vertices_[static_cast<std::size_t>(tri[1])];
     const Eigen::Vector3f& p2 = camera_vertices_[static_cast<std::size_t>(tri[2])];
-    if (p0.z() < kNear_m || p1.z() < kNear_m || p2.z() < kNear_m) continue;
     Eigen::Vector3f normal = (p1 - p0).cross(p2 - p0);
     const float area = normal.norm();
     if (!(area > 0.0f)) continue;
     normal /= area;
     if (normal.dot(p0) > 0.0f) normal = -normal;  // face the camera
 
-    // Screen positions; pixel (u, v) has its centre at integer coordinates (as backProject assumes).
-    const float u0 = fx * p0.x() / p0.z() + cx, v0 = fy * p0.y() / p0.z() + cy;
-    const float u1 = fx * p1.x() / p1.z() + cx, v1 = fy * p1.y() / p1.z() + cy;
-    const float u2 = fx * p2.x() / p2.z() + cx, v2 = fy * p2.y() / p2.z() + cy;
-    const float signed_area = (u1 - u0) * (v2 - v0) - (u2 - u0) * (v1 - v0);
-    if (std::abs(signed_area) < 1e-12f) continue;
-    const int umin = std::max(0, static_cast<int>(std::ceil(std::min({u0, u1, u2}))));
-    const int umax = std::min(width - 1, static_cast<int>(std::floor(std::max({u0, u1, u2}))));
-    const int vmin = std::max(0, static_cast<int>(std::ceil(std::min({v0, v1, v2}))));
-    const int vmax = std::min(height - 1, static_cast<int>(std::floor(std::max({v0, v1, v2}))));
-    if (umin > umax || vmin > vmax) continue;
     const float inv_area = 1.0f / signed_area;
     // Barycentrics and 1/z are affine in (u, v) for a pinhole camera: step them along each row
     // instead of re-evaluating the edge functions per pixel.
-    const float iz0 = 1.0f / p0.z(), iz1 = 1.0f / p1.z(), iz2 = 1.0f / p2.z();
+    const float iz0 = s0.iz, iz1 = s1.iz, iz2 = s2.iz;
     const float dw0_du = (v1 - v2) * inv_area, dw1_du = (v2 - v0) * inv_area;
     const float diz_du = dw0_du * (iz0 - iz2) + dw1_du * (iz1 - iz2);
     for (int v = vmin; v <= vmax; ++v) {

@@ -34,6 +34,11 @@ class DepthRenderer {
   std::vector<float> depth_m_;
   std::vector<Eigen::Vector3f> normals_;
   std::vector<Eigen::Vector3f> camera_vertices_;  // scratch, reused between draws
+  struct ScreenVertex {
+    float u, v, iz;  // pixel position and 1/z
+    bool in_front;   // z >= kNear_m
+  };
+  std::vector<ScreenVertex> screen_;  // scratch: per vertex of the mesh being drawn
 };
 
 }  // namespace bath
