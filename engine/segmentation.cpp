@@ -257,23 +257,28 @@ int Segmenter::floodFill(const DepthFrame& frame, int seed, int label, int u0, i
   int head = 0, tail = 0;
   labels[seed] = label;
   queue[tail++] = seed;
+  // Row of index i without an integer division: (i + 0.5) / w is at least 0.5 / w from a whole number,
+  // and its rounding in double is far smaller for any image size, so the truncation is exact.
+  const double inv_w = 1.0 / w;
+  // The cheap byte test first: a pixel not allowed is rejected without reading its label or depth.
+  auto accept = [&](int j, float z, float max_step) {
+    if (allowed && allowed[j] == 0) return;
+    if (labels[j] != 0) return;
+    const float zj = depth[j];
+    if (!usableDepth(zj, near_m, far_m) || std::abs(zj - z) > max_step) return;
+    labels[j] = label;
+    queue[tail++] = j;
+  };
   while (head < tail) {
     const int i = queue[head++];
-    const int u = i % w;
-    const int v = i / w;
+    const int v = static_cast<int>((static_cast<double>(i) + 0.5) * inv_w);
+    const int u = i - v * w;
     const float z = depth[i];
     const float max_step = step * z;
-    auto visit = [&](int j) {
-      if (labels[j] != 0) return;
-      const float zj = depth[j];
-      if (!usableDepth(zj, near_m, far_m) || std::abs(zj - z) > max_step || (allowed && allowed[j] == 0)) return;
-      labels[j] = label;
-      queue[tail++] = j;
-    };
-    if (u > u0) visit(i - 1);
-    if (u < u1) visit(i + 1);
-    if (v > v0) visit(i - w);
-    if (v < v1) visit(i + w);
+    if (u > u0) accept(i - 1, z, max_step);
+    if (u < u1) accept(i + 1, z, max_step);
+    if (v > v0) accept(i - w, z, max_step);
+    if (v < v1) accept(i + w, z, max_step);
   }
   return tail;
 }

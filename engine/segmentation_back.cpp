@@ -129,8 +129,11 @@ void Segmenter::keepTorsoRows(const DepthFrame& frame, int chosen) {
   const float* depth = frame.depth_m.data();
   // Column of the body's centre line.
   double sum_u = 0.0;
-  for (std::size_t i = 0; i < labels_.size(); ++i)
-    if (labels_[i] == chosen) sum_u += static_cast<double>(i % static_cast<std::size_t>(w));
+  for (int v = 0; v < h; ++v) {  // row by row: the same sum in the same order, no division per pixel
+    const int* row = labels_.data() + static_cast<std::size_t>(v) * w;
+    for (int u = 0; u < w; ++u)
+      if (row[u] == chosen) sum_u += static_cast<double>(u);
+  }
   const int centre_u = static_cast<int>(std::lround(sum_u / component_sizes_[static_cast<std::size_t>(chosen)]));
   // Per row keep the run that holds the centre line (or the run nearest to it): arms hanging apart
   // from the torso are separate runs and fall away.

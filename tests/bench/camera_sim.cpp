@@ -5,6 +5,7 @@
 #include "devices/kinect_noise_model.h"
 #include "devices/pcd_file.h"
 #include "devices/simulated_camera.h"
+#include "engine/segmentation.h"
 
 #include <benchmark/benchmark.h>
 
@@ -60,6 +61,26 @@ void BM_RenderBackOnly(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_RenderBackOnly)->Unit(benchmark::kMillisecond);
+
+// The back preset (what the engine and the GUI's preview run on every sim:back frame) on a few
+// rendered frames.
+void BM_SegmentBackPreset(benchmark::State& state) {
+  std::string error;
+  auto scene = bath::BackScene::load(bath::BackScene::defaultMeshPath(), &error);
+  if (!scene) {
+    state.SkipWithError(error.c_str());
+    return;
+  }
+  bath::SimulatedCamera cam(std::move(scene));
+  std::vector<bath::DepthFramePtr> frames;
+  for (std::uint64_t s = 0; s < 8; ++s) frames.push_back(cam.renderFrame(s * 7));
+  bath::RegionSpec spec;
+  spec.kind = bath::RegionKind::BackPreset;
+  bath::Segmenter segmenter(spec);
+  std::size_t i = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(segmenter.run(*frames[i++ % frames.size()]).pixel_count);
+}
+BENCHMARK(BM_SegmentBackPreset)->Unit(benchmark::kMillisecond);
 
 void BM_ReadBinaryCompressedPcd(benchmark::State& state) {
   const std::string path = std::string(BATH_SHARED_DATA_DIR) + "/pcl_people/five_people.pcd";

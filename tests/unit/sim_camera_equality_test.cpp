@@ -6,6 +6,7 @@
 #include "devices/depth_renderer.h"
 #include "devices/kinect_noise_model.h"
 #include "devices/simulated_camera.h"
+#include "engine/segmentation.h"
 
 #include <gtest/gtest.h>
 
@@ -104,4 +105,27 @@ TEST(SimCameraEquality, simulated_back_frames_are_bit_for_bit_what_they_were) {
   std::uint64_t h = 0;
   for (std::uint64_t s = 0; s < 3; ++s) h ^= fingerprint(camera.renderFrame(s * 17)->depth_m) + s;
   EXPECT_EQ(h, 0x93c92f9bc7feccb7ull) << std::hex << h;
+}
+
+TEST(SimCameraEquality, back_preset_masks_on_simulated_frames_are_what_they_were) {
+  std::string error;
+  auto back = BackScene::load(BackScene::defaultMeshPath(), &error);
+  ASSERT_TRUE(back) << error;
+  SimulatedCamera camera(std::move(back), 30.0, 5);
+  RegionSpec spec;
+  spec.kind = RegionKind::BackPreset;
+  Segmenter segmenter(spec);
+  std::uint64_t h = 1469598103934665603ull;
+  int valid = 0;
+  for (std::uint64_t s = 0; s < 6; ++s) {
+    const Segmentation& seg = segmenter.run(*camera.renderFrame(s * 11));
+    valid += seg.valid() ? 1 : 0;
+    for (std::uint8_t m : seg.mask) {
+      h ^= m;
+      h *= 1099511628211ull;
+    }
+    h ^= static_cast<std::uint64_t>(seg.pixel_count);
+  }
+  EXPECT_EQ(valid, 6);
+  EXPECT_EQ(h, 0xbf04801aa52a1bddull) << std::hex << h;
 }
