@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -24,11 +25,38 @@ SurfacePose invalid(SurfacePose pose, PoseStatus status, const char* reason) {
   return pose;
 }
 
+#if defined(__x86_64__)
+// The median's rank counts with AVX2, transposed: eight candidates at a time are compared with every
+// value, so there is no horizontal sum per candidate. Returns the first candidate block's element of
+// median rank; all elements of that rank are equal, so it is the value the portable loop returns.
+__attribute__((target("avx2"))) float medianByRankAvx2(const float* values, int n) {
+  const int half = n / 2;
+  const __m256i vhalf = _mm256_set1_epi32(half);
+  const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+  for (int c = 0; c < n; c += 8) {
+    const __m256 cand = _mm256_loadu_ps(values + c);
+    __m256i less = _mm256_setzero_si256(), less_equal = _mm256_setzero_si256();
+    for (int j = 0; j < n; ++j) {
+      const __m256 vj = _mm256_set1_ps(values[j]);
+      less = _mm256_sub_epi32(less, _mm256_castps_si256(_mm256_cmp_ps(vj, cand, _CMP_LT_OQ)));
+      less_equal = _mm256_sub_epi32(less_equal, _mm256_castps_si256(_mm256_cmp_ps(vj, cand, _CMP_LE_OQ)));
+    }
+    // l <= half < le, on candidates that are values (not the padding past n).
+    const __m256i ok = _mm256_andnot_si256(_mm256_cmpgt_epi32(less, vhalf),
+                                           _mm256_and_si256(_mm256_cmpgt_epi32(less_equal, vhalf),
+                                                            _mm256_cmpgt_epi32(_mm256_set1_epi32(n - c), lane)));
+    const unsigned bits = static_cast<unsigned>(_mm256_movemask_ps(_mm256_castsi256_ps(ok)));
+    if (bits != 0) return values[c + std::countr_zero(bits)];
+  }
+  return values[half];  // not reached: some element has the median rank
+}
+#endif
+
 // Median of the valid depths in a (2k+1)^2 patch: the window's reference depth. A median, not the
 // centre pixel, so a single noisy or flying pixel cannot move the whole window.
-float patchMedianDepth(const DepthFrame& frame, const Segmentation* region, int pu, int pv, int k) {
-  // k <= 4; padded with +inf to whole lane groups so the rank counts below need no tail.
-  alignas(16) std::array<float, 84> values;
+float patchMedianDepth(const DepthFrame& frame, const Segmentation* region, int pu, int pv, int k, bool wide) {
+  // k <= 4; padded with +inf to whole groups of eight so the rank counts below need no tail.
+  alignas(32) std::array<float, 88> values;
   int n = 0;
   const int w = frame.width(), h = frame.height();
   for (int v = std::max(0, pv - k); v <= std::min(h - 1, pv + k); ++v) {
@@ -41,8 +69,13 @@ float patchMedianDepth(const DepthFrame& frame, const Segmentation* region, int 
     }
   }
   if (n == 0) return std::numeric_limits<float>::quiet_NaN();
-  const int padded = (n + simd::kLanes - 1) / simd::kLanes * simd::kLanes;
+  const int padded = (n + 7) / 8 * 8;
   for (int i = n; i < padded; ++i) values[static_cast<std::size_t>(i)] = std::numeric_limits<float>::infinity();
+#if defined(__x86_64__)
+  if (wide) return medianByRankAvx2(values.data(), n);
+#else
+  (void)wide;
+#endif
   // Median by rank counting: branch-free comparisons instead of a selection whose branches the
   // predictor cannot learn (noisy depths); ties, common in quantised depth, are handled by counting
   // both "less" and "less or equal".
@@ -571,8 +604,13 @@ SurfacePose SurfacePoseEstimator::estimate(const DepthFrame& frame, const Segmen
   }
 
   // Reference depth: the median of the 5 x 5 patch, the majority surface at the point.
-  float z_ref = patchMedianDepth(frame, region, pu, pv, 2);
-  if (!std::isfinite(z_ref)) z_ref = patchMedianDepth(frame, region, pu, pv, 4);
+#if defined(__x86_64__)
+  const bool wide = config_.use_avx2 && simd::cpuHasAvx2Fma();
+#else
+  const bool wide = false;
+#endif
+  float z_ref = patchMedianDepth(frame, region, pu, pv, 2, wide);
+  if (!std::isfinite(z_ref)) z_ref = patchMedianDepth(frame, region, pu, pv, 4, wide);
   if (!std::isfinite(z_ref)) return invalid(pose, PoseStatus::NoDepth, "no valid depth at the image point");
 
   const double radius_m = windowRadius(frame, z_ref);
