@@ -367,6 +367,13 @@ int runBench(const ParsedArgs& args) {
   row("[A]", pipeline);
   row("", full);
   for (const Timing& t : stages) row("", t);
+  // Each stage beside the floor: how many reads of the frame its time is worth.
+  const double floor_ms = stages.front().median_ms;
+  std::printf("     stages in reads of the frame (median / floor %.3f ms):", floor_ms);
+  const char* short_names[] = {"segmentation", "canonical map", "edge mask", "256 preview poses", "current pose"};
+  for (std::size_t s = 1; s < stages.size(); ++s)
+    std::printf("%s %s %.1f", s == 1 ? "" : ",", short_names[s - 1], floor_ms > 0.0 ? stages[s].median_ms / floor_ms : 0.0);
+  std::printf("\n");
   for (const Timing& t : pcl) row(&t == best ? "[B]" : "", t);
   row(&pass_z == best ? "[B]" : "", pass_z);
   row("[C]", fixed);
@@ -409,11 +416,19 @@ int runBench(const ParsedArgs& args) {
               "\"fixed_window_ratio\": %.2f, \"fixed_window_ratio_cpu\": %.2f, \"floor_median_ms\": %.4f, "
               "\"bytes_allocated_per_frame\": %.1f, "
               "\"allocations_per_frame\": %.3f, \"frames\": %ld, \"load_average\": %.2f, \"avx2\": %s, "
+              "\"stages_median_ms\": {\"floor_one_read\": %.4f, \"segmentation\": %.4f, \"canonical_map\": %.4f, "
+              "\"edge_mask\": %.4f, \"preview_256\": %.4f, \"current_pose\": %.4f}, "
+              "\"targets\": {\"pipeline_median_ms\": %.2f, \"pipeline_p99_ms\": %.2f, \"ratio\": %.1f, "
+              "\"compared\": \"pipeline_median_ms and pipeline_p99_ms (row A, wall clock) with their targets; ratio "
+              "and ratio_cpu (pcl_best over the pipeline, both) with the ratio target; the fixed-window pair is "
+              "reported, not judged\"}, "
               "\"targets_met\": %s}\n",
               pipeline.median_ms, pipeline.p99_ms, best->median_ms, ratio, ratio_cpu, best->name.c_str(), pipeline.cpu_median_ms,
               full.median_ms, fixed.median_ms, best_fixed->median_ms, fixed_ratio,
               best_fixed->cpu_median_ms / fixed.cpu_median_ms, stages.front().median_ms,
               bytes_per_frame, allocs_per_frame, frames_n, std::max(load_before, load_after), wide ? "true" : "false",
+              stages[0].median_ms, stages[1].median_ms, stages[2].median_ms, stages[3].median_ms, stages[4].median_ms,
+              stages[5].median_ms, kTargetMedian_ms, kTargetP99_ms, kTargetRatio,
               pipeline.median_ms <= kTargetMedian_ms && pipeline.p99_ms <= kTargetP99_ms && ratio_met
                   ? "true"
                   : "false");
