@@ -92,6 +92,7 @@ CloudView::CloudView(QWidget* parent) : QWidget(parent) {
   stack_->addWidget(gl_);
   stack_->setCurrentWidget(gl_);
   connect(gl_, &VtkGLWidget::glUnavailable, this, &CloudView::showMessage);
+  repaint_ = std::make_unique<FramePacedRepaint>(this, [this] { gl_->update(); });
 
   cloud_ = vtkSmartPointer<vtkPolyData>::New();
   auto points = vtkSmartPointer<vtkPoints>::New();
@@ -164,6 +165,7 @@ void CloudView::setLayerVisible(Layer layer, bool visible) {
   if (on == visible) return;
   on = visible;
   applyVisibility();
+  if (repaint_) repaint_->now();
   emit layersChanged();
 }
 
@@ -200,7 +202,7 @@ void CloudView::applyVisibility() {
   }
   legend_rows_ = row;
   layoutLegend();
-  gl_->update();
+  repaint_->overlayChanged();  // drawn with the next camera frame while frames arrive
 }
 
 void CloudView::layoutLegend() {
@@ -302,6 +304,7 @@ void CloudView::setFrame(const DepthFramePtr& frame) {
   if (!same_camera || std::abs(far_m - frustum_far_m_) > 0.05) rebuildFrustum(k, far_m);
 
   applyVisibility();  // before the first resetView(): it frames what is visible
+  repaint_->frameDrawn();  // one draw for the frame and every overlay change since the last
   if (!view_initialised_ && n > 0) {
     resetView();
     view_initialised_ = true;
@@ -359,7 +362,7 @@ void CloudView::resetView() {
     if (visible[0] <= visible[1]) renderer->ResetCamera(visible);  // along the same axis, backed off
   }
   renderer->ResetCameraClippingRange();
-  gl_->update();
+  repaint_->now();
 }
 
 }  // namespace bath

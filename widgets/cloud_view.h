@@ -6,12 +6,14 @@
 
 #include "engine/depth_frame.h"
 #include "engine/pose.h"
+#include "widgets/frame_paced_repaint.h"
 
 #include <QColor>
 #include <QImage>
 #include <QWidget>
 
 #include <array>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -196,6 +198,7 @@ class CloudView : public QWidget {
   int stride_ = 0;
   int used_stride_ = 2;
   bool view_initialised_ = false;
+  std::unique_ptr<FramePacedRepaint> repaint_;  // overlay changes drawn with the next frame (null without GL)
 };
 
 }  // namespace bath

@@ -13,7 +13,7 @@ namespace {
 constexpr int kMinBoxPixels = 8;  // a smaller drag is a click, not a box
 }
 
-DepthImageView::DepthImageView(QWidget* parent) : QWidget(parent) {
+DepthImageView::DepthImageView(QWidget* parent) : QWidget(parent), repaint_(this, [this] { update(); }) {
   setObjectName(QStringLiteral("depthImageView"));
   setAccessibleName(tr("Depth image"));
   setToolTip(tr("Drag a box around the body area to wash"));
@@ -39,7 +39,7 @@ void DepthImageView::setFrame(const DepthFramePtr& frame) {
   }
   ++frames_shown_;
   composed_valid_ = false;
-  update();
+  repaint_.frameDrawn();
 }
 
 void DepthImageView::setRegionMask(const std::vector<std::uint8_t>& mask, int width, int height) {
@@ -52,27 +52,27 @@ void DepthImageView::setRegionMask(const std::vector<std::uint8_t>& mask, int wi
   }
   mask_width_ = width;
   composed_valid_ = false;
-  update();
+  repaint_.overlayChanged();
 }
 
 void DepthImageView::setPathOverlay(const QVector<QPointF>& uv, const QVector<bool>& valid) {
   if (uv == path_uv_ && valid == path_valid_) return;
   path_uv_ = uv;
   path_valid_ = valid;
-  update();
+  repaint_.overlayChanged();
 }
 
 void DepthImageView::setTarget(const QPointF& uv) {
   // The engine's target arrives every tick, mostly unchanged while it is held or hidden.
   if (uv == target_uv_) return;
   target_uv_ = uv;
-  update();
+  repaint_.overlayChanged();
 }
 
 void DepthImageView::setRegionBox(const QRect& box) {
   if (box == region_box_) return;
   region_box_ = box;
-  update();
+  repaint_.overlayChanged();
 }
 
 const QImage& DepthImageView::composed() {

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "engine/depth_frame.h"
+#include "widgets/frame_paced_repaint.h"
 
 #include <QImage>
 #include <QWidget>
@@ -64,6 +65,7 @@ class DepthImageView : public QWidget {
   QPointF drag_now_;
   std::uint64_t frames_shown_ = 0;
   std::uint64_t paint_count_ = 0;
+  FramePacedRepaint repaint_;  // overlay changes drawn with the next frame
 };
 
 }  // namespace bath
