@@ -138,11 +138,22 @@ void DepthImageView::paintEvent(QPaintEvent*) {
     painter.setBrush(Qt::NoBrush);
     painter.drawRect(QRectF(toWidget(region_box_.topLeft()), toWidget(region_box_.bottomRight() + QPoint(1, 1))));
   }
-  // The fitted path: white where the pose is trustworthy, red where it is not (holes, edges).
+  // The fitted path: white where the pose is trustworthy, red where it is not (holes, edges). Each
+  // run of segments of one kind is one polyline with round joins: it looks like the segments drawn
+  // one by one with round caps, at a fraction of the stroking work.
+  const QPen ok_pen(QColor(255, 255, 255), 2.0, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin);
+  const QPen bad_pen(QColor(239, 83, 80), 3.5, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin);
+  auto segmentOk = [this](int i) { return i < path_valid_.size() && path_valid_[i] && path_valid_[i - 1]; };
+  polyline_.clear();
   for (int i = 1; i < path_uv_.size(); ++i) {
-    const bool ok = i < path_valid_.size() && path_valid_[i] && path_valid_[i - 1];
-    painter.setPen(QPen(ok ? QColor(255, 255, 255) : QColor(239, 83, 80), ok ? 2.0 : 3.5, Qt::SolidLine, Qt::RoundCap));
-    painter.drawLine(toWidget(path_uv_[i - 1]), toWidget(path_uv_[i]));
+    const bool ok = segmentOk(i);
+    if (polyline_.isEmpty()) polyline_.push_back(toWidget(path_uv_[i - 1]));
+    polyline_.push_back(toWidget(path_uv_[i]));
+    if (i + 1 == path_uv_.size() || segmentOk(i + 1) != ok) {
+      painter.setPen(ok ? ok_pen : bad_pen);
+      painter.drawPolyline(polyline_.constData(), static_cast<int>(polyline_.size()));
+      polyline_.clear();
+    }
   }
   if (target_uv_.x() >= 0.0) {
     painter.setPen(QPen(QColor(0, 0, 0), 2.0));

@@ -58,6 +58,7 @@ class DepthImageView : public QWidget {
   bool composed_valid_ = false;
   QVector<QPointF> path_uv_;
   QVector<bool> path_valid_;
+  QVector<QPointF> polyline_;  // scratch for paintEvent, kept so a paint does not allocate
   QPointF target_uv_{-1.0, -1.0};
   QRect region_box_;
   bool dragging_ = false;

@@ -89,7 +89,7 @@ int main(int argc, char** argv) {
     // frame-to-pose p99 and this process's CPU time (all threads), on stdout.
     struct Counts {
       std::chrono::steady_clock::time_point t = std::chrono::steady_clock::now();
-      std::uint64_t cloud = 0, depth = 0;
+      std::uint64_t cloud = 0, depth = 0, sequence = 0;
       double cpu_s = 0.0;
     };
     auto cpuSeconds = [] {
@@ -106,14 +106,18 @@ int main(int argc, char** argv) {
       now.cloud = window.cloudView()->glWidget() ? window.cloudView()->glWidget()->framesDrawn() : 0;
       now.depth = window.depthView()->paintCount();
       now.cpu_s = cpuSeconds();
+      // Frames the camera made (its sequence numbers), shown or not: the GUI shows only the newest.
+      const bath::DepthFramePtr newest = system.camera() ? system.camera()->latest() : nullptr;
+      now.sequence = newest ? newest->sequence : last->sequence;
       const double dt = std::chrono::duration<double>(now.t - last->t).count();
       bath::EngineSnapshot snap;
       const bool have = system.engine().snapshot(&snap);
       std::printf("rates: camera %.1f fps, cloud view %.1f fps, depth view %.1f fps, cpu %.1f %%, engine %s, "
-                  "frame-to-pose p99 %.3f ms\n",
+                  "frame-to-pose p99 %.3f ms, camera made %.1f fps\n",
                   window.framesPerSecond(), static_cast<double>(now.cloud - last->cloud) / dt,
                   static_cast<double>(now.depth - last->depth) / dt, 100.0 * (now.cpu_s - last->cpu_s) / dt,
-                  have ? bath::engineStateName(snap.state) : "none", have ? snap.timing.frame_to_pose_p99_us / 1000.0 : 0.0);
+                  have ? bath::engineStateName(snap.state) : "none", have ? snap.timing.frame_to_pose_p99_us / 1000.0 : 0.0,
+                  now.sequence >= last->sequence ? static_cast<double>(now.sequence - last->sequence) / dt : 0.0);
       std::fflush(stdout);
       *last = now;
     });
