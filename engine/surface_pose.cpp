@@ -594,6 +594,27 @@ SurfacePose SurfacePoseEstimator::estimate(const DepthFrame& frame, const Segmen
   if (pu < 0 || pv < 0 || pu >= k.width || pv >= k.height)
     return invalid(pose, PoseStatus::OutsideImage, "image point outside the depth image");
 
+  // Ask for the window's rows now, all at once: a window's dozen rows lie a frame row apart, which the
+  // hardware prefetcher does not follow, and fetched one row after another their cache misses would
+  // queue behind each other. The size is the last window's (neighbouring windows have nearly the
+  // same); a prefetch reads nothing the code below depends on.
+  {
+    const int r = std::clamp(last_window_px_, 1, config_.max_window_px);
+    const int ua = std::max(0, pu - r), ub = std::min(k.width - 1, pu + r);
+    const std::size_t w = static_cast<std::size_t>(k.width);
+    const int step = std::clamp(row_step, 1, 4);  // the rows the window's sums will read
+    for (int v = pv - (std::min(r, pv) / step) * step; v <= std::min(k.height - 1, pv + r); v += step) {
+      const float* row = frame.depth_m.data() + static_cast<std::size_t>(v) * w;
+      __builtin_prefetch(row + ua);
+      __builtin_prefetch(row + (ua + ub) / 2);
+      __builtin_prefetch(row + ub);
+      if (region) {
+        __builtin_prefetch(region->mask.data() + static_cast<std::size_t>(v) * w + ua);
+        __builtin_prefetch(region->mask.data() + static_cast<std::size_t>(v) * w + ub);
+      }
+    }
+  }
+
   if (ray_width_ != k.width || ray_cx_ != k.cx || ray_fx_ != k.fx) {
     // Per-column ray slopes, recomputed only when the intrinsics change.
     ray_u_.resize(static_cast<std::size_t>(k.width));
@@ -619,6 +640,7 @@ SurfacePose SurfacePoseEstimator::estimate(const DepthFrame& frame, const Segmen
   const double radius_px_exact = radius_m * std::max(k.fx, k.fy) / z_ref;
   const int r_px = fixed ? std::min(config_.fixed_window_half_px, config_.max_window_px)
                          : std::clamp(static_cast<int>(std::ceil(radius_px_exact)), 1, config_.max_window_px);
+  last_window_px_ = r_px;
 
   // Gather the window: valid pixels whose 3-D point lies within the ball of radius_m around the
   // reference point. The ball, unlike a pixel square, drops the far side of a depth edge outright.

@@ -125,6 +125,7 @@ class SurfacePoseEstimator {
   std::vector<float> xs_, ys_, zs_;
   std::vector<std::uint8_t> quadrant_;
   std::vector<float> ray_u_;  // (u - cx) / fx per column, for the current intrinsics
+  int last_window_px_ = 10;  // pixel radius of the last window: what estimate() prefetches
   int ray_width_ = 0;
   double ray_cx_ = 0.0, ray_fx_ = 0.0;  // image quadrant of each point around the window centre
 };
