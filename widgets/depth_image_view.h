@@ -4,6 +4,7 @@
 #pragma once
 
 #include "engine/depth_frame.h"
+#include "widgets/frame_paced_repaint.h"
 
 #include <QImage>
 #include <QWidget>
@@ -57,6 +58,7 @@ class DepthImageView : public QWidget {
   bool composed_valid_ = false;
   QVector<QPointF> path_uv_;
   QVector<bool> path_valid_;
+  QVector<QPointF> polyline_;  // scratch for paintEvent, kept so a paint does not allocate
   QPointF target_uv_{-1.0, -1.0};
   QRect region_box_;
   bool dragging_ = false;
@@ -64,6 +66,7 @@ class DepthImageView : public QWidget {
   QPointF drag_now_;
   std::uint64_t frames_shown_ = 0;
   std::uint64_t paint_count_ = 0;
+  FramePacedRepaint repaint_;  // overlay changes drawn with the next frame
 };
 
 }  // namespace bath
