@@ -48,6 +48,10 @@ if(PkgConfig_FOUND)
   endif()
 endif()
 
+# The arm's links for the simulated camera and the self-filter: URDF read with urdfdom (Debian
+# liburdfdom-dev); linked into bath_devices only.
+pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
+
 find_package(SQLite3 QUIET)
 find_package(GTest QUIET)
 find_package(benchmark QUIET)

@@ -28,6 +28,9 @@ else()
                   "(set BATH_SHARED_DATA_DIR to the folder holding meshes/)")
 endif()
 
+# The simulated arm's links (collision shapes) for sim:* cameras and the self-filter.
+bath_data_file(${CMAKE_CURRENT_SOURCE_DIR}/robot/bathassist_arm.urdf robot)
+
 # Example routines of File > Open example and `bathassist-cli run --routine FILE`.
 file(GLOB _examples CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/examples/*.bathroutine)
 foreach(_example IN LISTS _examples)

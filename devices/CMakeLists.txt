@@ -20,3 +20,5 @@ target_compile_definitions(bath_devices PUBLIC
 add_dependencies(bath_devices bath_data)
 # Sessions database (SessionStore / SessionReader): the SQLite C API, found in cmake/BathDependencies.cmake.
 target_link_libraries(bath_devices PRIVATE SQLite::SQLite3)
+# The arm's URDF (devices/robot_model.cpp): urdfdom, found in cmake/BathDependencies.cmake.
+target_link_libraries(bath_devices PRIVATE PkgConfig::URDFDOM)

@@ -120,6 +120,8 @@ struct CameraOptions {
   unsigned seed = 1;      // simulated noise
   // Simulated sources: Off renders the clean geometry (evaluation against the ground truth).
   NoiseMode noise = NoiseMode::KinectV2;
+  // Simulated sources: draw the arm into the frames once one is attached (SimulatedCamera::setRobot).
+  bool arm_visible = true;
 };
 
 // Creates a camera from a spec string such as "sim:box-static" or "seq:DIR".

@@ -41,10 +41,15 @@ std::unique_ptr<Camera> makeCamera(const std::string& spec, const CameraOptions&
   auto rest = [&](const std::string& prefix) { return spec.substr(prefix.size()); };
   const double rate = options.rate_hz > 0.0 ? options.rate_hz : 30.0;
   const NoiseMode noise = options.noise;
+  auto simulated = [&](std::unique_ptr<SimScene> scene) -> std::unique_ptr<Camera> {
+    auto camera = std::make_unique<SimulatedCamera>(std::move(scene), rate, options.seed, noise);
+    camera->setArmVisible(options.arm_visible);
+    return camera;
+  };
   if (spec == "sim:box-static" || spec == "sim" || spec.empty())
-    return std::make_unique<SimulatedCamera>(std::make_unique<BoxScene>(BoxMotion::Static), rate, options.seed, noise);
+    return simulated(std::make_unique<BoxScene>(BoxMotion::Static));
   if (spec == "sim:box-moving")
-    return std::make_unique<SimulatedCamera>(std::make_unique<BoxScene>(BoxMotion::Moving), rate, options.seed, noise);
+    return simulated(std::make_unique<BoxScene>(BoxMotion::Moving));
   if (spec == "sim:back" || spec.rfind("sim:back:", 0) == 0) {
     const std::string mesh = spec == "sim:back" ? BackScene::defaultMeshPath() : rest("sim:back:");
     auto scene = BackScene::load(mesh, error);
@@ -55,7 +60,7 @@ std::unique_ptr<Camera> makeCamera(const std::string& spec, const CameraOptions&
         *error = "sim:back: no body mesh at " + mesh + " (it comes with the program; BATH_DATA_DIR overrides its folder)";
       return nullptr;
     }
-    return std::make_unique<SimulatedCamera>(std::move(scene), rate, options.seed, noise);
+    return simulated(std::move(scene));
   }
   if (spec.rfind("seq:", 0) == 0 || spec.rfind("pcd:", 0) == 0) {
     const std::string path = rest("seq:");

@@ -50,8 +50,19 @@ ArmCommand SimulatedArm::lastCommand() const {
   return last_command_;
 }
 
+bool SimulatedArm::executedAt(Clock::time_point stamp, Pose* pose) const {
+  std::lock_guard lock(mutex_);
+  const PoseAtStamp p = history_.at(stamp);
+  if (p.status != PoseLookup::Interpolated && p.status != PoseLookup::Extrapolated) return false;
+  *pose = p.pose;
+  return true;
+}
+
 void SimulatedArm::advanceLocked(Clock::time_point now) {
-  if (sim_time_ == Clock::time_point{}) sim_time_ = now;
+  if (sim_time_ == Clock::time_point{}) {
+    sim_time_ = now;
+    history_.push(now, executed_);
+  }
   double remaining_s = std::chrono::duration<double>(now - sim_time_).count();
   if (remaining_s <= 0.0) return;
   sim_time_ = now;
@@ -78,6 +89,7 @@ void SimulatedArm::advanceLocked(Clock::time_point now) {
       }
     }
   }
+  history_.push(now, executed_);
 }
 
 double SimulatedArm::rangeLocked() {

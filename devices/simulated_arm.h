@@ -4,6 +4,7 @@
 #pragma once
 
 #include "devices/arm.h"
+#include "engine/pose_history.h"
 
 #include <Eigen/Geometry>
 
@@ -48,6 +49,11 @@ class SimulatedArm final : public Arm {
   // Disconnected; the simulated joints brake as the watchdog would.
   void setCableCut(bool cut);
 
+  // The executed pose (base frame) at `stamp`, from the poses the simulation stepped through
+  // (the last 2 s or so); false before the arm has moved at all or for a stamp older than that.
+  // A stamp past the newest step gives the newest pose (the arm is stepped at least every cycle).
+  bool executedAt(Clock::time_point stamp, Pose* pose) const;
+
  private:
   void advanceLocked(Clock::time_point now);
   double rangeLocked();
@@ -61,6 +67,7 @@ class SimulatedArm final : public Arm {
   Clock::time_point last_command_time_{};
   Clock::time_point sim_time_{};
   Pose executed_;
+  PoseHistory history_{256};
   Eigen::Vector3d velocity_m_s_ = Eigen::Vector3d::Zero();
   std::mt19937 range_rng_;
 };

@@ -52,6 +52,10 @@ struct FrameTruth {
   // Width and height (m) of the object's face the camera sees, along object_pose's x and y axes
   // (the box's edges): with the pose, the face's own frame that Table I judges poses against.
   std::optional<Eigen::Vector2d> object_face_size_m;
+  // Per pixel, what the camera sees there when a simulated arm is in view: 0 = the scene (body,
+  // wall, ...), 1 = the arm itself, 2 = the arm's depth shadow (no return). Empty without an arm;
+  // normals and depth_m above stay the scene's, as if the arm were not there.
+  std::vector<std::uint8_t> robot;
   std::string description;
 };
 

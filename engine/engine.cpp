@@ -1,6 +1,7 @@
 #include "engine/engine.h"
 
 #include "engine/constant_speed_motion.h"
+#include "engine/frame_truth_probe.h"
 #include "engine/window_pca_mapper.h"
 
 #include <pthread.h>
@@ -197,6 +198,7 @@ void Engine::runCycleScheduled(Clock::time_point now, Clock::time_point schedule
   ArmFeedback feedback;
   if (arm_) feedback = arm_->feedback(now);
   else feedback.message = "no arm configured";
+  if (self_filter_ && feedback.executed_valid) self_filter_->recordPose(now, feedback.executed);
   if (!safety_initialised_ && feedback.executed_valid) {
     safety_.resetTo(feedback.executed);
     safety_initialised_ = true;
@@ -207,12 +209,26 @@ void Engine::runCycleScheduled(Clock::time_point now, Clock::time_point schedule
   bool new_frame = false;
   Clock::time_point frame_pickup{};
   DepthFramePtr frame = frames_ ? frames_() : nullptr;
+  DepthFramePtr mapped_frame;  // what the mapper got: the frame, or the self-filter's version of it
   if (frame && frame != last_frame_) {
     frame_pickup = Clock::now();
     last_frame_ = frame;
     last_new_frame_time_ = now;
     have_frame_ = true;
-    map_result_ = mapper_->update(frame);
+    mapped_frame = frame;
+    if (self_filter_) {
+      SelfFilterResult filtered = self_filter_->filter(frame);
+      if (filtered.ok) {
+        mapped_frame = std::move(filtered.frame);
+        self_filter_fault_.clear();
+      } else {
+        // Never an unfiltered frame: the mapper keeps the last one and no target is trusted.
+        if (self_filter_fault_.empty()) ++arm_view_.filter_faults;
+        self_filter_fault_ = filtered.reason.empty() ? std::string("self-filter failed") : filtered.reason;
+        mapped_frame.reset();
+      }
+    }
+    if (mapped_frame) map_result_ = mapper_->update(mapped_frame);
     new_frame = true;
     ++frames_seen_;
   }
@@ -253,6 +269,7 @@ void Engine::runCycleScheduled(Clock::time_point now, Clock::time_point schedule
   in.camera_period_s = 1.0 / config_.camera_rate_hz;
   if (routine_ && motion_) {
     in.target = smoother_.filter(mapper_->map(sample.point, sample.tangent, routine_->standoff_m), routine_->standoff_m, dt_s);
+    judgeArmView(&in.target, mapped_frame);
   } else {
     in.target.status = MapStatus::Invalid;
     in.target.reason = "no routine loaded";
@@ -263,7 +280,8 @@ void Engine::runCycleScheduled(Clock::time_point now, Clock::time_point schedule
     in.operator_silence_s = std::max(0.0, seconds(now - Clock::time_point(Clock::duration(alive))));
   // Only a window the camera cannot see (not a lost region or no frame) lets the plan move on alone.
   // A window the fit fails on (Invalid) is unseen ground too: no pose is known there.
-  target_unseen_ = routine_ && motion_ &&
+  // A frame the self-filter could not filter is a halt, never ground to move on past.
+  target_unseen_ = routine_ && motion_ && self_filter_fault_.empty() &&
                    (in.target.status == MapStatus::TooFewPixels || in.target.status == MapStatus::Invalid);
   const SafetyOutput out = safety_.step(in);
 
@@ -283,7 +301,7 @@ void Engine::runCycleScheduled(Clock::time_point now, Clock::time_point schedule
   if (new_frame) timing_.recordFrameToPose(micros(real_sent - frame_pickup), micros(real_sent - frame->stamp));
   // After the command: the rest of the frame's perception, the preview and what the motion makes
   // of it never delay the pose.
-  if (new_frame)
+  if (mapped_frame)
     if (auto finished = mapper_->finishFrame()) map_result_ = std::move(*finished);
   advancePreview(now, new_frame);
 
@@ -331,6 +349,47 @@ void Engine::runCycleScheduled(Clock::time_point now, Clock::time_point schedule
   snap->timing = timing_copy_;
   if (record_sink_) recordCycle(*snap, micros(real_sent - real_start), new_frame ? micros(real_sent - frame_pickup) : std::nan(""));
   snapshot_.publish();  // the GUI may read *snap from here on
+}
+
+void Engine::judgeArmView(MappedPose* target, const DepthFramePtr& mapped_frame) {
+  if (self_filter_) {
+    if (!self_filter_fault_.empty()) {
+      target->status = MapStatus::Invalid;
+      target->reason = self_filter_fault_;
+    } else {
+      // A window the mapper could not fit is judged where the last trusted target was, so that
+      // "hidden by the arm" rather than "too few pixels" is what the person reads.
+      const bool fitted = target->ok();
+      if (fitted || (target->status == MapStatus::TooFewPixels && safety_.hasValidTarget())) {
+        const HiddenWindow w =
+            self_filter_->checkWindow(fitted ? target->pose : safety_.lastValidTarget(), routine_->standoff_m);
+        ++arm_view_.target_cycles;
+        if (w.hidden_fraction >= 0.5) ++arm_view_.hidden_cycles;
+        if (!w.ok) {
+          if (fitted) ++arm_view_.hidden_refusals;
+          target->status = MapStatus::Invalid;
+          target->reason = w.reason;
+        }
+      }
+    }
+  }
+  // Truth, on a new frame's pose only (simulated cameras): the figures `run` prints.
+  if (!mapped_frame || !target->ok() || !mapped_frame->truth) return;
+  ++arm_view_.poses_judged;
+  const double standoff = routine_->standoff_m;
+  if (robotPixelsUnderTool(*mapped_frame, target->pose, standoff, config_.camera_to_base, 0.03) > 0)
+    ++arm_view_.poses_on_robot_pixels;
+  if (const auto truth = truthUnderTool(*mapped_frame, target->pose, standoff, config_.camera_to_base)) {
+    const Eigen::Vector3d fitted_normal = -target->pose.rotation().col(2);
+    normal_errors_.add(std::acos(std::clamp(fitted_normal.dot(truth->normal), -1.0, 1.0)) * 180.0 / 3.14159265358979323846);
+  }
+}
+
+ArmViewFigures Engine::armViewFigures() const {
+  ArmViewFigures f = arm_view_;
+  f.normal_error_median_deg = normal_errors_.medianDeg();
+  f.normal_errors = normal_errors_.count();
+  return f;
 }
 
 void Engine::recordCycle(const EngineSnapshot& snap, double cycle_us, double frame_to_pose_us) {

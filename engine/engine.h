@@ -17,7 +17,9 @@
 #include "engine/engine_snapshot.h"
 #include "engine/engine_state.h"
 #include "engine/motion_source.h"
+#include "engine/robot_truth.h"
 #include "engine/safety_filter.h"
+#include "engine/self_filter.h"
 #include "engine/spsc_queue.h"
 #include "engine/surface_mapper.h"
 #include "engine/target_smoother.h"
@@ -46,6 +48,21 @@ struct EngineConfig {
   // Low-pass on the mapped target (engine/target_smoother.h); 0 = off. makeMethodEngine sets it.
   double target_smoothing_s = 0.0;
   SafetyConfig safety;
+  // Camera pose in the robot base frame: only for judging poses against a simulated frame's truth
+  // (ArmViewFigures); the mapper has its own copy.
+  Eigen::Isometry3d camera_to_base = Eigen::Isometry3d::Identity();
+};
+
+// The arm in the camera's view, counted over a run (Engine::armViewFigures()).
+struct ArmViewFigures {
+  std::uint64_t poses_judged = 0;            // targets on a new frame with truth
+  std::uint64_t poses_on_robot_pixels = 0;   // ... whose window used pixels of the arm itself
+  std::uint64_t target_cycles = 0;           // cycles with a target the self-filter looked at
+  std::uint64_t hidden_cycles = 0;           // ... whose window was at least half hidden by the arm
+  std::uint64_t hidden_refusals = 0;         // windows refused for hiding (too old or too much memory)
+  std::uint64_t filter_faults = 0;           // frames the self-filter could not filter (a halt)
+  double normal_error_median_deg = 0.0;      // tool normal vs. the true normal under it; NaN = none
+  std::uint64_t normal_errors = 0;
 };
 
 // The newest frame of a camera (e.g. [&cam] { return cam.latest(); }); null before the first.
@@ -90,6 +107,10 @@ class Engine {
   // Optional recorder: each cycle and each event is also pushed to `sink` (never waiting). Set it
   // while the thread is not running; the sink must outlive the engine's thread. Null detaches.
   void setRecordSink(EngineRecordSink* sink) { record_sink_ = sink; }
+  // Optional self-filter (engine/self_filter.h): every new frame passes through it before the
+  // mapper; a frame it cannot filter is a halt with its reason. Set while the thread is not running.
+  void setSelfFilter(std::unique_ptr<SelfFilter> filter) { self_filter_ = std::move(filter); }
+  const SelfFilter* selfFilter() const { return self_filter_.get(); }
 
   // Runs the cycle on its own thread at config.rate_hz until stopThread().
   void startThread();
@@ -112,6 +133,7 @@ class Engine {
   std::uint64_t commandsSent() const { return commands_sent_; }
   // Stretches of the path ahead the motion planned around because the preview could not map them.
   std::uint64_t unmappableAvoided() const { return unmappable_avoided_; }
+  ArmViewFigures armViewFigures() const;
 
  private:
   void runCycleScheduled(Clock::time_point now, Clock::time_point scheduled);
@@ -122,6 +144,8 @@ class Engine {
   void recordCycle(const EngineSnapshot& snap, double cycle_us, double frame_to_pose_us);
   EngineState deriveState(const SafetyOutput& out) const;
   void threadMain();
+  // The self-filter's verdict on this cycle's target (and the truth figures on a new frame).
+  void judgeArmView(MappedPose* target, const DepthFramePtr& mapped_frame);
 
   EngineConfig config_;
   FrameSource frames_;
@@ -176,6 +200,10 @@ class Engine {
   EngineRecordSink* record_sink_ = nullptr;
   bool target_unseen_ = false;  // last cycle's target fell on a window without enough depth
   bool seeking_ = false;        // the plan moves on alone past such a spot (arm held)
+  std::unique_ptr<SelfFilter> self_filter_;
+  std::string self_filter_fault_;  // why the newest frame could not be filtered; empty = filtered
+  ArmViewFigures arm_view_;
+  AngleHistogram normal_errors_;
 };
 
 }  // namespace bath

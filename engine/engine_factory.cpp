@@ -34,6 +34,7 @@ std::unique_ptr<Engine> makeMethodEngine(EngineConfig config, FrameSource frames
   }
   // The fitter's normals wobble by a few degrees frame to frame on a curved back; at a 0.2 m
   // stand-off that is a centimetre a cycle unless the target is smoothed.
+  config.camera_to_base = options.camera_to_base;
   if (config.target_smoothing_s <= 0.0) config.target_smoothing_s = kMethodTargetSmoothing_s;
   // The preview also tells the planner which stretches ahead the camera cannot see: twice the
   // default density, mapped after the command over a few cycles.

@@ -2,6 +2,7 @@
 // threaded, against the fastest stock-PCL ways of doing the same job in the same run, and counts heap
 // allocations. The ratio is meant to be able to come out badly: the PCL side uses one CropBox, reused
 // buffers and the pipeline's own window definition, and the table says when a target is missed.
+#include "cli/bench_self_filter.h"
 #include "cli/command.h"
 #include "cli/pcl_baseline.h"
 #include "engine/path_fit.h"
@@ -341,6 +342,7 @@ int runBench(const ParsedArgs& args) {
   if (z_alone_suffices && pass_z.cpu_median_ms < best->cpu_median_ms) best = &pass_z;
   const Timing* best_fixed =
       z_alone_suffices && pcl_fixed_z.cpu_median_ms < pcl_fixed.cpu_median_ms ? &pcl_fixed_z : &pcl_fixed;
+  const SelfFilterBench self_filter = benchSelfFilter(frames_n);
   const double load_after = loadAverage1();
 
 #if defined(__x86_64__)
@@ -372,6 +374,13 @@ int runBench(const ParsedArgs& args) {
   row("[C]", fixed);
   row(best_fixed == &pcl_fixed ? "[D]" : "", pcl_fixed);
   row(best_fixed == &pcl_fixed_z ? "[D]" : "", pcl_fixed_z);
+  if (self_filter.error.empty())
+    std::printf("%-4s %-80s %10.3f %8.3f %8.3f  (arm in view: %.1f %% of the pixels masked, %.0f %% of the tool's window)\n",
+                "[E]", "self-filter: arm mask at the frame's stamp + surface memory + window check", self_filter.median_ms,
+                self_filter.p99_ms, self_filter.cpu_median_ms, 100.0 * self_filter.masked_fraction,
+                100.0 * self_filter.hidden_window_fraction);
+  else
+    std::printf("%-4s self-filter not timed: %s\n", "[E]", self_filter.error.c_str());
 
   const double ratio = best->median_ms / pipeline.median_ms;
   // On a loaded machine the longer PCL frames are preempted more often than the short pipeline
@@ -396,6 +405,9 @@ int runBench(const ParsedArgs& args) {
   std::printf("  [B], [D]: the fastest stock-PCL variant (one filter, reused buffers); PassThrough(z) %s\n",
               z_alone_suffices ? "keeps the same points as the CropBox in this scene, so it competes"
                                : "keeps other points than the CropBox here and does not compete");
+  if (self_filter.error.empty())
+    std::printf("  [E] median %.3f ms <= %.2f ms: %s\n", self_filter.median_ms, kSelfFilterTarget_ms,
+                verdict(self_filter.median_ms <= kSelfFilterTarget_ms));
   std::printf("  the CPU-time medians (cpu ms) leave out the time the thread waited for a core; [A] %.3f ms\n",
               pipeline.cpu_median_ms);
   const double bytes_per_frame = static_cast<double>(allocs.bytes) / static_cast<double>(frames_n);
@@ -409,14 +421,16 @@ int runBench(const ParsedArgs& args) {
               "\"fixed_window_ratio\": %.2f, \"fixed_window_ratio_cpu\": %.2f, \"floor_median_ms\": %.4f, "
               "\"bytes_allocated_per_frame\": %.1f, "
               "\"allocations_per_frame\": %.3f, \"frames\": %ld, \"load_average\": %.2f, \"avx2\": %s, "
-              "\"targets_met\": %s}\n",
+              "\"targets_met\": %s, \"self_filter_median_ms\": %.4f, \"self_filter_p99_ms\": %.4f}\n",
               pipeline.median_ms, pipeline.p99_ms, best->median_ms, ratio, ratio_cpu, best->name.c_str(), pipeline.cpu_median_ms,
               full.median_ms, fixed.median_ms, best_fixed->median_ms, fixed_ratio,
               best_fixed->cpu_median_ms / fixed.cpu_median_ms, stages.front().median_ms,
               bytes_per_frame, allocs_per_frame, frames_n, std::max(load_before, load_after), wide ? "true" : "false",
               pipeline.median_ms <= kTargetMedian_ms && pipeline.p99_ms <= kTargetP99_ms && ratio_met
                   ? "true"
-                  : "false");
+                  : "false",
+              self_filter.error.empty() ? self_filter.median_ms : std::nan(""),
+              self_filter.error.empty() ? self_filter.p99_ms : std::nan(""));
   return 0;
 }
 

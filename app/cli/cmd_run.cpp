@@ -3,6 +3,10 @@
 
 #include "devices/arm.h"
 #include "devices/camera.h"
+#include "devices/robot_model.h"
+#include "devices/robot_self_filter.h"
+#include "devices/simulated_arm.h"
+#include "devices/simulated_camera.h"
 #include "devices/session_recorder.h"
 #include "engine/engine.h"
 #include "engine/engine_factory.h"
@@ -78,6 +82,13 @@ bath::cli::CommandSpec runSpec() {
       .choice("mapper", "M", {"fitter", "window-pca"}, "fitter (the method, default) or window-pca (the simple baseline)")
       .choice("motion", "M", {"planner", "constant"},
               "planner (navigation-function controller, default) or constant (constant speed,\nignores obstacles)")
+      .choice("arm-visible", "on|off", {"on", "off"},
+              "simulated cameras draw the simulated arm (its URDF links) into their frames (default on)")
+      .choice("self-filter", "on|off", {"on", "off"},
+              "mask the pixels the arm's model explains before segmentation, with a surface memory\n"
+              "under the tool (default on; docs/self-filter.md)")
+      .text("robot-urdf", "FILE", "the arm's links as URDF collision shapes (default: the one shipped, robot/bathassist_arm.urdf)")
+      .files()
       .text("session-db", "FILE",
             "record the run as a session into FILE (default $BATH_SESSIONS_DB, else\n"
             "~/.local/share/bathassist/sessions.db)")
@@ -147,8 +158,20 @@ int runCommand(const bath::cli::ParsedArgs& args) {
     log.open(log_file);
     if (!log) return cli::fail(kName, "--log " + log_file + ": cannot be written");
   }
-  auto camera = makeCamera(camera_spec, &error);
+  CameraOptions camera_options;
+  camera_options.arm_visible = args.text("arm-visible", "on") == "on";
+  const bool self_filter_on = args.text("self-filter", "on") == "on";
+  auto camera = makeCamera(camera_spec, camera_options, &error);
   if (!camera) return cli::fail(kName, "--camera " + error);
+  auto* sim_camera = dynamic_cast<SimulatedCamera*>(camera.get());
+  // The arm's model: for the self-filter and for drawing the arm into simulated frames. A file that
+  // cannot be read is a one-line error before anything moves.
+  std::shared_ptr<const RobotModel> robot;
+  if (self_filter_on || (sim_camera && camera_options.arm_visible)) {
+    const std::string urdf = args.text("robot-urdf", RobotModel::defaultPath());
+    robot = RobotModel::load(urdf, &error);
+    if (!robot) return cli::fail(kName, (args.has("robot-urdf") ? "--robot-urdf " : "") + error);
+  }
 
   // Every run is a session unless --no-session; a database that cannot be opened is reported and
   // the run goes on unrecorded.
@@ -167,6 +190,16 @@ int runCommand(const bath::cli::ParsedArgs& args) {
   auto arm = makeArm(arm_spec, arm_options, &error);
   if (!arm) return cli::fail(kName, "--arm " + error);
   if (!arm->start(&error)) return cli::fail(kName, "--arm " + arm_spec + ": " + error);
+  if (auto* sim_arm = dynamic_cast<SimulatedArm*>(arm.get()); sim_arm && sim_camera && robot) {
+    const Eigen::Isometry3d base_to_camera = method.camera_to_base.inverse();
+    sim_camera->setRobot(robot, RobotMount{}, [sim_arm, base_to_camera](Clock::time_point t, Pose* tool) {
+      Pose in_base;
+      if (!sim_arm->executedAt(t, &in_base)) return false;
+      tool->position = base_to_camera * in_base.position;
+      tool->orientation = Eigen::Quaterniond(base_to_camera.linear() * in_base.rotation());
+      return true;
+    });
+  }
 
   EngineConfig config;
   config.rate_hz = rate_hz;
@@ -174,6 +207,11 @@ int runCommand(const bath::cli::ParsedArgs& args) {
   const auto engine_owner = makeMethodEngine(config, [cam] { return cam->latest(); }, arm.get(), method);
   Engine& engine = *engine_owner;
   engine.setRecordSink(recorder.sink());
+  if (self_filter_on) {
+    RobotSelfFilterConfig filter_config;
+    filter_config.camera_to_base = method.camera_to_base;
+    engine.setSelfFilter(std::make_unique<RobotSelfFilter>(robot, filter_config));
+  }
   camera->start();
   // Start once the camera delivers, so a slow first frame is not reported as a stale camera.
   for (int i = 0; i < 300 && !camera->latest(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
@@ -412,6 +450,19 @@ int runCommand(const bath::cli::ParsedArgs& args) {
   out << "  resident memory " << fmt("%.1f MiB at start (after 2 s warm-up; %.1f MiB at 1 s), ", rss_start_mib, rss_1s_mib)
       << fmt("%.1f MiB at the end of streaming, max %.1f MiB, ", rss_last_mib, rss_max_mib)
       << fmt("%.1f MiB after shutdown\n", rss_end_mib);
+  const ArmViewFigures arm_view = engine.armViewFigures();
+  const double hidden_fraction =
+      arm_view.target_cycles ? static_cast<double>(arm_view.hidden_cycles) / static_cast<double>(arm_view.target_cycles) : 0.0;
+  out << "  arm in view    " << (sim_camera ? (camera_options.arm_visible && robot ? "drawn" : "not drawn") : "real camera")
+      << ", self-filter " << (self_filter_on ? "on" : "off") << "; " << arm_view.poses_on_robot_pixels << " of "
+      << arm_view.poses_judged << " poses fitted on the arm's own pixels"
+      << fmt(", target window at least half hidden in %.1f %% of cycles, %.0f window(s) refused for hiding",
+             100.0 * hidden_fraction, static_cast<double>(arm_view.hidden_refusals))
+      << fmt(", %.0f frame(s) the filter could not filter", static_cast<double>(arm_view.filter_faults))
+      << (arm_view.normal_errors ? fmt("; normal error under the tool median %.2f deg over %.0f poses", arm_view.normal_error_median_deg,
+                                       static_cast<double>(arm_view.normal_errors))
+                                 : std::string("; no truth for the normal error"))
+      << "\n";
   if (engine.eventsDropped()) out << "  log events dropped " << engine.eventsDropped() << "\n";
   if (session_id != 0)
     out << "  session        " << session_id << " in " << recorder.storePath() << ": " << recorder.samplesRecorded()
@@ -422,18 +473,21 @@ int runCommand(const bath::cli::ParsedArgs& args) {
     out << "  session        not recorded\n";
   // One machine-readable line last, for scripts (the soak, CI checks, a researcher's notebook).
   const double gone_round = tally.lostTo(WashLoss::UnseenDetour) + tally.lostTo(WashLoss::Sensitive);
-  char json[768];
+  char json[1024];
   std::snprintf(json, sizeof json,
                 "{\"state\":\"%s\",\"progress\":%.4f,\"washed_fraction\":%.4f,\"skipped_fraction\":%.4f,"
                 "\"skipped_unseen_fraction\":%.4f,\"gone_round_unseen_fraction\":%.4f,"
                 "\"gone_round_sensitive_fraction\":%.4f,\"gone_round_fraction\":%.4f,\"halts\":%d,"
                 "\"rejected_poses\":%llu,\"poses_sent\":%llu,\"streamed_s\":%.3f,\"frame_to_pose_p50_ms\":%.4f,"
-                "\"frame_to_pose_p99_ms\":%.4f,\"cycle_p99_ms\":%.4f,\"deadline_miss_fraction\":%.6f}\n",
+                "\"frame_to_pose_p99_ms\":%.4f,\"cycle_p99_ms\":%.4f,\"deadline_miss_fraction\":%.6f,"
+                "\"poses_on_robot_pixels\":%llu,\"hidden_fraction\":%.4f,\"normal_error_under_tool_median_deg\":%s}\n",
                 end_state.c_str(), final_snap ? final_snap->progress : 0.0, tally.washed, tally.notWashed(),
                 tally.lostTo(WashLoss::Unseen), tally.lostTo(WashLoss::UnseenDetour), tally.lostTo(WashLoss::Sensitive),
                 gone_round, halts_while_streaming, static_cast<unsigned long long>(engine.safety().rejectedTargets()),
                 static_cast<unsigned long long>(engine.commandsSent()), streamed_s, timing.frame_to_pose_p50_us / 1e3,
-                timing.frame_to_pose_p99_us / 1e3, timing.cycle_p99_us / 1e3, timing.deadlineMissFraction());
+                timing.frame_to_pose_p99_us / 1e3, timing.cycle_p99_us / 1e3, timing.deadlineMissFraction(),
+                static_cast<unsigned long long>(arm_view.poses_on_robot_pixels), hidden_fraction,
+                arm_view.normal_errors ? fmt("%.3f", arm_view.normal_error_median_deg).c_str() : "null");
   out << json;
   std::cout << out.str();
   if (log.is_open()) log << out.str();

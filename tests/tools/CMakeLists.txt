@@ -27,3 +27,7 @@ if(BATH_HAVE_DDS)
     add_dependencies(bath_fault_tests bath_dds_camera_peer)
   endif()
 endif()
+
+# The picture of docs/self-filter.md (run by hand: build-ci/tests/tools/bath_self_filter_picture OUT.png).
+add_executable(bath_self_filter_picture ${CMAKE_CURRENT_SOURCE_DIR}/self_filter_picture.cpp)
+target_link_libraries(bath_self_filter_picture PRIVATE bath::engine bath::devices opencv_core opencv_imgcodecs)

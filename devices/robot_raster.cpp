@@ -1,0 +1,146 @@
+#include "devices/robot_raster.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+namespace bath {
+namespace {
+
+constexpr float kNan = std::numeric_limits<float>::quiet_NaN();
+constexpr int kSegments = 16;  // around a cylinder or a sphere
+constexpr int kRings = 8;      // pole to pole on a sphere
+constexpr float kNear_m = 0.05f;
+
+}  // namespace
+
+RobotRaster::RobotRaster(const Intrinsics& intrinsics)
+    : intrinsics_(intrinsics),
+      depth_m_(static_cast<std::size_t>(std::max(0, intrinsics.width)) * static_cast<std::size_t>(std::max(0, intrinsics.height)), kNan) {}
+
+void RobotRaster::addShape(const RobotShape& shape, const Eigen::Isometry3d& t, double pad) {
+  auto tri = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
+    vertices_.push_back((t * a).cast<float>());
+    vertices_.push_back((t * b).cast<float>());
+    vertices_.push_back((t * c).cast<float>());
+  };
+  const double two_pi = 2.0 * std::numbers::pi;
+  switch (shape.kind) {
+    case RobotShape::Kind::Box: {
+      const Eigen::Vector3d h = 0.5 * shape.size + Eigen::Vector3d::Constant(pad);
+      auto corner = [&](int i) {
+        return Eigen::Vector3d((i & 1) ? h.x() : -h.x(), (i & 2) ? h.y() : -h.y(), (i & 4) ? h.z() : -h.z());
+      };
+      // Each face as two triangles, corners by bit (x = 1, y = 2, z = 4).
+      constexpr int kFaces[6][4] = {{0, 2, 6, 4}, {1, 3, 7, 5}, {0, 1, 5, 4}, {2, 3, 7, 6}, {0, 1, 3, 2}, {4, 5, 7, 6}};
+      for (const auto& f : kFaces) {
+        tri(corner(f[0]), corner(f[1]), corner(f[2]));
+        tri(corner(f[0]), corner(f[2]), corner(f[3]));
+      }
+      break;
+    }
+    case RobotShape::Kind::Cylinder: {
+      const double r = shape.size.x() + pad, hz = 0.5 * shape.size.y() + pad;
+      for (int i = 0; i < kSegments; ++i) {
+        const double a0 = two_pi * i / kSegments, a1 = two_pi * (i + 1) / kSegments;
+        const Eigen::Vector3d p0(r * std::cos(a0), r * std::sin(a0), 0.0), p1(r * std::cos(a1), r * std::sin(a1), 0.0);
+        const Eigen::Vector3d up(0.0, 0.0, hz);
+        tri(p0 - up, p1 - up, p1 + up);
+        tri(p0 - up, p1 + up, p0 + up);
+        tri(-up, p0 - up, p1 - up);
+        tri(up, p0 + up, p1 + up);
+      }
+      break;
+    }
+    case RobotShape::Kind::Sphere: {
+      const double r = shape.size.x() + pad;
+      auto at = [&](int ring, int seg) {
+        const double polar = std::numbers::pi * ring / kRings, az = two_pi * seg / kSegments;
+        return Eigen::Vector3d(r * std::sin(polar) * std::cos(az), r * std::sin(polar) * std::sin(az), r * std::cos(polar));
+      };
+      for (int ring = 0; ring < kRings; ++ring)
+        for (int seg = 0; seg < kSegments; ++seg) {
+          if (ring > 0) tri(at(ring, seg), at(ring, seg + 1), at(ring + 1, seg + 1));
+          if (ring < kRings - 1) tri(at(ring, seg), at(ring + 1, seg + 1), at(ring + 1, seg));
+        }
+      break;
+    }
+  }
+}
+
+void RobotRaster::draw(const RobotModel& model, const RobotPosture& posture, double padding_a, double padding_c,
+                       bool normals) {
+  vertices_.clear();
+  for (int l = 0; l < kRobotLinkCount; ++l) {
+    const Eigen::Isometry3d& link = posture.link_in_camera[static_cast<std::size_t>(l)];
+    for (const RobotShape& shape : model.links()[static_cast<std::size_t>(l)].shapes) {
+      const Eigen::Isometry3d placed = link * shape.origin;
+      const double z = std::max(0.0, placed.translation().z());
+      addShape(shape, placed, std::max(0.0, padding_a * z * z + padding_c));
+    }
+  }
+  rasterise(normals);
+}
+
+void RobotRaster::rasterise(bool with_normals) {
+  const int width = intrinsics_.width, height = intrinsics_.height;
+  if (with_normals && normals_.size() != depth_m_.size())
+    normals_.assign(depth_m_.size(), Eigen::Vector3f::Constant(kNan));
+  // Clear what the previous draw touched.
+  if (!rect_.empty())
+    for (int v = rect_.v0; v <= rect_.v1; ++v) {
+      std::fill_n(depth_m_.begin() + static_cast<std::ptrdiff_t>(v) * width + rect_.u0, rect_.u1 - rect_.u0 + 1, kNan);
+      if (!normals_.empty())
+        std::fill_n(normals_.begin() + static_cast<std::ptrdiff_t>(v) * width + rect_.u0, rect_.u1 - rect_.u0 + 1,
+                    Eigen::Vector3f::Constant(kNan));
+    }
+  rect_ = PixelRect{width, height, -1, -1};
+  const float fx = static_cast<float>(intrinsics_.fx), fy = static_cast<float>(intrinsics_.fy);
+  const float cx = static_cast<float>(intrinsics_.cx), cy = static_cast<float>(intrinsics_.cy);
+  for (std::size_t t = 0; t + 2 < vertices_.size(); t += 3) {
+    const Eigen::Vector3f& p0 = vertices_[t];
+    const Eigen::Vector3f& p1 = vertices_[t + 1];
+    const Eigen::Vector3f& p2 = vertices_[t + 2];
+    if (!(p0.z() >= kNear_m && p1.z() >= kNear_m && p2.z() >= kNear_m)) continue;
+    const float u0 = fx * p0.x() / p0.z() + cx, v0 = fy * p0.y() / p0.z() + cy;
+    const float u1 = fx * p1.x() / p1.z() + cx, v1 = fy * p1.y() / p1.z() + cy;
+    const float u2 = fx * p2.x() / p2.z() + cx, v2 = fy * p2.y() / p2.z() + cy;
+    const float area = (u1 - u0) * (v2 - v0) - (u2 - u0) * (v1 - v0);
+    if (!(std::abs(area) > 1e-9f)) continue;
+    const int umin = std::max(0, static_cast<int>(std::ceil(std::min({u0, u1, u2}))));
+    const int umax = std::min(width - 1, static_cast<int>(std::floor(std::max({u0, u1, u2}))));
+    const int vmin = std::max(0, static_cast<int>(std::ceil(std::min({v0, v1, v2}))));
+    const int vmax = std::min(height - 1, static_cast<int>(std::floor(std::max({v0, v1, v2}))));
+    if (umin > umax || vmin > vmax) continue;
+    rect_.u0 = std::min(rect_.u0, umin);
+    rect_.u1 = std::max(rect_.u1, umax);
+    rect_.v0 = std::min(rect_.v0, vmin);
+    rect_.v1 = std::max(rect_.v1, vmax);
+    Eigen::Vector3f normal = (p1 - p0).cross(p2 - p0);
+    normal.normalize();
+    if (normal.dot(p0) > 0.0f) normal = -normal;
+    const float inv = 1.0f / area;
+    const float iz0 = 1.0f / p0.z(), iz1 = 1.0f / p1.z(), iz2 = 1.0f / p2.z();
+    for (int v = vmin; v <= vmax; ++v) {
+      const float fv = static_cast<float>(v);
+      float* row = depth_m_.data() + static_cast<std::size_t>(v) * width;
+      for (int u = umin; u <= umax; ++u) {
+        const float fu = static_cast<float>(u);
+        const float w0 = ((u1 - fu) * (v2 - fv) - (u2 - fu) * (v1 - fv)) * inv;
+        const float w1 = ((u2 - fu) * (v0 - fv) - (u0 - fu) * (v2 - fv)) * inv;
+        const float w2 = 1.0f - w0 - w1;
+        if (w0 < -1e-6f || w1 < -1e-6f || w2 < -1e-6f) continue;
+        const float z = 1.0f / (w0 * iz0 + w1 * iz1 + w2 * iz2);
+        float& d = row[u];
+        if (!(z >= d)) {
+          d = z;
+          if (with_normals) normals_[static_cast<std::size_t>(v) * width + u] = normal;
+        }
+      }
+    }
+  }
+  if (rect_.u1 < rect_.u0) rect_ = PixelRect{};
+}
+
+}  // namespace bath

@@ -1,0 +1,180 @@
+#include "devices/robot_self_filter.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+namespace bath {
+namespace {
+
+std::string format(const char* f, double a, double b = 0.0) {
+  char buf[192];
+  std::snprintf(buf, sizeof buf, f, a, b);
+  return buf;
+}
+
+double seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
+
+PixelRect unite(const PixelRect& a, const PixelRect& b) {
+  if (a.empty()) return b;
+  if (b.empty()) return a;
+  return {std::min(a.u0, b.u0), std::min(a.v0, b.v0), std::max(a.u1, b.u1), std::max(a.v1, b.v1)};
+}
+
+}  // namespace
+
+RobotSelfFilter::RobotSelfFilter(std::shared_ptr<const RobotModel> model, RobotSelfFilterConfig config)
+    : model_(std::move(model)), config_(std::move(config)) {}
+
+void RobotSelfFilter::recordPose(Clock::time_point stamp, const Pose& executed) { poses_.push(stamp, executed); }
+
+std::shared_ptr<DepthFrame> RobotSelfFilter::outputFrame() {
+  // The mapper, the engine and a viewer hold a few at most; a bounded pool recycles the buffers
+  // nobody holds any more (no allocation per frame once warm).
+  for (const auto& f : pool_)
+    if (f.use_count() == 1) return f;
+  auto f = std::make_shared<DepthFrame>();
+  if (pool_.size() < 6) pool_.push_back(f);
+  return f;
+}
+
+SelfFilterResult RobotSelfFilter::filter(const DepthFramePtr& frame) {
+  SelfFilterResult out;
+  if (!frame || !frame->intrinsics.plausible() ||
+      frame->depth_m.size() != static_cast<std::size_t>(frame->width()) * static_cast<std::size_t>(frame->height())) {
+    out.reason = "self-filter: the frame has no usable image";
+    return out;
+  }
+  const PoseAtStamp at = poses_.at(frame->stamp);
+  switch (at.status) {
+    case PoseLookup::Empty: out.reason = "self-filter: no robot pose known yet, so the arm cannot be masked"; return out;
+    case PoseLookup::TooOld:
+      out.reason = "self-filter: the frame is older than every robot pose kept, so the arm cannot be masked";
+      return out;
+    case PoseLookup::Extrapolated:
+      if (at.lag_s > config_.max_pose_lag_s) {
+        out.reason = format("self-filter: the newest robot pose is %.2f s older than the frame (at most %.2f s)", at.lag_s,
+                            config_.max_pose_lag_s);
+        return out;
+      }
+      break;
+    case PoseLookup::Interpolated: break;
+  }
+  const Intrinsics& k = frame->intrinsics;
+  const std::size_t n = frame->depth_m.size();
+  if (!raster_ || k.width != intrinsics_.width || k.height != intrinsics_.height || k.fx != intrinsics_.fx ||
+      k.fy != intrinsics_.fy || k.cx != intrinsics_.cx || k.cy != intrinsics_.cy) {
+    intrinsics_ = k;
+    raster_ = std::make_unique<RobotRaster>(k);
+    labels_.assign(n, kLabelBody);
+    remembered_.assign(n, 0);
+    memory_m_.assign(n, std::numeric_limits<float>::quiet_NaN());
+    hidden_since_.assign(n, Clock::time_point{});
+    labelled_ = PixelRect{};
+    previous_.reset();
+  }
+  Pose tool;
+  const Eigen::Isometry3d base_to_camera = config_.camera_to_base.inverse();
+  tool.position = base_to_camera * at.pose.position;
+  tool.orientation = Eigen::Quaterniond(base_to_camera.linear() * at.pose.rotation());
+  raster_->draw(*model_, solvePosture(*model_, config_.mount, tool), config_.padding_a_per_m, config_.padding_c_m, false);
+
+  const std::shared_ptr<DepthFrame> f = outputFrame();
+  f->intrinsics = k;
+  f->stamp = frame->stamp;
+  f->sequence = frame->sequence;
+  f->truth = frame->truth;
+  f->depth_step_per_m2 = frame->depth_step_per_m2;
+  f->frame_id = frame->frame_id;
+  f->source_stamp_ns = frame->source_stamp_ns;
+  f->depth_m.assign(frame->depth_m.begin(), frame->depth_m.end());
+
+  const bool have_previous = previous_ && previous_->depth_m.size() == n;
+  const Clock::time_point last_seen = have_previous ? previous_->stamp : frame->stamp;
+  const std::vector<float>& model = raster_->depth_m();
+  const float band = static_cast<float>(config_.shadow_band_m);
+  const double max_age = config_.memory_max_age_s;
+  stats_ = {};
+  const PixelRect& now = raster_->rect();
+  const PixelRect pass = unite(labelled_, now);
+  for (int v = pass.v0; v <= pass.v1 && !pass.empty(); ++v)
+    for (int u = pass.u0; u <= pass.u1; ++u) {
+      const std::size_t i = static_cast<std::size_t>(v) * static_cast<std::size_t>(k.width) + static_cast<std::size_t>(u);
+      const float m = model[i];
+      const float d = frame->depth_m[i];
+      std::uint8_t label = kLabelBody;
+      if (std::isfinite(m) && !(d < m)) label = d > m + band ? kLabelShadow : kLabelRobot;  // no return: robot
+      const std::uint8_t before = labels_[i];
+      labels_[i] = label;
+      remembered_[i] = 0;
+      if (label == kLabelBody) continue;
+      if (label == kLabelRobot) ++stats_.robot_pixels;
+      else ++stats_.shadow_pixels;
+      if (before == kLabelBody) {
+        // Hidden from now on: it keeps what the previous frame saw there.
+        memory_m_[i] = have_previous ? previous_->depth_m[i] : std::numeric_limits<float>::quiet_NaN();
+        hidden_since_[i] = last_seen;
+      }
+      const float kept = memory_m_[i];
+      if (std::isfinite(kept) && seconds(frame->stamp - hidden_since_[i]) <= max_age) {
+        f->depth_m[i] = kept;
+        remembered_[i] = 1;
+        ++stats_.remembered_pixels;
+      } else {
+        f->depth_m[i] = DepthFrame::kNoReturn;
+      }
+    }
+  labelled_ = now;
+  previous_ = frame;
+  newest_ = f;
+  out.frame = f;
+  out.ok = true;
+  return out;
+}
+
+HiddenWindow RobotSelfFilter::checkWindow(const Pose& target, double standoff_m) const {
+  HiddenWindow w;
+  if (!newest_ || labels_.empty()) return w;
+  const Intrinsics& k = intrinsics_;
+  const Eigen::Vector3d surface_base = target.position + standoff_m * target.rotation().col(2);
+  const Eigen::Vector3d p = config_.camera_to_base.inverse() * surface_base;
+  if (!(p.z() > 0.05) || !p.allFinite()) return w;
+  const double uc = k.fx * p.x() / p.z() + k.cx, vc = k.fy * p.y() / p.z() + k.cy;
+  const int r = std::clamp(static_cast<int>(std::lround(config_.window_radius_m * k.fx / p.z())), 1, 40);
+  const long cu = std::lround(uc), cv = std::lround(vc);
+  std::size_t total = 0, hidden = 0, remembered = 0, expired = 0;
+  double oldest = 0.0;
+  const double max_age = config_.memory_max_age_s;
+  for (long v = cv - r; v <= cv + r; ++v) {
+    if (v < 0 || v >= k.height) continue;
+    for (long u = cu - r; u <= cu + r; ++u) {
+      if (u < 0 || u >= k.width || (u - cu) * (u - cu) + (v - cv) * (v - cv) > static_cast<long>(r) * r) continue;
+      ++total;
+      const std::size_t i = static_cast<std::size_t>(v) * static_cast<std::size_t>(k.width) + static_cast<std::size_t>(u);
+      if (labels_[i] == kLabelBody) continue;
+      ++hidden;
+      const double age = seconds(newest_->stamp - hidden_since_[i]);
+      oldest = std::max(oldest, age);
+      if (remembered_[i]) ++remembered;
+      else if (age > max_age) ++expired;
+    }
+  }
+  if (total == 0) return w;
+  const double t = static_cast<double>(total);
+  w.hidden_fraction = static_cast<double>(hidden) / t;
+  w.remembered_fraction = static_cast<double>(remembered) / t;
+  w.oldest_hidden_s = oldest;
+  if (static_cast<double>(expired) / t > config_.max_expired_fraction) {
+    w.ok = false;
+    w.reason = format("hidden by the arm for %.1f s (the surface memory keeps %.1f s)", oldest, max_age);
+  } else if (w.remembered_fraction > config_.max_remembered_fraction) {
+    w.ok = false;
+    w.reason = format("hidden by the arm: %.0f %% of the window would come from memory (at most %.0f %%)",
+                      100.0 * w.remembered_fraction, 100.0 * config_.max_remembered_fraction);
+  }
+  return w;
+}
+
+}  // namespace bath

@@ -1,0 +1,150 @@
+// The self-filter (devices/robot_self_filter.h) on a flat wall 1 m away with the arm drawn in front
+// of it: every arm pixel is masked, at the pose interpolated at the frame's stamp; hidden pixels
+// keep their last unhidden depth for the memory age and no longer; a frame newer than the newest
+// robot pose by more than 0.1 s is refused with its reason.
+#include "devices/robot_renderer.h"
+#include "devices/robot_self_filter.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace bath {
+namespace {
+
+using std::chrono::milliseconds;
+
+class SelfFilterRig {
+ public:
+  SelfFilterRig() {
+    std::string error;
+    model = RobotModel::load(RobotModel::defaultPath(), &error);
+    EXPECT_NE(model, nullptr) << error;
+  }
+  static Pose tool(double x, double y) {
+    Pose p;
+    p.position = Eigen::Vector3d(x, y, 0.8);
+    return p;
+  }
+  // The wall with the arm drawn for `t` (no noise), and the truth labels in *labels.
+  DepthFramePtr frame(Clock::time_point stamp, const Pose& t, std::vector<std::uint8_t>* labels) {
+    const std::size_t n = static_cast<std::size_t>(k.width) * k.height;
+    std::vector<float> depth(n, 1.0f);
+    std::vector<Eigen::Vector3f> normals(n, Eigen::Vector3f(0, 0, -1));
+    RobotRenderer renderer(model, RobotMount{}, k);
+    renderer.composite(t, &depth, &normals, labels);
+    auto f = std::make_shared<DepthFrame>();
+    f->intrinsics = k;
+    f->depth_m = std::move(depth);
+    f->stamp = stamp;
+    return f;
+  }
+  Intrinsics k = Intrinsics::kinectV2();
+  std::shared_ptr<const RobotModel> model;
+  const Clock::time_point t0{std::chrono::seconds(100)};
+};
+
+TEST(SelfFilter, masks_every_arm_pixel_at_the_pose_interpolated_at_the_frames_stamp) {
+  SelfFilterRig rig;
+  ASSERT_NE(rig.model, nullptr);
+  RobotSelfFilter filter(rig.model);
+  // The tool moves 40 cm in 0.1 s between two recorded poses; the frame is taken half-way.
+  filter.recordPose(rig.t0, SelfFilterRig::tool(-0.2, 0.0));
+  filter.recordPose(rig.t0 + milliseconds(100), SelfFilterRig::tool(0.2, 0.0));
+  std::vector<std::uint8_t> truth;
+  const SelfFilterResult r = filter.filter(rig.frame(rig.t0 + milliseconds(50), SelfFilterRig::tool(0.0, 0.0), &truth));
+  ASSERT_TRUE(r.ok) << r.reason;
+  std::size_t arm = 0, missed = 0, wall_hidden = 0, wall = 0;
+  for (std::size_t i = 0; i < truth.size(); ++i) {
+    if (truth[i] == kTruthRobot) {
+      ++arm;
+      if (filter.labels()[i] == kLabelBody) ++missed;
+      EXPECT_FALSE(r.frame->depth_m[i] < 0.9f) << "an arm pixel reached the mapper at " << i;
+    } else if (truth[i] == kTruthBody) {
+      ++wall;
+      wall_hidden += filter.labels()[i] != kLabelBody;
+    }
+  }
+  EXPECT_GT(arm, 3000u);
+  EXPECT_EQ(missed, 0u);
+  // The padding hides a rim of the wall around the arm, not the wall.
+  EXPECT_LT(static_cast<double>(wall_hidden) / static_cast<double>(wall), 0.2);
+  // Where the tool was at the older pose (x = -0.2), nothing is masked: the newer pose was not used
+  // either (the sponge would be at x = +0.2).
+  const auto pixelOf = [&](double x) { return static_cast<std::size_t>(212 * 512 + std::lround(365.0 * x / 0.8 + 256.0)); };
+  EXPECT_EQ(filter.labels()[pixelOf(-0.2)], kLabelBody);
+  EXPECT_EQ(filter.labels()[pixelOf(0.2)], kLabelBody);
+  EXPECT_NE(filter.labels()[pixelOf(0.0)], kLabelBody);
+}
+
+TEST(SelfFilter, a_frame_newer_than_the_newest_robot_pose_by_over_a_tenth_of_a_second_is_refused) {
+  SelfFilterRig rig;
+  ASSERT_NE(rig.model, nullptr);
+  RobotSelfFilter filter(rig.model);
+  std::vector<std::uint8_t> truth;
+  SelfFilterResult r = filter.filter(rig.frame(rig.t0, SelfFilterRig::tool(0.0, 0.0), &truth));
+  EXPECT_FALSE(r.ok);
+  EXPECT_NE(r.reason.find("no robot pose"), std::string::npos) << r.reason;
+  filter.recordPose(rig.t0, SelfFilterRig::tool(0.0, 0.0));
+  r = filter.filter(rig.frame(rig.t0 + milliseconds(90), SelfFilterRig::tool(0.0, 0.0), &truth));
+  EXPECT_TRUE(r.ok) << r.reason;
+  r = filter.filter(rig.frame(rig.t0 + milliseconds(200), SelfFilterRig::tool(0.0, 0.0), &truth));
+  EXPECT_FALSE(r.ok);
+  EXPECT_EQ(r.frame, nullptr);
+  EXPECT_EQ(r.reason, "self-filter: the newest robot pose is 0.20 s older than the frame (at most 0.10 s)");
+}
+
+TEST(SelfFilter, a_hidden_pixel_keeps_its_last_depth_for_the_memory_age_and_then_the_window_is_refused) {
+  SelfFilterRig rig;
+  ASSERT_NE(rig.model, nullptr);
+  RobotSelfFilterConfig config;
+  config.max_remembered_fraction = 1.0;  // this test is about the age
+  RobotSelfFilter filter(rig.model, config);
+  std::vector<std::uint8_t> truth;
+  // First the arm is off to the side, and the wall under the centre is seen (here 0.95 m away).
+  filter.recordPose(rig.t0, SelfFilterRig::tool(0.3, 0.3));
+  auto seen = std::const_pointer_cast<DepthFrame>(rig.frame(rig.t0, SelfFilterRig::tool(0.3, 0.3), &truth));
+  const std::size_t centre = 212 * 512 + 256;
+  for (long dv = -30; dv <= 30; ++dv)
+    for (long du = -30; du <= 30; ++du) seen->depth_m[static_cast<std::size_t>(static_cast<long>(centre) + dv * 512 + du)] = 0.95f;
+  ASSERT_TRUE(filter.filter(seen).ok);
+  // Then the tool comes over it and stays.
+  const Pose over = SelfFilterRig::tool(0.0, 0.0);
+  for (int ms = 100; ms <= 1600; ms += 100) filter.recordPose(rig.t0 + milliseconds(ms), over);
+  SelfFilterResult r = filter.filter(rig.frame(rig.t0 + milliseconds(500), over, &truth));
+  ASSERT_TRUE(r.ok) << r.reason;
+  EXPECT_NE(filter.labels()[centre], kLabelBody);
+  EXPECT_FLOAT_EQ(r.frame->depth_m[centre], 0.95f);  // remembered, not the arm's 0.63 m
+  EXPECT_TRUE(filter.remembered()[centre]);
+  Pose target = over;  // the surface 0.2 m along the tool's z: the wall
+  HiddenWindow w = filter.checkWindow(target, 0.2);
+  EXPECT_TRUE(w.ok) << w.reason;
+  EXPECT_GT(w.hidden_fraction, 0.9);
+  EXPECT_GT(w.remembered_fraction, 0.9);
+  // 1.5 s after it was last seen, past the 1 s memory: no depth, and the window is refused.
+  r = filter.filter(rig.frame(rig.t0 + milliseconds(1500), over, &truth));
+  ASSERT_TRUE(r.ok) << r.reason;
+  EXPECT_TRUE(std::isnan(r.frame->depth_m[centre]));
+  w = filter.checkWindow(target, 0.2);
+  EXPECT_FALSE(w.ok);
+  EXPECT_EQ(w.reason, "hidden by the arm for 1.5 s (the surface memory keeps 1.0 s)");
+}
+
+TEST(SelfFilter, a_window_mostly_from_memory_is_refused_with_its_reason) {
+  SelfFilterRig rig;
+  ASSERT_NE(rig.model, nullptr);
+  RobotSelfFilterConfig config;
+  config.max_remembered_fraction = 0.5;
+  RobotSelfFilter filter(rig.model, config);
+  std::vector<std::uint8_t> truth;
+  filter.recordPose(rig.t0, SelfFilterRig::tool(0.3, 0.3));
+  ASSERT_TRUE(filter.filter(rig.frame(rig.t0, SelfFilterRig::tool(0.3, 0.3), &truth)).ok);
+  filter.recordPose(rig.t0 + milliseconds(100), SelfFilterRig::tool(0.0, 0.0));
+  ASSERT_TRUE(filter.filter(rig.frame(rig.t0 + milliseconds(100), SelfFilterRig::tool(0.0, 0.0), &truth)).ok);
+  const HiddenWindow w = filter.checkWindow(SelfFilterRig::tool(0.0, 0.0), 0.2);
+  EXPECT_FALSE(w.ok);
+  EXPECT_NE(w.reason.find("of the window would come from memory (at most 50 %)"), std::string::npos) << w.reason;
+}
+
+}  // namespace
+}  // namespace bath
