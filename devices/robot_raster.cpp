@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <utility>
 
 namespace bath {
 namespace {
@@ -17,7 +18,9 @@ constexpr float kNear_m = 0.05f;
 
 RobotRaster::RobotRaster(const Intrinsics& intrinsics)
     : intrinsics_(intrinsics),
-      depth_m_(static_cast<std::size_t>(std::max(0, intrinsics.width)) * static_cast<std::size_t>(std::max(0, intrinsics.height)), kNan) {}
+      depth_m_(static_cast<std::size_t>(std::max(0, intrinsics.width)) * static_cast<std::size_t>(std::max(0, intrinsics.height)), kNan),
+      row_u0_(static_cast<std::size_t>(std::max(0, intrinsics.height)), std::max(0, intrinsics.width)),
+      row_u1_(static_cast<std::size_t>(std::max(0, intrinsics.height)), -1) {}
 
 void RobotRaster::addShape(const RobotShape& shape, const Eigen::Isometry3d& t, double pad) {
   auto tri = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
@@ -87,17 +90,21 @@ void RobotRaster::rasterise(bool with_normals) {
   const int width = intrinsics_.width, height = intrinsics_.height;
   if (with_normals && normals_.size() != depth_m_.size())
     normals_.assign(depth_m_.size(), Eigen::Vector3f::Constant(kNan));
-  // Clear what the previous draw touched.
+  // Clear what the previous draw touched, row by row.
   if (!rect_.empty())
     for (int v = rect_.v0; v <= rect_.v1; ++v) {
-      std::fill_n(depth_m_.begin() + static_cast<std::ptrdiff_t>(v) * width + rect_.u0, rect_.u1 - rect_.u0 + 1, kNan);
+      const int a = row_u0_[static_cast<std::size_t>(v)], b = row_u1_[static_cast<std::size_t>(v)];
+      if (b < a) continue;
+      std::fill_n(depth_m_.begin() + static_cast<std::ptrdiff_t>(v) * width + a, b - a + 1, kNan);
       if (!normals_.empty())
-        std::fill_n(normals_.begin() + static_cast<std::ptrdiff_t>(v) * width + rect_.u0, rect_.u1 - rect_.u0 + 1,
-                    Eigen::Vector3f::Constant(kNan));
+        std::fill_n(normals_.begin() + static_cast<std::ptrdiff_t>(v) * width + a, b - a + 1, Eigen::Vector3f::Constant(kNan));
+      row_u0_[static_cast<std::size_t>(v)] = width;
+      row_u1_[static_cast<std::size_t>(v)] = -1;
     }
   rect_ = PixelRect{width, height, -1, -1};
   const float fx = static_cast<float>(intrinsics_.fx), fy = static_cast<float>(intrinsics_.fy);
   const float cx = static_cast<float>(intrinsics_.cx), cy = static_cast<float>(intrinsics_.cy);
+  constexpr float kEps = 1e-6f;  // keeps shared edges watertight
   for (std::size_t t = 0; t + 2 < vertices_.size(); t += 3) {
     const Eigen::Vector3f& p0 = vertices_[t];
     const Eigen::Vector3f& p1 = vertices_[t + 1];
@@ -113,24 +120,42 @@ void RobotRaster::rasterise(bool with_normals) {
     const int vmin = std::max(0, static_cast<int>(std::ceil(std::min({v0, v1, v2}))));
     const int vmax = std::min(height - 1, static_cast<int>(std::floor(std::max({v0, v1, v2}))));
     if (umin > umax || vmin > vmax) continue;
-    rect_.u0 = std::min(rect_.u0, umin);
-    rect_.u1 = std::max(rect_.u1, umax);
-    rect_.v0 = std::min(rect_.v0, vmin);
-    rect_.v1 = std::max(rect_.v1, vmax);
     Eigen::Vector3f normal = (p1 - p0).cross(p2 - p0);
     normal.normalize();
     if (normal.dot(p0) > 0.0f) normal = -normal;
     const float inv = 1.0f / area;
     const float iz0 = 1.0f / p0.z(), iz1 = 1.0f / p1.z(), iz2 = 1.0f / p2.z();
+    // The barycentrics are affine in u along a row: w_i = a_i u + b_i. Each row is walked only over
+    // the span where all three are non-negative (long thin triangles of a cylinder's side would
+    // otherwise test their whole bounding box).
+    const float a0 = (v1 - v2) * inv, a1 = (v2 - v0) * inv, a2 = -a0 - a1;
     for (int v = vmin; v <= vmax; ++v) {
       const float fv = static_cast<float>(v);
+      const float b0 = (u1 * (v2 - fv) - u2 * (v1 - fv)) * inv;
+      const float b1 = (u2 * (v0 - fv) - u0 * (v2 - fv)) * inv;
+      const float b2 = 1.0f - b0 - b1;
+      float lo = static_cast<float>(umin), hi = static_cast<float>(umax);
+      bool empty = false;
+      for (const auto& [a, b] : {std::pair{a0, b0}, std::pair{a1, b1}, std::pair{a2, b2}}) {
+        if (a > 1e-12f) lo = std::max(lo, (-kEps - b) / a);
+        else if (a < -1e-12f) hi = std::min(hi, (-kEps - b) / a);
+        else if (b < -kEps) empty = true;
+      }
+      if (empty || !(lo <= hi)) continue;
+      const int ua = std::max(umin, static_cast<int>(std::ceil(lo))), ub = std::min(umax, static_cast<int>(std::floor(hi)));
+      if (ua > ub) continue;
+      int& r0 = row_u0_[static_cast<std::size_t>(v)];
+      int& r1 = row_u1_[static_cast<std::size_t>(v)];
+      r0 = std::min(r0, ua);
+      r1 = std::max(r1, ub);
+      rect_.u0 = std::min(rect_.u0, ua);
+      rect_.u1 = std::max(rect_.u1, ub);
+      rect_.v0 = std::min(rect_.v0, v);
+      rect_.v1 = std::max(rect_.v1, v);
       float* row = depth_m_.data() + static_cast<std::size_t>(v) * width;
-      for (int u = umin; u <= umax; ++u) {
+      for (int u = ua; u <= ub; ++u) {
         const float fu = static_cast<float>(u);
-        const float w0 = ((u1 - fu) * (v2 - fv) - (u2 - fu) * (v1 - fv)) * inv;
-        const float w1 = ((u2 - fu) * (v0 - fv) - (u0 - fu) * (v2 - fv)) * inv;
-        const float w2 = 1.0f - w0 - w1;
-        if (w0 < -1e-6f || w1 < -1e-6f || w2 < -1e-6f) continue;
+        const float w0 = a0 * fu + b0, w1 = a1 * fu + b1, w2 = 1.0f - w0 - w1;
         const float z = 1.0f / (w0 * iz0 + w1 * iz1 + w2 * iz2);
         float& d = row[u];
         if (!(z >= d)) {

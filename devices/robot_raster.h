@@ -32,8 +32,11 @@ class RobotRaster {
   // Depth of the nearest link surface per pixel (metres, row-major), NaN where no link is.
   const std::vector<float>& depth_m() const { return depth_m_; }
   const std::vector<Eigen::Vector3f>& normals() const { return normals_; }
-  // Where the last draw may have written (all of depth_m outside it is NaN).
+  // Where the last draw may have written (all of depth_m outside it is NaN): the bounding rectangle,
+  // and per image row the columns [row_u0[v], row_u1[v]] (empty when row_u1 < row_u0).
   const PixelRect& rect() const { return rect_; }
+  const std::vector<int>& rowU0() const { return row_u0_; }
+  const std::vector<int>& rowU1() const { return row_u1_; }
 
  private:
   void addShape(const RobotShape& shape, const Eigen::Isometry3d& shape_in_camera, double pad);
@@ -43,6 +46,7 @@ class RobotRaster {
   std::vector<float> depth_m_;
   std::vector<Eigen::Vector3f> normals_;
   PixelRect rect_;
+  std::vector<int> row_u0_, row_u1_;
   std::vector<Eigen::Vector3f> vertices_;  // scratch: this draw's triangles, three vertices each
 };
 

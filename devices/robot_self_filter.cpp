@@ -51,8 +51,14 @@ SelfFilterResult RobotSelfFilter::filter(const DepthFramePtr& frame) {
   switch (at.status) {
     case PoseLookup::Empty: out.reason = "self-filter: no robot pose known yet, so the arm cannot be masked"; return out;
     case PoseLookup::TooOld:
-      out.reason = "self-filter: the frame is older than every robot pose kept, so the arm cannot be masked";
-      return out;
+      // A frame from just before the first pose (the engine's first cycle) takes the nearest pose,
+      // with the same limit as a pose older than the frame.
+      if (at.lag_s > config_.max_pose_lag_s) {
+        out.reason = format("self-filter: the oldest robot pose kept is %.2f s newer than the frame (at most %.2f s)",
+                            at.lag_s, config_.max_pose_lag_s);
+        return out;
+      }
+      break;
     case PoseLookup::Extrapolated:
       if (at.lag_s > config_.max_pose_lag_s) {
         out.reason = format("self-filter: the newest robot pose is %.2f s older than the frame (at most %.2f s)", at.lag_s,
@@ -73,6 +79,8 @@ SelfFilterResult RobotSelfFilter::filter(const DepthFramePtr& frame) {
     memory_m_.assign(n, std::numeric_limits<float>::quiet_NaN());
     hidden_since_.assign(n, Clock::time_point{});
     labelled_ = PixelRect{};
+    labelled_u0_.assign(static_cast<std::size_t>(k.height), k.width);
+    labelled_u1_.assign(static_cast<std::size_t>(k.height), -1);
     previous_.reset();
   }
   Pose tool;
@@ -99,9 +107,16 @@ SelfFilterResult RobotSelfFilter::filter(const DepthFramePtr& frame) {
   stats_ = {};
   const PixelRect& now = raster_->rect();
   const PixelRect pass = unite(labelled_, now);
-  for (int v = pass.v0; v <= pass.v1 && !pass.empty(); ++v)
-    for (int u = pass.u0; u <= pass.u1; ++u) {
-      const std::size_t i = static_cast<std::size_t>(v) * static_cast<std::size_t>(k.width) + static_cast<std::size_t>(u);
+  const std::vector<int>& row_u0 = raster_->rowU0();
+  const std::vector<int>& row_u1 = raster_->rowU1();
+  for (int v = pass.v0; v <= pass.v1 && !pass.empty(); ++v) {
+    // This row's pixels under the model now, and those labelled in the previous frame (to unlabel).
+    const std::size_t rv = static_cast<std::size_t>(v);
+    const int a = std::min(row_u0[rv], labelled_u0_[rv]), b = std::max(row_u1[rv], labelled_u1_[rv]);
+    labelled_u0_[rv] = row_u0[rv];
+    labelled_u1_[rv] = row_u1[rv];
+    for (int u = a; u <= b; ++u) {
+      const std::size_t i = rv * static_cast<std::size_t>(k.width) + static_cast<std::size_t>(u);
       const float m = model[i];
       const float d = frame->depth_m[i];
       std::uint8_t label = kLabelBody;
@@ -126,6 +141,7 @@ SelfFilterResult RobotSelfFilter::filter(const DepthFramePtr& frame) {
         f->depth_m[i] = DepthFrame::kNoReturn;
       }
     }
+  }
   labelled_ = now;
   previous_ = frame;
   newest_ = f;

@@ -31,9 +31,11 @@ struct RobotSelfFilterConfig {
   // back about 5 mm a second).
   double memory_max_age_s = 1.0;
   // A window is refused when more than this fraction of it is hidden for longer than the memory
-  // keeps, or more than max_remembered_fraction of it would come from memory.
+  // keeps, or more than max_remembered_fraction of it would come from memory. The latter is 1 (off)
+  // by default: with the camera behind the tool, as in sim:back, the window under the tool is
+  // hidden whole whenever the tool is over it, so any lower limit refuses every pose (docs/self-filter.md).
   double max_expired_fraction = 0.25;
-  double max_remembered_fraction = 0.9;
+  double max_remembered_fraction = 1.0;
   double window_radius_m = 0.03;  // the fitter's window (engine/surface_pose.h)
   Eigen::Isometry3d camera_to_base = Eigen::Isometry3d::Identity();
   RobotMount mount;
@@ -75,6 +77,7 @@ class RobotSelfFilter final : public SelfFilter {
   std::vector<float> memory_m_;                // last unhidden depth of each hidden pixel
   std::vector<Clock::time_point> hidden_since_;  // when it was last seen unhidden
   PixelRect labelled_;                         // where labels_ may be non-zero
+  std::vector<int> labelled_u0_, labelled_u1_;  // ... row by row
   DepthFramePtr previous_;                     // the previous raw frame
   std::shared_ptr<const DepthFrame> newest_;   // the newest filtered frame
   std::vector<std::shared_ptr<DepthFrame>> pool_;

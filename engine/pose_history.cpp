@@ -33,6 +33,7 @@ PoseAtStamp PoseHistory::at(Clock::time_point stamp) const {
   if (stamp < sample(0).stamp) {
     out.status = PoseLookup::TooOld;
     out.pose = sample(0).pose;
+    out.lag_s = std::chrono::duration<double>(sample(0).stamp - stamp).count();
     return out;
   }
   // Binary search for the first sample newer than the stamp; the one before it is at or before.

@@ -15,13 +15,13 @@ enum class PoseLookup : int {
   Empty = 0,     // no pose recorded yet
   Interpolated,  // the stamp lies between two samples (or on one)
   Extrapolated,  // the stamp is newer than every sample: the newest pose, `lag_s` older than the stamp
-  TooOld,        // the stamp is older than every sample kept
+  TooOld,        // the stamp is older than every sample kept: the oldest pose, `lag_s` newer than the stamp
 };
 
 struct PoseAtStamp {
   PoseLookup status = PoseLookup::Empty;
   Pose pose;
-  double lag_s = 0.0;  // Extrapolated: stamp - newest sample; otherwise 0
+  double lag_s = 0.0;  // Extrapolated: stamp - newest sample; TooOld: oldest sample - stamp; otherwise 0
 };
 
 class PoseHistory {

@@ -5,24 +5,40 @@
 #include <limits>
 
 namespace bath {
+namespace {
+
+constexpr float kArmDepthMargin_m = 0.05f;
+
+}  // namespace
 
 std::size_t robotPixelsUnderTool(const DepthFrame& used, const Pose& tool, double standoff_m,
                                  const Eigen::Isometry3d& camera_to_base, double radius_m) {
   const FrameTruth* truth = used.truth.get();
   const Intrinsics& k = used.intrinsics;
   const std::size_t pixels = static_cast<std::size_t>(k.width) * static_cast<std::size_t>(k.height);
-  if (!truth || truth->robot.size() != pixels || used.depth_m.size() != pixels || !tool.isFinite()) return 0;
+  if (!truth || truth->robot.size() != pixels || truth->depth_m.size() != pixels || used.depth_m.size() != pixels ||
+      !tool.isFinite())
+    return 0;
   const Eigen::Vector3d foot = camera_to_base.inverse() * (tool.position + standoff_m * tool.rotation().col(2));
   if (!(foot.z() > 0.05)) return 0;
   const long cu = std::lround(k.fx * foot.x() / foot.z() + k.cx), cv = std::lround(k.fy * foot.y() / foot.z() + k.cy);
   const long r = std::clamp(std::lround(radius_m * k.fx / foot.z()), 1L, 60L);
+  // The nearest true surface in the window: the arm's own depth lies well before it (the sponge is
+  // 20 cm off the skin), while a depth edge's lateral noise only mixes true surfaces.
+  float nearest = std::numeric_limits<float>::infinity();
+  auto each = [&](auto&& visit) {
+    for (long v = std::max(0L, cv - r); v <= std::min<long>(k.height - 1, cv + r); ++v)
+      for (long u = std::max(0L, cu - r); u <= std::min<long>(k.width - 1, cu + r); ++u)
+        if ((u - cu) * (u - cu) + (v - cv) * (v - cv) <= r * r)
+          visit(static_cast<std::size_t>(v) * static_cast<std::size_t>(k.width) + static_cast<std::size_t>(u));
+  };
+  each([&](std::size_t i) {
+    if (std::isfinite(truth->depth_m[i])) nearest = std::min(nearest, truth->depth_m[i]);
+  });
   std::size_t n = 0;
-  for (long v = std::max(0L, cv - r); v <= std::min<long>(k.height - 1, cv + r); ++v)
-    for (long u = std::max(0L, cu - r); u <= std::min<long>(k.width - 1, cu + r); ++u) {
-      if ((u - cu) * (u - cu) + (v - cv) * (v - cv) > r * r) continue;
-      const std::size_t i = static_cast<std::size_t>(v) * static_cast<std::size_t>(k.width) + static_cast<std::size_t>(u);
-      if (truth->robot[i] == 1 && std::isfinite(used.depth_m[i])) ++n;
-    }
+  each([&](std::size_t i) {
+    if (truth->robot[i] == 1 && used.depth_m[i] < nearest - kArmDepthMargin_m) ++n;
+  });
   return n;
 }
 

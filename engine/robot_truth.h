@@ -16,7 +16,8 @@
 namespace bath {
 
 // Pixels within radius_m (on the surface) of the point `standoff_m` along the tool's z axis that the
-// truth labels as the arm and that have depth in `used`; 0 when the frame carries no arm truth.
+// truth labels as the arm and whose depth in `used` is the arm's (over 5 cm nearer than any true
+// surface in the window); 0 when the frame carries no arm truth.
 std::size_t robotPixelsUnderTool(const DepthFrame& used, const Pose& tool, double standoff_m,
                                  const Eigen::Isometry3d& camera_to_base, double radius_m);
 

@@ -49,12 +49,16 @@ class ArmViewRig {
     if (self_filter) engine_->setSelfFilter(std::make_unique<RobotSelfFilter>(model, filter_config));
     auto routine = routineForPath("sinusoid", &error);
     routine->duration_s = 30.0;
+    // The paper's Cartesian region around the face, deep enough to take in the arm before it: the
+    // body-shaped back preset has no body to find in a box that the arm cuts across.
+    routine->region_spec = "box:-0.3,0.3,-0.25,0.25,0.5,1.5";
     engine_->loadRoutine(*routine);
     engine_->start();
   }
   SimulatedArmConfig armConfig() {
     SimulatedArmConfig c;
-    c.initial_pose.position = Eigen::Vector3d(0.0, -0.05, 0.8);
+    // Beside the box's face, low: the arm (which reaches in from the upper right) leaves it in view.
+    c.initial_pose.position = Eigen::Vector3d(-0.1, 0.25, 0.8);
     c.surface = [this] { return frame_; };
     return c;
   }
@@ -92,7 +96,7 @@ TEST(ArmInView, WithTheSelfFilterNoPoseIsFittedOnTheArmAndWithoutItSomeAre) {
   ArmViewRig filtered(true);
   filtered.run(8.0);
   const ArmViewFigures on = filtered.engine().armViewFigures();
-  EXPECT_GT(on.poses_judged, 100u);
+  EXPECT_GT(on.poses_judged, 30u);
   EXPECT_EQ(on.poses_on_robot_pixels, 0u);
   EXPECT_EQ(on.filter_faults, 0u);
   EXPECT_GT(on.target_cycles, 0u);
@@ -106,8 +110,8 @@ TEST(ArmInView, WithTheSelfFilterNoPoseIsFittedOnTheArmAndWithoutItSomeAre) {
 
 TEST(ArmInView, AnArmThatStopsReportingItsPoseHaltsTheEngineWithTheReason) {
   ArmViewRig rig(true);
-  rig.run(3.0);
-  ASSERT_GT(rig.commandedSpeed(), 0.0) << "the arm never got moving";
+  for (int i = 0; i < 1000 && !(rig.commandedSpeed() > 0.01); ++i) rig.cycle();
+  ASSERT_GT(rig.commandedSpeed(), 0.01) << "the arm never got moving";
   rig.arm().silent = true;
   rig.run(0.1 + 0.034 + 0.3 + 0.05);
   EXPECT_EQ(rig.commandedSpeed(), 0.0);

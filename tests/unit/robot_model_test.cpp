@@ -158,6 +158,7 @@ TEST(PoseHistory, interpolates_between_the_poses_around_a_stamp_and_never_takes_
   EXPECT_NEAR(late.lag_s, 0.15, 1e-9);
   EXPECT_NEAR(late.pose.position.x(), 0.1, 1e-12);
   EXPECT_EQ(h.at(t0 - std::chrono::milliseconds(1)).status, PoseLookup::TooOld);
+  EXPECT_NEAR(h.at(t0 - std::chrono::milliseconds(30)).lag_s, 0.03, 1e-9);
   // The ring keeps the newest: after ten more samples the first ones are gone.
   for (int i = 2; i < 12; ++i) h.push(t0 + std::chrono::milliseconds(100 * i), a);
   EXPECT_EQ(h.size(), 8u);
