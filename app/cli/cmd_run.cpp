@@ -83,10 +83,11 @@ bath::cli::CommandSpec runSpec() {
       .choice("motion", "M", {"planner", "constant"},
               "planner (navigation-function controller, default) or constant (constant speed,\nignores obstacles)")
       .choice("arm-visible", "on|off", {"on", "off"},
-              "simulated cameras draw the simulated arm (its URDF links) into their frames (default on)")
+              "simulated cameras draw the simulated arm (its URDF links) into their frames (default off\n"
+              "for now: the back's segmentation does not yet survive the arm's band; docs/self-filter.md)")
       .choice("self-filter", "on|off", {"on", "off"},
               "mask the pixels the arm's model explains before segmentation, with a surface memory\n"
-              "under the tool (default on; docs/self-filter.md)")
+              "under the tool (default off for now, as --arm-visible; docs/self-filter.md)")
       .text("robot-urdf", "FILE", "the arm's links as URDF collision shapes (default: the one shipped, robot/bathassist_arm.urdf)")
       .files()
       .text("session-db", "FILE",
@@ -159,8 +160,8 @@ int runCommand(const bath::cli::ParsedArgs& args) {
     if (!log) return cli::fail(kName, "--log " + log_file + ": cannot be written");
   }
   CameraOptions camera_options;
-  camera_options.arm_visible = args.text("arm-visible", "on") == "on";
-  const bool self_filter_on = args.text("self-filter", "on") == "on";
+  camera_options.arm_visible = args.text("arm-visible", "off") == "on";
+  const bool self_filter_on = args.text("self-filter", "off") == "on";
   auto camera = makeCamera(camera_spec, camera_options, &error);
   if (!camera) return cli::fail(kName, "--camera " + error);
   auto* sim_camera = dynamic_cast<SimulatedCamera*>(camera.get());
