@@ -23,10 +23,17 @@ RobotRaster::RobotRaster(const Intrinsics& intrinsics)
       row_u1_(static_cast<std::size_t>(std::max(0, intrinsics.height)), -1) {}
 
 void RobotRaster::addShape(const RobotShape& shape, const Eigen::Isometry3d& t, double pad) {
+  // Every shape is convex, closed and centred on its origin, so the nearest surface along a ray is
+  // always a face turned towards the camera: the others are dropped here (half the raster's work).
+  const Eigen::Vector3d centre = t.translation();
   auto tri = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
-    vertices_.push_back((t * a).cast<float>());
-    vertices_.push_back((t * b).cast<float>());
-    vertices_.push_back((t * c).cast<float>());
+    const Eigen::Vector3d pa = t * a, pb = t * b, pc = t * c;
+    Eigen::Vector3d outward = (pb - pa).cross(pc - pa);
+    if (outward.dot(pa - centre) < 0.0) outward = -outward;
+    if (outward.dot(pa) >= 0.0) return;  // faces away from the camera at the origin
+    vertices_.push_back(pa.cast<float>());
+    vertices_.push_back(pb.cast<float>());
+    vertices_.push_back(pc.cast<float>());
   };
   const double two_pi = 2.0 * std::numbers::pi;
   switch (shape.kind) {
