@@ -13,6 +13,7 @@
 #include "engine/canonical_map.h"
 #include "engine/canonical_path.h"
 #include "engine/depth_frame.h"
+#include "engine/plane_map.h"
 #include "engine/segmentation.h"
 #include "engine/surface_pose.h"
 
@@ -26,6 +27,10 @@ struct PathFitterConfig {
   RegionSpec region;
   SegmenterConfig segmenter;
   MapRotation rotation = MapRotation::None;
+  // Box: the paper's map onto the bounding box. Rows: each canonical row spans the region's own extent
+  // on it, a window's radius inside the edge (engine/canonical_map.h), so the whole square lies on
+  // the body; the engine uses it.
+  MapShape shape = MapShape::Box;
   SurfacePoseConfig pose;
   int preview_points = 256;  // poses evenly spaced in arc length along the whole path
   // The preview is drawn, not followed: its windows sample every n-th row, which halves their cost
@@ -34,7 +39,14 @@ struct PathFitterConfig {
   // The canonical square maps onto the region's box shrunk by this fraction on every side, so the path
   // can stay on the body rather than on its edge. 0 = the paper's map onto the bounding box itself.
   double edge_inset_fraction = 0.0;
+  // true: the canonical square maps onto the face's own plane in 3-D (engine/plane_map.h: a
+  // homography in the image, for flat faces such as the paper's box) instead of the image map above.
+  bool face_plane_map = false;
 };
+
+// A window's radius in pixels at the region's typical depth (a sample of its depths): the margin the
+// Rows map keeps inside the region's edge. 0 without depth.
+double windowRadiusPx(const DepthFrame& frame, const Segmentation& region, const SurfacePoseEstimator& estimator);
 
 class PathFitter {
  public:
@@ -49,9 +61,13 @@ class PathFitter {
   SurfacePose poseAt(const Eigen::Vector2d& canonical, const Eigen::Vector2d& canonical_direction);
   // Pose at arc-length fraction s of the path.
   SurfacePose poseAtFraction(double s);
+  // Pose at an image point, the path heading `image_direction` there (pixels, any length), on the
+  // newest frame and its region: for a caller with a map of its own (FitterMapper's stabilised one).
+  SurfacePose poseAtPixel(const Eigen::Vector2d& pixel, const Eigen::Vector2d& image_direction, int row_step = 1);
 
   const Segmentation& segmentation() const { return segmenter_.result(); }
   const CanonicalMap& map() const { return map_; }
+  const PlaneMap& planeMap() const { return plane_map_; }
   const std::vector<SurfacePose>& preview() const { return preview_; }
   // Arc-length fraction of each preview pose.
   const std::vector<double>& previewFractions() const { return preview_fractions_; }
@@ -68,6 +84,7 @@ class PathFitter {
   CanonicalPath path_;
   Segmenter segmenter_;
   CanonicalMap map_;
+  PlaneMap plane_map_;  // fitted only with config_.face_plane_map
   SurfacePoseEstimator estimator_;
   DepthFramePtr frame_;
   Segmentation fit_region_;  // the region without its edge pixels: what the windows fit

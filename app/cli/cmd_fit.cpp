@@ -21,38 +21,6 @@
 namespace bath::cli {
 namespace {
 
-// Collects up to `count` distinct frames from a live/simulated/recorded camera.
-std::vector<DepthFramePtr> grabFrames(Camera& camera, long count, std::string* error) {
-  std::vector<DepthFramePtr> frames;
-  camera.start();
-  std::uint64_t last_sequence = 0;
-  bool have_last = false;
-  auto last_new = std::chrono::steady_clock::now();
-  while (static_cast<long>(frames.size()) < count) {
-    DepthFramePtr frame = camera.latest();
-    if (frame && (!have_last || frame->sequence != last_sequence)) {
-      frames.push_back(frame);
-      last_sequence = frame->sequence;
-      have_last = true;
-      last_new = std::chrono::steady_clock::now();
-      continue;
-    }
-    const SourceStatus status = camera.status();
-    if (status.state == SourceState::Error) {
-      *error = "camera: " + status.message;
-      break;
-    }
-    if (status.state == SourceState::Ended) break;
-    if (std::chrono::steady_clock::now() - last_new > std::chrono::seconds(10)) {
-      *error = "camera: no new frame for 10 s";
-      break;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(1));
-  }
-  camera.stop();
-  return frames;
-}
-
 void writeNumber(std::ostream& out, double v) {
   if (std::isfinite(v)) out << v;
   else out << "nan";
@@ -85,6 +53,9 @@ CommandSpec fitSpec() {
       .real("standoff-m", "D", Range::closed(-2.0, 2.0), "tool distance along the normal (default 0)")
       .unit("m")
       .flag("rotate", "rotate the canonical square to the region's principal axis")
+      .choice("map-shape", "S", {"rows", "box"},
+              "rows (default, as the engine): each row of the square spans the region's own extent on\n"
+              "it, a window inside its edge; box: the paper's map onto the bounding box")
       .footnote(
           "CSV columns: frame,index,u,v,x,y,z,nx,ny,nz,tx,ty,tz,qx,qy,qz,qw,valid (camera frame, metres;\n"
           "n the unit normal towards the camera, t the unit tangent, q the tool frame z = -n, x = t).");
@@ -119,6 +90,7 @@ int runFit(const ParsedArgs& args) {
     config.region = *region;
   }
   config.rotation = args.flag("rotate") ? MapRotation::PrincipalAxis : MapRotation::None;
+  config.shape = args.text("map-shape", "rows") == "box" ? MapShape::Box : MapShape::Rows;
   config.pose.window_radius_m = radius_m;
   config.pose.standoff_m = standoff_m;
   // Large windows close to the camera may need more than the default pixel radius.
