@@ -454,8 +454,8 @@ int runBench(const ParsedArgs& args) {
               pipeline.median_ms <= kTargetMedian_ms && pipeline.p99_ms <= kTargetP99_ms && ratio_met
                   ? "true"
                   : "false",
-              self_filter.error.empty() ? self_filter.median_ms : std::nan(""),
-              self_filter.error.empty() ? self_filter.p99_ms : std::nan(""));
+              jsonNumberOrNull(self_filter.error.empty(), self_filter.median_ms).c_str(),
+              jsonNumberOrNull(self_filter.error.empty(), self_filter.p99_ms).c_str());
   return 0;
 }
 
