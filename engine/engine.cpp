@@ -252,7 +252,10 @@ void Engine::runCycleScheduled(Clock::time_point now, Clock::time_point schedule
   in.frame_age_s = have_frame_ ? seconds(now - last_new_frame_time_) : 1e9;
   in.camera_period_s = 1.0 / config_.camera_rate_hz;
   if (routine_ && motion_) {
-    in.target = smoother_.filter(mapper_->map(sample.point, sample.tangent, routine_->standoff_m), routine_->standoff_m, dt_s);
+    // The target is mapped from a frame picked up frame_age_s ago: the smoother predicts it that far
+    // ahead along the surface's estimated motion (bounded by the smoother).
+    in.target = smoother_.filter(mapper_->map(sample.point, sample.tangent, routine_->standoff_m), routine_->standoff_m,
+                                 dt_s, in.frame_age_s);
   } else {
     in.target.status = MapStatus::Invalid;
     in.target.reason = "no routine loaded";
