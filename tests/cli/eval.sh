@@ -43,11 +43,12 @@ check() {
 # now that the map is the face's own plane (the image-space map gave about 0.45° against 0.284°).
 check static-box 0.673 0.767 0.537
 check moving-box 0.721 1.01 0.284
-# The executed tool holds the face's x axis (the paper's frame): its yaw follows the box within a
-# degree; along the path it turned at each crest of the sinusoid (22-27° before).
+# The executed tool holds the face's x axis (the paper's frame): its yaw follows the box below the
+# paper's moving-box 0.284° (0.355° over 42 s with the first-order target smoothing's lag); along
+# the path it turned at each crest of the sinusoid (22-27° before).
 for name in static-box moving-box; do
   y=$(json yaw_mae_deg "$(cat "$BATH_WORK_DIR/eval_$name.exe.json")")
-  awk -v y="$y" -v n="$name" 'BEGIN { if (!(y < 1.0)) { print n ": executed yaw MAE " y " not below 1 deg"; exit 1 } }'
+  awk -v y="$y" -v n="$name" 'BEGIN { if (!(y < 0.284)) { print n ": executed yaw MAE " y " not below 0.284 deg"; exit 1 } }'
 done
 # The image map against the face's plane map: the same run shows the perspective error as yaw, so
 # the column can fail.
