@@ -71,7 +71,6 @@ class StopFromAnyDialogTest : public QObject {
              qPrintable(where + QStringLiteral(": a modal window blocks the main window")));
     // Moving, or held by a fault it would resume from by itself (a starved test machine's camera).
     QVERIFY2(window_->armCanMove(), qPrintable(where + QStringLiteral(": the arm could not move before the stop")));
-    const bath::ArmCommand before = system_->arm()->lastCommand();
     const std::uint64_t stops = system_->engine().stopCount();
     const auto pressed_at = std::chrono::steady_clock::now();
     if (way == Way::Click) {
@@ -85,17 +84,21 @@ class StopFromAnyDialogTest : public QObject {
     }
     // The press itself latched the stop (an atomic the engine's next cycle reads).
     QVERIFY2(system_->engine().stopCount() > stops, qPrintable(where + QStringLiteral(": the press did not stop the arm")));
+    // Commands counted from the newest one once the press has latched (a loaded machine can hold this
+    // thread for many cycles before the press): one cycle may be under way as the stop latches; every
+    // later one must halt.
+    const bath::ArmCommand at_press = system_->arm()->lastCommand();
     // Every command after the one cycle that may already have been under way is a halt, and the
     // commanded speed only falls, to exactly zero within the controlled-halt time (0.25 s).
     double last_speed = 1e9;
     bool rest = false;
     while (!rest && std::chrono::steady_clock::now() - pressed_at < std::chrono::seconds(2)) {
       const bath::ArmCommand c = system_->arm()->lastCommand();
-      if (c.sequence > before.sequence + 1) {
+      if (c.sequence > at_press.sequence + 1) {
         const QString state = QString::fromLatin1(c.engine_state);
         QVERIFY2(state == QLatin1String("halting") || state == QLatin1String("stopped"),
                  qPrintable(where + QStringLiteral(": command %1 after the press was '%2'")
-                                        .arg(c.sequence - before.sequence)
+                                        .arg(c.sequence - at_press.sequence)
                                         .arg(state)));
         QVERIFY2(commandedSpeed(c) <= last_speed + 1e-12, qPrintable(where + QStringLiteral(": sped up while halting")));
         last_speed = commandedSpeed(c);
