@@ -20,6 +20,16 @@ double commandedSpeed(const bath::RobotSystem& system) {
   return c.linear_velocity_m_s.norm() + c.angular_velocity_rad_s.norm();
 }
 
+// The carer picks the back and the waves and presses Start; returns once the arm is told to move.
+void pickTheBackAndTheWavesAndStart(bath::MainWindow& window, const bath::RobotSystem& system) {
+  QTest::mouseClick(window.routinePanel()->findChild<QPushButton*>(QStringLiteral("region_back")), Qt::LeftButton);
+  QTest::mouseClick(window.routinePanel()->findChild<QToolButton*>(QStringLiteral("path_sinusoid")), Qt::LeftButton);
+  QPushButton* start = window.startButton();
+  QTRY_VERIFY2_WITH_TIMEOUT(start->isEnabled(), qPrintable(window.startBlocker()), 15000);
+  QTest::mouseClick(start, Qt::LeftButton);
+  QTRY_VERIFY2_WITH_TIMEOUT(commandedSpeed(system) > 1e-4, qPrintable(window.stateText()), 15000);
+}
+
 }  // namespace
 
 class CarerStartStopTest : public QObject {
@@ -35,15 +45,10 @@ class CarerStartStopTest : public QObject {
     window.activateWindow();
     QVERIFY(QTest::qWaitForWindowActive(&window));
 
-    // The carer picks the back and the waves.
-    QTest::mouseClick(window.routinePanel()->findChild<QPushButton*>(QStringLiteral("region_back")), Qt::LeftButton);
-    QTest::mouseClick(window.routinePanel()->findChild<QToolButton*>(QStringLiteral("path_sinusoid")), Qt::LeftButton);
+    // The carer picks the back and the waves and starts; poses stream: the arm is told to move.
+    pickTheBackAndTheWavesAndStart(window, system);
+    if (QTest::currentTestFailed()) return;
     QPushButton* start = window.startButton();
-    QTRY_VERIFY2_WITH_TIMEOUT(start->isEnabled(), qPrintable(window.startBlocker()), 15000);
-    QTest::mouseClick(start, Qt::LeftButton);
-
-    // Poses stream: the arm is told to move.
-    QTRY_VERIFY2_WITH_TIMEOUT(commandedSpeed(system) > 1e-4, qPrintable(window.stateText()), 15000);
     const std::uint64_t sent_before = system.arm()->lastCommand().sequence;
     QTest::qWait(300);
     QVERIFY(system.arm()->lastCommand().sequence > sent_before);
@@ -75,12 +80,9 @@ class CarerStartStopTest : public QObject {
     bath::MainWindow window(system);
     window.show();
     QVERIFY(QTest::qWaitForWindowExposed(&window));
-    QTest::mouseClick(window.routinePanel()->findChild<QPushButton*>(QStringLiteral("region_back")), Qt::LeftButton);
-    QTest::mouseClick(window.routinePanel()->findChild<QToolButton*>(QStringLiteral("path_sinusoid")), Qt::LeftButton);
+    pickTheBackAndTheWavesAndStart(window, system);
+    if (QTest::currentTestFailed()) return;
     QPushButton* start = window.startButton();
-    QTRY_VERIFY2_WITH_TIMEOUT(start->isEnabled(), qPrintable(window.startBlocker()), 15000);
-    QTest::mouseClick(start, Qt::LeftButton);
-    QTRY_VERIFY2_WITH_TIMEOUT(commandedSpeed(system) > 1e-4, qPrintable(window.stateText()), 15000);
 
     system.camera()->setPaused(true);
     bath::EngineSnapshot snap;
