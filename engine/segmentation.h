@@ -138,6 +138,10 @@ class Segmenter {
   void markFacing(const DepthFrame& frame);
   int chooseBackComponent(const DepthFrame& frame);
   void keepTorsoRows(const DepthFrame& frame, int chosen);
+  // Narrows the rows above the armpits to the torso's sides below them (row_first_/row_last_).
+  void cutArmsAtShoulders(int top, int bottom);
+  // Holds single rows where an arm touches the torso to the sides of the rows round them.
+  void cutArmSpikes(int top, int bottom);
   const char* judgeBack(const DepthFrame& frame);
   // After finish(): what the next frame's back preset starts from (nothing unless this was a back).
   void rememberBack();
@@ -156,6 +160,7 @@ class Segmenter {
   std::vector<double> component_depth_m_;  // mean depth per component
   std::vector<int> widths_;
   std::vector<int> row_first_, row_last_;
+  std::vector<int> spike_first_, spike_last_;  // back preset: the band's sides before cutArmSpikes
   std::vector<std::uint8_t> facing_;  // back preset: 1 = usable depth facing the camera
   std::vector<double> row_depth_m_;   // back preset: mean depth of each row's kept run
   std::vector<int> component_overlap_;
@@ -166,6 +171,8 @@ class Segmenter {
   // cannot swap it for another surface. Zero count = start afresh.
   int previous_back_count_ = 0;
   int previous_top_ = -1, previous_bottom_ = -1;
+  // Row of the armpits (where the upper arms join the torso's run) in this frame and the last; -1 = none.
+  int armpit_row_ = -1, previous_armpit_row_ = -1;
   const char* back_reason_ = nullptr;  // set by runBack when the body found is not a back
 };
 

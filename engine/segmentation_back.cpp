@@ -10,6 +10,10 @@
 //   3. Per row the run through the body's centre line; rows narrower than a fraction of the median
 //      width split the body into bands (head and neck above, a seat below), and the band the back
 //      was in (or the largest) is kept.
+//   3b. Arms hanging apart from the body are runs of their own below the armpits, but above them the
+//      upper arms join the shoulders' rows, which then jump to half as wide again. From that row up,
+//      each row is held to the torso's sides just below it; the row moves by at most one per frame,
+//      so the cut does not flicker with the noise at the armpit.
 //   4. A plausibility judgement in metres: width, height and roundness (a torso is rounded across,
 //      walls, boxes and seats are flat). What fails is reported as "no back found" with the reason.
 #include "engine/segmentation.h"
@@ -29,6 +33,18 @@ constexpr int kBandGapRows = 2;
 constexpr int kBridgePx = 2;
 // The previous back must make up this share of a surface for it to be chosen again.
 constexpr double kKeepOverlapFraction = 0.3;
+// Armpits: a row this much wider than the rows below it, with most of the rows just above as wide,
+// is where the upper arms join. The torso widens gradually towards the shoulder blades; the arms
+// add two arm-widths at once (1.6 times on the simulated person).
+constexpr double kArmpitJump = 1.3;
+constexpr int kArmpitReferenceRows = 8;  // rows below, for the torso's width and sides
+constexpr int kArmpitConfirmRows = 4;    // rows above, of which three must be as wide
+// Rows just below the armpit row found are still partly arm (the gap under the arm is a few pixels,
+// bridged or not with the noise): they are held to the sides too, which come from below them.
+constexpr int kArmpitTransitionRows = 4;
+// A row wider than the rows round it by this much is an arm touching the torso there.
+constexpr double kSpikeJump = 1.2;
+constexpr int kSpikeNeighbourRows = 4;  // rows on each side
 
 double medianOf(std::vector<double>& values) {
   if (values.empty()) return std::numeric_limits<double>::quiet_NaN();
@@ -208,6 +224,8 @@ void Segmenter::keepTorsoRows(const DepthFrame& frame, int chosen) {
     }
   }
   if (best_top < 0) return;
+  cutArmsAtShoulders(best_top, best_bottom);
+  cutArmSpikes(best_top, best_bottom);
   row_depth_m_.assign(static_cast<std::size_t>(h), 0.0);
   for (int v = best_top; v <= best_bottom; ++v) {
     const int* lrow = labels_.data() + static_cast<std::size_t>(v) * w;
@@ -225,6 +243,76 @@ void Segmenter::keepTorsoRows(const DepthFrame& frame, int chosen) {
   }
   band_top_ = best_top;
   band_bottom_ = best_bottom;
+}
+
+void Segmenter::cutArmsAtShoulders(int top, int bottom) {
+  armpit_row_ = -1;
+  const auto first = [&](int v) { return row_first_[static_cast<std::size_t>(v)]; };
+  const auto last = [&](int v) { return row_last_[static_cast<std::size_t>(v)]; };
+  const auto width = [&](int v) { return last(v) - first(v) + 1; };
+  int ref[kArmpitReferenceRows];
+  // Median over the kArmpitReferenceRows rows from v + 1 + skip down of f(row).
+  const auto medianBelow = [&](int v, auto f, int skip = 0) {
+    for (int i = 0; i < kArmpitReferenceRows; ++i) ref[i] = f(v + 1 + skip + i);
+    std::nth_element(ref, ref + kArmpitReferenceRows / 2, ref + kArmpitReferenceRows);
+    return ref[kArmpitReferenceRows / 2];
+  };
+  // Upwards from the band's middle: the armpits lie in its upper half.
+  int found = -1;
+  for (int v = std::min((top + bottom) / 2, bottom - kArmpitReferenceRows - kArmpitTransitionRows); v >= top + kArmpitConfirmRows;
+       --v) {
+    const double limit = kArmpitJump * medianBelow(v, width);
+    if (width(v) <= limit) continue;
+    int confirmed = 0;
+    for (int i = 1; i <= kArmpitConfirmRows; ++i) confirmed += width(v - i) > limit ? 1 : 0;
+    if (confirmed >= kArmpitConfirmRows - 1) {
+      found = v;
+      break;
+    }
+  }
+  // The row follows last frame's by at most one per frame; without a new finding it stays where it was.
+  int row = found;
+  if (previous_back_count_ > 0 && previous_armpit_row_ >= 0) {
+    row = found < 0 ? previous_armpit_row_ : previous_armpit_row_ + std::clamp(found - previous_armpit_row_, -1, 1);
+  }
+  if (row < top || row > bottom - kArmpitReferenceRows - kArmpitTransitionRows) return;
+  armpit_row_ = row;
+  const int side_first = medianBelow(row, first, kArmpitTransitionRows);
+  const int side_last = medianBelow(row, last, kArmpitTransitionRows);
+  const auto hold = [&](int v) {
+    row_first_[static_cast<std::size_t>(v)] = std::max(first(v), side_first);
+    row_last_[static_cast<std::size_t>(v)] = std::min(last(v), side_last);
+  };
+  for (int v = top; v <= row + kArmpitTransitionRows; ++v) hold(v);
+}
+
+void Segmenter::cutArmSpikes(int top, int bottom) {
+  // An arm hanging close to the body touches the torso's run on a row here and there (a noisy depth
+  // step bridged): such a row is wider than its neighbours by an arm's width. It is held to the
+  // median sides of the rows round it (from before this pass, so one spike does not move the next).
+  spike_first_.assign(row_first_.begin() + top, row_first_.begin() + bottom + 1);
+  spike_last_.assign(row_last_.begin() + top, row_last_.begin() + bottom + 1);
+  const int rows = bottom - top + 1;
+  int firsts[2 * kSpikeNeighbourRows], lasts[2 * kSpikeNeighbourRows], widths[2 * kSpikeNeighbourRows];
+  for (int i = kSpikeNeighbourRows; i < rows - kSpikeNeighbourRows; ++i) {
+    int n = 0;
+    for (int j = i - kSpikeNeighbourRows; j <= i + kSpikeNeighbourRows; ++j) {
+      if (j == i) continue;
+      firsts[n] = spike_first_[static_cast<std::size_t>(j)];
+      lasts[n] = spike_last_[static_cast<std::size_t>(j)];
+      widths[n] = lasts[n] - firsts[n] + 1;
+      ++n;
+    }
+    const int mid = n / 2;
+    std::nth_element(widths, widths + mid, widths + n);
+    const int w = spike_last_[static_cast<std::size_t>(i)] - spike_first_[static_cast<std::size_t>(i)] + 1;
+    if (w <= kSpikeJump * widths[mid]) continue;
+    std::nth_element(firsts, firsts + mid, firsts + n);
+    std::nth_element(lasts, lasts + mid, lasts + n);
+    const auto v = static_cast<std::size_t>(top + i);
+    row_first_[v] = std::max(row_first_[v], firsts[mid]);
+    row_last_[v] = std::min(row_last_[v], lasts[mid]);
+  }
 }
 
 const char* Segmenter::judgeBack(const DepthFrame& frame) {
@@ -279,6 +367,7 @@ const char* Segmenter::judgeBack(const DepthFrame& frame) {
 void Segmenter::runBack(const DepthFrame& frame) {
   back_reason_ = nullptr;
   band_top_ = band_bottom_ = -1;
+  armpit_row_ = -1;
   markFacing(frame);
   const int chosen = chooseBackComponent(frame);  // reads last frame's mask, so it is cleared after
   std::fill(out_.mask.begin(), out_.mask.end(), std::uint8_t{0});
@@ -293,6 +382,7 @@ void Segmenter::rememberBack() {
     previous_back_count_ = out_.pixel_count;
     previous_top_ = band_top_;
     previous_bottom_ = band_bottom_;
+    previous_armpit_row_ = armpit_row_;
   } else {
     previous_back_count_ = 0;
   }

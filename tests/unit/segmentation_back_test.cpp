@@ -1,7 +1,8 @@
 // The back preset on the scenes a carer meets: the simulated seated person (the stool below the
-// hips must stay out, the region must hold steady while they breathe and sway), real frames with
-// people (still found) and without (refused with a reason), flat things the size of a back, and a
-// second person stepping nearer while the first is being washed.
+// hips and the upper arms at the shoulders must stay out, the region must hold steady while they
+// breathe and sway), real frames with people (still found) and without (refused with a reason),
+// flat things the size of a back, and a second person stepping nearer while the first is being
+// washed.
 #include "devices/back_scene.h"
 #include "devices/box_scene.h"
 #include "devices/image_grabber_sequence.h"
@@ -33,6 +34,20 @@ RegionSpec backPreset() {
 // height 0.81 m and its back face 0.97 m from the camera, whose eye is at 1.20 m.
 int stoolTopRow(const Intrinsics& k) { return static_cast<int>(std::floor(k.cy + k.fy * (1.20 - 0.81) / 0.97)); }
 
+// Widest row of the mask over its median row. The simulated person's arms hang apart from the body
+// and join the shoulders above the armpits: taken in, they make those rows 1.6-1.8 times the median.
+double widestRowOverMedian(const Segmentation& s) {
+  std::vector<int> widths;
+  for (int v = 0; v < s.height; ++v) {
+    int count = 0;
+    for (int u = 0; u < s.width; ++u) count += s.inside(u, v) ? 1 : 0;
+    if (count > 0) widths.push_back(count);
+  }
+  if (widths.empty()) return 0.0;
+  std::sort(widths.begin(), widths.end());
+  return static_cast<double>(widths.back()) / widths[widths.size() / 2];
+}
+
 int maskedRowsFrom(const Segmentation& s, int v_from) {
   int count = 0;
   for (int v = std::max(v_from, 0); v < s.height; ++v)
@@ -58,6 +73,8 @@ TEST(BackPreset, SimulatedSeatedPersonLeavesOutTheStoolAndHoldsSteady) {
     // points instead of ~28,000).
     ASSERT_EQ(maskedRowsFrom(s, stoolTopRow(frame->intrinsics) - 3), 0) << "frame " << i;
     EXPECT_GT(s.pixel_count, 20000) << "frame " << i;  // the whole back, not a part of it
+    // The upper arms stay out where they join the shoulders (and where they touch the flanks).
+    EXPECT_LT(widestRowOverMedian(s), 1.25) << "frame " << i;
     if (previous > 0) change.push_back(std::abs(s.pixel_count - previous) / static_cast<double>(previous));
     previous = s.pixel_count;
   }
