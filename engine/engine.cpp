@@ -53,7 +53,128 @@ Engine::~Engine() { stopThread(); }
 bool Engine::post(EngineCommand command) { return commands_.push(std::move(command)); }
 
 bool Engine::loadRoutine(const Routine& routine) {
-  return post({EngineCommandType::LoadRoutine, std::make_shared<const Routine>(routine)});
+  return post({EngineCommandType::LoadRoutine, std::make_shared<const Routine>(routine), nullptr});
+}
+
+bool Engine::loadPlan(const WashPlan& plan) {
+  return post({EngineCommandType::LoadRoutine, nullptr, std::make_shared<const WashPlan>(plan)});
+}
+
+bool Engine::loadPlanNow(std::shared_ptr<const WashPlan> plan, std::string* why) {
+  if (const std::string invalid = plan->validate(); !invalid.empty()) {
+    *why = invalid;
+    return false;
+  }
+  // Every step's region must be one the mapper takes; the first step's is configured last.
+  for (std::size_t i = plan->steps.size(); i-- > 0;)
+    if (std::string e; !mapper_->configure(plan->steps[i], &e)) {
+      *why = plan->steps.size() > 1 ? describeStep(*plan, i) + ": " + e : e;
+      if (routine_) {
+        std::string ignored;
+        mapper_->configure(*routine_, &ignored);  // the loaded routine stays as it was
+      }
+      return false;
+    }
+  std::vector<std::unique_ptr<MotionSource>> motions;
+  for (const Routine& step : plan->steps) motions.push_back(motion_factory_(step));
+  plan_ = std::move(plan);
+  motions_ = std::move(motions);
+  step_tallies_.clear();
+  step_tallies_.reserve(plan_->steps.size());
+  transfer_figures_ = {};
+  enterStep(0);
+  for (auto& m : motions_) m->reset();
+  return true;
+}
+
+void Engine::enterStep(std::size_t index) {
+  step_ = index;
+  routine_ = std::shared_ptr<const Routine>(plan_, &plan_->steps[index]);
+  motion_ = motions_[index].get();
+  if (index > 0) {
+    std::string ignored;  // every step's region was checked at load
+    mapper_->configure(*routine_, &ignored);
+  }
+  smoother_.reset();
+  safety_.setRegion(routine_->region);
+  preview_q_.clear();
+  preview_next_ = 0;
+  preview_pending_ = true;
+  approached_ = seeking_ = target_unseen_ = false;
+}
+
+void Engine::rewindPlan() {
+  if (!plan_) return;
+  transfer_.cancel();
+  step_tallies_.clear();
+  step_tallies_shared_.reset();
+  const bool moved = step_ != 0;
+  for (auto& m : motions_) m->reset();
+  if (moved) {
+    enterStep(0);
+    std::string ignored;
+    mapper_->configure(*routine_, &ignored);
+  }
+}
+
+void Engine::endStep(Clock::time_point now, const MotionSample& sample) {
+  step_tallies_.push_back(sample.tally);
+  step_tallies_shared_ = std::make_shared<const std::vector<WashTally>>(step_tallies_);
+  const std::string name = plan_->steps.size() > 1 ? describeStep(*plan_, step_) + " " : std::string();
+  if (step_ + 1 < plan_->steps.size()) {
+    transfer_.begin(safety_.lastValidTarget(), routine_->standoff_m, plan_->steps[step_ + 1].standoff_m,
+                    plan_->transfer_distance_m);
+    ++transfer_figures_.transfers;
+    transfer_waiting_said_ = false;
+    clearance_frame_.reset();
+    emitEvent(EngineEventKind::Info, HaltReason::None, now,
+              name + "finished: " + describeTally(sample.tally) + "; moving to " + describeStep(*plan_, step_ + 1) +
+                  " at " + std::to_string(static_cast<int>(std::lround(plan_->transfer_distance_m * 100.0))) +
+                  " cm from the skin");
+    return;
+  }
+  run_requested_ = false;
+  finished_ = true;
+  WashTally tally;
+  double progress = 0.0;
+  washFigures(sample, &tally, &progress);
+  emitEvent(EngineEventKind::Info, HaltReason::None, now,
+            (plan_->steps.size() > 1 ? "wash of " + std::to_string(plan_->steps.size()) + " steps" : std::string("routine")) +
+                " finished: " + describeTally(tally));
+}
+
+void Engine::washFigures(const MotionSample& sample, WashTally* tally, double* progress) const {
+  *tally = {};
+  *progress = 0.0;
+  if (!plan_) return;
+  const double n = static_cast<double>(plan_->steps.size());
+  for (const WashTally& t : step_tallies_) tally->add(t, 1.0 / n);
+  // The current step counts until it is finished (then it is in step_tallies_ already).
+  const bool current_done = step_tallies_.size() > step_;
+  if (!current_done) tally->add(sample.tally, 1.0 / n);
+  *progress = std::min(1.0, (static_cast<double>(step_) + (current_done ? 1.0 : sample.progress)) / n);
+}
+
+MappedPose Engine::transferTarget(const DepthFramePtr& clearance_frame) {
+  if (clearance_frame && clearance_frame != clearance_frame_) {
+    clearance_.build(clearance_frame->depth_m, clearance_frame->intrinsics, config_.camera_to_base);
+    clearance_frame_ = clearance_frame;
+  }
+  MappedPose far, near;
+  if (transfer_.phase() != TransferPhase::Retreat) {
+    const MotionSample first = motion_->current();
+    far = mapper_->map(first.point, first.tangent, plan_->transfer_distance_m);
+    near = mapper_->map(first.point, first.tangent, routine_->standoff_m);
+  }
+  MappedPose t = transfer_.target(far, near, clearance_, config_.camera_to_base.translation(), safety_.commanded().position);
+  if (!t.ok()) ++transfer_figures_.halts;
+  const double c = transfer_.clearance_m();
+  if (std::isfinite(c)) {
+    const auto lower = [c](double* m) { *m = std::isfinite(*m) ? std::min(*m, c) : c; };
+    lower(&transfer_figures_.min_clearance_m);
+    if (transfer_.phase() == TransferPhase::Traverse) lower(&transfer_figures_.min_traverse_clearance_m);
+  }
+  return t;
 }
 
 void Engine::emitEvent(EngineEventKind kind, HaltReason reason, Clock::time_point now, std::string message) {
@@ -76,21 +197,20 @@ void Engine::handleCommands(Clock::time_point now, const ArmFeedback& feedback) 
       case EngineCommandType::LoadRoutine:
         if (prev_mode_ != SafetyMode::Held) {
           emitEvent(EngineEventKind::CommandRefused, HaltReason::None, now, "load refused: pause or stop first");
-        } else if (!command->routine || command->routine->path.empty()) {
+        } else if (!command->plan && (!command->routine || command->routine->path.empty())) {
           emitEvent(EngineEventKind::CommandRefused, HaltReason::None, now, "load refused: the routine has no path");
-        } else if (std::string why; !mapper_->configure(*command->routine, &why)) {
+        } else if (std::string why; !loadPlanNow(command->plan ? command->plan
+                                                               : std::make_shared<const WashPlan>(WashPlan::single(*command->routine)),
+                                                 &why)) {
           emitEvent(EngineEventKind::CommandRefused, HaltReason::None, now, "load refused: " + why);
         } else {
-          routine_ = command->routine;
-          motion_ = motion_factory_(*routine_);
-          motion_->reset();
-          smoother_.reset();
-          safety_.setRegion(routine_->region);
-          preview_q_.clear();
-          preview_next_ = 0;
-          preview_pending_ = true;
-          run_requested_ = paused_ = finished_ = approached_ = seeking_ = target_unseen_ = false;
-          emitEvent(EngineEventKind::Info, HaltReason::None, now, "routine loaded: " + routine_->path_name);
+          transfer_.cancel();
+          run_requested_ = paused_ = finished_ = false;
+          std::string names;
+          for (const Routine& r : plan_->steps) names += (names.empty() ? "" : ", ") + r.path_name;
+          emitEvent(EngineEventKind::Info, HaltReason::None, now,
+                    "routine loaded: " + names +
+                        (plan_->steps.size() > 1 ? " (" + std::to_string(plan_->steps.size()) + " steps)" : std::string()));
         }
         break;
       case EngineCommandType::Start:
@@ -116,7 +236,7 @@ void Engine::handleCommands(Clock::time_point now, const ArmFeedback& feedback) 
           emitEvent(EngineEventKind::CommandRefused, HaltReason::None, now, "reset refused: the arm is still moving (stop or pause, then reset once it is at rest)");
           break;
         }
-        if (motion_) motion_->reset();
+        rewindPlan();
         smoother_.reset();
         preview_q_.clear();
         preview_next_ = 0;
@@ -204,6 +324,12 @@ void Engine::runCycleScheduled(Clock::time_point now, Clock::time_point schedule
     safety_initialised_ = true;
   }
   handleCommands(now, feedback);
+  // The retreat from the last step ended: the next step's region is segmented from this frame on.
+  if (transfer_.takeRetreatDone()) {
+    enterStep(step_ + 1);
+    emitEvent(EngineEventKind::Info, HaltReason::None, now,
+              "transfer: looking for " + describeStep(*plan_, step_) + "'s region (" + routine_->region_spec + ")");
+  }
 
   // Newest frame: the map is rebuilt only when the frame is new.
   bool new_frame = false;
@@ -228,14 +354,19 @@ void Engine::runCycleScheduled(Clock::time_point now, Clock::time_point schedule
         mapped_frame.reset();
       }
     }
-    if (mapped_frame) map_result_ = mapper_->update(mapped_frame);
+    if (mapped_frame) {
+      map_result_ = mapper_->update(mapped_frame);
+      last_mapped_frame_ = mapped_frame;
+    }
     new_frame = true;
     ++frames_seen_;
   }
 
   // Motion advances only while the arm is actually tracking it, so a halt also holds the plan.
   MotionSample sample;
-  if (motion_) {
+  if (motion_ && transfer_.active()) {
+    sample = motion_->current();  // the plan waits for the transfer
+  } else if (motion_) {
     // The plan waits until the arm has reached its start (the approach), then runs.
     if (!approached_ && safety_.hasValidTarget() &&
         (safety_.commanded().position - safety_.lastValidTarget().position).norm() < config_.approach_tolerance_m)
@@ -267,7 +398,14 @@ void Engine::runCycleScheduled(Clock::time_point now, Clock::time_point schedule
   in.demand = run_requested_ ? MotionDemand::Track : MotionDemand::Hold;
   in.frame_age_s = have_frame_ ? seconds(now - last_new_frame_time_) : 1e9;
   in.camera_period_s = 1.0 / config_.camera_rate_hz;
-  if (routine_ && motion_) {
+  if (routine_ && motion_ && transfer_.active()) {
+    in.target = transferTarget(last_mapped_frame_);
+    if (transfer_.waiting() && !transfer_waiting_said_) {
+      transfer_waiting_said_ = true;
+      emitEvent(EngineEventKind::Info, HaltReason::None, now,
+                "transfer: waiting above the last step until the camera finds " + describeStep(*plan_, step_) + "'s start");
+    }
+  } else if (routine_ && motion_) {
     // The target is mapped from a frame picked up frame_age_s ago: the smoother predicts it that far
     // ahead along the surface's estimated motion (bounded by the smoother).
     in.target = smoother_.filter(mapper_->map(sample.point, sample.tangent, routine_->standoff_m), routine_->standoff_m,
@@ -284,7 +422,7 @@ void Engine::runCycleScheduled(Clock::time_point now, Clock::time_point schedule
   // Only a window the camera cannot see (not a lost region or no frame) lets the plan move on alone.
   // A window the fit fails on (Invalid) is unseen ground too: no pose is known there.
   // A frame the self-filter could not filter is a halt, never ground to move on past.
-  target_unseen_ = routine_ && motion_ && self_filter_fault_.empty() &&
+  target_unseen_ = routine_ && motion_ && !transfer_.active() && self_filter_fault_.empty() &&
                    (in.target.status == MapStatus::TooFewPixels || in.target.status == MapStatus::Invalid);
   const SafetyOutput out = safety_.step(in);
 
@@ -311,10 +449,16 @@ void Engine::runCycleScheduled(Clock::time_point now, Clock::time_point schedule
   if (out.new_fault) {
     emitEvent(out.target_rejected ? EngineEventKind::Rejected : EngineEventKind::Halt, out.reason, now, out.message);
   }
-  if (motion_ && sample.status == MotionStatus::Finished && run_requested_) {
-    run_requested_ = false;
-    finished_ = true;
-    emitEvent(EngineEventKind::Info, HaltReason::None, now, "routine finished: " + describeTally(sample.tally));
+  if (transfer_.active() && run_requested_ && out.mode == SafetyMode::Tracking) {
+    transfer_.advance(dt_s, out.pose.position);
+    if (!transfer_.active()) {
+      // Above the next step's start at its stand-off: its plan starts as the first one did.
+      smoother_.reset();
+      emitEvent(EngineEventKind::Info, HaltReason::None, now, describeStep(*plan_, step_) + " started");
+    }
+  } else if (motion_ && !transfer_.active() && sample.status == MotionStatus::Finished && run_requested_ &&
+             step_tallies_.size() <= step_) {
+    endStep(now, sample);
   }
   prev_mode_ = out.mode;
   const EngineState st = deriveState(out);
@@ -337,8 +481,14 @@ void Engine::runCycleScheduled(Clock::time_point now, Clock::time_point schedule
   snap->range_m = feedback.range_m;
   snap->arm = feedback.connection;
   snap->routine_name = routine_ ? routine_->path_name : std::string();
-  snap->progress = sample.progress;
-  snap->tally = sample.tally;
+  washFigures(sample, &snap->tally, &snap->progress);
+  snap->step_index = step_;
+  snap->step_count = plan_ ? plan_->steps.size() : 0;
+  snap->step_progress = sample.progress;
+  snap->step_tally = sample.tally;
+  snap->finished_step_tallies = step_tallies_shared_;
+  snap->transfer_phase = transfer_.phase();
+  snap->transfer_clearance_m = transfer_.active() ? transfer_.clearance_m() : std::nan("");
   snap->approached = approached_;
   snap->canonical_target = sample.point;
   snap->canonical_tangent = sample.tangent;

@@ -21,6 +21,8 @@
 #include "engine/safety_filter.h"
 #include "engine/self_filter.h"
 #include "engine/spsc_queue.h"
+#include "engine/step_transfer.h"
+#include "engine/surface_clearance.h"
 #include "engine/surface_mapper.h"
 #include "engine/target_smoother.h"
 #include "engine/timing_stats.h"
@@ -29,6 +31,7 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -48,8 +51,10 @@ struct EngineConfig {
   // Low-pass on the mapped target (engine/target_smoother.h); 0 = off. makeMethodEngine sets it.
   double target_smoothing_s = 0.0;
   SafetyConfig safety;
-  // Camera pose in the robot base frame: only for judging poses against a simulated frame's truth
-  // (ArmViewFigures); the mapper has its own copy.
+  // The move between two steps of a wash (engine/step_transfer.h).
+  TransferConfig transfer;
+  // Camera pose in the robot base frame: for judging poses against a simulated frame's truth
+  // (ArmViewFigures) and the transfers' clearance from the live depth; the mapper has its own copy.
   Eigen::Isometry3d camera_to_base = Eigen::Isometry3d::Identity();
 };
 
@@ -63,6 +68,16 @@ struct ArmViewFigures {
   std::uint64_t filter_faults = 0;           // frames the self-filter could not filter (a halt)
   double normal_error_median_deg = 0.0;      // tool normal vs. the true normal under it; NaN = none
   std::uint64_t normal_errors = 0;
+};
+
+// A wash's transfers between steps, counted over a run (Engine::transferFigures()).
+struct TransferFigures {
+  std::uint64_t transfers = 0;       // begun
+  std::uint64_t halts = 0;           // cycles on which the clearance check refused the target
+  // Least distance from the commanded tool to the live surface while moving across at the transfer
+  // distance (the traverse), and over the whole transfer; NaN = no such cycle.
+  double min_traverse_clearance_m = std::numeric_limits<double>::quiet_NaN();
+  double min_clearance_m = std::numeric_limits<double>::quiet_NaN();
 };
 
 // The newest frame of a camera (e.g. [&cam] { return cam.latest(); }); null before the first.
@@ -100,9 +115,12 @@ class Engine {
   // Command queue: call from one producer thread only. Returns false when the queue is full.
   bool post(EngineCommand command);
   bool loadRoutine(const Routine& routine);
-  bool start() { return post({EngineCommandType::Start, nullptr}); }
-  bool pause() { return post({EngineCommandType::Pause, nullptr}); }
-  bool reset() { return post({EngineCommandType::Reset, nullptr}); }
+  // A wash of several steps run in order with a transfer between each two (WashPlan::validate()
+  // must pass, or the load is refused with its reason).
+  bool loadPlan(const WashPlan& plan);
+  bool start() { return post({EngineCommandType::Start, nullptr, nullptr}); }
+  bool pause() { return post({EngineCommandType::Pause, nullptr, nullptr}); }
+  bool reset() { return post({EngineCommandType::Reset, nullptr, nullptr}); }
 
   // Optional recorder: each cycle and each event is also pushed to `sink` (never waiting). Set it
   // while the thread is not running; the sink must outlive the engine's thread. Null detaches.
@@ -134,6 +152,7 @@ class Engine {
   // Stretches of the path ahead the motion planned around because the preview could not map them.
   std::uint64_t unmappableAvoided() const { return unmappable_avoided_; }
   ArmViewFigures armViewFigures() const;
+  const TransferFigures& transferFigures() const { return transfer_figures_; }
 
  private:
   void runCycleScheduled(Clock::time_point now, Clock::time_point scheduled);
@@ -146,6 +165,18 @@ class Engine {
   void threadMain();
   // The self-filter's verdict on this cycle's target (and the truth figures on a new frame).
   void judgeArmView(MappedPose* target, const DepthFramePtr& mapped_frame);
+  // Loads a plan (the LoadRoutine command); false and a one-line *why refuse it.
+  bool loadPlanNow(std::shared_ptr<const WashPlan> plan, std::string* why);
+  // Makes step `index` current: its routine, motion, region and speed cap.
+  void enterStep(std::size_t index);
+  // Back to the first step, everything unwashed.
+  void rewindPlan();
+  // The step's motion finished: start the transfer to the next step, or finish the wash.
+  void endStep(Clock::time_point now, const MotionSample& sample);
+  // The transfer's target this cycle (the live depth is `clearance_frame`).
+  MappedPose transferTarget(const DepthFramePtr& clearance_frame);
+  // The whole wash's tally and progress from the finished steps and the current one.
+  void washFigures(const MotionSample& sample, WashTally* tally, double* progress) const;
 
   EngineConfig config_;
   FrameSource frames_;
@@ -169,8 +200,18 @@ class Engine {
   TimingStats timing_;
   TimingSummary timing_copy_;
   std::uint64_t stops_seen_ = 0;
-  std::shared_ptr<const Routine> routine_;
-  std::unique_ptr<MotionSource> motion_;
+  std::shared_ptr<const WashPlan> plan_;
+  std::shared_ptr<const Routine> routine_;  // the current step of plan_
+  std::vector<std::unique_ptr<MotionSource>> motions_;  // one per step
+  MotionSource* motion_ = nullptr;                     // the current step's
+  std::size_t step_ = 0;
+  StepTransfer transfer_;
+  SurfaceClearance clearance_;
+  DepthFramePtr clearance_frame_;  // the frame clearance_ was built from
+  std::vector<WashTally> step_tallies_;  // of the finished steps
+  std::shared_ptr<const std::vector<WashTally>> step_tallies_shared_;
+  TransferFigures transfer_figures_;
+  bool transfer_waiting_said_ = false;
   bool run_requested_ = false;
   bool paused_ = false;
   bool finished_ = false;
@@ -178,6 +219,7 @@ class Engine {
   bool safety_initialised_ = false;
   SafetyMode prev_mode_ = SafetyMode::Held;
   DepthFramePtr last_frame_;
+  DepthFramePtr last_mapped_frame_;  // the newest frame the mapper got (after the self-filter)
   Clock::time_point last_new_frame_time_{};
   bool have_frame_ = false;
   MapResult map_result_{MapStatus::NoFrame, "no frame yet"};

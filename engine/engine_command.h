@@ -12,7 +12,8 @@ enum class EngineCommandType : int { None = 0, LoadRoutine, Start, Pause, Reset 
 
 struct EngineCommand {
   EngineCommandType type = EngineCommandType::None;
-  std::shared_ptr<const Routine> routine;  // LoadRoutine only
+  std::shared_ptr<const Routine> routine;  // LoadRoutine of one step
+  std::shared_ptr<const WashPlan> plan;    // LoadRoutine of a whole wash (taken before `routine`)
 };
 
 }  // namespace bath

@@ -4,6 +4,7 @@
 #include "engine/engine_state.h"
 #include "engine/pose.h"
 #include "engine/safety_filter.h"
+#include "engine/step_transfer.h"
 #include "engine/timing_stats.h"
 #include "engine/wash_tally.h"
 
@@ -33,9 +34,21 @@ struct EngineSnapshot {
   double range_m = 0.0;      // tool range finder, NaN when none
   ArmConnection arm = ArmConnection::Disconnected;
 
-  std::string routine_name;
-  double progress = 0.0;     // how far through the routine (1 at its end, whatever was left out)
+  std::string routine_name;  // the current step's path
+  double progress = 0.0;     // how far through the whole wash (1 at its end, whatever was left out)
   WashTally tally;           // what of it was washed, and what was skipped or gone round and why
+  // The wash's steps: which one runs (from 0), how many, how far through it and what of it was
+  // washed; the tallies of the steps already finished (each a fraction of its own step's path).
+  // The whole-wash figures above weigh every step equally.
+  std::size_t step_index = 0;
+  std::size_t step_count = 0;
+  double step_progress = 0.0;
+  WashTally step_tally;
+  std::shared_ptr<const std::vector<WashTally>> finished_step_tallies;
+  // Between two steps: which leg of the transfer, and the commanded tool's distance from the live
+  // surface (NaN outside a transfer).
+  TransferPhase transfer_phase = TransferPhase::None;
+  double transfer_clearance_m = 0.0;
   bool approached = false;  // the arm reached the routine's start; the plan is running
   Eigen::Vector2d canonical_target = Eigen::Vector2d::Constant(0.5);
   // The tool heading in canonical space there (unit): with the object's own frame it gives the

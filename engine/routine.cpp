@@ -5,8 +5,10 @@
 #include "engine/path_library.h"
 #include "engine/segmentation.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <map>
@@ -308,19 +310,39 @@ std::string regionOfPreset(const std::string& preset) {
   return preset;
 }
 
-// The GUI's routine document (widgets/routine_document.cpp, schema version 2).
-bool routineFromV2(const JsonValue& json, Routine* routine, double* repetitions, std::string* error) {
-  if (!onlyKnownKeys(json, {"format", "schema_version", "region", "path", "sensitive_areas", "speed_cm_s", "repetitions"},
-                     "", error))
+// The GUI's routine document (widgets/routine_document.cpp, schema version 2), or one step of a
+// version 3 file (`step` true: also "name", "duration_s", "standoff_m", a region "spec" or "body").
+bool routineFromV2(const JsonValue& json, Routine* routine, double* repetitions, std::string* error,
+                   bool step = false) {
+  if (step ? !onlyKnownKeys(json, {"name", "region", "path", "sensitive_areas", "speed_cm_s", "duration_s", "repetitions",
+                                   "standoff_m"},
+                            "", error)
+           : !onlyKnownKeys(json, {"format", "schema_version", "region", "path", "sensitive_areas", "speed_cm_s",
+                                   "repetitions"},
+                            "", error))
+    return false;
+  if (step && (!stringField(json, "name", &routine->step_name, error) ||
+               !numberField(json, "duration_s", &routine->duration_s, error) ||
+               !numberField(json, "standoff_m", &routine->standoff_m, error)))
     return false;
   std::string preset = "back";
   std::string spec;
+  std::string body;
   if (const JsonValue* region = json.find("region")) {
-    if (!region->isObject() || !onlyKnownKeys(*region, {"preset", "rect"}, "\"region\": ", error) ||
-        !stringField(*region, "preset", &preset, error)) {
+    const bool known = region->isObject() &&
+                       (step ? onlyKnownKeys(*region, {"preset", "rect", "spec", "body"}, "\"region\": ", error)
+                             : onlyKnownKeys(*region, {"preset", "rect"}, "\"region\": ", error));
+    if (!known || !stringField(*region, "preset", &preset, error) || !stringField(*region, "spec", &spec, error) ||
+        !stringField(*region, "body", &body, error)) {
       if (error->empty()) *error = "\"region\" must be an object such as {\"preset\": \"back\"}";
       return false;
     }
+    if (!spec.empty() && (region->find("rect") || region->find("preset"))) {
+      *error = "\"region\": give a \"spec\" or a \"preset\" (with an optional \"rect\"), not both";
+      return false;
+    }
+    // A spec names its preset ("preset:left-upper-arm"), which sets the speed cap's body region.
+    if (spec.rfind("preset:", 0) == 0) preset = spec.substr(7);
     if (const JsonValue* rect = region->find("rect")) {
       bool ok = rect->isArray() && rect->items.size() == 4;
       for (std::size_t i = 0; ok && i < 4; ++i)
@@ -335,11 +357,12 @@ bool routineFromV2(const JsonValue& json, Routine* routine, double* repetitions,
     }
   }
   if (spec.empty()) {
-    if (preset != "back") {
+    if (preset != "back" && !step) {
       *error = "\"region\": the " + preset + " has no automatic segmentation; the file needs a \"rect\" (a box drawn in the GUI)";
       return false;
     }
-    spec = "preset:back";
+    // A step may name any preset the segmentation knows (parseRegionSpec says which).
+    spec = "preset:" + preset;
   }
   std::string spec_error;
   if (!parseRegionSpec(spec, &spec_error)) {
@@ -407,7 +430,7 @@ bool routineFromV2(const JsonValue& json, Routine* routine, double* repetitions,
     return false;
   }
   routine->speed_m_s = speed_cm_s / 100.0;
-  routine->region = regionOfPreset(preset);
+  routine->region = body.empty() ? regionOfPreset(preset) : body;
   routine->region_spec = spec;
   if (const JsonValue* areas = json.find("sensitive_areas")) {
     if (!areas->isArray()) {
@@ -493,23 +516,112 @@ std::optional<Routine> routineForPath(const std::string& path_name, std::string*
   return routine;
 }
 
-std::optional<Routine> parseRoutineJson(const std::string& text, const std::string& what, std::string* error) {
+namespace {
+
+// The checks every step passes, whatever its version; *why says what is wrong.
+bool finishStep(Routine* routine, double repetitions, std::string* why) {
+  // Overlapping obstacles would make the controller's obstacle product positive inside both.
+  if (!routine->obstacles.empty() && !NavigationController().setObstacles(routine->obstacles, why)) {
+    *why = "\"obstacles\": " + *why;
+    return false;
+  }
+  if (routine->speed_m_s <= 0.0 || routine->speed_m_s > 1.0) *why = "\"speed_m_s\" must be in (0, 1]";
+  else if (routine->duration_s < 0.0) *why = "\"duration_s\" must not be negative";
+  else if (repetitions < 1.0 || repetitions > 1000.0 || repetitions != std::floor(repetitions))
+    *why = "\"repetitions\" must be a whole number from 1 to 1000";
+  else if (routine->standoff_m < 0.0 || routine->standoff_m > 1.0) *why = "\"standoff_m\" must be in [0, 1]";
+  if (!why->empty()) return false;
+  routine->repetitions = static_cast<int>(repetitions);
+  return true;
+}
+
+// Schema version 3: {"format", "schema_version": 3, "transfer_distance_m", "steps": [...]}.
+bool planFromV3(const JsonValue& json, WashPlan* plan, std::string* why) {
+  if (!onlyKnownKeys(json, {"format", "schema_version", "transfer_distance_m", "steps"}, "", why) ||
+      !numberField(json, "transfer_distance_m", &plan->transfer_distance_m, why))
+    return false;
+  const JsonValue* steps = json.find("steps");
+  if (!steps || !steps->isArray() || steps->items.empty()) {
+    *why = "\"steps\" must be a non-empty array of steps";
+    return false;
+  }
+  if (steps->items.size() > WashPlan::kMaxSteps) {
+    *why = "more than " + std::to_string(WashPlan::kMaxSteps) + " steps";
+    return false;
+  }
+  for (std::size_t i = 0; i < steps->items.size(); ++i) {
+    const JsonValue& item = steps->items[i];
+    Routine step;
+    double repetitions = 1.0;
+    std::string step_why;
+    const bool ok = item.isObject() ? routineFromV2(item, &step, &repetitions, &step_why, true) &&
+                                          finishStep(&step, repetitions, &step_why)
+                                    : (step_why = "must be an object such as {\"path\": {\"name\": \"raster\"}}", false);
+    if (!ok) {
+      const std::string* name = nullptr;
+      if (item.isObject())
+        if (const JsonValue* n = item.find("name"); n && n->isString() && !n->text.empty()) name = &n->text;
+      *why = "step " + std::to_string(i + 1) + (name ? " (" + *name + ")" : std::string()) + ": " + step_why;
+      return false;
+    }
+    plan->steps.push_back(std::move(step));
+  }
+  return true;
+}
+
+}  // namespace
+
+WashPlan WashPlan::single(Routine routine) {
+  WashPlan plan;
+  plan.steps.push_back(std::move(routine));
+  // A one-step plan never transfers; its distance only has to stay above the stand-off.
+  plan.transfer_distance_m = std::max(kDefaultTransferDistance_m, plan.steps.front().standoff_m + 0.05);
+  return plan;
+}
+
+std::string WashPlan::validate() const {
+  if (steps.empty()) return "the routine has no steps";
+  if (steps.size() > kMaxSteps) return "the routine has more than " + std::to_string(kMaxSteps) + " steps";
+  if (!(transfer_distance_m > 0.0 && transfer_distance_m <= 1.0))
+    return "the transfer distance must be in (0, 1] m";
+  for (std::size_t i = 0; i < steps.size(); ++i) {
+    if (steps[i].path.empty()) return describeStep(*this, i) + " has no path";
+    if (steps.size() > 1 && !(transfer_distance_m > steps[i].standoff_m)) {
+      char text[200];
+      std::snprintf(text, sizeof text,
+                    "the transfer distance %.2f m is not above the stand-off %.2f m of %s: the tool would pass "
+                    "nearer the body than the stand-off between steps",
+                    transfer_distance_m, steps[i].standoff_m, describeStep(*this, i).c_str());
+      return text;
+    }
+  }
+  return {};
+}
+
+std::string describeStep(const WashPlan& plan, std::size_t index) {
+  std::string text = "step " + std::to_string(index + 1);
+  if (index < plan.steps.size() && !plan.steps[index].step_name.empty()) text += " (" + plan.steps[index].step_name + ")";
+  return text;
+}
+
+std::optional<WashPlan> parseWashPlanJson(const std::string& text, const std::string& what, std::string* error) {
   JsonValue json;
   std::string why;
-  const auto fail = [&]() -> std::optional<Routine> {
+  const auto fail = [&]() -> std::optional<WashPlan> {
     if (error) *error = what + ": " + why;
     return std::nullopt;
   };
   if (!JsonReader(text).readObject(&json, &why)) return fail();
-  // Version 2 carries "schema_version"; the flat version 1 has none and a string "path".
-  Routine routine;
-  double repetitions = 1.0;
+  // Versions 2 and 3 carry "schema_version"; the flat version 1 has none and a string "path".
+  WashPlan plan;
   if (const JsonValue* version = json.find("schema_version")) {
-    if (!version->isNumber() || version->number != 2.0) {
-      why = version->isNumber() && version->number > 2.0
-                ? "saved by a newer version of Bath assistant (schema version " + std::to_string(version->number) +
-                      "; this version reads up to 2)"
-                : std::string("\"schema_version\" must be 2 (or absent for the flat format)");
+    const int newest = WashPlan::kSchemaVersion;
+    if (!version->isNumber() || (version->number != 2.0 && version->number != 3.0)) {
+      why = version->isNumber() && version->number > newest
+                ? "saved by a newer version of Bath assistant (schema version " +
+                      std::to_string(static_cast<long long>(std::min(version->number, 1e9))) + "; this version reads up to " +
+                      std::to_string(newest) + ")"
+                : std::string("\"schema_version\" must be 2 or 3 (or absent for the flat format)");
       return fail();
     }
     std::string format;
@@ -518,23 +630,44 @@ std::optional<Routine> parseRoutineJson(const std::string& text, const std::stri
       why = "\"format\" must be \"bathassist-routine\"";
       return fail();
     }
-    if (!routineFromV2(json, &routine, &repetitions, &why)) return fail();
-  } else if (!routineFromV1(json, &routine, &repetitions, &why)) {
-    return fail();
+    if (version->number == 3.0) {
+      if (!planFromV3(json, &plan, &why)) return fail();
+    } else {
+      Routine routine;
+      double repetitions = 1.0;
+      if (!routineFromV2(json, &routine, &repetitions, &why) || !finishStep(&routine, repetitions, &why)) return fail();
+      plan = WashPlan::single(std::move(routine));
+    }
+  } else {
+    Routine routine;
+    double repetitions = 1.0;
+    if (!routineFromV1(json, &routine, &repetitions, &why) || !finishStep(&routine, repetitions, &why)) return fail();
+    plan = WashPlan::single(std::move(routine));
   }
-  // Overlapping obstacles would make the controller's obstacle product positive inside both.
-  if (!routine.obstacles.empty() && !NavigationController().setObstacles(routine.obstacles, &why)) {
-    why = "\"obstacles\": " + why;
-    return fail();
-  }
-  if (routine.speed_m_s <= 0.0 || routine.speed_m_s > 1.0) why = "\"speed_m_s\" must be in (0, 1]";
-  else if (routine.duration_s < 0.0) why = "\"duration_s\" must not be negative";
-  else if (repetitions < 1.0 || repetitions > 1000.0 || repetitions != std::floor(repetitions))
-    why = "\"repetitions\" must be a whole number from 1 to 1000";
-  else if (routine.standoff_m < 0.0 || routine.standoff_m > 1.0) why = "\"standoff_m\" must be in [0, 1]";
+  why = plan.validate();
   if (!why.empty()) return fail();
-  routine.repetitions = static_cast<int>(repetitions);
-  return routine;
+  return plan;
+}
+
+std::optional<WashPlan> loadWashPlanFile(const std::string& file_path, std::string* error) {
+  std::ifstream in(file_path);
+  if (!in) {
+    if (error) *error = file_path + ": cannot be opened";
+    return std::nullopt;
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parseWashPlanJson(text.str(), file_path, error);
+}
+
+std::optional<Routine> parseRoutineJson(const std::string& text, const std::string& what, std::string* error) {
+  auto plan = parseWashPlanJson(text, what, error);
+  if (!plan) return std::nullopt;
+  if (plan->steps.size() != 1) {
+    if (error) *error = what + ": the routine has " + std::to_string(plan->steps.size()) + " steps; one was expected here";
+    return std::nullopt;
+  }
+  return std::move(plan->steps.front());
 }
 
 std::optional<Routine> loadRoutineFile(const std::string& file_path, std::string* error) {

@@ -48,6 +48,14 @@ struct WashTally {
     return static_cast<WashLoss>(best);
   }
 
+  // Adds `other` scaled by `weight` (a step's share of a wash).
+  void add(const WashTally& other, double weight) {
+    washed += weight * other.washed;
+    for (int i = 0; i < static_cast<int>(WashLoss::kCount); ++i) {
+      lost[i] += weight * other.lost[i];
+      lost_at[i] += weight * other.lost_at[i];
+    }
+  }
   void addWashed(double fraction) {
     if (fraction > 0.0) washed += fraction;
   }

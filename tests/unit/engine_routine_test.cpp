@@ -150,7 +150,7 @@ TEST(RoutineJson, ReadsAGuiDrawingAndAnArmRegion) {
 
 TEST(RoutineJson, BadGuiDocumentsGiveOneLineNamingTheFile) {
   const char* cases[][2] = {
-      {R"({"schema_version": 3, "format": "bathassist-routine"})", "newer version"},
+      {R"({"schema_version": 4, "format": "bathassist-routine"})", "newer version"},
       {R"({"schema_version": 2, "format": "other", "path": {"name": "sinusoid"}})", "\"format\""},
       {R"({"schema_version": 2, "format": "bathassist-routine"})", "\"path\""},
       {R"({"schema_version": 2, "format": "bathassist-routine", "path": {"name": "sinusoid"}, "speed_cm_s": 40})",
@@ -175,6 +175,87 @@ TEST(RoutineJson, BadGuiDocumentsGiveOneLineNamingTheFile) {
     EXPECT_FALSE(parseRoutineJson(c[0], "gui.json", &error)) << c[0];
     EXPECT_EQ(error.rfind("gui.json: ", 0), 0u) << error;
     EXPECT_NE(error.find(c[1]), std::string::npos) << error;
+    EXPECT_EQ(error.find('\n'), std::string::npos) << error;
+  }
+}
+
+// Schema version 3: a wash of steps in order.
+constexpr const char* kTwoSteps = R"({"format": "bathassist-routine", "schema_version": 3, "transfer_distance_m": 0.32,
+    "steps": [
+      {"name": "left of the back", "region": {"spec": "rect:60,80,250,330"}, "path": {"name": "raster"},
+       "speed_cm_s": 4, "repetitions": 2, "standoff_m": 0.18,
+       "sensitive_areas": [{"centre": [0.5, 0.5], "radius_x": 0.1}]},
+      {"region": {"preset": "left-upper-arm", "rect": [300, 80, 420, 300]}, "path": {"name": "sinusoid"},
+       "duration_s": 15},
+      {"region": {"spec": "box:-0.3,0.3,-0.4,0.4,0.5,1.5", "body": "leg"}, "path": {"name": "spiral"}}
+    ]})";
+
+TEST(WashPlanJson, ReadsTheStepsInOrder) {
+  std::string error;
+  auto plan = parseWashPlanJson(kTwoSteps, "wash.json", &error);
+  ASSERT_TRUE(plan) << error;
+  ASSERT_EQ(plan->steps.size(), 3u);
+  EXPECT_DOUBLE_EQ(plan->transfer_distance_m, 0.32);
+  const Routine& a = plan->steps[0];
+  EXPECT_EQ(a.step_name, "left of the back");
+  EXPECT_EQ(a.region_spec, "rect:60,80,250,330");
+  EXPECT_EQ(a.region, "back");
+  EXPECT_EQ(a.path_name, "raster");
+  EXPECT_DOUBLE_EQ(a.speed_m_s, 0.04);
+  EXPECT_EQ(a.repetitions, 2);
+  EXPECT_DOUBLE_EQ(a.standoff_m, 0.18);
+  EXPECT_EQ(a.obstacles.size(), 1u);
+  const Routine& b = plan->steps[1];
+  EXPECT_EQ(b.region_spec, "rect:300,80,420,300");
+  EXPECT_EQ(b.region, "arm");
+  EXPECT_DOUBLE_EQ(b.duration_s, 15.0);
+  EXPECT_DOUBLE_EQ(b.standoff_m, 0.20);
+  EXPECT_EQ(plan->steps[2].region, "leg");
+  EXPECT_EQ(plan->steps[2].path_name, "spiral");
+  EXPECT_EQ(describeStep(*plan, 0), "step 1 (left of the back)");
+  EXPECT_EQ(describeStep(*plan, 1), "step 2");
+  // The one-step reader refuses several steps.
+  EXPECT_FALSE(parseRoutineJson(kTwoSteps, "wash.json", &error));
+  EXPECT_EQ(error, "wash.json: the routine has 3 steps; one was expected here");
+}
+
+TEST(WashPlanJson, OlderVersionsReadAsOneStep) {
+  std::string error;
+  auto flat = parseWashPlanJson(R"({"path": "sinusoid", "standoff_m": 0.25})", "v1.json", &error);
+  ASSERT_TRUE(flat) << error;
+  ASSERT_EQ(flat->steps.size(), 1u);
+  EXPECT_EQ(flat->steps[0].path_name, "sinusoid");
+  EXPECT_GT(flat->transfer_distance_m, 0.25);
+  EXPECT_TRUE(flat->validate().empty());
+  auto gui = parseWashPlanJson(kGuiRoutine, "v2.json", &error);
+  ASSERT_TRUE(gui) << error;
+  ASSERT_EQ(gui->steps.size(), 1u);
+  EXPECT_EQ(gui->steps[0].region_spec, "rect:40,30,400,380");
+}
+
+TEST(WashPlanJson, BadStepsGiveOneLineNamingTheStep) {
+  const std::string head = R"({"format": "bathassist-routine", "schema_version": 3, "steps": [{"path": {"name": "raster"}}, )";
+  const std::string cases[][2] = {
+      {head + R"({"path": {"name": "nope"}}]})", "step 2: "},
+      {head + R"({"name": "arm", "path": {"name": "raster"}, "speed_cm_s": 50}]})", "step 2 (arm): \"speed_cm_s\""},
+      {head + R"({"path": {"name": "raster"}, "speeed": 1}]})", "step 2: unknown key \"speeed\""},
+      {head + R"(7]})", "step 2: must be an object"},
+      {head + R"({"path": {"name": "raster"}, "region": {"spec": "rect:1,2"}}]})", "step 2: \"region\""},
+      {head + R"({"path": {"name": "raster"}, "region": {"spec": "preset:back", "rect": [1, 2, 3, 4]}}]})", "not both"},
+      {head + R"({"path": {"name": "raster"}, "standoff_m": 0.35}]})", "transfer distance 0.30 m is not above the stand-off 0.35 m of step 2"},
+      {R"({"format": "bathassist-routine", "schema_version": 3, "steps": []})", "\"steps\" must be a non-empty array"},
+      {R"({"format": "bathassist-routine", "schema_version": 3, "transfer_distance_m": 0.1, "steps": [{"path": {"name": "raster"}}, {"path": {"name": "raster"}}]})",
+       "transfer distance 0.10 m is not above the stand-off 0.20 m of step 1"},
+      {R"({"format": "bathassist-routine", "schema_version": 3, "steps": [{"path": {"name": "raster"}}], "extra": 1})",
+       "unknown key \"extra\""},
+      {R"({"format": "bathassist-routine", "schema_version": 7, "steps": []})",
+       "saved by a newer version of Bath assistant (schema version 7; this version reads up to 3)"},
+  };
+  for (const auto& c : cases) {
+    std::string error;
+    EXPECT_FALSE(parseWashPlanJson(c[0], "wash.json", &error)) << c[0];
+    EXPECT_EQ(error.rfind("wash.json: ", 0), 0u) << error;
+    EXPECT_NE(error.find(c[1]), std::string::npos) << error << " <- " << c[1];
     EXPECT_EQ(error.find('\n'), std::string::npos) << error;
   }
 }
