@@ -155,7 +155,7 @@ void Engine::washFigures(const MotionSample& sample, WashTally* tally, double* p
   *progress = std::min(1.0, (static_cast<double>(step_) + (current_done ? 1.0 : sample.progress)) / n);
 }
 
-MappedPose Engine::transferTarget(const DepthFramePtr& clearance_frame) {
+MappedPose Engine::transferTarget(const DepthFramePtr& clearance_frame, double dt_s) {
   if (clearance_frame && clearance_frame != clearance_frame_) {
     clearance_.build(clearance_frame->depth_m, clearance_frame->intrinsics, config_.camera_to_base);
     clearance_frame_ = clearance_frame;
@@ -166,7 +166,7 @@ MappedPose Engine::transferTarget(const DepthFramePtr& clearance_frame) {
     far = mapper_->map(first.point, first.tangent, plan_->transfer_distance_m);
     near = mapper_->map(first.point, first.tangent, routine_->standoff_m);
   }
-  MappedPose t = transfer_.target(far, near, clearance_, config_.camera_to_base.translation(), safety_.commanded().position);
+  MappedPose t = transfer_.target(far, near, clearance_, config_.camera_to_base.translation(), safety_.commanded().position, dt_s);
   if (!t.ok()) ++transfer_figures_.halts;
   const double c = transfer_.clearance_m();
   if (std::isfinite(c)) {
@@ -399,7 +399,7 @@ void Engine::runCycleScheduled(Clock::time_point now, Clock::time_point schedule
   in.frame_age_s = have_frame_ ? seconds(now - last_new_frame_time_) : 1e9;
   in.camera_period_s = 1.0 / config_.camera_rate_hz;
   if (routine_ && motion_ && transfer_.active()) {
-    in.target = transferTarget(last_mapped_frame_);
+    in.target = transferTarget(last_mapped_frame_, dt_s);
     if (transfer_.waiting() && !transfer_waiting_said_) {
       transfer_waiting_said_ = true;
       emitEvent(EngineEventKind::Info, HaltReason::None, now,

@@ -174,7 +174,7 @@ class Engine {
   // The step's motion finished: start the transfer to the next step, or finish the wash.
   void endStep(Clock::time_point now, const MotionSample& sample);
   // The transfer's target this cycle (the live depth is `clearance_frame`).
-  MappedPose transferTarget(const DepthFramePtr& clearance_frame);
+  MappedPose transferTarget(const DepthFramePtr& clearance_frame, double dt_s);
   // The whole wash's tally and progress from the finished steps and the current one.
   void washFigures(const MotionSample& sample, WashTally* tally, double* progress) const;
 

@@ -375,9 +375,23 @@ bool routineFromV2(const JsonValue& json, Routine* routine, double* repetitions,
     return false;
   }
   std::string name;
-  if (!onlyKnownKeys(*path, {"name", "drawn_points", "drawn_times_s"}, "\"path\": ", error) ||
+  if (!(step ? onlyKnownKeys(*path, {"name", "drawn_points", "drawn_times_s", "params"}, "\"path\": ", error)
+             : onlyKnownKeys(*path, {"name", "drawn_points", "drawn_times_s"}, "\"path\": ", error)) ||
       !stringField(*path, "name", &name, error))
     return false;
+  // A step may set the library path's parameters: {"name": "raster", "params": {"rows": 9}}.
+  std::map<std::string, double> params;
+  if (const JsonValue* p = path->find("params")) {
+    bool ok = p->isObject();
+    for (std::size_t i = 0; ok && i < p->keys.size(); ++i) {
+      ok = p->items[i].isNumber() && std::isfinite(p->items[i].number);
+      if (ok) params[p->keys[i]] = p->items[i].number;
+    }
+    if (!ok || name == "custom") {
+      *error = "\"path\": \"params\" must be an object of numbers for a library path, such as {\"rows\": 9}";
+      return false;
+    }
+  }
   if (name.empty()) {
     *error = "\"path\": \"name\" names no washing path";
     return false;
@@ -413,9 +427,12 @@ bool routineFromV2(const JsonValue& json, Routine* routine, double* repetitions,
     routine->path = std::move(*learned);
     routine->path_name = name;
   } else {
-    auto r = routineForPath(name, error);
-    if (!r) return false;
-    routine->path = std::move(r->path);
+    auto made = params.empty() ? makeLibraryPath(name, error) : makeLibraryPath(name, params, error);
+    if (!made) {
+      *error = "\"path\": " + *error;
+      return false;
+    }
+    routine->path = std::move(*made);
     routine->path_name = name;
   }
   double speed_cm_s = 5.0;

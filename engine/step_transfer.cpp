@@ -44,10 +44,11 @@ void StepTransfer::begin(const Pose& from, double from_standoff_m, double to_sta
   // The tool's z axis points at the skin: back along it.
   retreat_end_.position -= std::max(0.0, distance_m - from_standoff_m) * from_.rotation().col(2);
   leg_end_ = retreat_end_;
+  last_target_ = from_;
   phase_ = TransferPhase::Retreat;
   u_ = 0.0;
   rate_ = 0.0;
-  retreat_done_ = waiting_ = leg_known_ = false;
+  retreat_done_ = waiting_ = leg_known_ = clamped_ = false;
   clearance_m_ = std::numeric_limits<double>::quiet_NaN();
 }
 
@@ -62,7 +63,8 @@ double StepTransfer::limit_m() const {
 }
 
 MappedPose StepTransfer::target(const MappedPose& next_far, const MappedPose& next_near, const SurfaceClearance& live,
-                                const Eigen::Vector3d& camera_position, const Eigen::Vector3d& commanded) {
+                                const Eigen::Vector3d& camera_position, const Eigen::Vector3d& commanded,
+                                double dt_s) {
   if (phase_ == TransferPhase::None) return refuse("no transfer under way");
   char text[240];
   if (live.empty()) return refuse("transfer halted: no depth to check the way against");
@@ -114,6 +116,16 @@ MappedPose StepTransfer::target(const MappedPose& next_far, const MappedPose& ne
     leg_known_ = true;
     target = lerp(next_far.pose, next_near.pose, u_);
   }
+  // Rate limits: a lift or a new view of the next start comes in over a few cycles, not as a jump.
+  const double dt = std::max(0.0, dt_s);
+  const Eigen::Vector3d move = target.position - last_target_.position;
+  const double max_move = config_.max_target_speed_m_s * dt;
+  clamped_ = move.norm() > max_move;
+  if (clamped_) target.position = last_target_.position + move * (max_move / move.norm());
+  const double turn = last_target_.orientation.angularDistance(target.orientation);
+  const double max_turn = config_.max_target_turn_rad_s * dt;
+  if (turn > max_turn) target.orientation = last_target_.orientation.slerp(max_turn / turn, target.orientation).normalized();
+  last_target_ = target;
   const double target_clearance = live.distance(target.position);
   if (target_clearance < limit) {
     std::snprintf(text, sizeof text,
@@ -132,7 +144,8 @@ void StepTransfer::advance(double dt_s, const Eigen::Vector3d& commanded) {
   u_ = std::min(1.0, u_ + rate_ * dt_s);
   if (u_ < 1.0 || waiting_) return;
   if (phase_ == TransferPhase::Traverse && !leg_known_) return;
-  if ((commanded - leg_end_.position).norm() > config_.arrive_tolerance_m) return;
+  // At the leg's end: the target reached it (lifted, in the traverse) and the commanded tool is there.
+  if (clamped_ || (commanded - last_target_.position).norm() > config_.arrive_tolerance_m) return;
   u_ = 0.0;
   rate_ = 0.0;
   leg_known_ = false;

@@ -29,6 +29,10 @@ struct TransferConfig {
   // stand-off: the fitted surface's own error there (a few millimetres on the simulated back).
   double end_tolerance_m = 0.02;
   int lift_iterations = 3;
+  // The target moves and turns no faster than this (a lift, the next step's start seen afresh in
+  // each frame): well inside the safety filter's step check.
+  double max_target_speed_m_s = 0.16;
+  double max_target_turn_rad_s = 0.8;
 };
 
 class StepTransfer {
@@ -53,7 +57,7 @@ class StepTransfer {
   // transfer distance and at its stand-off (ignored while retreating; not ok = not seen yet, the
   // tool waits). `commanded`: the commanded tool position. Not ok = halt, with the reason.
   MappedPose target(const MappedPose& next_far, const MappedPose& next_near, const SurfaceClearance& live,
-                    const Eigen::Vector3d& camera_position, const Eigen::Vector3d& commanded);
+                    const Eigen::Vector3d& camera_position, const Eigen::Vector3d& commanded, double dt_s);
   // The arm followed the last target over dt_s: move on along the transfer (and to the next leg
   // once the commanded tool is at this one's end).
   void advance(double dt_s, const Eigen::Vector3d& commanded);
@@ -68,6 +72,8 @@ class StepTransfer {
   Pose from_;          // the finished step's last target
   Pose retreat_end_;   // from_ moved back along its tool axis to the transfer distance
   Pose leg_end_;       // where the current leg ends (as of the last target())
+  Pose last_target_;   // the last target handed out
+  bool clamped_ = false;  // ... held back by the rate limit
   double from_standoff_m_ = 0.2;
   double to_standoff_m_ = 0.2;
   double distance_m_ = 0.3;

@@ -1,5 +1,6 @@
 // bathassist-cli run: streams a routine headless (camera -> engine -> arm) and prints a summary.
 #include "cli/command.h"
+#include "cli/step_coverage.h"
 
 #include "devices/arm.h"
 #include "devices/camera.h"
@@ -50,11 +51,14 @@ bath::cli::CommandSpec runSpec() {
           "Streams a washing routine headless at the engine rate and prints a summary: poses sent,\n"
           "what of the path was washed and what was skipped or gone round and why, halts and why,\n"
           "timing (cycle p50/p99, frame-to-pose latency, deadline misses), memory; then one JSON line\n"
-          "(washed_fraction, skipped_fraction, halts, state, frame_to_pose_p99_ms, deadline_miss_fraction, ...).\n"
+          "(washed_fraction, skipped_fraction, halts, state, frame_to_pose_p99_ms, deadline_miss_fraction,\n"
+          "step_coverage, min_transfer_clearance_m, ...). A routine file of several steps (schema version 3,\n"
+          "docs/routine-file.md) runs them in order with a safe transfer between them.\n"
           "It streams until the routine ends, --duration passes, a recording ends, or Ctrl+C.")
       .text("routine", "FILE",
             "routine JSON: {\"path\": \"sinusoid\", \"speed_m_s\": 0.05 | \"duration_s\": 20,\n"
-            "\"repetitions\": 1, \"standoff_m\": 0.20, \"region\": \"back\"} (all but path optional)")
+            "\"repetitions\": 1, \"standoff_m\": 0.20, \"region\": \"back\"} (all but path optional),\n"
+            "or a GUI routine file, or a wash of several steps (docs/routine-file.md)")
       .files()
       .text("path", "NAME", "a library path with default settings (default sinusoid) instead of --routine")
       .words(bath::cli::pathWords())
@@ -147,8 +151,19 @@ int runCommand(const bath::cli::ParsedArgs& args) {
   mallopt(M_MMAP_THRESHOLD, 32 * 1024 * 1024);
   mallopt(M_TRIM_THRESHOLD, 64 * 1024 * 1024);
   std::string error;
-  auto routine = have_routine ? loadRoutineFile(routine_file, &error) : routineForPath(path_name, &error);
-  if (!routine) return cli::fail(kName, (have_routine ? "--routine " : "--path ") + error);
+  std::optional<WashPlan> wash;  // its steps in order
+  if (have_routine) {
+    wash = loadWashPlanFile(routine_file, &error);
+  } else if (auto one = routineForPath(path_name, &error)) {
+    wash = WashPlan::single(std::move(*one));
+  }
+  if (!wash) return cli::fail(kName, (have_routine ? "--routine " : "--path ") + error);
+  const bool multi_step = wash->steps.size() > 1;
+  if (multi_step && (args.has("region") || args.has("obstacle")))
+    return cli::fail(kName, std::string(args.has("region") ? "--region" : "--obstacle") + ": the routine has " +
+                                std::to_string(wash->steps.size()) +
+                                " steps, each with its own region and sensitive areas; give them in the file");
+  Routine* routine = &wash->steps.front();
   if (args.has("region")) {
     const std::string text = args.text("region");
     if (!parseRegionSpec(text, &error)) return cli::fail(kName, "--region " + text + ": " + error);
@@ -250,6 +265,12 @@ int runCommand(const bath::cli::ParsedArgs& args) {
                          (method.motion == MotionKind::Planner ? "planner" : "constant") + "\",\"region\":\"" +
                          routine->region_spec + "\"}";
     info.routine_json = "{\"path\":\"" + routine->path_name + "\"}";
+    if (multi_step) {
+      info.routine_json = "{\"steps\":[";
+      for (std::size_t i = 0; i < wash->steps.size(); ++i)
+        info.routine_json += std::string(i ? "," : "") + "{\"path\":\"" + wash->steps[i].path_name + "\"}";
+      info.routine_json += "]}";
+    }
     if (have_routine) {
       std::ifstream in(routine_file);
       std::stringstream text_in;
@@ -259,7 +280,7 @@ int runCommand(const bath::cli::ParsedArgs& args) {
     session_id = recorder.begin(info, &error);
     if (session_id == 0) std::cerr << "bathassist-cli run: not recording the session: " << error << "\n";
   }
-  engine.loadRoutine(*routine);
+  engine.loadPlan(*wash);
   engine.start();
   engine.startThread();
   g_interrupted = 0;
@@ -301,6 +322,9 @@ int runCommand(const bath::cli::ParsedArgs& args) {
   auto say = [&](const std::string& line) {
     if (log.is_open()) log << line << "\n";
   };
+  for (std::size_t i = 0; multi_step && i < wash->steps.size(); ++i)
+    say("run: " + describeStep(*wash, i) + ": " + wash->steps[i].path_name + ", region " + wash->steps[i].region_spec +
+        fmt(", stand-off %.2f m", wash->steps[i].standoff_m));
   say("run: routine " + routine->path_name + ", region " + routine->region_spec + ", camera " + camera_spec + " (" + camera->description() + "), arm " +
       arm->description() + fmt(", rate %.0f Hz, duration %.1f s", rate_hz, duration_s));
   std::map<std::string, int> halts;
@@ -327,6 +351,9 @@ int runCommand(const bath::cli::ParsedArgs& args) {
   bool obstacle_entered = false;
   int second = 0;
   std::string end_state = "running";
+  // Each step's coverage and the transfers' clearance, from the snapshots this loop samples.
+  cli::StepCoverage coverage(wash->steps.size(), method.camera_to_base);
+  bool transferred = false;
   while (true) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
     drain();
@@ -346,6 +373,22 @@ int runCommand(const bath::cli::ParsedArgs& args) {
         if (o.contains(snap->canonical_target)) obstacle_entered = true;
         obstacle_clearance = std::min(obstacle_clearance, outside);
       }
+    }
+    if (snap && snap->state == EngineState::Running && snap->transfer_phase == TransferPhase::Traverse &&
+        snap->executed_valid) {
+      transferred = true;
+      coverage.addTransfer(snap->executed.position, camera->latest());
+    }
+    if (snap && snap->state == EngineState::Running && snap->approached && snap->transfer_phase == TransferPhase::None &&
+        snap->step_index < wash->steps.size()) {
+      const std::size_t k = snap->step_index;
+      if (!coverage.hasRegion(k))
+        if (const DepthFramePtr frame = camera->latest()) {
+          std::string why;
+          if (!coverage.setRegion(k, *frame, wash->steps[k].region_spec, &why))
+            say("coverage: " + describeStep(*wash, k) + ": " + why + " (trying the next frame)");
+        }
+      if (snap->executed_valid) coverage.addTool(k, snap->executed, wash->steps[k].standoff_m);
     }
     if (snap && snap->state == EngineState::Running && snap->approached) {
       if (std::isfinite(snap->range_m)) {
@@ -422,6 +465,35 @@ int runCommand(const bath::cli::ParsedArgs& args) {
   out << "  progress       " << fmt("%.3f", final_snap ? final_snap->progress : 0.0) << " of the routine, "
       << (end_state == "finished" ? "routine finished" : "state " + end_state + " when streaming ended") << "\n";
   out << "  washed         " << describeTally(tally) << "\n";
+  std::string coverage_json = "[";
+  for (std::size_t i = 0; i < wash->steps.size(); ++i) {
+    const double c = coverage.coverage(i);
+    coverage_json += std::string(i ? "," : "") + (std::isfinite(c) ? fmt("%.4f", c) : std::string("null"));
+    const WashTally* step_tally = final_snap && final_snap->finished_step_tallies && i < final_snap->finished_step_tallies->size()
+                                      ? &(*final_snap->finished_step_tallies)[i]
+                                      : nullptr;
+    out << "  " << (multi_step ? describeStep(*wash, i) : std::string("step 1")) << ": " << wash->steps[i].path_name
+        << " on " << wash->steps[i].region_spec << ", "
+        << (std::isfinite(c) ? fmt("%.1f %% of the region's visible surface within 3 cm of the tool", 100.0 * c)
+                             : std::string("never washed (no coverage)"))
+        << (step_tally ? "; " + describeTally(*step_tally) : std::string("; not finished")) << "\n";
+  }
+  coverage_json += "]";
+  const TransferFigures transfer = engine.transferFigures();
+  const double truth_clearance = coverage.minTransferClearance_m();
+  if (multi_step)
+    out << "  transfers      " << transfer.transfers << fmt(" at %.2f m from the skin", wash->transfer_distance_m)
+        << (transferred && std::isfinite(truth_clearance)
+                ? fmt(", closest %.3f m to the body while moving across, against the ", truth_clearance) +
+                      (coverage.transferAgainstTruth() ? "scene's truth" : "measured depth")
+                : std::string(", none moved across"))
+        << (std::isfinite(transfer.min_clearance_m)
+                ? fmt("; engine's live check of the commanded tool: closest %.3f m across, %.3f m over the whole "
+                      "transfer (retreat and approach end at the stand-off), ",
+                      transfer.min_traverse_clearance_m, transfer.min_clearance_m) +
+                      fmt("%.0f cycle(s) refused", static_cast<double>(transfer.halts))
+                : std::string())
+        << "\n";
   int halt_total = 0;
   std::string halt_text;
   for (const auto& [why, n] : halts) {
@@ -494,7 +566,7 @@ int runCommand(const bath::cli::ParsedArgs& args) {
                 "\"gone_round_sensitive_fraction\":%.4f,\"gone_round_fraction\":%.4f,\"halts\":%d,"
                 "\"rejected_poses\":%llu,\"poses_sent\":%llu,\"streamed_s\":%.3f,\"frame_to_pose_p50_ms\":%.4f,"
                 "\"frame_to_pose_p99_ms\":%.4f,\"cycle_p99_ms\":%.4f,\"deadline_miss_fraction\":%.6f,"
-                "\"poses_on_robot_pixels\":%llu,\"hidden_fraction\":%.4f,\"normal_error_under_tool_median_deg\":%s}\n",
+                "\"poses_on_robot_pixels\":%llu,\"hidden_fraction\":%.4f,\"normal_error_under_tool_median_deg\":%s",
                 end_state.c_str(), final_snap ? final_snap->progress : 0.0, tally.washed, tally.notWashed(),
                 tally.lostTo(WashLoss::Unseen), tally.lostTo(WashLoss::UnseenDetour), tally.lostTo(WashLoss::Sensitive),
                 gone_round, halts_while_streaming, static_cast<unsigned long long>(engine.safety().rejectedTargets()),
@@ -502,7 +574,8 @@ int runCommand(const bath::cli::ParsedArgs& args) {
                 timing.frame_to_pose_p99_us / 1e3, timing.cycle_p99_us / 1e3, timing.deadlineMissFraction(),
                 static_cast<unsigned long long>(arm_view.poses_on_robot_pixels), hidden_fraction,
                 arm_view.normal_errors ? fmt("%.3f", arm_view.normal_error_median_deg).c_str() : "null");
-  out << json;
+  out << json << ",\"step_coverage\":" << coverage_json << ",\"min_transfer_clearance_m\":"
+      << (transferred && std::isfinite(truth_clearance) ? fmt("%.4f", truth_clearance) : std::string("null")) << "}\n";
   std::cout << out.str();
   if (log.is_open()) log << out.str();
   return 0;

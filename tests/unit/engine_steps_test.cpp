@@ -195,6 +195,8 @@ TEST(EngineSteps, TwoStepsRunInOrderWithATransferAtTheTransferDistance) {
   EXPECT_TRUE(rig.event(EngineEventKind::Info, "step 2 (right half) started"));
   EXPECT_TRUE(rig.event(EngineEventKind::Info, "wash of 2 steps finished"));
   EXPECT_FALSE(rig.event(EngineEventKind::Halt, ""));
+  const auto rejected = rig.event(EngineEventKind::Rejected, "");
+  EXPECT_FALSE(rejected) << rejected->message;
   const TransferFigures& f = rig.engine().transferFigures();
   EXPECT_EQ(f.transfers, 1u);
   EXPECT_EQ(f.halts, 0u);
