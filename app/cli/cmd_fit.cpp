@@ -4,6 +4,7 @@
 #include "devices/camera.h"
 #include "engine/path_fit.h"
 #include "engine/path_library.h"
+#include "engine/routine.h"
 
 #include <opencv2/imgcodecs.hpp>
 
@@ -28,7 +29,9 @@ void writeNumber(std::ostream& out, double v) {
 
 CommandSpec fitSpec() {
   return CommandSpec("fit", "fit a library path onto the region of camera frames, write poses as CSV")
-      .describe("Fits a library path onto the region of each camera frame and writes every pose as CSV.")
+      .describe("Fits a library path onto the region of each camera frame and writes every pose as CSV.\n"
+                "With --routine FILE, each step's path onto its region, in order, with a first column\n"
+                "`step` (from 1).")
       .text("camera", "SPEC", "depth source (see docs/devices.md)")
       .required()
       .words(cameraWords())
@@ -37,11 +40,14 @@ CommandSpec fitSpec() {
             "mask:FILE  8-bit image, non-zero = region\n"
             "rect:U0,V0,U1,V1  nearest connected surface in that rectangle\n"
             "preset:back  a torso seen from behind")
-      .required()
       .words({"preset:back", "rect:", "box:", "mask:"})
       .text("path", "NAME", "a library path")
-      .required()
       .words(pathWords())
+      .text("routine", "FILE", "a routine file (a wash of several steps: docs/routine-file.md) instead of\n"
+                               "--region and --path: each step's path on its region")
+      .files()
+      .notTogether("routine", "region")
+      .notTogether("routine", "path")
       .text("out", "FILE", "the CSV to write")
       .required()
       .files()
@@ -70,11 +76,27 @@ int runFit(const ParsedArgs& args) {
   const double standoff_m = args.real("standoff-m", 0.0);
 
   std::string error;
-  auto path = makeLibraryPath(path_name, &error);
-  if (!path) return fail("fit", "--path: " + error);
+  const bool routine_mode = args.has("routine");
+  if (!routine_mode && (!args.has("region") || !args.has("path")))
+    return fail("fit", "give --region SPEC and --path NAME, or --routine FILE");
+  // The steps to fit: the routine's, or the one of --region and --path.
+  std::vector<Routine> steps;
+  if (routine_mode) {
+    auto wash = loadWashPlanFile(args.text("routine"), &error);
+    if (!wash) return fail("fit", "--routine " + error);
+    steps = wash->steps;
+  } else {
+    auto path = makeLibraryPath(path_name, &error);
+    if (!path) return fail("fit", "--path: " + error);
+    Routine one;
+    one.path = std::move(*path);
+    steps.push_back(std::move(one));
+  }
 
   PathFitterConfig config;
-  if (region_text.rfind("mask:", 0) == 0) {
+  if (routine_mode) {
+    // Each step's region, below.
+  } else if (region_text.rfind("mask:", 0) == 0) {
     const std::string file = region_text.substr(5);
     // Checked first: OpenCV would print its own warning for a missing file.
     if (!std::filesystem::is_regular_file(file)) return fail("fit", "--region mask:" + file + ": no such file");
@@ -107,16 +129,24 @@ int runFit(const ParsedArgs& args) {
   std::ofstream out(out_path);
   if (!out) return fail("fit", "--out " + out_path + ": cannot open for writing");
   out.precision(9);
-  out << "frame,index,u,v,x,y,z,nx,ny,nz,tx,ty,tz,qx,qy,qz,qw,valid\n";
-  PathFitter fitter(config, *path);
+  out << (routine_mode ? "step," : "") << "frame,index,u,v,x,y,z,nx,ny,nz,tx,ty,tz,qx,qy,qz,qw,valid\n";
   long valid_total = 0;
+  for (std::size_t step = 0; step < steps.size(); ++step) {
+  if (routine_mode) {
+    auto region = parseRegionSpec(steps[step].region_spec, &error);
+    if (!region) return fail("fit", "--routine step " + std::to_string(step + 1) + ": " + error);
+    config.region = *region;
+  }
+  PathFitter fitter(config, steps[step].path);
   for (std::size_t f = 0; f < frames.size(); ++f) {
     fitter.update(frames[f], 0.0);
     if (!fitter.segmentation().valid())
-      std::cerr << "bathassist-cli fit: frame " << f << ": " << fitter.segmentation().reason << "\n";
+      std::cerr << "bathassist-cli fit: " << (routine_mode ? "step " + std::to_string(step + 1) + ", " : std::string())
+                << "frame " << f << ": " << fitter.segmentation().reason << "\n";
     const auto& poses = fitter.preview();
     for (std::size_t i = 0; i < poses.size(); ++i) {
       const SurfacePose& p = poses[i];
+      if (routine_mode) out << step + 1 << ',';
       out << f << ',' << i << ',';
       writeNumber(out, p.pixel.x());
       out << ',';
@@ -139,10 +169,12 @@ int runFit(const ParsedArgs& args) {
     }
     valid_total += fitter.validPreviewCount();
   }
+  }
   out.close();
   if (!out) return fail("fit", "--out " + out_path + ": write failed");
-  std::printf("fit: %zu frame(s), %ld poses each, %ld of %ld valid -> %s\n", frames.size(), points, valid_total,
-              static_cast<long>(frames.size()) * points, out_path.c_str());
+  std::printf("fit: %s%zu frame(s), %ld poses each, %ld of %ld valid -> %s\n",
+              routine_mode ? (std::to_string(steps.size()) + " step(s), ").c_str() : "", frames.size(), points, valid_total,
+              static_cast<long>(frames.size() * steps.size()) * points, out_path.c_str());
   return 0;
 }
 

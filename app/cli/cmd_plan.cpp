@@ -3,6 +3,7 @@
 #include "cli/command.h"
 
 #include "engine/path_library.h"
+#include "engine/routine.h"
 #include "engine/routine_planner.h"
 
 #include <cmath>
@@ -37,10 +38,14 @@ bath::cli::CommandSpec planSpec() {
   return bath::cli::CommandSpec(kName, "run a washing routine through the controller, write CSV")
       .describe(
           "Runs the routine through the navigation-function controller and writes CSV\n"
-          "t,target_x,target_y,q_x,q_y,phi (canonical units, one row per step; stdout without --out).")
+          "t,target_x,target_y,q_x,q_y,phi (canonical units, one row per step; stdout without --out).\n"
+          "With --routine FILE, each step of the routine in order, with a first column `step` (from 1);\n"
+          "a step's speed in m/s is timed for a 0.4 m wide region, as the engine plans it.")
       .text("path", "NAME", "a library path, or custom with --points")
-      .required()
       .words(path_words)
+      .text("routine", "FILE", "a routine file (any version; a wash of several steps: docs/routine-file.md)\n"
+                               "instead of --path: its steps' paths, timing and sensitive areas")
+      .files()
       .text("param", "KEY=VALUE", "a parameter of the library path (see below)")
       .repeatable()
       .text("points", "FILE", "the drawing of --path custom: one x,y line per point")
@@ -65,6 +70,12 @@ bath::cli::CommandSpec planSpec() {
             "distance to the final target counted as arrived, canonical units (default 0.02)")
       .text("out", "FILE", "write the CSV to FILE instead of standard output")
       .files()
+      .notTogether("routine", "path")
+      .notTogether("routine", "duration")
+      .notTogether("routine", "speed")
+      .notTogether("routine", "repetitions")
+      .notTogether("routine", "obstacle")
+      .notTogether("routine", "ellipse")
       .footnote(paths);
 }
 
@@ -94,8 +105,77 @@ bool readPoints(const std::string& file, std::vector<Eigen::Vector2d>* points, s
   return true;
 }
 
+// Writes the planner's rows from start to finish; `prefix` goes before each row (the step column).
+void writeRows(bath::RoutinePlanner& planner, double rate_hz, const std::string& prefix, std::ostream& out) {
+  const double dt = 1.0 / rate_hz;
+  // Hard bound on rows: the timed path plus the planner's settle timeout, with slack for rounding.
+  const long max_rows = static_cast<long>(std::ceil((planner.timing().totalDuration_s() + 11.0) * rate_hz)) + 2;
+  bath::PlanSample s = planner.start();
+  for (long row = 0; row < max_rows; ++row) {
+    out << prefix << s.t_s << ',' << s.target.x() << ',' << s.target.y() << ',' << s.q.x() << ',' << s.q.y() << ','
+        << s.phi << '\n';
+    if (s.state == bath::PlanState::Finished) break;
+    s = planner.step(dt);
+  }
+}
+
+// The navigation parameters the options give.
+bath::NavigationParams navigationFrom(const bath::cli::ParsedArgs& args) {
+  bath::NavigationParams nav;
+  nav.max_speed_per_s = args.real("max-speed", nav.max_speed_per_s);
+  nav.kappa = args.real("kappa", nav.kappa);
+  nav.goal_radius = args.real("goal-radius", nav.goal_radius);
+  return nav;
+}
+
+// --routine FILE: every step in order, each timed as the engine times it (PlannerMotion).
+int planRoutine(const bath::cli::ParsedArgs& args) {
+  using bath::cli::fail;
+  std::string error;
+  auto wash = bath::loadWashPlanFile(args.text("routine"), &error);
+  if (!wash) return fail(kName, "--routine " + error);
+  constexpr double kNominalMetresPerUnit = 0.4;  // PlannerMotionConfig::nominal_metres_per_unit
+  std::vector<bath::RoutinePlanner> planners;
+  for (std::size_t i = 0; i < wash->steps.size(); ++i) {
+    const bath::Routine& step = wash->steps[i];
+    bath::TimingSpec spec;
+    spec.repetitions = step.repetitions;
+    spec.ramp_s = args.real("ramp", spec.ramp_s);
+    if (step.duration_s > 0.0) {
+      spec.pace = bath::PaceMode::DurationPerPass;
+      spec.pass_duration_s = step.duration_s;
+    } else {
+      spec.pace = bath::PaceMode::Speed;
+      spec.speed_per_s = step.speed_m_s / kNominalMetresPerUnit;
+    }
+    auto timing = bath::PathTiming::create(step.path, spec, &error);
+    if (!timing) return fail(kName, "--routine " + bath::describeStep(*wash, i) + ": " + error);
+    bath::RoutinePlanner planner(std::move(*timing), navigationFrom(args));
+    if (!planner.setObstacles(step.obstacles, &error))
+      return fail(kName, "--routine " + bath::describeStep(*wash, i) + ": " + error);
+    planners.push_back(std::move(planner));
+  }
+  std::ofstream file;
+  const bool to_file = args.has("out");
+  if (to_file) {
+    file.open(args.text("out"));
+    if (!file) return fail(kName, "cannot write --out " + args.text("out"));
+  }
+  std::ostream& out = to_file ? static_cast<std::ostream&>(file) : std::cout;
+  out.setf(std::ios::fixed);
+  out.precision(6);
+  out << "step,t,target_x,target_y,q_x,q_y,phi\n";
+  for (std::size_t i = 0; i < planners.size(); ++i)
+    writeRows(planners[i], args.real("rate", 100.0), std::to_string(i + 1) + ",", out);
+  out.flush();
+  if (!out) return fail(kName, "writing the CSV failed" + (to_file ? " (" + args.text("out") + ")" : std::string()));
+  return 0;
+}
+
 int runPlan(const bath::cli::ParsedArgs& args) {
   using bath::cli::fail;
+  if (args.has("routine")) return planRoutine(args);
+  if (!args.has("path")) return fail(kName, "give --path NAME or --routine FILE");
   const std::string path_name = args.text("path");
   std::map<std::string, double> params;
   for (const auto& kv : args.all("param")) {
@@ -130,10 +210,7 @@ int runPlan(const bath::cli::ParsedArgs& args) {
   spec.repetitions = static_cast<int>(args.integer("repetitions", spec.repetitions));
   spec.ramp_s = args.real("ramp", spec.ramp_s);
   const double rate_hz = args.real("rate", 100.0);
-  bath::NavigationParams nav;
-  nav.max_speed_per_s = args.real("max-speed", nav.max_speed_per_s);
-  nav.kappa = args.real("kappa", nav.kappa);
-  nav.goal_radius = args.real("goal-radius", nav.goal_radius);
+  const bath::NavigationParams nav = navigationFrom(args);
 
   std::vector<bath::Obstacle> obstacles;
   for (const auto& o : args.all("obstacle")) {
@@ -163,16 +240,7 @@ int runPlan(const bath::cli::ParsedArgs& args) {
   out.setf(std::ios::fixed);
   out.precision(6);
   out << "t,target_x,target_y,q_x,q_y,phi\n";
-  const double dt = 1.0 / rate_hz;
-  // Hard bound on rows: the timed path plus the planner's settle timeout, with slack for rounding.
-  const long max_rows = static_cast<long>(std::ceil((planner.timing().totalDuration_s() + 11.0) * rate_hz)) + 2;
-  bath::PlanSample s = planner.start();
-  for (long row = 0; row < max_rows; ++row) {
-    out << s.t_s << ',' << s.target.x() << ',' << s.target.y() << ',' << s.q.x() << ',' << s.q.y() << ',' << s.phi
-        << '\n';
-    if (s.state == bath::PlanState::Finished) break;
-    s = planner.step(dt);
-  }
+  writeRows(planner, rate_hz, "", out);
   out.flush();
   if (!out) return fail(kName, "writing the CSV failed" + (to_file ? " (" + out_path + ")" : std::string()));
   return 0;
