@@ -68,7 +68,7 @@ MainWindow::MainWindow(RobotSystem& system, QWidget* parent)
   connect(render_timer_, &QTimer::timeout, this, &MainWindow::tick);
   render_timer_->start();
 
-  applyRoutine(routine_);
+  applyWash(wash_, step_);
   undo_stack_->setClean();
   updateTitle();
   setDockOptions(QMainWindow::AnimatedDocks | QMainWindow::AllowTabbedDocks | QMainWindow::ForceTabbedDocks);
@@ -142,6 +142,9 @@ void MainWindow::buildUi() {
   splitter->addWidget(scroll);
   connect(routine_panel_, &RoutinePanel::routineEdited, this, &MainWindow::onRoutineEdited);
   connect(routine_panel_, &RoutinePanel::drawingFinished, this, &MainWindow::onDrawingFinished);
+  connect(routine_panel_, &RoutinePanel::stepSelected, this, &MainWindow::onStepSelected);
+  connect(routine_panel_, &RoutinePanel::stepCommand, this,
+          [this](RoutinePanel::StepCommand c) { onStepCommand(static_cast<int>(c)); });
   cloud_view_ = new CloudView(splitter);
   cloud_view_->setAccessibleName(tr("3-D view of the camera"));
   depth_view_ = new DepthImageView(splitter);
@@ -338,7 +341,7 @@ void MainWindow::changeEvent(QEvent* event) {
     buildUi();
     if (stop_guard_) stop_guard_->setStopButton(stop_button_);
     have_frame_ = false;
-    applyRoutine(routine_);
+    applyWash(wash_, step_);
     updateTitle();
     updateCameraStatus();
     // The session browser sets its texts when built too: build it again, on the same session.

@@ -38,6 +38,7 @@ struct EngineSnapshot;
 struct SessionSample;
 struct PreviewResult;
 struct Routine;
+struct WashPlan;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -79,9 +80,14 @@ class MainWindow : public QMainWindow {
   // Showing a recorded session in the plots and the 3-D view (the engine and arm are not involved).
   bool replaying() const { return replaying_; }
 
+  // The selected step of the wash (what the panel edits), and the whole wash.
   const RoutineDocument& routine() const { return routine_; }
-  // Replaces the routine (open, undo, redo) and refreshes every view of it.
+  const WashDocument& wash() const { return wash_; }
+  int selectedStep() const { return step_; }
+  // Replaces the wash with this one routine (one step) and refreshes every view of it.
   void applyRoutine(const RoutineDocument& routine);
+  // Replaces the wash (open, undo, redo), selects step `step` and refreshes every view of it.
+  void applyWash(const WashDocument& wash, int step);
   const QString& routinePath() const { return routine_path_; }
   bool openRoutine(const QString& path);
   // Opens an example routine (File ▸ Open example) as a new, unsaved routine; `title` names it to the carer.
@@ -154,6 +160,12 @@ class MainWindow : public QMainWindow {
   void showProblem(const QString& title, const QString& text);
   // The engine's routine for the current document, or nullopt with *why (built from scratch).
   std::optional<Routine> engineRoutine(QString* why) const;
+  // The same for one step of the wash.
+  std::optional<Routine> engineRoutineFor(const RoutineDocument& step, QString* why) const;
+  // The wash's step list: each step's line, with how far the wash got with it (from `newest`).
+  void showSteps(const EngineSnapshot* newest);
+  void onStepCommand(int command);  // a RoutinePanel::StepCommand
+  void onStepSelected(int index);
 
   RobotSystem& system_;
   std::unique_ptr<LivePreview> preview_;
@@ -179,11 +191,14 @@ class MainWindow : public QMainWindow {
   bool replaying_ = false;
   QUndoStack* undo_stack_ = nullptr;
   QMenu* recent_menu_ = nullptr;
-  RoutineDocument routine_;
+  RoutineDocument routine_;  // the selected step of wash_, as the panel edits it
+  WashDocument wash_;
+  int step_ = 0;             // the selected step
   QString routine_path_;
   QString start_blocker_;
   std::shared_ptr<const Routine> engine_routine_;  // engineRoutine() of the current document, kept
   QString engine_routine_problem_;                 // why there is none
+  std::shared_ptr<const WashPlan> engine_plan_;    // every step's engine routine; null when one has none
   std::uint64_t last_sequence_ = 0;
   bool have_frame_ = false;
   bool preview_ok_ = false;

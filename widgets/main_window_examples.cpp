@@ -34,8 +34,8 @@ bool MainWindow::openExample(const QString& path, const QString& title) {
 
 bool MainWindow::loadExample(const QString& path, const QString& title) {
   QString error;
-  const auto routine = loadRoutineFile(path, &error);
-  if (!routine) {
+  const auto wash = loadWashFile(path, &error);
+  if (!wash) {
     showProblem(tr("Open example"), error);
     return false;
   }
@@ -43,7 +43,7 @@ bool MainWindow::loadExample(const QString& path, const QString& title) {
   // The installed file is not the carer's to overwrite: the example opens as a new routine, so Save
   // asks where to keep their own copy, and it does not go into Open recent.
   routine_path_.clear();
-  applyRoutine(*routine);
+  applyWash(*wash, 0);
   undo_stack_->setClean();
   updateTitle();
   statusBar()->showMessage(tr("Opened the example “%1”; Save routine as… keeps your own copy.").arg(title), 8000);

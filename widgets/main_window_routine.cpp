@@ -16,30 +16,68 @@
 #include <QStatusBar>
 #include <QUndoCommand>
 
+#include <algorithm>
+
 namespace bath {
 namespace {
 
 constexpr int kMaxRecent = 8;
 const QString kRecentKey = QStringLiteral("routines/recent");
 
-// One edit of the routine: the whole routine before and after, so every kind of edit undoes alike.
+// One edit of the wash: the whole wash (and the selected step) before and after, so every kind of
+// edit undoes alike.
 class RoutineEdit final : public QUndoCommand {
  public:
-  RoutineEdit(MainWindow* window, RoutineDocument before, RoutineDocument after, const QString& text)
-      : QUndoCommand(text), window_(window), before_(std::move(before)), after_(std::move(after)) {}
-  void undo() override { window_->applyRoutine(before_); }
-  void redo() override { window_->applyRoutine(after_); }
+  RoutineEdit(MainWindow* window, WashDocument before, int before_step, WashDocument after, int after_step,
+              const QString& text)
+      : QUndoCommand(text),
+        window_(window),
+        before_(std::move(before)),
+        after_(std::move(after)),
+        before_step_(before_step),
+        after_step_(after_step) {}
+  void undo() override { window_->applyWash(before_, before_step_); }
+  void redo() override { window_->applyWash(after_, after_step_); }
 
  private:
   MainWindow* window_;
-  RoutineDocument before_;
-  RoutineDocument after_;
+  WashDocument before_;
+  WashDocument after_;
+  int before_step_;
+  int after_step_;
 };
 
 }  // namespace
 
 void MainWindow::applyRoutine(const RoutineDocument& routine) {
-  routine_ = routine;
+  WashDocument wash;
+  wash.steps = {routine};
+  applyWash(wash, 0);
+}
+
+void MainWindow::applyWash(const WashDocument& wash, int step) {
+  wash_ = wash;
+  if (wash_.steps.isEmpty()) wash_.steps = {RoutineDocument{}};
+  step_ = std::clamp(step, 0, static_cast<int>(wash_.steps.size()) - 1);
+  routine_ = wash_.steps[step_];
+  // Every step as the engine will get it; the first that has none says why.
+  auto plan = std::make_shared<WashPlan>();
+  plan->transfer_distance_m = wash_.transfer_distance_m;
+  QString plan_problem;
+  for (int i = 0; i < wash_.steps.size() && plan_problem.isEmpty(); ++i) {
+    QString why;
+    auto r = engineRoutineFor(wash_.steps[i], &why);
+    if (!r) {
+      plan_problem = wash_.steps.size() > 1 ? tr("Step %1: %2").arg(i + 1).arg(why) : why;
+      break;
+    }
+    r->step_name = RoutinePanel::stepLabel(i, wash_.steps[i]).toStdString();
+    plan->steps.push_back(std::move(*r));
+  }
+  if (plan_problem.isEmpty())
+    if (const std::string invalid = plan->validate(); !invalid.empty()) plan_problem = QString::fromStdString(invalid);
+  engine_plan_ = plan_problem.isEmpty() ? std::shared_ptr<const WashPlan>(std::move(plan)) : nullptr;
+  showSteps(nullptr);
   routine_panel_->setRoutine(routine_);
   QString error;
   const auto path = bath::routinePath(routine_, &error);
@@ -50,6 +88,10 @@ void MainWindow::applyRoutine(const RoutineDocument& routine) {
   engine_routine_problem_.clear();
   auto engine_routine = engineRoutine(&engine_routine_problem_);
   engine_routine_ = engine_routine ? std::make_shared<const Routine>(std::move(*engine_routine)) : nullptr;
+  if (engine_routine_ && !engine_plan_) {
+    engine_routine_problem_ = plan_problem;
+    engine_routine_.reset();
+  }
   std::optional<Routine> previewed;
   if (engine_routine_) {
     previewed = *engine_routine_;
@@ -82,7 +124,53 @@ void MainWindow::onDrawingFinished(const QVector<QPointF>& points, const QVector
 
 void MainWindow::onRoutineEdited(const RoutineDocument& routine, const QString& what) {
   if (routine == routine_) return;
-  undo_stack_->push(new RoutineEdit(this, routine_, routine, what));
+  WashDocument after = wash_;
+  after.steps[step_] = routine;
+  undo_stack_->push(new RoutineEdit(this, wash_, step_, after, step_, what));
+}
+
+void MainWindow::onStepSelected(int index) {
+  if (index == step_ || index < 0 || index >= wash_.steps.size()) return;
+  applyWash(wash_, index);
+}
+
+void MainWindow::onStepCommand(int command) {
+  WashDocument after = wash_;
+  int selected = step_;
+  QString what;
+  switch (static_cast<RoutinePanel::StepCommand>(command)) {
+    case RoutinePanel::StepCommand::Add:
+      if (after.steps.size() >= WashDocument::kMaxSteps) return;
+      after.steps.insert(step_ + 1, RoutineDocument{});
+      selected = step_ + 1;
+      what = tr("add step");
+      break;
+    case RoutinePanel::StepCommand::Duplicate:
+      if (after.steps.size() >= WashDocument::kMaxSteps) return;
+      after.steps.insert(step_ + 1, routine_);
+      selected = step_ + 1;
+      what = tr("duplicate step");
+      break;
+    case RoutinePanel::StepCommand::Remove:
+      if (after.steps.size() <= 1) return;
+      after.steps.removeAt(step_);
+      selected = std::min(step_, static_cast<int>(after.steps.size()) - 1);
+      what = tr("remove step");
+      break;
+    case RoutinePanel::StepCommand::MoveUp:
+      if (step_ == 0) return;
+      after.steps.swapItemsAt(step_, step_ - 1);
+      selected = step_ - 1;
+      what = tr("move step earlier");
+      break;
+    case RoutinePanel::StepCommand::MoveDown:
+      if (step_ + 1 >= after.steps.size()) return;
+      after.steps.swapItemsAt(step_, step_ + 1);
+      selected = step_ + 1;
+      what = tr("move step later");
+      break;
+  }
+  undo_stack_->push(new RoutineEdit(this, wash_, step_, after, selected, what));
 }
 
 void MainWindow::updateTitle() {
@@ -95,7 +183,7 @@ void MainWindow::newRoutine() {
   maybeSaveThen([this] {
     undo_stack_->clear();
     routine_path_.clear();
-    applyRoutine(RoutineDocument{});
+    applyWash(WashDocument{}, 0);
     undo_stack_->setClean();
     updateTitle();
   });
@@ -103,14 +191,14 @@ void MainWindow::newRoutine() {
 
 bool MainWindow::openRoutine(const QString& path) {
   QString error;
-  const auto routine = loadRoutineFile(path, &error);
-  if (!routine) {
+  const auto wash = loadWashFile(path, &error);
+  if (!wash) {
     showProblem(tr("Open routine"), error);
     return false;
   }
   undo_stack_->clear();
   routine_path_ = path;
-  applyRoutine(*routine);
+  applyWash(*wash, 0);
   undo_stack_->setClean();
   rememberRecent(path);
   updateTitle();
@@ -127,7 +215,7 @@ void MainWindow::openRoutineDialog() {
 
 bool MainWindow::saveRoutineAs(const QString& path) {
   QString error;
-  if (!saveRoutineFile(routine_, path, &error)) {
+  if (!saveWashFile(wash_, path, &error)) {
     showProblem(tr("Save routine"), error + QLatin1Char('\n') + tr("Your routine is still open and nothing was lost."));
     return false;
   }

@@ -105,19 +105,45 @@ void MainWindow::playRecordingAgain() {
   chooseCamera(QString::fromStdString(system_.cameraSpec()));
 }
 
-std::optional<Routine> MainWindow::engineRoutine(QString* why) const {
-  const auto path = bath::routinePath(routine_, why);
+std::optional<Routine> MainWindow::engineRoutine(QString* why) const { return engineRoutineFor(routine_, why); }
+
+std::optional<Routine> MainWindow::engineRoutineFor(const RoutineDocument& step, QString* why) const {
+  const auto path = bath::routinePath(step, why);
   if (!path) return std::nullopt;
   Routine r;
-  r.path_name = routine_.path_name.toStdString();
+  r.path_name = step.path_name.toStdString();
   r.path = *path;
-  r.speed_m_s = routine_.speed_cm_s / 100.0;
-  r.repetitions = routine_.repetitions;
-  r.region = engineRegion(routine_.region_preset);
-  r.region_spec = regionSpecFor(routine_, why);
+  r.speed_m_s = step.speed_cm_s / 100.0;
+  r.repetitions = step.repetitions;
+  r.region = engineRegion(step.region_preset);
+  r.region_spec = regionSpecFor(step, why);
   if (r.region_spec.empty()) return std::nullopt;
-  r.obstacles = routineObstacles(routine_);
+  r.obstacles = routineObstacles(step);
   return r;
+}
+
+void MainWindow::showSteps(const EngineSnapshot* newest) {
+  // How far the wash got with each step, once it runs the wash on screen (same number of steps).
+  const bool running_this = newest && newest->step_count == static_cast<std::size_t>(wash_.steps.size()) &&
+                            newest->state != EngineState::Stopped && newest->state != EngineState::Ready;
+  const bool stopped_after = newest && newest->step_count == static_cast<std::size_t>(wash_.steps.size()) &&
+                             newest->state == EngineState::Stopped && system_.engine().stopCount() > stops_at_start_;
+  QStringList labels;
+  for (int i = 0; i < wash_.steps.size(); ++i) {
+    QString line = RoutinePanel::stepLabel(i, wash_.steps[i]);
+    if (running_this || stopped_after) {
+      const auto& done = newest->finished_step_tallies;
+      const auto k = static_cast<std::size_t>(i);
+      const std::size_t done_count = done ? done->size() : 0;
+      if (k < done_count) line += tr(" · done, %L1 % washed").arg(washedPercent((*done)[k]));
+      else if (k == done_count && newest->transfer_phase != TransferPhase::None)
+        line += tr(" · moving here");
+      else if (k == newest->step_index && !stopped_after)
+        line += tr(" · washing, %L1 %").arg(static_cast<int>(std::lround(100.0 * newest->step_progress)));
+    }
+    labels << line;
+  }
+  routine_panel_->setSteps(labels, step_);
 }
 
 void MainWindow::startRoutine() {
@@ -130,7 +156,10 @@ void MainWindow::startRoutine() {
     showProblem(tr("Start"), engine_routine_problem_);
     return;
   }
-  const Routine& routine = *engine_routine_;
+  if (!engine_plan_) {
+    showProblem(tr("Start"), engine_routine_problem_);
+    return;
+  }
   Engine& engine = system_.engine();
   if (replaying_) plots_->showLive();
   // After a stop (latched), a finished routine or a fault, the engine starts over from a reset.
@@ -138,7 +167,7 @@ void MainWindow::startRoutine() {
   // A resumed pause continues its session; anything else is a new one.
   if (s != EngineState::Paused || system_.recorder().activeSession() == 0) beginSession();
   if (s == EngineState::Stopped || s == EngineState::Finished || s == EngineState::Faulted) engine.reset();
-  if (!engine.loadRoutine(routine) || !engine.start()) {
+  if (!engine.loadPlan(*engine_plan_) || !engine.start()) {
     system_.recorder().end("start refused: the arm controller was busy");
     showProblem(tr("Start"), tr("The arm controller is busy; press Start again in a moment."));
     return;
@@ -167,7 +196,7 @@ void MainWindow::beginSession() {
   settings.insert(QStringLiteral("mapper"), QStringLiteral("fitter"));
   settings.insert(QStringLiteral("motion"), QStringLiteral("planner"));
   info.settings_json = QJsonDocument(settings).toJson(QJsonDocument::Compact).toStdString();
-  info.routine_json = QJsonDocument(routineToJson(routine_)).toJson(QJsonDocument::Compact).toStdString();
+  info.routine_json = QJsonDocument(washToJson(wash_)).toJson(QJsonDocument::Compact).toStdString();
   std::string error;
   if (recorder.begin(info, &error) == 0)
     statusBar()->showMessage(tr("This run is not recorded: %1").arg(QString::fromStdString(error)), 10000);
@@ -212,6 +241,18 @@ QString MainWindow::stateTextFor(const EngineSnapshot* newest) const {
       return start_blocker_.isEmpty() ? tr("Ready. Press Start to begin washing.") : tr("Ready. Nothing is moving.");
     case EngineState::Ready: return tr("Ready. Press Start to begin washing.");
     case EngineState::Running:
+      if (snap.step_count > 1) {
+        const int step = static_cast<int>(snap.step_index) + 1, steps = static_cast<int>(snap.step_count);
+        if (snap.transfer_phase != TransferPhase::None) {
+          const int done = snap.finished_step_tallies ? static_cast<int>(snap.finished_step_tallies->size()) : 0;
+          return tr("Step %1 of %2 done. Moving to step %3, away from the skin…").arg(done).arg(steps).arg(done + 1);
+        }
+        if (!snap.approached) return tr("Step %1 of %2: moving to the start of the path…").arg(step).arg(steps);
+        return tr("Washing step %1 of %2 — %L3 % of its path washed so far.")
+            .arg(step)
+            .arg(steps)
+            .arg(washedPercent(snap.step_tally));
+      }
       if (!snap.approached) return tr("Moving to the start of the path…");
       return tr("Washing — %L1 % of the path washed so far.").arg(washedPercent(snap.tally));
     case EngineState::Halting:
@@ -332,7 +373,12 @@ void MainWindow::pollEngine() {
   // The bar shows what was washed, never how far the clock got: a skipped stretch is not washed.
   const WashTally tally = have ? snap.tally : WashTally{};
   progress_->setValue(washedPercent(tally));
-  progress_->setFormat(progressBarText(tally));
+  progress_->setFormat(have && snap.step_count > 1 ? tr("Step %1 of %2 · %3")
+                                                         .arg(snap.step_index + 1)
+                                                         .arg(snap.step_count)
+                                                         .arg(progressBarText(tally))
+                                                   : progressBarText(tally));
+  showSteps(have ? &snap : nullptr);
   updateStartButtonFor(have ? &snap : nullptr);
   setStateText(stateTextFor(have ? &snap : nullptr));
   if (!system_.arm()) {

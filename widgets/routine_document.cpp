@@ -60,20 +60,14 @@ QJsonObject routineToJson(const RoutineDocument& routine) {
   return json;
 }
 
-std::optional<RoutineDocument> routineFromJson(const QJsonObject& json, QString* error) {
+namespace {
+
+// One routine (or one step of a wash) in the layout of schema `version` (1: flat; 2 and the steps of 3).
+std::optional<RoutineDocument> routineBody(const QJsonObject& json, int version, QString* error) {
   auto fail = [error](const QString& why) -> std::optional<RoutineDocument> {
     if (error) *error = why;
     return std::nullopt;
   };
-  int version = json.value(QStringLiteral("schema_version")).toInt(-1);
-  // The command line's flat routine file (bathassist-cli run --routine) is version 1.
-  if (version < 0 && json.value(QStringLiteral("path")).isString()) version = 1;
-  if (version < 1) return fail(tr("This is not a washing routine file (no schema version)."));
-  if (version > RoutineDocument::kSchemaVersion)
-    return fail(tr("This routine was saved by a newer version of Bath assistant (format %1; this version reads "
-                   "up to %2). Please update the program to open it.")
-                    .arg(version)
-                    .arg(RoutineDocument::kSchemaVersion));
   RoutineDocument r;
   if (version == 1) {
     // Version 1 is flat, with the speed in metres per second and no sensitive areas.
@@ -125,13 +119,97 @@ std::optional<RoutineDocument> routineFromJson(const QJsonObject& json, QString*
   return r;
 }
 
-bool saveRoutineFile(const RoutineDocument& routine, const QString& path, QString* error) {
+// The schema version of a routine file, 1 for the flat command-line file, or -1.
+int schemaVersion(const QJsonObject& json) {
+  int version = json.value(QStringLiteral("schema_version")).toInt(-1);
+  // The command line's flat routine file (bathassist-cli run --routine) is version 1.
+  if (version < 0 && json.value(QStringLiteral("path")).isString()) version = 1;
+  return version;
+}
+
+QString newerText(int version) {
+  return tr("This routine was saved by a newer version of Bath assistant (format %1; this version reads "
+            "up to %2). Please update the program to open it.")
+      .arg(version)
+      .arg(WashDocument::kSchemaVersion);
+}
+
+}  // namespace
+
+std::optional<RoutineDocument> routineFromJson(const QJsonObject& json, QString* error) {
+  const int version = schemaVersion(json);
+  if (version < 1) {
+    if (error) *error = tr("This is not a washing routine file (no schema version).");
+    return std::nullopt;
+  }
+  if (version > RoutineDocument::kSchemaVersion) {
+    if (error) *error = newerText(version);
+    return std::nullopt;
+  }
+  return routineBody(json, version, error);
+}
+
+QJsonObject washToJson(const WashDocument& wash) {
+  QJsonObject json;
+  json[QStringLiteral("format")] = QStringLiteral("bathassist-routine");
+  json[QStringLiteral("schema_version")] = WashDocument::kSchemaVersion;
+  json[QStringLiteral("transfer_distance_m")] = wash.transfer_distance_m;
+  QJsonArray steps;
+  for (const RoutineDocument& step : wash.steps) {
+    QJsonObject body = routineToJson(step);
+    body.remove(QStringLiteral("format"));
+    body.remove(QStringLiteral("schema_version"));
+    steps.append(body);
+  }
+  json[QStringLiteral("steps")] = steps;
+  return json;
+}
+
+std::optional<WashDocument> washFromJson(const QJsonObject& json, QString* error) {
+  const int version = schemaVersion(json);
+  if (version > WashDocument::kSchemaVersion) {
+    if (error) *error = newerText(version);
+    return std::nullopt;
+  }
+  WashDocument wash;
+  if (version < WashDocument::kSchemaVersion) {
+    auto one = routineFromJson(json, error);
+    if (!one) return std::nullopt;
+    wash.steps = {*one};
+    return wash;
+  }
+  const QJsonArray steps = json.value(QStringLiteral("steps")).toArray();
+  if (steps.isEmpty() || steps.size() > WashDocument::kMaxSteps) {
+    if (error) *error = tr("The file has no washing steps, or more than %1.").arg(WashDocument::kMaxSteps);
+    return std::nullopt;
+  }
+  wash.transfer_distance_m = json.value(QStringLiteral("transfer_distance_m")).toDouble(wash.transfer_distance_m);
+  if (!(wash.transfer_distance_m > 0.0 && wash.transfer_distance_m <= 1.0)) {
+    if (error) *error = tr("The distance from the skin between steps must be more than 0 and at most 1 m.");
+    return std::nullopt;
+  }
+  wash.steps.clear();
+  for (int i = 0; i < steps.size(); ++i) {
+    QString why;
+    auto step = steps[i].isObject() ? routineBody(steps[i].toObject(), 2, &why) : std::nullopt;
+    if (!step) {
+      if (error) *error = tr("Step %1: %2").arg(i + 1).arg(why.isEmpty() ? tr("not a washing step.") : why);
+      return std::nullopt;
+    }
+    wash.steps.append(*step);
+  }
+  return wash;
+}
+
+namespace {
+
+bool saveJson(const QJsonObject& json, const QString& path, QString* error) {
   QSaveFile file(path);
   if (!file.open(QIODevice::WriteOnly)) {
     if (error) *error = tr("Could not save to %1: %2").arg(path, file.errorString());
     return false;
   }
-  const QByteArray bytes = QJsonDocument(routineToJson(routine)).toJson(QJsonDocument::Indented);
+  const QByteArray bytes = QJsonDocument(json).toJson(QJsonDocument::Indented);
   if (file.write(bytes) != bytes.size() || !file.commit()) {
     if (error) *error = tr("Could not save to %1: %2").arg(path, file.errorString());
     file.cancelWriting();
@@ -140,7 +218,7 @@ bool saveRoutineFile(const RoutineDocument& routine, const QString& path, QStrin
   return true;
 }
 
-std::optional<RoutineDocument> loadRoutineFile(const QString& path, QString* error) {
+std::optional<QJsonObject> loadJson(const QString& path, QString* error) {
   QFile file(path);
   if (!file.open(QIODevice::ReadOnly)) {
     if (error) *error = tr("Could not open %1: %2").arg(path, file.errorString());
@@ -152,10 +230,35 @@ std::optional<RoutineDocument> loadRoutineFile(const QString& path, QString* err
     if (error) *error = tr("%1 is not a readable routine file (%2).").arg(path, parse.errorString());
     return std::nullopt;
   }
+  return doc.object();
+}
+
+}  // namespace
+
+bool saveRoutineFile(const RoutineDocument& routine, const QString& path, QString* error) {
+  return saveJson(routineToJson(routine), path, error);
+}
+
+bool saveWashFile(const WashDocument& wash, const QString& path, QString* error) {
+  return saveJson(washToJson(wash), path, error);
+}
+
+std::optional<RoutineDocument> loadRoutineFile(const QString& path, QString* error) {
+  const auto json = loadJson(path, error);
+  if (!json) return std::nullopt;
   QString why;
-  auto routine = routineFromJson(doc.object(), &why);
+  auto routine = routineFromJson(*json, &why);
   if (!routine && error) *error = tr("%1: %2").arg(path, why);
   return routine;
+}
+
+std::optional<WashDocument> loadWashFile(const QString& path, QString* error) {
+  const auto json = loadJson(path, error);
+  if (!json) return std::nullopt;
+  QString why;
+  auto wash = washFromJson(*json, &why);
+  if (!wash && error) *error = tr("%1: %2").arg(path, why);
+  return wash;
 }
 
 }  // namespace bath

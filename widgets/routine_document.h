@@ -41,6 +41,26 @@ struct RoutineDocument {
   bool operator==(const RoutineDocument&) const = default;
 };
 
+// A whole wash as the GUI edits it: the steps in order (each a RoutineDocument) and how far from
+// the skin the tool moves between them. Saved as schema version 3 (docs/routine-file.md); a file
+// of version 1 or 2 opens as one step.
+struct WashDocument {
+  static constexpr int kSchemaVersion = 3;
+  static constexpr int kMaxSteps = 32;  // WashPlan::kMaxSteps
+  static constexpr double kDefaultTransferDistance_m = 0.30;
+
+  QVector<RoutineDocument> steps{RoutineDocument{}};
+  double transfer_distance_m = kDefaultTransferDistance_m;
+
+  bool operator==(const WashDocument&) const = default;
+};
+
+QJsonObject washToJson(const WashDocument& wash);
+// Reads any schema version up to WashDocument::kSchemaVersion; a problem in a step names it.
+std::optional<WashDocument> washFromJson(const QJsonObject& json, QString* error);
+bool saveWashFile(const WashDocument& wash, const QString& path, QString* error);
+std::optional<WashDocument> loadWashFile(const QString& path, QString* error);
+
 QJsonObject routineToJson(const RoutineDocument& routine);
 // Reads any schema version up to kSchemaVersion; *error says why not, for a person.
 std::optional<RoutineDocument> routineFromJson(const QJsonObject& json, QString* error);

@@ -9,6 +9,7 @@
 #include <QGridLayout>
 #include <QGroupBox>
 #include <QLabel>
+#include <QListWidget>
 #include <QLocale>
 #include <QPainter>
 #include <QPushButton>
@@ -17,6 +18,7 @@
 #include <QToolButton>
 #include <QVBoxLayout>
 
+#include <algorithm>
 #include <cmath>
 
 namespace bath {
@@ -65,6 +67,48 @@ RoutinePanel::RoutinePanel(QWidget* parent) : QWidget(parent) {
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
   layout->setSpacing(4);
+
+  // The wash's steps, in order.
+  auto* steps_box = stepBox(tr("Washing steps"), this);
+  auto* steps_layout = new QVBoxLayout(steps_box);
+  step_list_ = new QListWidget(steps_box);
+  step_list_->setObjectName(QStringLiteral("stepList"));
+  step_list_->setAccessibleName(tr("Washing steps, in order"));
+  step_list_->setMaximumHeight(120);
+  steps_layout->addWidget(step_list_);
+  auto* step_buttons = new QGridLayout();
+  step_add_ = new QPushButton(tr("Add step"), steps_box);
+  step_add_->setObjectName(QStringLiteral("stepAdd"));
+  step_duplicate_ = new QPushButton(tr("Duplicate"), steps_box);
+  step_duplicate_->setObjectName(QStringLiteral("stepDuplicate"));
+  step_remove_ = new QPushButton(tr("Remove"), steps_box);
+  step_remove_->setObjectName(QStringLiteral("stepRemove"));
+  step_up_ = new QPushButton(tr("Earlier"), steps_box);
+  step_up_->setObjectName(QStringLiteral("stepUp"));
+  step_up_->setToolTip(tr("Wash this step earlier"));
+  step_down_ = new QPushButton(tr("Later"), steps_box);
+  step_down_->setObjectName(QStringLiteral("stepDown"));
+  step_down_->setToolTip(tr("Wash this step later"));
+  const QPair<QPushButton*, StepCommand> commands[] = {{step_add_, StepCommand::Add},
+                                                       {step_duplicate_, StepCommand::Duplicate},
+                                                       {step_remove_, StepCommand::Remove},
+                                                       {step_up_, StepCommand::MoveUp},
+                                                       {step_down_, StepCommand::MoveDown}};
+  int command_index = 0;
+  for (const auto& [button, command] : commands) {
+    button->setMinimumHeight(36);
+    step_buttons->addWidget(button, command_index / 3, command_index % 3);
+    ++command_index;
+    connect(button, &QPushButton::clicked, this, [this, c = command] { emit stepCommand(c); });
+  }
+  steps_layout->addLayout(step_buttons);
+  layout->addWidget(steps_box);
+  connect(step_list_, &QListWidget::currentRowChanged, this, [this](int row) {
+    if (updating_ || row < 0 || row == selected_step_) return;
+    selected_step_ = row;
+    refreshStepButtons();
+    emit stepSelected(row);
+  });
 
   // 1 Body region
   auto* region_box = stepBox(tr("1  Body region"), this);
@@ -319,12 +363,47 @@ void RoutinePanel::setExpectedDuration(double seconds) {
       tr("Time needed: about %1 min %2 s").arg(total / 60).arg(total % 60, 2, 10, QLatin1Char('0')));
 }
 
+QString RoutinePanel::stepLabel(int index, const RoutineDocument& step) {
+  QString region = step.region_preset;
+  for (const auto& [id, label] : regionPresets())
+    if (id == step.region_preset) region = label;
+  return tr("%1. %2 — %3").arg(index + 1).arg(region, pathLabel(step.path_name));
+}
+
+void RoutinePanel::setSteps(const QStringList& labels, int selected) {
+  updating_ = true;
+  selected_step_ = std::clamp(selected, 0, std::max(0, static_cast<int>(labels.size()) - 1));
+  if (step_list_->count() != labels.size()) {
+    step_list_->clear();
+    step_list_->addItems(labels);
+  } else {
+    for (int i = 0; i < labels.size(); ++i)
+      if (step_list_->item(i)->text() != labels[i]) step_list_->item(i)->setText(labels[i]);
+  }
+  step_list_->setCurrentRow(selected_step_);
+  updating_ = false;
+  refreshStepButtons();
+}
+
+void RoutinePanel::refreshStepButtons() {
+  const int n = step_list_->count();
+  step_add_->setEnabled(editable_ && n < WashDocument::kMaxSteps);
+  step_duplicate_->setEnabled(editable_ && n < WashDocument::kMaxSteps);
+  step_remove_->setEnabled(editable_ && n > 1);
+  step_up_->setEnabled(editable_ && selected_step_ > 0);
+  step_down_->setEnabled(editable_ && selected_step_ + 1 < n);
+}
+
 void RoutinePanel::setEditable(bool editable) {
+  editable_ = editable;
   for (QWidget* w : findChildren<QWidget*>()) {
     if (qobject_cast<QAbstractButton*>(w) || qobject_cast<QSlider*>(w) || qobject_cast<QSpinBox*>(w)) w->setEnabled(editable);
   }
   if (editable) refresh();
   canvas_->setEnabled(editable);
+  // While washing, the list still shows each step's progress, but another step cannot be chosen.
+  step_list_->setEnabled(editable);
+  refreshStepButtons();
 }
 
 }  // namespace bath

@@ -1,5 +1,7 @@
-// The carer's three steps, top to bottom: body region, washing path, speed. Edits a RoutineDocument; every
-// change is reported as a whole new routine so the window can put it on the undo stack.
+// The carer's routine, top to bottom: the wash's steps in order (add, duplicate, remove, move up or
+// down; selecting one edits it below), then the selected step's body region, washing path and speed.
+// Edits a RoutineDocument (the selected step); every change is reported as a whole new routine so
+// the window can put it on the undo stack. The list's commands go to the window, which owns the wash.
 #pragma once
 
 #include "widgets/path_canvas.h"
@@ -9,6 +11,7 @@
 
 class QButtonGroup;
 class QLabel;
+class QListWidget;
 class QPushButton;
 class QSlider;
 class QSpinBox;
@@ -20,6 +23,8 @@ namespace bath {
 class RoutinePanel : public QWidget {
   Q_OBJECT
  public:
+  enum class StepCommand { Add, Duplicate, Remove, MoveUp, MoveDown };
+
   explicit RoutinePanel(QWidget* parent = nullptr);
 
   // Shows a routine (after open, undo or redo) without emitting routineEdited.
@@ -36,6 +41,12 @@ class RoutinePanel : public QWidget {
   void setExpectedDuration(double seconds);
   // While the arm moves the routine cannot be edited.
   void setEditable(bool editable);
+  // The wash's steps as the list shows them (one line each) and the selected one.
+  void setSteps(const QStringList& labels, int selected);
+  int selectedStep() const { return selected_step_; }
+  QListWidget* stepList() const { return step_list_; }
+  // One line for a step in the list: "2. Left upper arm — Waves".
+  static QString stepLabel(int index, const RoutineDocument& step);
 
   // Region preset identifiers and their labels, in the order shown.
   static QVector<QPair<QString, QString>> regionPresets();
@@ -45,6 +56,8 @@ class RoutinePanel : public QWidget {
  signals:
   void routineEdited(const RoutineDocument& routine, const QString& what);
   void drawingFinished(const QVector<QPointF>& points, const QVector<double>& times_s);
+  void stepSelected(int index);
+  void stepCommand(bath::RoutinePanel::StepCommand command);
 
  private:
   // The canvas's mode and its hint under it.
@@ -52,7 +65,17 @@ class RoutinePanel : public QWidget {
   void emitEdit(const RoutineDocument& changed, const QString& what);
   void refresh();
 
+  void refreshStepButtons();
+
   RoutineDocument routine_;
+  QListWidget* step_list_ = nullptr;
+  QPushButton* step_add_ = nullptr;
+  QPushButton* step_duplicate_ = nullptr;
+  QPushButton* step_remove_ = nullptr;
+  QPushButton* step_up_ = nullptr;
+  QPushButton* step_down_ = nullptr;
+  int selected_step_ = 0;
+  bool editable_ = true;
   QButtonGroup* region_group_ = nullptr;
   QLabel* region_summary_ = nullptr;
   QButtonGroup* path_group_ = nullptr;
