@@ -194,6 +194,22 @@
         <source>Finished: %L1 % of the path washed; %2. The arm is holding still.</source>
         <translation>Fertig: %L1 % des Wegs gewaschen; %2. Der Arm steht still.</translation>
     </message>
+    <message>
+        <source>The file has no washing steps, or more than %1.</source>
+        <translation>Die Datei enthält keine Waschschritte oder mehr als %1.</translation>
+    </message>
+    <message>
+        <source>The distance from the skin between steps must be more than 0 and at most 1 m.</source>
+        <translation>Der Abstand zur Haut zwischen den Schritten muss größer als 0 und höchstens 1 m sein.</translation>
+    </message>
+    <message>
+        <source>Step %1: %2</source>
+        <translation>Schritt %1: %2</translation>
+    </message>
+    <message>
+        <source>not a washing step.</source>
+        <translation>kein Waschschritt.</translation>
+    </message>
 </context>
 <context>
     <name>bath::CloudView</name>
@@ -865,6 +881,58 @@ Plant Waschbahnen für einen Bade-Assistenzroboter anhand aktueller Tiefenbilder
         <source>The arm is holding still and goes on by itself. Press STOP to end the wash.</source>
         <translation>Der Arm hält still und macht von selbst weiter. Drücken Sie STOPP, um das Waschen zu beenden.</translation>
     </message>
+    <message>
+        <source>Step %1: %2</source>
+        <translation>Schritt %1: %2</translation>
+    </message>
+    <message>
+        <source>add step</source>
+        <translation>Schritt hinzufügen</translation>
+    </message>
+    <message>
+        <source>duplicate step</source>
+        <translation>Schritt duplizieren</translation>
+    </message>
+    <message>
+        <source>remove step</source>
+        <translation>Schritt entfernen</translation>
+    </message>
+    <message>
+        <source>move step earlier</source>
+        <translation>Schritt nach vorn</translation>
+    </message>
+    <message>
+        <source>move step later</source>
+        <translation>Schritt nach hinten</translation>
+    </message>
+    <message>
+        <source> · done, %L1 % washed</source>
+        <translation> · fertig, %L1 % gewaschen</translation>
+    </message>
+    <message>
+        <source> · moving here</source>
+        <translation> · Arm unterwegs hierher</translation>
+    </message>
+    <message>
+        <source> · washing, %L1 %</source>
+        <translation> · wird gewaschen, %L1 %</translation>
+    </message>
+    <message>
+        <source>Step %1 of %2 done. Moving to step %3, away from the skin…</source>
+        <translation>Schritt %1 von %2 fertig. Der Arm fährt mit Abstand zur Haut zu Schritt %3…</translation>
+    </message>
+    <message>
+        <source>Step %1 of %2: moving to the start of the path…</source>
+        <translation>Schritt %1 von %2: zum Anfang des Wegs…</translation>
+    </message>
+    <message>
+        <source>Washing step %1 of %2 — %L3 % of its path washed so far.</source>
+        <translation>Schritt %1 von %2 wird gewaschen — bisher %L3 % seines Wegs gewaschen.</translation>
+    </message>
+    <message>
+        <source>Step %1 of %2 · %3</source>
+        <translation>Schritt %1 von %2 · %3</translation>
+    </message>
 </context>
 <context>
     <name>bath::PathCanvas</name>
@@ -1097,6 +1165,46 @@ Plant Waschbahnen für einen Bade-Assistenzroboter anhand aktueller Tiefenbilder
     <message>
         <source>Time needed: about %1 min %2 s</source>
         <translation>Benötigte Zeit: etwa %1 min %2 s</translation>
+    </message>
+    <message>
+        <source>Washing steps</source>
+        <translation>Waschschritte</translation>
+    </message>
+    <message>
+        <source>Washing steps, in order</source>
+        <translation>Waschschritte, der Reihe nach</translation>
+    </message>
+    <message>
+        <source>Add step</source>
+        <translation>Schritt hinzufügen</translation>
+    </message>
+    <message>
+        <source>Duplicate</source>
+        <translation>Duplizieren</translation>
+    </message>
+    <message>
+        <source>Remove</source>
+        <translation>Entfernen</translation>
+    </message>
+    <message>
+        <source>Earlier</source>
+        <translation>Früher</translation>
+    </message>
+    <message>
+        <source>Wash this step earlier</source>
+        <translation>Diesen Schritt früher waschen</translation>
+    </message>
+    <message>
+        <source>Later</source>
+        <translation>Später</translation>
+    </message>
+    <message>
+        <source>Wash this step later</source>
+        <translation>Diesen Schritt später waschen</translation>
+    </message>
+    <message>
+        <source>%1. %2 — %3</source>
+        <translation>%1. %2 — %3</translation>
     </message>
 </context>
 <context>

@@ -194,6 +194,22 @@
         <source>Finished: %L1 % of the path washed; %2. The arm is holding still.</source>
         <translation>Τέλος: πλύθηκε το %L1 % της διαδρομής· %2. Ο βραχίονας μένει ακίνητος.</translation>
     </message>
+    <message>
+        <source>The file has no washing steps, or more than %1.</source>
+        <translation>Το αρχείο δεν έχει βήματα πλυσίματος ή έχει περισσότερα από %1.</translation>
+    </message>
+    <message>
+        <source>The distance from the skin between steps must be more than 0 and at most 1 m.</source>
+        <translation>Η απόσταση από το δέρμα ανάμεσα στα βήματα πρέπει να είναι πάνω από 0 και το πολύ 1 m.</translation>
+    </message>
+    <message>
+        <source>Step %1: %2</source>
+        <translation>Βήμα %1: %2</translation>
+    </message>
+    <message>
+        <source>not a washing step.</source>
+        <translation>δεν είναι βήμα πλυσίματος.</translation>
+    </message>
 </context>
 <context>
     <name>bath::CloudView</name>
@@ -865,6 +881,58 @@ Plans washing paths on live depth data for an assistive bath robot.</source>
         <source>The arm is holding still and goes on by itself. Press STOP to end the wash.</source>
         <translation>Ο βραχίονας μένει ακίνητος και συνεχίζει μόνος του. Πατήστε ΣΤΟΠ για να τελειώσει το πλύσιμο.</translation>
     </message>
+    <message>
+        <source>Step %1: %2</source>
+        <translation>Βήμα %1: %2</translation>
+    </message>
+    <message>
+        <source>add step</source>
+        <translation>προσθήκη βήματος</translation>
+    </message>
+    <message>
+        <source>duplicate step</source>
+        <translation>αντιγραφή βήματος</translation>
+    </message>
+    <message>
+        <source>remove step</source>
+        <translation>αφαίρεση βήματος</translation>
+    </message>
+    <message>
+        <source>move step earlier</source>
+        <translation>μετακίνηση βήματος νωρίτερα</translation>
+    </message>
+    <message>
+        <source>move step later</source>
+        <translation>μετακίνηση βήματος αργότερα</translation>
+    </message>
+    <message>
+        <source> · done, %L1 % washed</source>
+        <translation> · ολοκληρώθηκε, πλύθηκε %L1 %</translation>
+    </message>
+    <message>
+        <source> · moving here</source>
+        <translation> · ο βραχίονας έρχεται εδώ</translation>
+    </message>
+    <message>
+        <source> · washing, %L1 %</source>
+        <translation> · πλύσιμο, %L1 %</translation>
+    </message>
+    <message>
+        <source>Step %1 of %2 done. Moving to step %3, away from the skin…</source>
+        <translation>Το βήμα %1 από %2 ολοκληρώθηκε. Μετακίνηση στο βήμα %3, μακριά από το δέρμα…</translation>
+    </message>
+    <message>
+        <source>Step %1 of %2: moving to the start of the path…</source>
+        <translation>Βήμα %1 από %2: μετακίνηση στην αρχή της διαδρομής…</translation>
+    </message>
+    <message>
+        <source>Washing step %1 of %2 — %L3 % of its path washed so far.</source>
+        <translation>Πλύσιμο βήματος %1 από %2 — έχει πλυθεί το %L3 % της διαδρομής του.</translation>
+    </message>
+    <message>
+        <source>Step %1 of %2 · %3</source>
+        <translation>Βήμα %1 από %2 · %3</translation>
+    </message>
 </context>
 <context>
     <name>bath::PathCanvas</name>
@@ -1097,6 +1165,46 @@ Plans washing paths on live depth data for an assistive bath robot.</source>
     <message>
         <source>Time needed: about %1 min %2 s</source>
         <translation>Απαιτούμενος χρόνος: περίπου %1 λεπ. %2 δευτ.</translation>
+    </message>
+    <message>
+        <source>Washing steps</source>
+        <translation>Βήματα πλυσίματος</translation>
+    </message>
+    <message>
+        <source>Washing steps, in order</source>
+        <translation>Βήματα πλυσίματος, με τη σειρά</translation>
+    </message>
+    <message>
+        <source>Add step</source>
+        <translation>Προσθήκη βήματος</translation>
+    </message>
+    <message>
+        <source>Duplicate</source>
+        <translation>Αντιγραφή</translation>
+    </message>
+    <message>
+        <source>Remove</source>
+        <translation>Αφαίρεση</translation>
+    </message>
+    <message>
+        <source>Earlier</source>
+        <translation>Νωρίτερα</translation>
+    </message>
+    <message>
+        <source>Wash this step earlier</source>
+        <translation>Πλύσιμο αυτού του βήματος νωρίτερα</translation>
+    </message>
+    <message>
+        <source>Later</source>
+        <translation>Αργότερα</translation>
+    </message>
+    <message>
+        <source>Wash this step later</source>
+        <translation>Πλύσιμο αυτού του βήματος αργότερα</translation>
+    </message>
+    <message>
+        <source>%1. %2 — %3</source>
+        <translation>%1. %2 — %3</translation>
     </message>
 </context>
 <context>

@@ -194,6 +194,22 @@
         <source>Finished: %L1 % of the path washed; %2. The arm is holding still.</source>
         <translation>Finito: lavato il %L1 % del percorso; %2. Il braccio resta fermo.</translation>
     </message>
+    <message>
+        <source>The file has no washing steps, or more than %1.</source>
+        <translation>Il file non contiene passi di lavaggio, o ne contiene più di %1.</translation>
+    </message>
+    <message>
+        <source>The distance from the skin between steps must be more than 0 and at most 1 m.</source>
+        <translation>La distanza dalla pelle tra i passi deve essere maggiore di 0 e al massimo 1 m.</translation>
+    </message>
+    <message>
+        <source>Step %1: %2</source>
+        <translation>Passo %1: %2</translation>
+    </message>
+    <message>
+        <source>not a washing step.</source>
+        <translation>non è un passo di lavaggio.</translation>
+    </message>
 </context>
 <context>
     <name>bath::CloudView</name>
@@ -865,6 +881,58 @@ Pianifica i percorsi di lavaggio per un robot di assistenza al bagno, usando le 
         <source>The arm is holding still and goes on by itself. Press STOP to end the wash.</source>
         <translation>Il braccio resta fermo e riprende da solo. Premete STOP per terminare il lavaggio.</translation>
     </message>
+    <message>
+        <source>Step %1: %2</source>
+        <translation>Passo %1: %2</translation>
+    </message>
+    <message>
+        <source>add step</source>
+        <translation>aggiungi passo</translation>
+    </message>
+    <message>
+        <source>duplicate step</source>
+        <translation>duplica passo</translation>
+    </message>
+    <message>
+        <source>remove step</source>
+        <translation>rimuovi passo</translation>
+    </message>
+    <message>
+        <source>move step earlier</source>
+        <translation>sposta il passo prima</translation>
+    </message>
+    <message>
+        <source>move step later</source>
+        <translation>sposta il passo dopo</translation>
+    </message>
+    <message>
+        <source> · done, %L1 % washed</source>
+        <translation> · fatto, %L1 % lavato</translation>
+    </message>
+    <message>
+        <source> · moving here</source>
+        <translation> · il braccio si sposta qui</translation>
+    </message>
+    <message>
+        <source> · washing, %L1 %</source>
+        <translation> · lavaggio in corso, %L1 %</translation>
+    </message>
+    <message>
+        <source>Step %1 of %2 done. Moving to step %3, away from the skin…</source>
+        <translation>Passo %1 di %2 fatto. Spostamento al passo %3, lontano dalla pelle…</translation>
+    </message>
+    <message>
+        <source>Step %1 of %2: moving to the start of the path…</source>
+        <translation>Passo %1 di %2: spostamento all'inizio del percorso…</translation>
+    </message>
+    <message>
+        <source>Washing step %1 of %2 — %L3 % of its path washed so far.</source>
+        <translation>Lavaggio del passo %1 di %2 — finora lavato il %L3 % del suo percorso.</translation>
+    </message>
+    <message>
+        <source>Step %1 of %2 · %3</source>
+        <translation>Passo %1 di %2 · %3</translation>
+    </message>
 </context>
 <context>
     <name>bath::PathCanvas</name>
@@ -1097,6 +1165,46 @@ Pianifica i percorsi di lavaggio per un robot di assistenza al bagno, usando le 
     <message>
         <source>Time needed: about %1 min %2 s</source>
         <translation>Tempo necessario: circa %1 min %2 s</translation>
+    </message>
+    <message>
+        <source>Washing steps</source>
+        <translation>Passi di lavaggio</translation>
+    </message>
+    <message>
+        <source>Washing steps, in order</source>
+        <translation>Passi di lavaggio, in ordine</translation>
+    </message>
+    <message>
+        <source>Add step</source>
+        <translation>Aggiungi passo</translation>
+    </message>
+    <message>
+        <source>Duplicate</source>
+        <translation>Duplica</translation>
+    </message>
+    <message>
+        <source>Remove</source>
+        <translation>Rimuovi</translation>
+    </message>
+    <message>
+        <source>Earlier</source>
+        <translation>Prima</translation>
+    </message>
+    <message>
+        <source>Wash this step earlier</source>
+        <translation>Lava questo passo prima</translation>
+    </message>
+    <message>
+        <source>Later</source>
+        <translation>Dopo</translation>
+    </message>
+    <message>
+        <source>Wash this step later</source>
+        <translation>Lava questo passo dopo</translation>
+    </message>
+    <message>
+        <source>%1. %2 — %3</source>
+        <translation>%1. %2 — %3</translation>
     </message>
 </context>
 <context>
