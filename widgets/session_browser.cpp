@@ -15,6 +15,7 @@
 #include <QFontDatabase>
 #include <QHBoxLayout>
 #include <QHeaderView>
+#include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QLabel>
@@ -45,12 +46,24 @@ QDateTime parseUtc(const std::string& iso) {
   return t;
 }
 
-// The routine's name from its JSON: the GUI's {"path": {"name": ...}} or the CLI's {"path": "..."}.
+// The routine's name from its JSON: the GUI's {"path": {"name": ...}} or the CLI's {"path": "..."};
+// a wash of steps ({"steps": [...]}) by its steps' paths, in order ("Waves, Rows").
 QString routineName(const std::string& json) {
-  const QJsonValue path = QJsonDocument::fromJson(QByteArray::fromStdString(json)).object().value(QStringLiteral("path"));
-  const QString name = path.isObject() ? path.toObject().value(QStringLiteral("name")).toString() : path.toString();
-  // Named as the main window names it (its path buttons), not by the library's key.
-  return name.isEmpty() ? QStringLiteral("—") : RoutinePanel::pathLabel(name);
+  const QJsonObject object = QJsonDocument::fromJson(QByteArray::fromStdString(json)).object();
+  const auto pathOf = [](const QJsonObject& o) {
+    const QJsonValue path = o.value(QStringLiteral("path"));
+    const QString name = path.isObject() ? path.toObject().value(QStringLiteral("name")).toString() : path.toString();
+    // Named as the main window names it (its path buttons), not by the library's key.
+    return name.isEmpty() ? QString() : RoutinePanel::pathLabel(name);
+  };
+  QStringList names;
+  if (object.value(QStringLiteral("steps")).isArray()) {
+    for (const QJsonValue& step : object.value(QStringLiteral("steps")).toArray())
+      if (const QString n = pathOf(step.toObject()); !n.isEmpty()) names << n;
+  } else if (const QString n = pathOf(object); !n.isEmpty()) {
+    names << n;
+  }
+  return names.isEmpty() ? QStringLiteral("—") : names.join(QStringLiteral(", "));
 }
 
 QString eventKindText(SessionEventKind kind) {
