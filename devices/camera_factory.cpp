@@ -1,6 +1,7 @@
 #include "devices/back_scene.h"
 #include "devices/box_scene.h"
 #include "devices/camera.h"
+#include "devices/cylinder_scene.h"
 #include "devices/pcd_sequence.h"
 #include "devices/sequence_camera.h"
 #include "devices/simulated_camera.h"
@@ -21,6 +22,8 @@ std::vector<CameraSpecHelp> cameraSpecs() {
       {"sim:box-static", "simulated Kinect v2, a box 1 m away before a wall (paper experiment 1)"},
       {"sim:box-moving", "simulated Kinect v2, the box turning ±15° about y, then about z (experiment 2)"},
       {"sim:back", "simulated Kinect v2, a seated person's back, breathing and swaying (experiment 3)"},
+      {"sim:cylinder", "simulated Kinect v2, a limb stand-in: a 4.5 cm-radius cylinder 1 m away, level"},
+      {"sim:cylinder-moving", "simulated Kinect v2, the cylinder swinging ±10° and bobbing 2 cm (20 s cycle)"},
       {"seq:DIR", "a recorded folder: own recording, PCL ImageGrabber TIFF, PNG + calibration, or PCD files"},
       {"pcd:FILE", "one organized .pcd file (ascii, binary or binary_compressed), repeated"},
   };
@@ -50,6 +53,11 @@ std::unique_ptr<Camera> makeCamera(const std::string& spec, const CameraOptions&
     return simulated(std::make_unique<BoxScene>(BoxMotion::Static));
   if (spec == "sim:box-moving")
     return simulated(std::make_unique<BoxScene>(BoxMotion::Moving));
+  if (spec == "sim:cylinder" || spec == "sim:cylinder-moving") {
+    CylinderSceneOptions cylinder;
+    cylinder.moving = spec == "sim:cylinder-moving";
+    return simulated(std::make_unique<CylinderScene>(cylinder));
+  }
   if (spec == "sim:back" || spec.rfind("sim:back:", 0) == 0) {
     const std::string mesh = spec == "sim:back" ? BackScene::defaultMeshPath() : rest("sim:back:");
     auto scene = BackScene::load(mesh, error);

@@ -24,7 +24,8 @@
 namespace bath {
 
 enum class MapRotation { None = 0, PrincipalAxis };
-enum class MapShape { Box = 0, Rows };
+// Cylinder: the square wrapped round a limb's fitted axis (engine/cylinder_map.h, not this class).
+enum class MapShape { Box = 0, Rows, Cylinder };
 
 // Zero value = not fitted: a map that was never fitted must not send the arm anywhere.
 enum class CanonicalMapStatus { Unfitted = 0, Valid, Degenerate };

@@ -29,6 +29,24 @@ constexpr double kMaxDepthFromRegion_m = 0.25;
 // Before a routine is loaded the fitter still needs a path; the map does not depend on it.
 CanonicalPath placeholderPath() { return CanonicalPath("none", {{0.0, 0.5}, {1.0, 0.5}}); }
 
+// Pushes `raw` into the ring `history` (at most n, next slot *next) and returns the per-parameter
+// median over it.
+template <typename P>
+P pushMedian(std::vector<P>* history, std::size_t* next, std::size_t n, const P& raw, std::vector<double>* scratch) {
+  if (history->size() < n) history->push_back(raw);
+  else (*history)[*next] = raw;
+  *next = (*next + 1) % n;
+  P median;
+  for (int k = 0; k < raw.size(); ++k) {
+    scratch->clear();
+    for (const P& h : *history) scratch->push_back(h[k]);
+    auto mid = scratch->begin() + static_cast<std::ptrdiff_t>(scratch->size() / 2);
+    std::nth_element(scratch->begin(), mid, scratch->end());
+    median[k] = *mid;
+  }
+  return median;
+}
+
 }  // namespace
 
 FitterMapper::FitterMapper(FitterMapperConfig config) : config_(std::move(config)) {
@@ -36,12 +54,13 @@ FitterMapper::FitterMapper(FitterMapperConfig config) : config_(std::move(config
   config_.fitter.pose.camera_to_base = config_.camera_to_base;
   config_.fitter.pose.standoff_m = 0.0;  // the engine's stand-off is applied in map()
   if (config_.fitter.region.kind == RegionKind::None) config_.fitter.region.kind = RegionKind::BackPreset;
-  rebuild(config_.fitter.region, placeholderPath());
+  rebuild(config_.fitter.region, placeholderPath(), config_.fitter.shape);
 }
 
-void FitterMapper::rebuild(const RegionSpec& region, const CanonicalPath& path) {
+void FitterMapper::rebuild(const RegionSpec& region, const CanonicalPath& path, MapShape shape) {
   PathFitterConfig c = config_.fitter;
   c.region = region;
+  c.shape = shape;
   estimator_.emplace(c.pose);
   fitter_.emplace(std::move(c), path.empty() ? placeholderPath() : path);
   frame_.reset();
@@ -54,22 +73,13 @@ void FitterMapper::rebuild(const RegionSpec& region, const CanonicalPath& path) 
   history_next_ = 0;
   have_map_ = false;
   stable_ = CanonicalMap();
+  cylinder_history_.clear();
+  stable_cylinder_ = CylinderMap(c.cylinder);
 }
 
 void FitterMapper::stabiliseMap(const CanonicalMap& fitted) {
-  const MapParams raw = fitted.params();
   const auto n = static_cast<std::size_t>(std::max(1, config_.map_median_frames));
-  if (history_.size() < n) history_.push_back(raw);
-  else history_[history_next_] = raw;
-  history_next_ = (history_next_ + 1) % n;
-  MapParams median;
-  for (int k = 0; k < CanonicalMap::kParamCount; ++k) {
-    scratch_.clear();
-    for (const MapParams& h : history_) scratch_.push_back(h[k]);
-    auto mid = scratch_.begin() + static_cast<std::ptrdiff_t>(scratch_.size() / 2);
-    std::nth_element(scratch_.begin(), mid, scratch_.end());
-    median[k] = *mid;
-  }
+  const MapParams median = pushMedian(&history_, &history_next_, n, fitted.params(), &scratch_);
   if (!have_map_) {
     map_ = median;
     have_map_ = true;
@@ -84,6 +94,25 @@ void FitterMapper::stabiliseMap(const CanonicalMap& fitted) {
   stable_ = CanonicalMap::fromParams(map_);
 }
 
+void FitterMapper::stabiliseCylinder(const CylinderMap& fitted, const Intrinsics& k) {
+  const auto n = static_cast<std::size_t>(std::max(1, config_.map_median_frames));
+  const CylinderMap::Params median = pushMedian(&cylinder_history_, &history_next_, n, fitted.params(), &scratch_);
+  if (!have_map_) {
+    cylinder_params_ = median;
+    have_map_ = true;
+  } else {
+    // The pixel step at the limb's depth, in metres: the axis point, radius and half-length move by
+    // at most that; the direction by as much as moves the map's ends by it.
+    const double z = std::max(0.1, cylinder_params_[2]);
+    const double step_m = std::max(0.0, config_.map_max_step_px) * z / std::max(1.0, k.fx);
+    for (int i : {0, 1, 2, 6, 7}) cylinder_params_[i] += std::clamp(median[i] - cylinder_params_[i], -step_m, step_m);
+    const double turn = step_m / std::max(0.01, cylinder_params_[7]);
+    for (int i = 3; i < 6; ++i) cylinder_params_[i] += std::clamp(median[i] - cylinder_params_[i], -turn, turn);
+    cylinder_params_.segment<3>(3).normalize();
+  }
+  stable_cylinder_ = CylinderMap::fromParams(cylinder_params_, k, fitter_->config().cylinder);
+}
+
 bool FitterMapper::configure(const Routine& routine, std::string* error) {
   std::string why;
   auto region = parseRegionSpec(routine.region_spec, &why);
@@ -91,7 +120,9 @@ bool FitterMapper::configure(const Routine& routine, std::string* error) {
     if (error) *error = "region spec \"" + routine.region_spec + "\": " + why;
     return false;
   }
-  rebuild(*region, routine.path);
+  // A limb is wrapped round its axis; every other region keeps the configured map.
+  const bool limb = routine.region == "arm" || routine.region == "leg";
+  rebuild(*region, routine.path, limb ? config_.limb_shape : config_.fitter.shape);
   return true;
 }
 
@@ -131,11 +162,13 @@ MapResult FitterMapper::segment(const DepthFramePtr& frame) {
   if (!seg.valid()) {
     // A region found again starts the map afresh rather than sliding from where it was lost.
     history_.clear();
+    cylinder_history_.clear();
     have_map_ = false;
     status_ = MapStatus::RegionLost;
     reason_ = std::string("region lost: ") + seg.reason;
     return {status_, reason_};
   }
+  if (cylinder()) return segmentCylinder(*frame);
   const CanonicalMap& cmap = fitter_->map();
   if (!cmap.valid()) {
     status_ = MapStatus::RegionLost;
@@ -180,6 +213,29 @@ MapResult FitterMapper::segment(const DepthFramePtr& frame) {
   return {status_, reason_};
 }
 
+MapResult FitterMapper::segmentCylinder(const DepthFrame& frame) {
+  const CylinderMap& fitted = fitter_->cylinderMap();
+  if (!fitted.valid()) {
+    status_ = MapStatus::RegionLost;
+    reason_ = std::string("no limb for the cylinder map: ") + fitted.reason();
+    return {status_, reason_};
+  }
+  stabiliseCylinder(fitted, frame.intrinsics);
+  if (!stable_cylinder_.valid()) {
+    status_ = MapStatus::RegionLost;
+    reason_ = std::string("no limb for the cylinder map: ") + stable_cylinder_.reason();
+    return {status_, reason_};
+  }
+  mean_depth_m_ = stable_cylinder_.axisPoint().z() - stable_cylinder_.radius_m();
+  focal_px_ = frame.intrinsics.fx;
+  // A canonical unit across is the arc over the visible half, along it the mapped length.
+  metres_per_unit_ = 0.5 * (2.0 * stable_cylinder_.halfAngle_rad() * stable_cylinder_.radius_m() +
+                            2.0 * stable_cylinder_.halfLength_m());
+  status_ = MapStatus::Ok;
+  reason_.clear();
+  return {status_, reason_};
+}
+
 SurfacePose FitterMapper::poseAtPixel(const Eigen::Vector2d& pixel, const Eigen::Vector2d& image_direction) const {
   if (segmented_) return fitter_->poseAtPixel(pixel, image_direction);
   SurfacePose p = estimator_->estimate(*frame_, &fresh_region_, pixel, image_direction, EdgePixels::AlreadyMasked, 1);
@@ -213,7 +269,8 @@ bool FitterMapper::clampToRow(Eigen::Vector2d* pixel) const {
 
 Eigen::Vector2d FitterMapper::pixelOf(const Eigen::Vector2d& canonical) const {
   if (!have_map_) return Eigen::Vector2d::Constant(std::nan(""));
-  return stable_.toImage(canonical.cwiseMax(0.0).cwiseMin(1.0));
+  const Eigen::Vector2d q = canonical.cwiseMax(0.0).cwiseMin(1.0);
+  return cylinder() ? stable_cylinder_.toImage(q) : stable_.toImage(q);
 }
 
 MappedPose FitterMapper::map(const Eigen::Vector2d& point, const Eigen::Vector2d& tangent, double standoff_m) const {
@@ -233,16 +290,28 @@ MappedPose FitterMapper::map(const Eigen::Vector2d& point, const Eigen::Vector2d
   // The stabilised map gives the pixel and the image direction; with face_plane_map the face's plane
   // map of the newest segmented frame does, not stabilised: a rigid face's plane fitted to thousands
   // of points moves by well under a millimetre from frame to frame.
-  const bool plane = config_.fitter.face_plane_map;
-  const Eigen::Vector2d pixel = plane ? fitter_->planeMap().toImage(q) : stable_.toImage(q);
-  const Eigen::Vector2d image_dir = plane ? fitter_->planeMap().directionToImage(q, dir) : stable_.directionToImage(q, dir);
+  const bool limb = cylinder();
+  const bool plane = config_.fitter.face_plane_map && !limb;
+  const Eigen::Vector2d pixel = limb    ? stable_cylinder_.toImage(q)
+                                : plane ? fitter_->planeMap().toImage(q)
+                                        : stable_.toImage(q);
+  const Eigen::Vector2d image_dir = limb    ? stable_cylinder_.directionToImage(q, dir)
+                                    : plane ? fitter_->planeMap().directionToImage(q, dir)
+                                            : stable_.directionToImage(q, dir);
+  if (limb && !(pixel.allFinite() && image_dir.allFinite())) {
+    out.status = MapStatus::RegionLost;
+    out.reason = "region lost: the cylinder map puts the point behind the camera";
+    return out;
+  }
   if (plane && !(pixel.allFinite() && image_dir.allFinite())) {
     out.status = MapStatus::RegionLost;
     out.reason = "region lost: no flat face for the plane map";
     return out;
   }
   SurfacePose p = poseAtPixel(pixel, image_dir);
-  if (!p.valid() && p.status != PoseStatus::NoRegion) {
+  // The cylinder's normal where the window sees the limb edge-on (CylinderMapConfig).
+  if (limb && p.valid()) setPoseNormal(&p, stable_cylinder_.poseNormal(p.point_cam, p.normal_cam), 0.0, Eigen::Isometry3d::Identity());
+  if (!limb && !p.valid() && p.status != PoseStatus::NoRegion) {
     Eigen::Vector2d clamped = pixel;
     if (clampToRow(&clamped)) {
       const SurfacePose retry = poseAtPixel(clamped, image_dir);

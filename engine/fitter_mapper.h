@@ -33,7 +33,11 @@ struct FitterMapperConfig {
   int map_median_frames = 7;
   // ... and moves by at most this many pixels per frame (origin, each extent, each row's ends), so the target
   // under a fixed canonical point never jumps by more than the safety filter's step rule allows.
+  // The cylinder map's axis, radius and length move by the metres this is at the limb's depth.
   double map_max_step_px = 2.0;
+  // The map for a routine whose region is a limb (Routine::region "arm" or "leg"): wrapped round
+  // the limb's axis (engine/cylinder_map.h). Other regions keep fitter.shape.
+  MapShape limb_shape = MapShape::Cylinder;
   // true: update() leaves the segmentation of a new frame to finishFrame() (see the top of this
   // file); the streaming engine sets it. false: update() does everything, as a one-shot user wants.
   bool defer_segmentation = false;
@@ -63,15 +67,19 @@ class FitterMapper final : public SurfaceMapper {
   const PathFitter& fitter() const { return *fitter_; }
 
  private:
-  void rebuild(const RegionSpec& region, const CanonicalPath& path);
+  void rebuild(const RegionSpec& region, const CanonicalPath& path, MapShape shape);
   // A canonical point whose pixel lies beside the region's extent on its image row (the bounding
   // box of a body is wider than the body on most rows), moved along the row to just inside it;
   // false when the pixel is within the row's extent (a hole or an occlusion stays a failure).
   bool clampToRow(Eigen::Vector2d* pixel) const;
   // Median over the recent fits, then a rate limit: the map that map() uses.
   void stabiliseMap(const CanonicalMap& fitted);
+  void stabiliseCylinder(const CylinderMap& fitted, const Intrinsics& intrinsics);
+  bool cylinder() const { return fitter_->config().shape == MapShape::Cylinder; }
   // Segmentation, canonical map and metres per unit of `frame` (the full per-frame work).
   MapResult segment(const DepthFramePtr& frame);
+  // The rest of segment() for the cylinder map: the limb's fit, stabilised.
+  MapResult segmentCylinder(const DepthFrame& frame);
   // Window fit at `pixel` on the newest frame: the fitter's own when it has segmented that frame,
   // otherwise on the new depth inside the previous segmentation.
   SurfacePose poseAtPixel(const Eigen::Vector2d& pixel, const Eigen::Vector2d& image_direction) const;
@@ -92,6 +100,10 @@ class FitterMapper final : public SurfaceMapper {
   bool have_map_ = false;
   MapParams map_ = MapParams::Zero();  // the stabilised map's parameters ...
   CanonicalMap stable_;                 // ... and the map they make
+  // The same for the cylinder map (MapShape::Cylinder).
+  std::vector<CylinderMap::Params> cylinder_history_;
+  CylinderMap::Params cylinder_params_ = CylinderMap::Params::Zero();
+  CylinderMap stable_cylinder_;
   std::vector<double> scratch_;
   // The newest frame, and whether the fitter has segmented it yet (finishFrame()).
   DepthFramePtr frame_;

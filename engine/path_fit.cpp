@@ -9,6 +9,7 @@ PathFitter::PathFitter(PathFitterConfig config, CanonicalPath path)
     : config_(std::move(config)),
       path_(std::move(path)),
       segmenter_(config_.region, config_.segmenter),
+      cylinder_map_(config_.cylinder),
       estimator_(config_.pose) {
   const int n = std::max(config_.preview_points, 0);
   preview_.resize(static_cast<std::size_t>(n));
@@ -22,6 +23,20 @@ SurfacePose PathFitter::poseAt(const Eigen::Vector2d& canonical, const Eigen::Ve
 
 SurfacePose PathFitter::fitAt(const Eigen::Vector2d& canonical, const Eigen::Vector2d& canonical_direction,
                               int row_step) {
+  if (config_.shape == MapShape::Cylinder) {
+    if (frame_ && segmenter_.result().valid() && !cylinder_map_.valid()) {
+      SurfacePose pose;
+      pose.status = PoseStatus::NoRegion;
+      pose.reason = cylinder_map_.reason();
+      return pose;
+    }
+    SurfacePose pose = poseAtPixel(cylinder_map_.toImage(canonical),
+                                   cylinder_map_.directionToImage(canonical, canonical_direction), row_step);
+    if (pose.valid())
+      setPoseNormal(&pose, cylinder_map_.poseNormal(pose.point_cam, pose.normal_cam), config_.pose.standoff_m,
+                    config_.pose.camera_to_base);
+    return pose;
+  }
   if (config_.face_plane_map) {
     if (frame_ && segmenter_.result().valid() && !plane_map_.valid()) {
       SurfacePose pose;
@@ -86,6 +101,7 @@ void PathFitter::update(DepthFramePtr frame, double current_fraction) {
   if (!frame_) {
     map_ = CanonicalMap();
     plane_map_.reset();
+    cylinder_map_.reset();
     for (auto& p : preview_) p = poseAt(Eigen::Vector2d::Zero(), Eigen::Vector2d::UnitX());
     current_ = poseAt(Eigen::Vector2d::Zero(), Eigen::Vector2d::UnitX());
     return;
@@ -99,9 +115,12 @@ void PathFitter::update(DepthFramePtr frame, double current_fraction) {
       plane_map_.fit(*frame_, seg);
       plane_map_.inset(config_.edge_inset_fraction);
     }
+    // The map's ends a window inside the limb's, as the Rows map keeps inside a region's edge.
+    if (config_.shape == MapShape::Cylinder) cylinder_map_.fit(*frame_, seg, config_.pose.window_radius_m);
   } else {
     map_ = CanonicalMap();
     plane_map_.reset();
+    cylinder_map_.reset();
   }
   // The edge test once per pixel here, instead of once per pixel per overlapping window.
   estimator_.maskEdges(*frame_, seg, &fit_region_);

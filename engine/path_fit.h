@@ -12,6 +12,7 @@
 
 #include "engine/canonical_map.h"
 #include "engine/canonical_path.h"
+#include "engine/cylinder_map.h"
 #include "engine/depth_frame.h"
 #include "engine/plane_map.h"
 #include "engine/segmentation.h"
@@ -29,8 +30,10 @@ struct PathFitterConfig {
   MapRotation rotation = MapRotation::None;
   // Box: the paper's map onto the bounding box. Rows: each canonical row spans the region's own extent
   // on it, a window's radius inside the edge (engine/canonical_map.h), so the whole square lies on
-  // the body; the engine uses it.
+  // the body; the engine uses it. Cylinder: the square wrapped round a limb's fitted axis
+  // (engine/cylinder_map.h), the normal from the cylinder where the window sees the limb edge-on.
   MapShape shape = MapShape::Box;
+  CylinderMapConfig cylinder;
   SurfacePoseConfig pose;
   int preview_points = 256;  // poses evenly spaced in arc length along the whole path
   // The preview is drawn, not followed: its windows sample every n-th row, which halves their cost
@@ -68,6 +71,7 @@ class PathFitter {
   const Segmentation& segmentation() const { return segmenter_.result(); }
   const CanonicalMap& map() const { return map_; }
   const PlaneMap& planeMap() const { return plane_map_; }
+  const CylinderMap& cylinderMap() const { return cylinder_map_; }
   const std::vector<SurfacePose>& preview() const { return preview_; }
   // Arc-length fraction of each preview pose.
   const std::vector<double>& previewFractions() const { return preview_fractions_; }
@@ -85,6 +89,7 @@ class PathFitter {
   Segmenter segmenter_;
   CanonicalMap map_;
   PlaneMap plane_map_;  // fitted only with config_.face_plane_map
+  CylinderMap cylinder_map_;  // fitted only with MapShape::Cylinder
   SurfacePoseEstimator estimator_;
   DepthFramePtr frame_;
   Segmentation fit_region_;  // the region without its edge pixels: what the windows fit
