@@ -310,7 +310,13 @@ MappedPose FitterMapper::map(const Eigen::Vector2d& point, const Eigen::Vector2d
   }
   SurfacePose p = poseAtPixel(pixel, image_dir);
   // The cylinder's normal where the window sees the limb edge-on (CylinderMapConfig).
-  if (limb && p.valid()) setPoseNormal(&p, stable_cylinder_.poseNormal(p.point_cam, p.normal_cam), 0.0, Eigen::Isometry3d::Identity());
+  // The newest fit gives it, not the stabilised map: the median lags a moving limb by a few frames,
+  // which tilts the normal at the sides (4 mm of lag is 5° on a 4.5 cm limb), while a fit to
+  // thousands of points moves by a fraction of a degree from frame to frame.
+  if (limb && p.valid()) {
+    const CylinderMap& newest = fitter_->cylinderMap().valid() ? fitter_->cylinderMap() : stable_cylinder_;
+    setPoseNormal(&p, newest.poseNormal(p.point_cam, p.normal_cam), 0.0, Eigen::Isometry3d::Identity());
+  }
   if (!limb && !p.valid() && p.status != PoseStatus::NoRegion) {
     Eigen::Vector2d clamped = pixel;
     if (clampToRow(&clamped)) {
