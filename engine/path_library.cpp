@@ -39,6 +39,15 @@ std::vector<PathInfo> catalogue() {
       {"stroke-horizontal",
        "one straight stroke, left to right (position, margin)",
        {{"position", 0.5, 0.0, 1.0, false, "y of the stroke"}, {"margin", 0.1, 0.0, 0.45, false, "gap to the edges"}}},
+      {"bands",
+       "bands round a limb, each passed there and back, stepping along it (bands, passes, margin)",
+       {{"bands", 4, 1, 30, true, "places along the limb"},
+        {"passes", 2, 1, 10, true, "passes round the limb per band"},
+        {"margin", 0.1, 0.0, 0.45, false, "gap to every edge"}}},
+      {"helix",
+       "a helix round the limb's visible half, advancing along it (turns, margin)",
+       {{"turns", 4, 0.5, 30, false, "round to one side and back, per turn"},
+        {"margin", 0.1, 0.0, 0.45, false, "gap to every edge"}}},
   };
 }
 
@@ -112,6 +121,58 @@ CanonicalPath makeStroke(const StrokeParams& p) {
     return CanonicalPath("stroke-vertical", {{p.position, lo}, {p.position, hi}}, kResampledPoints);
   }
   return CanonicalPath("stroke-horizontal", {{lo, p.position}, {hi, p.position}}, kResampledPoints);
+}
+
+CanonicalPath makeBands(const BandsParams& p) {
+  // A pass round the limb runs along a line across the square; the next pass of the band runs back
+  // along a line `gap` further on, joined at the side by a half circle, so the tool never reverses on
+  // the spot. Between bands it steps along the limb at the side.
+  std::vector<Eigen::Vector2d> pts;
+  const double lo = p.margin, hi = 1.0 - p.margin;
+  const int bands = std::max(1, p.bands), passes = std::max(1, p.passes);
+  const double spacing = bands == 1 ? hi - lo : (hi - lo) / bands;
+  const double gap = passes == 1 ? 0.0 : std::min(0.04, 0.5 * spacing / (passes - 1));
+  const double r = 0.5 * gap, half_width = 0.5 * gap * (passes - 1);
+  bool rightwards = true;
+  for (int b = 0; b < bands; ++b) {
+    // The bands' outer passes lie on the margins.
+    const double centre = bands == 1 ? 0.5 : lo + half_width + (hi - lo - 2.0 * half_width) * b / (bands - 1);
+    const double first = centre - half_width;
+    for (int k = 0; k < passes; ++k) {
+      const double y = first + gap * k;
+      const double x0 = rightwards ? lo + r : hi - r, x1 = rightwards ? hi - r : lo + r;
+      pts.emplace_back(x0, y);
+      pts.emplace_back(x1, y);
+      if (k + 1 < passes) {
+        // Half circle round the side to the next pass's line.
+        const double side = rightwards ? 1.0 : -1.0;
+        constexpr int kArc = 24;
+        for (int i = 1; i < kArc; ++i) {
+          const double a = std::numbers::pi * i / kArc;
+          pts.emplace_back(x1 + side * r * std::sin(a), y + r * (1.0 - std::cos(a)));
+        }
+      }
+      rightwards = !rightwards;
+    }
+  }
+  return CanonicalPath("bands", pts, kResampledPoints);
+}
+
+CanonicalPath makeHelix(const HelixParams& p) {
+  // x is a triangle wave with rounded tips, asin(k sin θ) / asin(k): straight helical stretches
+  // (k -> 1) turning round at each side on a curve, not a corner.
+  constexpr double kSharpness = 0.9;
+  std::vector<Eigen::Vector2d> pts;
+  const double lo = p.margin, hi = 1.0 - p.margin;
+  const double turns = std::max(0.5, p.turns);
+  const double norm = std::asin(kSharpness);
+  for (int i = 0; i <= kCurveSamples; ++i) {
+    const double s = static_cast<double>(i) / kCurveSamples;
+    // Starts at the lo side (θ = -π/2) and each turn goes to hi and back.
+    const double tri = std::asin(kSharpness * std::sin(kTwoPi * turns * s - 0.5 * std::numbers::pi)) / norm;
+    pts.emplace_back(lo + (hi - lo) * 0.5 * (1.0 + tri), lo + (hi - lo) * s);
+  }
+  return CanonicalPath("helix", pts, kResampledPoints);
 }
 
 std::optional<CanonicalPath> makeCustomPath(const std::string& name, const std::vector<Eigen::Vector2d>& points,
@@ -191,6 +252,8 @@ std::optional<CanonicalPath> makeLibraryPath(const std::string& name, const std:
     return makeScrubCircles({static_cast<int>(v["circles"]), v["radius"], v["margin"]});
   }
   if (name == "stroke-vertical") return makeStroke({StrokeDirection::Vertical, v["position"], v["margin"]});
+  if (name == "bands") return makeBands({static_cast<int>(v["bands"]), static_cast<int>(v["passes"]), v["margin"]});
+  if (name == "helix") return makeHelix({v["turns"], v["margin"]});
   return makeStroke({StrokeDirection::Horizontal, v["position"], v["margin"]});
 }
 

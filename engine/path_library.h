@@ -56,11 +56,29 @@ struct StrokeParams {
   double margin = 0.1;
 };
 
+// Paths that wrap (for the cylinder map of a limb, engine/cylinder_map.h, where canonical x runs
+// round the limb's axis over its visible half and y along it). Bands: passes round the limb at
+// `bands` places along it, each `passes` times there and back (a carer wraps the cloth round and
+// back), stepping along the limb at a side between bands.
+struct BandsParams {
+  int bands = 4;
+  int passes = 2;
+  double margin = 0.1;
+};
+// A helix over the visible half: each turn goes round to one side and back (the limb's far half is
+// out of reach) while the path advances steadily along the limb, so every stretch is a helical one.
+struct HelixParams {
+  double turns = 4.0;
+  double margin = 0.1;
+};
+
 CanonicalPath makeSinusoid(const SinusoidParams& p);
 CanonicalPath makeRaster(const RasterParams& p);
 CanonicalPath makeSpiral(const SpiralParams& p);
 CanonicalPath makeScrubCircles(const ScrubCirclesParams& p);
 CanonicalPath makeStroke(const StrokeParams& p);
+CanonicalPath makeBands(const BandsParams& p);
+CanonicalPath makeHelix(const HelixParams& p);
 // A carer's drawing, already in canonical units. nullopt and *error set when fewer than two distinct
 // finite points remain or a point lies outside [0,1]^2.
 std::optional<CanonicalPath> makeCustomPath(const std::string& name, const std::vector<Eigen::Vector2d>& points,

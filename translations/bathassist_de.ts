@@ -1098,6 +1098,14 @@ Plant Waschbahnen für einen Bade-Assistenzroboter anhand aktueller Tiefenbilder
         <source>Time needed: about %1 min %2 s</source>
         <translation>Benötigte Zeit: etwa %1 min %2 s</translation>
     </message>
+    <message>
+        <source>Bands round</source>
+        <translation>Bänder rundum</translation>
+    </message>
+    <message>
+        <source>Helix</source>
+        <translation>Wendel</translation>
+    </message>
 </context>
 <context>
     <name>bath::SessionBrowser</name>

@@ -1098,6 +1098,14 @@ Plans washing paths on live depth data for an assistive bath robot.</source>
         <source>Time needed: about %1 min %2 s</source>
         <translation>Απαιτούμενος χρόνος: περίπου %1 λεπ. %2 δευτ.</translation>
     </message>
+    <message>
+        <source>Bands round</source>
+        <translation>Ζώνες γύρω</translation>
+    </message>
+    <message>
+        <source>Helix</source>
+        <translation>Έλικα</translation>
+    </message>
 </context>
 <context>
     <name>bath::SessionBrowser</name>

@@ -1098,6 +1098,14 @@ Pianifica i percorsi di lavaggio per un robot di assistenza al bagno, usando le 
         <source>Time needed: about %1 min %2 s</source>
         <translation>Tempo necessario: circa %1 min %2 s</translation>
     </message>
+    <message>
+        <source>Bands round</source>
+        <translation>Fasce intorno</translation>
+    </message>
+    <message>
+        <source>Helix</source>
+        <translation>Elica</translation>
+    </message>
 </context>
 <context>
     <name>bath::SessionBrowser</name>

@@ -54,6 +54,8 @@ QString RoutinePanel::pathLabel(const QString& name) {
       {QStringLiteral("circles"), QT_TRANSLATE_NOOP("bath::RoutinePanel", "Circles")},
       {QStringLiteral("stroke-vertical"), QT_TRANSLATE_NOOP("bath::RoutinePanel", "Up and down")},
       {QStringLiteral("stroke-horizontal"), QT_TRANSLATE_NOOP("bath::RoutinePanel", "Side to side")},
+      {QStringLiteral("bands"), QT_TRANSLATE_NOOP("bath::RoutinePanel", "Bands round")},
+      {QStringLiteral("helix"), QT_TRANSLATE_NOOP("bath::RoutinePanel", "Helix")},
   };
   if (name == QLatin1String("custom")) return tr("My own");
   const auto it = labels.find(name);

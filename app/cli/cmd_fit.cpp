@@ -53,9 +53,11 @@ CommandSpec fitSpec() {
       .real("standoff-m", "D", Range::closed(-2.0, 2.0), "tool distance along the normal (default 0)")
       .unit("m")
       .flag("rotate", "rotate the canonical square to the region's principal axis")
-      .choice("map-shape", "S", {"rows", "box"},
+      .choice("map-shape", "S", {"rows", "box", "cylinder"},
               "rows (default, as the engine): each row of the square spans the region's own extent on\n"
-              "it, a window inside its edge; box: the paper's map onto the bounding box")
+              "it, a window inside its edge; box: the paper's map onto the bounding box; cylinder: the\n"
+              "square wrapped round a limb's fitted axis (x round it, y along it), as the engine does\n"
+              "for arm and leg routines")
       .footnote(
           "CSV columns: frame,index,u,v,x,y,z,nx,ny,nz,tx,ty,tz,qx,qy,qz,qw,valid (camera frame, metres;\n"
           "n the unit normal towards the camera, t the unit tangent, q the tool frame z = -n, x = t).");
@@ -90,7 +92,8 @@ int runFit(const ParsedArgs& args) {
     config.region = *region;
   }
   config.rotation = args.flag("rotate") ? MapRotation::PrincipalAxis : MapRotation::None;
-  config.shape = args.text("map-shape", "rows") == "box" ? MapShape::Box : MapShape::Rows;
+  const std::string shape = args.text("map-shape", "rows");
+  config.shape = shape == "box" ? MapShape::Box : shape == "cylinder" ? MapShape::Cylinder : MapShape::Rows;
   config.pose.window_radius_m = radius_m;
   config.pose.standoff_m = standoff_m;
   // Large windows close to the camera may need more than the default pixel radius.
@@ -114,6 +117,8 @@ int runFit(const ParsedArgs& args) {
     fitter.update(frames[f], 0.0);
     if (!fitter.segmentation().valid())
       std::cerr << "bathassist-cli fit: frame " << f << ": " << fitter.segmentation().reason << "\n";
+    else if (config.shape == MapShape::Cylinder && !fitter.cylinderMap().valid())
+      std::cerr << "bathassist-cli fit: frame " << f << ": " << fitter.cylinderMap().reason() << "\n";
     const auto& poses = fitter.preview();
     for (std::size_t i = 0; i < poses.size(); ++i) {
       const SurfacePose& p = poses[i];

@@ -37,6 +37,16 @@ END {
   exit bad
 }' "$out"
 
+# The cylinder map: the helix on the simulated limb has its poses (a few may fall on the sensor's
+# grazing holes), and the flat box face is refused with the reason.
+cyl="$BATH_WORK_DIR/fit_cylinder.csv"
+"$BATH_CLI" fit --camera sim:cylinder --region box:-0.3,0.3,-0.2,0.2,0.5,1.3 --path helix --map-shape cylinder \
+  --frames 2 --out "$cyl" >/dev/null
+awk -F, 'NR > 1 { n++; if ($18 == 1) v++ } END { if (v < 0.95 * n) { print "cylinder: only " v " of " n " valid"; exit 1 } }' "$cyl"
+msg=$("$BATH_CLI" fit --camera "seq:$boxes" --region rect:165,175,355,290 --path helix --map-shape cylinder \
+  --frames 1 --out "$cyl" 2>&1)
+[[ "$msg" == *"not cylinder-like"* && "$msg" == *"0 of 256 valid"* ]] || { echo "box face not refused by the cylinder map: $msg"; exit 1; }
+
 # Bad input: exit code 2 and a single line naming the argument.
 check_error() {
   local expect="$1"; shift

@@ -10,7 +10,7 @@ fail() { echo "plan.sh: FAIL: $*" >&2; failures=$((failures + 1)); }
 
 # --help lists every path and its parameters.
 help="$("$BATH_CLI" plan --help)" || fail "--help exited non-zero"
-for name in sinusoid raster spiral circles stroke-vertical stroke-horizontal; do
+for name in sinusoid raster spiral circles stroke-vertical stroke-horizontal bands helix; do
   grep -q "^  $name:" <<<"$help" || fail "--help does not list $name"
 done
 grep -q "periods (default 3" <<<"$help" || fail "--help does not list the sinusoid's parameters"

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <set>
 
 namespace bath {
@@ -228,6 +229,48 @@ TEST(PathTiming, bad_specifications_are_refused_with_a_message) {
   spec.speed_per_s = -1.0;
   EXPECT_FALSE(PathTiming::create(libraryPath("sinusoid"), spec, &error));
   EXPECT_FALSE(PathTiming::create(CanonicalPath(), TimingSpec{}, &error));
+}
+
+// Bands: each band is passed round the limb `passes` times near one place along it, the passes
+// joined at the side by half circles; consecutive bands step along the limb.
+TEST(PathLibrary, bands_pass_round_the_limb_at_each_place_the_requested_times) {
+  const CanonicalPath p = libraryPath("bands", {{"bands", 3}, {"passes", 3}, {"margin", 0.1}});
+  // Crossings of the centre line x = 0.5, grouped where they lie close along the limb.
+  std::vector<std::vector<double>> groups;
+  const auto& pts = p.points();
+  for (std::size_t i = 1; i < pts.size(); ++i) {
+    if ((pts[i - 1].x() - 0.5) * (pts[i].x() - 0.5) < 0.0) {
+      if (groups.empty() || pts[i].y() - groups.back().back() > 0.1) groups.emplace_back();
+      groups.back().push_back(pts[i].y());
+    }
+    EXPECT_GE(pts[i].y(), pts[i - 1].y() - 1e-9) << "bands go one way along the limb";
+  }
+  ASSERT_EQ(groups.size(), 3u);
+  for (const auto& g : groups) {
+    EXPECT_EQ(g.size(), 3u);
+    EXPECT_LT(g.back() - g.front(), 0.1);
+  }
+  EXPECT_NEAR(pts.front().y(), 0.1, 1e-9);
+  EXPECT_NEAR(pts.back().y(), 0.9, 1e-9);
+}
+
+// Helix: y advances all the way while x goes to a side and back once per turn.
+TEST(PathLibrary, helix_advances_along_the_limb_while_it_goes_round_and_back) {
+  const CanonicalPath p = libraryPath("helix", {{"turns", 3}, {"margin", 0.1}});
+  const auto& pts = p.points();
+  int reversals = 0;
+  for (std::size_t i = 2; i < pts.size(); ++i) {
+    EXPECT_GT(pts[i].y(), pts[i - 1].y()) << "a helix always advances, at " << i;
+    if ((pts[i].x() - pts[i - 1].x()) * (pts[i - 1].x() - pts[i - 2].x()) < 0.0) ++reversals;
+  }
+  EXPECT_EQ(reversals, 2 * 3 - 1);
+  EXPECT_NEAR(pts.front().y(), 0.1, 1e-9);
+  EXPECT_NEAR(pts.back().y(), 0.9, 1e-9);
+  EXPECT_NEAR(pts.front().x(), 0.1, 1e-9);
+  EXPECT_NEAR(pts.back().x(), 0.1, 1e-9);  // whole turns end on the side they began
+  const auto [lo, hi] = std::minmax_element(pts.begin(), pts.end(), [](const auto& a, const auto& b) { return a.x() < b.x(); });
+  EXPECT_NEAR(lo->x(), 0.1, 2e-3);
+  EXPECT_NEAR(hi->x(), 0.9, 2e-3);
 }
 
 }  // namespace
