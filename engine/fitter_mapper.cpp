@@ -120,8 +120,15 @@ bool FitterMapper::configure(const Routine& routine, std::string* error) {
     if (error) *error = "region spec \"" + routine.region_spec + "\": " + why;
     return false;
   }
-  // A limb is wrapped round its axis; every other region keeps the configured map.
-  const bool limb = routine.region == "arm" || routine.region == "leg";
+  // A limb is wrapped round its axis; every other region keeps the configured map. A limb is the
+  // routine's body region ("arm", "leg") or a limb preset of the region spec ("preset:left-upper-arm").
+  const auto endsWith = [](const std::string& text, const char* tail) {
+    const std::string t(tail);
+    return text.size() >= t.size() && text.compare(text.size() - t.size(), t.size(), t) == 0;
+  };
+  const std::string& spec = routine.region_spec;
+  const bool limb_preset = spec.rfind("preset:", 0) == 0 && (endsWith(spec, "arm") || endsWith(spec, "leg"));
+  const bool limb = routine.region == "arm" || routine.region == "leg" || limb_preset;
   rebuild(*region, routine.path, limb ? config_.limb_shape : config_.fitter.shape);
   return true;
 }

@@ -5,6 +5,8 @@
 #include "cli/bench_self_filter.h"
 #include "cli/command.h"
 #include "cli/pcl_baseline.h"
+#include "devices/cylinder_scene.h"
+#include "devices/simulated_camera.h"
 #include "engine/path_fit.h"
 #include "engine/path_library.h"
 #include "engine/simd_lanes.h"
@@ -124,14 +126,35 @@ Eigen::Vector3d trueNormal(const DepthFrame& frame) {
   return frame.truth->object_pose->linear() * Eigen::Vector3d(0.0, 0.0, -1.0);
 }
 
+// The limb (devices/cylinder_scene.h): a 4.5 cm-radius cylinder 1 m away, swinging and bobbing,
+// frames half a second apart; Kinect v2 noise.
+std::vector<DepthFramePtr> makeLimbFrames(int count) {
+  CylinderSceneOptions options;
+  options.moving = true;
+  SimulatedCamera camera(std::make_unique<CylinderScene>(options), 30.0, 7, NoiseMode::KinectV2);
+  std::vector<DepthFramePtr> frames;
+  for (int i = 0; i < count; ++i) frames.push_back(camera.renderFrame(static_cast<std::uint64_t>(15 * i)));
+  return frames;
+}
+
+// The scene's own normal at the pose's pixel (the renderer's, per pixel).
+Eigen::Vector3d pixelTruthNormal(const DepthFrame& frame, const SurfacePose& pose) {
+  const long u = std::lround(pose.pixel.x()), v = std::lround(pose.pixel.y());
+  if (!frame.truth || u < 0 || v < 0 || u >= frame.width() || v >= frame.height()) return Eigen::Vector3d::Constant(std::nan(""));
+  return frame.truth->normals[static_cast<std::size_t>(v) * frame.width() + static_cast<std::size_t>(u)].cast<double>();
+}
+
 struct AllocCount {
   std::uint64_t bytes = 0, count = 0;
 };
 
 // The whole job of one PathFitter configuration over `frames_n` frames; allocations counted when
 // `allocs` is given.
+// The normal error is against the box's face, or with `per_pixel_truth` the scene's normal at each
+// pose's pixel.
 Timing timePipeline(const std::string& name, const PathFitterConfig& config, const CanonicalPath& path,
-                    const std::vector<DepthFramePtr>& frames, long frames_n, AllocCount* allocs) {
+                    const std::vector<DepthFramePtr>& frames, long frames_n, AllocCount* allocs,
+                    bool per_pixel_truth = false) {
   PathFitter fitter(config, path);
   // Warm-up: buffers reach their final size on the first frame.
   for (int i = 0; i < 20; ++i) fitter.update(frames[static_cast<std::size_t>(i) % frames.size()], 0.5);
@@ -159,7 +182,9 @@ Timing timePipeline(const std::string& name, const PathFitterConfig& config, con
     if (i < static_cast<long>(frames.size()))
       for (const SurfacePose& p : fitter.preview())
         if (p.valid()) {
-          err += angleDeg(p.normal_cam, trueNormal(*frame));
+          const Eigen::Vector3d truth = per_pixel_truth ? pixelTruthNormal(*frame, p) : trueNormal(*frame);
+          if (!truth.allFinite()) continue;
+          err += angleDeg(p.normal_cam, truth);
           ++err_n;
         }
   }
@@ -353,6 +378,38 @@ int runBench(const ParsedArgs& args) {
   const Timing* best_fixed =
       z_alone_suffices && pcl_fixed_z.cpu_median_ms < pcl_fixed.cpu_median_ms ? &pcl_fixed_z : &pcl_fixed;
   const SelfFilterBench self_filter = benchSelfFilter(frames_n);
+  // The limb: the cylinder map's whole job against the Rows map's on the same frames, and its fit alone.
+  const std::vector<DepthFramePtr> limb_frames = makeLimbFrames(16);
+  PathFitterConfig limb_config = config;
+  limb_config.region.box_min = {-0.3, -0.25, 0.5};
+  limb_config.region.box_max = {0.3, 0.25, 1.3};
+  limb_config.shape = MapShape::Cylinder;
+  auto helix = makeLibraryPath("helix", &error);
+  if (!helix) return fail("bench", error);
+  const Timing limb_cylinder = timePipeline("limb, cylinder map (segmentation + cylinder fit + 256 poses + current)",
+                                            limb_config, *helix, limb_frames, frames_n, nullptr, true);
+  PathFitterConfig limb_rows = limb_config;
+  limb_rows.shape = MapShape::Rows;
+  const Timing limb_rows_t = timePipeline("  same limb, Rows map (the back's)", limb_rows, *helix, limb_frames,
+                                          frames_n, nullptr, true);
+  Timing limb_fit{"  stage: cylinder fit alone (PCA + RANSAC circles + Gauss-Newton cone)"};
+  {
+    Segmenter segmenter(limb_config.region, limb_config.segmenter);
+    CylinderMap cylinder(limb_config.cylinder);
+    std::vector<double> wall, cpu;
+    for (long f = 0; f < frames_n + 5; ++f) {
+      const DepthFrame& frame = *limb_frames[static_cast<std::size_t>(f) % limb_frames.size()];
+      const Segmentation& seg = segmenter.run(frame);
+      const double c0 = threadCpuMs();
+      const auto t0 = std::chrono::steady_clock::now();
+      cylinder.fit(frame, seg, limb_config.pose.window_radius_m);
+      const auto t1 = std::chrono::steady_clock::now();
+      if (f < 5) continue;
+      wall.push_back(Ms(t1 - t0).count());
+      cpu.push_back(threadCpuMs() - c0);
+    }
+    summarise(wall, cpu, &limb_fit);
+  }
   const double load_after = loadAverage1();
 
 #if defined(__x86_64__)
@@ -398,6 +455,9 @@ int runBench(const ParsedArgs& args) {
                 100.0 * self_filter.hidden_window_fraction);
   else
     std::printf("%-4s self-filter not timed: %s\n", "[E]", self_filter.error.c_str());
+  row("[F]", limb_cylinder);
+  row("", limb_rows_t);
+  row("", limb_fit);
 
   const double ratio = best->median_ms / pipeline.median_ms;
   // On a loaded machine the longer PCL frames are preempted more often than the short pipeline
@@ -444,7 +504,9 @@ int runBench(const ParsedArgs& args) {
               "\"compared\": \"pipeline_median_ms and pipeline_p99_ms (row A, wall clock) with their targets; ratio "
               "and ratio_cpu (pcl_best over the pipeline, both) with the ratio target; the fixed-window pair is "
               "reported, not judged\"}, "
-              "\"targets_met\": %s, \"self_filter_median_ms\": %s, \"self_filter_p99_ms\": %s}\n",
+              "\"targets_met\": %s, \"self_filter_median_ms\": %s, \"self_filter_p99_ms\": %s, "
+              "\"limb_cylinder_median_ms\": %.4f, \"limb_rows_median_ms\": %.4f, \"cylinder_fit_median_ms\": %.4f, "
+              "\"limb_cylinder_normal_err_deg\": %s, \"limb_rows_normal_err_deg\": %s}\n",
               pipeline.median_ms, pipeline.p99_ms, best->median_ms, ratio, ratio_cpu, best->name.c_str(), pipeline.cpu_median_ms,
               full.median_ms, fixed.median_ms, best_fixed->median_ms, fixed_ratio,
               best_fixed->cpu_median_ms / fixed.cpu_median_ms, stages.front().median_ms,
@@ -455,7 +517,9 @@ int runBench(const ParsedArgs& args) {
                   ? "true"
                   : "false",
               jsonNumberOrNull(self_filter.error.empty(), self_filter.median_ms).c_str(),
-              jsonNumberOrNull(self_filter.error.empty(), self_filter.p99_ms).c_str());
+              jsonNumberOrNull(self_filter.error.empty(), self_filter.p99_ms).c_str(), limb_cylinder.median_ms,
+              limb_rows_t.median_ms, limb_fit.median_ms, jsonNumberOrNull(true, limb_cylinder.mean_normal_error_deg).c_str(),
+              jsonNumberOrNull(true, limb_rows_t.mean_normal_error_deg).c_str());
   return 0;
 }
 
