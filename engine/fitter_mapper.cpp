@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 
 namespace bath {
 namespace {
@@ -316,6 +317,17 @@ MappedPose FitterMapper::map(const Eigen::Vector2d& point, const Eigen::Vector2d
     return out;
   }
   SurfacePose p = poseAtPixel(pixel, image_dir);
+  if (limb && !p.valid() && p.status != PoseStatus::NoRegion) {
+    // Towards a limb's side the window holds ever fewer points (beyond ~70° the sensor loses its
+    // returns): as clampToRow() does on the other maps, the point moves round the axis towards the
+    // camera, 5° a try, at most 10°, until its window has the support.
+    const double phi = stable_cylinder_.angleAt(q.x()), step = 5.0 * std::numbers::pi / 180.0;
+    for (int k = 1; k <= 2 && !p.valid() && std::abs(phi) > 2.0 * step; ++k) {
+      const double x = 0.5 * ((phi - std::copysign(k * step, phi)) / stable_cylinder_.halfAngle_rad() + 1.0);
+      const SurfacePose retry = poseAtPixel(stable_cylinder_.toImage({x, q.y()}), stable_cylinder_.directionToImage({x, q.y()}, dir));
+      if (retry.valid()) p = retry;
+    }
+  }
   // The cylinder's normal where the window sees the limb edge-on (CylinderMapConfig).
   // The newest fit gives it, not the stabilised map: the median lags a moving limb by a few frames,
   // which tilts the normal at the sides (4 mm of lag is 5° on a 4.5 cm limb), while a fit to
