@@ -116,7 +116,7 @@ PathFitterConfig shape(MapShape s) {
 TEST(CylinderMap, TaperedLimbConeBeatsCylinderAndBox) {
   CylinderSceneOptions o;
   o.radius_m = 0.04;
-  o.end_radius_m = 0.028;  // a forearm: 2.7° of taper
+  o.end_radius_m = 0.028;  // a forearm: 2.3° of taper
   const Frames f = limbFrames(o, 5);
   PathFitterConfig cone = shape(MapShape::Cylinder), strict = cone, window_only = cone;
   strict.cylinder.fit_taper = false;
