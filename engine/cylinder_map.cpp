@@ -1,5 +1,7 @@
 #include "engine/cylinder_map.h"
 
+#include "engine/projection.h"
+
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 
@@ -12,14 +14,6 @@ namespace bath {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
-
-// The projection's Jacobian at camera-frame point p: pixels per metre of motion along each axis.
-Eigen::Matrix<double, 2, 3> projectionJacobian(const Intrinsics& k, const Eigen::Vector3d& p) {
-  Eigen::Matrix<double, 2, 3> j;
-  const double z = p.z();
-  j << k.fx / z, 0.0, -k.fx * p.x() / (z * z), 0.0, k.fy / z, -k.fy * p.y() / (z * z);
-  return j;
-}
 
 // The circle through three 2-D points; false when they are (nearly) on a line.
 bool circleThrough(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c, Eigen::Vector2d* centre,
@@ -261,7 +255,7 @@ Eigen::Vector3d CylinderMap::toSurface(const Eigen::Vector2d& c) const {
 Eigen::Vector2d CylinderMap::toImage(const Eigen::Vector2d& canonical) const {
   const Eigen::Vector3d p = toSurface(canonical);
   if (!valid() || !(p.z() > 1e-6)) return Eigen::Vector2d::Constant(std::nan(""));
-  return {k_.fx * p.x() / p.z() + k_.cx, k_.fy * p.y() / p.z() + k_.cy};
+  return projectPoint(k_, p);
 }
 
 Eigen::Vector2d CylinderMap::directionToImage(const Eigen::Vector2d& c, const Eigen::Vector2d& d) const {

@@ -1,5 +1,7 @@
 #include "engine/plane_map.h"
 
+#include "engine/projection.h"
+
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
@@ -9,14 +11,6 @@
 
 namespace bath {
 namespace {
-
-// The projection's Jacobian at camera-frame point p: pixels per metre of motion along each axis.
-Eigen::Matrix<double, 2, 3> projectionJacobian(const Intrinsics& k, const Eigen::Vector3d& p) {
-  Eigen::Matrix<double, 2, 3> j;
-  const double z = p.z();
-  j << k.fx / z, 0.0, -k.fx * p.x() / (z * z), 0.0, k.fy / z, -k.fy * p.y() / (z * z);
-  return j;
-}
 
 // Metres on the face per pixel of image motion along the face direction `axis` at `p`.
 double footprint_m(const Intrinsics& k, const Eigen::Vector3d& p, const Eigen::Vector3d& axis) {
@@ -164,7 +158,7 @@ void PlaneMap::inset(double fraction) {
 Eigen::Vector2d PlaneMap::toImage(const Eigen::Vector2d& canonical) const {
   const Eigen::Vector3d p = toSurface(canonical);
   if (!valid() || !(p.z() > 1e-6)) return Eigen::Vector2d::Constant(std::nan(""));
-  return {k_.fx * p.x() / p.z() + k_.cx, k_.fy * p.y() / p.z() + k_.cy};
+  return projectPoint(k_, p);
 }
 
 Eigen::Vector2d PlaneMap::directionToImage(const Eigen::Vector2d& canonical, const Eigen::Vector2d& d) const {

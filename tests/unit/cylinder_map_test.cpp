@@ -11,6 +11,7 @@
 #include "engine/path_library.h"
 #include "engine/routine.h"
 #include "engine/synthetic_box_scene.h"
+#include "unit/perception_support.h"
 
 #include <gtest/gtest.h>
 
@@ -24,10 +25,7 @@ namespace bath {
 namespace {
 
 constexpr double kDeg = 180.0 / std::numbers::pi;
-
-double angleDeg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-  return std::atan2(a.cross(b).norm(), a.dot(b)) * kDeg;
-}
+using test::angleDeg;
 
 // The paper's Cartesian filter round the limb (the wall behind is at 1.6 m).
 RegionSpec limbBox() {
