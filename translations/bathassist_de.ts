@@ -1205,6 +1205,12 @@ Plant Waschbahnen für einen Bade-Assistenzroboter anhand aktueller Tiefenbilder
     <message>
         <source>%1. %2 — %3</source>
         <translation>%1. %2 — %3</translation>
+        <source>Bands round</source>
+        <translation>Bänder rundum</translation>
+    </message>
+    <message>
+        <source>Helix</source>
+        <translation>Wendel</translation>
     </message>
 </context>
 <context>

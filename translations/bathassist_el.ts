@@ -1205,6 +1205,12 @@ Plans washing paths on live depth data for an assistive bath robot.</source>
     <message>
         <source>%1. %2 — %3</source>
         <translation>%1. %2 — %3</translation>
+        <source>Bands round</source>
+        <translation>Ζώνες γύρω</translation>
+    </message>
+    <message>
+        <source>Helix</source>
+        <translation>Έλικα</translation>
     </message>
 </context>
 <context>

@@ -1205,6 +1205,12 @@ Pianifica i percorsi di lavaggio per un robot di assistenza al bagno, usando le 
     <message>
         <source>%1. %2 — %3</source>
         <translation>%1. %2 — %3</translation>
+        <source>Bands round</source>
+        <translation>Fasce intorno</translation>
+    </message>
+    <message>
+        <source>Helix</source>
+        <translation>Elica</translation>
     </message>
 </context>
 <context>
