@@ -92,7 +92,7 @@ CloudView::CloudView(QWidget* parent) : QWidget(parent) {
   stack_->addWidget(gl_);
   stack_->setCurrentWidget(gl_);
   connect(gl_, &VtkGLWidget::glUnavailable, this, &CloudView::showMessage);
-  repaint_ = std::make_unique<FramePacedRepaint>(this, [this] { gl_->update(); });
+  repaint_ = std::make_unique<FramePacedRepaint>(this, [this] { gl_->requestRender(); });
 
   cloud_ = vtkSmartPointer<vtkPolyData>::New();
   auto points = vtkSmartPointer<vtkPoints>::New();

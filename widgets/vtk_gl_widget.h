@@ -1,22 +1,26 @@
-// A QOpenGLWidget that hosts a VTK render window (vtkGenericOpenGLRenderWindow) in Qt6.
+// A VTK render window (vtkGenericOpenGLRenderWindow) shown in a Qt6 widget.
 // Debian's VTK 9.1 ships Qt support for Qt5 only, so this bridge replaces QVTKOpenGLNativeWidget.
+//
+// VTK draws into a QOpenGLWindow, a native child window held by a container widget
+// (QWidget::createWindowContainer), not into a QOpenGLWidget: a QOpenGLWidget makes Qt compose the
+// whole top-level window through OpenGL on every repaint of any widget (two copies of the 1280 × 800
+// window image per flush on Mesa's software GL), while a native child window swaps its own buffers
+// and leaves the rest of the window to plain raster flushes.
 #pragma once
 
-#include <QOpenGLWidget>
-
-#include <vtkNew.h>
+#include <QImage>
+#include <QWidget>
 
 #include <cstdint>
-#include <vtkSmartPointer.h>
 
 class vtkGenericOpenGLRenderWindow;
-class vtkGenericRenderWindowInteractor;
 class vtkRenderer;
-class QSurface;
 
 namespace bath {
 
-class VtkGLWidget : public QOpenGLWidget {
+class VtkGLWindow;
+
+class VtkGLWidget : public QWidget {
   Q_OBJECT
  public:
   explicit VtkGLWidget(QWidget* parent = nullptr);
@@ -25,32 +29,21 @@ class VtkGLWidget : public QOpenGLWidget {
   vtkRenderer* renderer() const;
   vtkGenericOpenGLRenderWindow* renderWindow() const;
   // True once OpenGL was initialised with a version VTK can draw with (3.2 core or newer).
-  bool glUsable() const { return gl_usable_; }
-  // Pictures VTK has drawn into the widget so far (each paintGL with a usable context).
-  std::uint64_t framesDrawn() const { return frames_drawn_; }
+  bool glUsable() const;
+  // Pictures VTK has drawn so far (each paint with a usable context).
+  std::uint64_t framesDrawn() const;
+  // Asks for one new picture at the window system's next frame (several requests make one).
+  void requestRender();
+  // Draws the view now and returns what it shows (null before OpenGL came up).
+  QImage grabFramebuffer();
 
  signals:
   // OpenGL came up but is too old or broken for VTK; the text says so for a person.
   void glUnavailable(const QString& reason);
 
- protected:
-  void initializeGL() override;
-  void resizeGL(int w, int h) override;
-  void paintGL() override;
-  void mousePressEvent(QMouseEvent* event) override;
-  void mouseReleaseEvent(QMouseEvent* event) override;
-  void mouseMoveEvent(QMouseEvent* event) override;
-  void wheelEvent(QWheelEvent* event) override;
-
  private:
-  void forwardMouse(QMouseEvent* event, unsigned long vtk_event);
-
-  vtkSmartPointer<vtkGenericOpenGLRenderWindow> window_;
-  vtkSmartPointer<vtkGenericRenderWindowInteractor> interactor_;
-  vtkSmartPointer<vtkRenderer> renderer_;
-  QSurface* surface_ = nullptr;
-  bool gl_usable_ = false;
-  std::uint64_t frames_drawn_ = 0;
+  VtkGLWindow* window_ = nullptr;  // owned by container_
+  QWidget* container_ = nullptr;
 };
 
 }  // namespace bath

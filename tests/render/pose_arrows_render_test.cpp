@@ -100,7 +100,7 @@ class Fixture {
     camera->SetClippingRange(0.05, 5.0);
   }
   QImage render() {
-    view.glWidget()->update();
+    view.glWidget()->requestRender();
     QTest::qWait(150);
     return view.glWidget()->grabFramebuffer();
   }
