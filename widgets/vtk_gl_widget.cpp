@@ -240,5 +240,6 @@ bool VtkGLWidget::glUsable() const { return window_->gl_usable; }
 std::uint64_t VtkGLWidget::framesDrawn() const { return window_->frames_drawn; }
 void VtkGLWidget::requestRender() { window_->update(); }
 QImage VtkGLWidget::grabFramebuffer() { return window_->grab(); }
+QWindow* VtkGLWidget::glWindow() const { return window_; }
 
 }  // namespace bath

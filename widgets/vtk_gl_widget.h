@@ -15,6 +15,7 @@
 
 class vtkGenericOpenGLRenderWindow;
 class vtkRenderer;
+class QWindow;
 
 namespace bath {
 
@@ -36,6 +37,8 @@ class VtkGLWidget : public QWidget {
   void requestRender();
   // Draws the view now and returns what it shows (null before OpenGL came up).
   QImage grabFramebuffer();
+  // The native window VTK draws into: it, not this widget, receives the view's mouse events.
+  QWindow* glWindow() const;
 
  signals:
   // OpenGL came up but is too old or broken for VTK; the text says so for a person.

@@ -5,6 +5,7 @@
 
 #include <QDir>
 #include <QtTest>
+#include <QWindow>
 
 #include <vtkCamera.h>
 #include <vtkRenderer.h>
@@ -74,12 +75,13 @@ class CloudViewRenderTest : public QObject {
     vtkCamera* camera = view.glWidget()->renderer()->GetActiveCamera();
     double before[3];
     camera->GetPosition(before);
-    QWidget* gl = view.glWidget();
+    // The view's mouse events go to the native window VTK draws into.
+    QWindow* gl = view.glWidget()->glWindow();
     QTest::mousePress(gl, Qt::LeftButton, {}, QPoint(320, 240));
     for (int i = 1; i <= 10; ++i) {
-      QMouseEvent move(QEvent::MouseMove, QPointF(320 + 12 * i, 240), gl->mapToGlobal(QPointF(320 + 12 * i, 240)),
-                       Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
-      QApplication::sendEvent(gl, &move);
+      const QPointF at(320 + 12 * i, 240);
+      QMouseEvent move(QEvent::MouseMove, at, gl->mapToGlobal(at), Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+      QGuiApplication::sendEvent(gl, &move);
     }
     QTest::mouseRelease(gl, Qt::LeftButton, {}, QPoint(440, 240));
     double after[3];
