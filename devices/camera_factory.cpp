@@ -6,6 +6,7 @@
 #include "devices/simulated_camera.h"
 
 #include <filesystem>
+#include <utility>
 
 #if BATH_HAVE_OPENNI2
 #include "devices/openni2/openni2_camera.h"
@@ -21,6 +22,7 @@ std::vector<CameraSpecHelp> cameraSpecs() {
       {"sim:box-static", "simulated Kinect v2, a box 1 m away before a wall (paper experiment 1)"},
       {"sim:box-moving", "simulated Kinect v2, the box turning ±15° about y, then about z (experiment 2)"},
       {"sim:back", "simulated Kinect v2, a seated person's back, breathing and swaying (experiment 3)"},
+      {"sim:arms", "simulated Kinect v2, the seated person from behind holding both arms out to be washed"},
       {"seq:DIR", "a recorded folder: own recording, PCL ImageGrabber TIFF, PNG + calibration, or PCD files"},
       {"pcd:FILE", "one organized .pcd file (ascii, binary or binary_compressed), repeated"},
   };
@@ -50,14 +52,16 @@ std::unique_ptr<Camera> makeCamera(const std::string& spec, const CameraOptions&
     return simulated(std::make_unique<BoxScene>(BoxMotion::Static));
   if (spec == "sim:box-moving")
     return simulated(std::make_unique<BoxScene>(BoxMotion::Moving));
-  if (spec == "sim:back" || spec.rfind("sim:back:", 0) == 0) {
-    const std::string mesh = spec == "sim:back" ? BackScene::defaultMeshPath() : rest("sim:back:");
-    auto scene = BackScene::load(mesh, error);
+  for (const auto& [name, pose] : {std::pair{"sim:back", SeatedPose::ArmsDown}, std::pair{"sim:arms", SeatedPose::ArmsRaised}}) {
+    const std::string prefix = std::string(name) + ":";
+    if (spec != name && spec.rfind(prefix, 0) != 0) continue;
+    const std::string mesh = spec == name ? BackScene::defaultMeshPath() : rest(prefix);
+    auto scene = BackScene::load(mesh, error, pose);
     if (!scene) {
       // The default mesh comes with the program; say which setting moves it, not only the path.
       std::error_code ec;
-      if (spec == "sim:back" && error && !std::filesystem::exists(mesh, ec))
-        *error = "sim:back: no body mesh at " + mesh + " (it comes with the program; BATH_DATA_DIR overrides its folder)";
+      if (spec == name && error && !std::filesystem::exists(mesh, ec))
+        *error = spec + ": no body mesh at " + mesh + " (it comes with the program; BATH_DATA_DIR overrides its folder)";
       return nullptr;
     }
     return simulated(std::move(scene));

@@ -26,10 +26,16 @@ void DepthRenderer::clear() {
   const std::size_t n = static_cast<std::size_t>(intrinsics_.width) * intrinsics_.height;
   depth_m_.assign(n, std::numeric_limits<float>::quiet_NaN());
   normals_.assign(n, Eigen::Vector3f::Constant(std::numeric_limits<float>::quiet_NaN()));
+  labels_.clear();  // a scene without labels pays nothing for them
 }
 
-void DepthRenderer::draw(const TriangleMesh& mesh, const Eigen::Isometry3f& mesh_to_camera) {
+void DepthRenderer::draw(const TriangleMesh& mesh, const Eigen::Isometry3f& mesh_to_camera,
+                         const std::vector<std::uint8_t>* triangle_labels) {
   const int width = intrinsics_.width;
+  if (triangle_labels && triangle_labels->size() != mesh.triangles.size()) triangle_labels = nullptr;
+  if (triangle_labels && labels_.empty()) labels_.assign(depth_m_.size(), 0);
+  // Pixels an unlabelled mesh wins lose the label of what they hid, once any mesh was labelled.
+  std::uint8_t* labels = labels_.empty() ? nullptr : labels_.data();
   const int height = intrinsics_.height;
   const float fx = static_cast<float>(intrinsics_.fx);
   const float fy = static_cast<float>(intrinsics_.fy);
@@ -51,7 +57,8 @@ void DepthRenderer::draw(const TriangleMesh& mesh, const Eigen::Isometry3f& mesh
     screen_[i] = {fx * p.x() / p.z() + cx, fy * p.y() / p.z() + cy, 1.0f / p.z(), true};
   }
 
-  for (const auto& tri : mesh.triangles) {
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    const Eigen::Vector3i& tri = mesh.triangles[t];
     const ScreenVertex& s0 = screen_[static_cast<std::size_t>(tri[0])];
     const ScreenVertex& s1 = screen_[static_cast<std::size_t>(tri[1])];
     const ScreenVertex& s2 = screen_[static_cast<std::size_t>(tri[2])];
@@ -88,6 +95,8 @@ void DepthRenderer::draw(const TriangleMesh& mesh, const Eigen::Isometry3f& mesh
       float iz = iz2 + w0 * (iz0 - iz2) + w1 * (iz1 - iz2);
       float* depth_row = depth_m_.data() + static_cast<std::size_t>(v) * width;
       Eigen::Vector3f* normal_row = normals_.data() + static_cast<std::size_t>(v) * width;
+      std::uint8_t* label_row = labels ? labels + static_cast<std::size_t>(v) * width : nullptr;
+      const std::uint8_t label = triangle_labels ? (*triangle_labels)[t] : std::uint8_t{0};
       // A tiny negative tolerance keeps shared edges watertight despite the stepping's rounding.
       constexpr float kEdgeTolerance = -1e-6f;
       for (int u = umin; u <= umax; ++u, w0 += dw0_du, w1 += dw1_du, iz += diz_du) {
@@ -97,6 +106,7 @@ void DepthRenderer::draw(const TriangleMesh& mesh, const Eigen::Isometry3f& mesh
         if (!(z >= d)) {  // also true when d is NaN (empty)
           d = z;
           normal_row[u] = normal;
+          if (label_row) label_row[u] = label;
         }
       }
     }

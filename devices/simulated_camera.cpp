@@ -53,6 +53,7 @@ DepthFramePtr SimulatedCamera::renderFrame(std::uint64_t sequence, Clock::time_p
     frame->depth_m = *clean_depth;
   truth->normals = renderer_.normals();
   truth->depth_m = renderer_.depth_m();
+  truth->body_part = renderer_.labels();
   frame->truth = std::move(truth);
   return frame;
 }

@@ -56,6 +56,10 @@ struct FrameTruth {
   // wall, ...), 1 = the arm itself, 2 = the arm's depth shadow (no return). Empty without an arm;
   // normals and depth_m above stay the scene's, as if the arm were not there.
   std::vector<std::uint8_t> robot;
+  // Per pixel, the part of the person the scene's own surface there belongs to: a BodyPart value
+  // (engine/body_part.h; 0 = not the body), as `normals` the scene's, not the arm's. Empty when the
+  // scene does not label its parts.
+  std::vector<std::uint8_t> body_part;
   std::string description;
 };
 

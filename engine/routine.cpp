@@ -334,6 +334,8 @@ bool routineFromV2(const JsonValue& json, Routine* routine, double* repetitions,
         spec += (i ? "," : "") + std::to_string(static_cast<long>(rect->items[i].number));
     }
   }
+  // The limb presets are found by themselves (engine/segmentation_limbs.h).
+  if (spec.empty() && preset != "back" && parseRegionSpec("preset:" + preset, nullptr)) spec = "preset:" + preset;
   if (spec.empty()) {
     if (preset != "back") {
       *error = "\"region\": the " + preset + " has no automatic segmentation; the file needs a \"rect\" (a box drawn in the GUI)";

@@ -40,7 +40,8 @@ std::optional<RegionSpec> parseRegionSpec(const std::string& text, std::string* 
     return std::nullopt;
   };
   const std::size_t colon = text.find(':');
-  if (colon == std::string::npos) return failWith("expected box:..., mask:FILE, rect:U0,V0,U1,V1 or preset:back");
+  if (colon == std::string::npos)
+    return failWith("expected box:..., mask:FILE, rect:U0,V0,U1,V1, preset:back or preset:left-upper-arm (a limb)");
   const std::string kind = text.substr(0, colon);
   const std::string rest = text.substr(colon + 1);
   RegionSpec spec;
@@ -65,8 +66,29 @@ std::optional<RegionSpec> parseRegionSpec(const std::string& text, std::string* 
     return spec;
   }
   if (kind == "preset") {
-    if (rest != "back") return failWith("unknown preset (known: back)");
-    spec.kind = RegionKind::BackPreset;
+    if (rest == "back") {
+      spec.kind = RegionKind::BackPreset;
+      return spec;
+    }
+    const std::size_t at = rest.find('@');
+    const std::optional<BodyPart> part = bodyPartFromName(rest.substr(0, at));
+    constexpr BodyPart kLimbs[] = {BodyPart::LeftUpperArm, BodyPart::RightUpperArm, BodyPart::LeftForearm,
+                                   BodyPart::RightForearm, BodyPart::LeftLowerLeg, BodyPart::RightLowerLeg};
+    if (!part || std::find(std::begin(kLimbs), std::end(kLimbs), *part) == std::end(kLimbs))
+      return failWith("unknown preset (known: back, left-upper-arm, right-upper-arm, left-forearm, right-forearm, "
+                      "left-lower-leg, right-lower-leg)");
+    spec.kind = RegionKind::LimbPreset;
+    spec.limb = *part;
+    if (at != std::string::npos) {
+      if (!parseNumbers(rest.substr(at + 1), 4, &v)) return failWith("a limb's box needs four pixel numbers @U0,V0,U1,V1");
+      for (double x : v)
+        if (x < 0.0 || x != std::floor(x)) return failWith("box corners must be whole, non-negative pixels");
+      spec.limb_box = true;
+      spec.rect_u0 = static_cast<int>(std::min(v[0], v[2]));
+      spec.rect_u1 = static_cast<int>(std::max(v[0], v[2]));
+      spec.rect_v0 = static_cast<int>(std::min(v[1], v[3]));
+      spec.rect_v1 = static_cast<int>(std::max(v[1], v[3]));
+    }
     return spec;
   }
   if (kind == "mask") return failWith("mask regions are read from an image file by the caller");
@@ -79,6 +101,7 @@ void Segmenter::resize(int width, int height) {
   const auto n = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
   if (out_.width == width && out_.height == height && out_.mask.size() == n) return;
   previous_back_count_ = 0;  // last frame's back was in another image
+  limb_finder_.reset();
   out_.width = width;
   out_.height = height;
   out_.mask.assign(n, 0);
@@ -122,6 +145,13 @@ const Segmentation& Segmenter::run(const DepthFrame& frame) {
       break;
     case RegionKind::Rect: runRect(frame); break;
     case RegionKind::BackPreset: runBack(frame); break;
+    case RegionKind::LimbPreset: {
+      std::fill(out_.mask.begin(), out_.mask.end(), std::uint8_t{0});
+      const LimbSearchBox box{spec_.limb_box, spec_.rect_u0, spec_.rect_v0, spec_.rect_u1, spec_.rect_v1};
+      limb_reason_ = limb_finder_.find(frame, spec_.limb, box, config_.limbs, config_.near_m, config_.far_m,
+                                       config_.connect_step_per_m, config_.min_pixels, out_.mask.data());
+      break;
+    }
     case RegionKind::None:
       out_.reason = "no region chosen";
       out_.pixel_count = 0;
@@ -370,6 +400,12 @@ void Segmenter::finish() {
     suv += s1 * v;
   }
   out_.pixel_count = static_cast<int>(count);
+  if (spec_.kind == RegionKind::LimbPreset && limb_reason_) {  // the reason is worth more than "empty"
+    out_.bbox = count > 0 ? box : PixelBox{};
+    out_.status = RegionStatus::NotALimb;
+    out_.reason = limb_reason_;
+    return;
+  }
   if (count == 0) {
     out_.bbox = {};
     out_.status = RegionStatus::Empty;

@@ -1,11 +1,14 @@
 // Segmentation of the body region in a depth image: which pixels are "valid" for the method.
 // Four ways in: a Cartesian box (the paper's choice), an external mask (the hook for a learned
 // body-part segmenter), the nearest connected surface inside a rectangle (what the carer's GUI draws),
-// and the `back` preset (a torso seen from behind). Buffers are reused: once warm, run() does not
+// the `back` preset (a torso seen from behind) and the limb presets (an upper arm, a forearm or a lower
+// leg found by itself, engine/segmentation_limbs.h). Buffers are reused: once warm, run() does not
 // allocate unless the image size changes.
 #pragma once
 
+#include "engine/body_part.h"
 #include "engine/depth_frame.h"
+#include "engine/segmentation_limbs.h"
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -17,7 +20,7 @@
 
 namespace bath {
 
-enum class RegionKind { None = 0, Box, Mask, Rect, BackPreset };
+enum class RegionKind { None = 0, Box, Mask, Rect, BackPreset, LimbPreset };
 
 // The coordinates a box region is given in.
 enum class BoxFrame { Camera = 0, Base };
@@ -33,18 +36,27 @@ struct RegionSpec {
   std::vector<std::uint8_t> mask;
   int mask_width = 0;
   int mask_height = 0;
-  // Rect: inclusive pixel corners of the seed rectangle.
+  // Rect: inclusive pixel corners of the seed rectangle. LimbPreset: the carer's box the limb is
+  // looked for in, when limb_box is set.
   int rect_u0 = 0, rect_v0 = 0, rect_u1 = 0, rect_v1 = 0;
+  // LimbPreset: which limb (LeftUpperArm, RightUpperArm, LeftForearm, RightForearm, LeftLowerLeg,
+  // RightLowerLeg), and whether the rect above narrows the search.
+  BodyPart limb = BodyPart::None;
+  bool limb_box = false;
 };
 
-// Parses "box:XMIN,XMAX,YMIN,YMAX,ZMIN,ZMAX", "rect:U0,V0,U1,V1", "preset:back".
+// Parses "box:XMIN,XMAX,YMIN,YMAX,ZMIN,ZMAX", "rect:U0,V0,U1,V1", "preset:back", and the limb
+// presets "preset:left-upper-arm" (right-upper-arm, left-forearm, right-forearm, left-lower-leg,
+// right-lower-leg), optionally in a box: "preset:left-upper-arm@U0,V0,U1,V1".
 // "mask:FILE" needs an image reader, so the CLI loads the file and fills `mask` itself; here it is
 // rejected with a message saying so. nullopt and *error set (one line) on bad input.
 std::optional<RegionSpec> parseRegionSpec(const std::string& text, std::string* error);
 
 // Zero value = nothing found, so a default-constructed result is never mistaken for a region.
 // NotABack: the back preset found a surface, but not one shaped like a back (the reason says how).
-enum class RegionStatus { Empty = 0, Valid, TooSmall, BadInput, NotABack };
+// NotALimb: a limb preset found no such limb (the reason says why: no trunk, the arm against the
+// body, the box holding none of it, ...).
+enum class RegionStatus { Empty = 0, Valid, TooSmall, BadInput, NotABack, NotALimb };
 
 // Inclusive pixel bounds of the region.
 struct PixelBox {
@@ -106,6 +118,8 @@ struct SegmenterConfig {
   // The camera-frame box filter runs eight pixels at a time with AVX2 when the CPU has it (the same
   // mask); false forces the portable four-lane loop.
   bool use_avx2 = true;
+  // Limb presets (engine/segmentation_limbs.h).
+  LimbConfig limbs;
 };
 
 class Segmenter {
@@ -115,7 +129,10 @@ class Segmenter {
   void setSpec(RegionSpec spec) {
     spec_ = std::move(spec);
     previous_back_count_ = 0;
+    limb_finder_.reset();
   }
+  // The limb presets' finder: its trunk and figures of the last frame.
+  const LimbFinder& limbFinder() const { return limb_finder_; }
   const RegionSpec& spec() const { return spec_; }
   const SegmenterConfig& config() const { return config_; }
 
@@ -167,6 +184,8 @@ class Segmenter {
   int previous_back_count_ = 0;
   int previous_top_ = -1, previous_bottom_ = -1;
   const char* back_reason_ = nullptr;  // set by runBack when the body found is not a back
+  LimbFinder limb_finder_;
+  const char* limb_reason_ = nullptr;  // set by the limb presets when the limb is not found
 };
 
 }  // namespace bath

@@ -34,6 +34,9 @@ QString regionProblem(const Segmentation& s) {
     case RegionStatus::NotABack:
       return tr("No back found: what the camera sees nearest is not shaped like a person's back (too wide, too "
                 "small or flat). Seat the person with their back to the camera, or drag a box around the back.");
+    case RegionStatus::NotALimb:
+      return tr("That limb was not found: the camera sees no arm or leg apart from the body there (against the "
+                "body, hidden or out of view). Hold the limb out from the body, or drag a box around it.");
     case RegionStatus::Empty:
     case RegionStatus::Valid: break;
   }
@@ -83,11 +86,15 @@ void placeUnmapped(const DepthFrame& frame, const std::vector<Eigen::Vector2d>& 
 }  // namespace
 
 std::string regionSpecFor(const RoutineDocument& routine, QString* why) {
-  if (!routine.region_rect.isEmpty()) {
-    const QRect& r = routine.region_rect;
-    return "rect:" + std::to_string(r.left()) + "," + std::to_string(r.top()) + "," + std::to_string(r.right()) +
-           "," + std::to_string(r.bottom());
-  }
+  const QRect& r = routine.region_rect;
+  const std::string corners = std::to_string(r.left()) + "," + std::to_string(r.top()) + "," +
+                              std::to_string(r.right()) + "," + std::to_string(r.bottom());
+  // The limbs are found by themselves; a dragged box narrows the search to it (and a box holding no
+  // limb is refused with the reason, not taken for one).
+  const std::string limb = "preset:" + routine.region_preset.toStdString();
+  if (routine.region_preset != QLatin1String("back") && parseRegionSpec(limb, nullptr))
+    return r.isEmpty() ? limb : limb + "@" + corners;
+  if (!r.isEmpty()) return "rect:" + corners;
   if (routine.region_preset == QLatin1String("back")) return "preset:back";
   if (why) *why = dragBoxHint(routine.region_preset);
   return {};

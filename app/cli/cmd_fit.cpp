@@ -36,9 +36,12 @@ CommandSpec fitSpec() {
             "box:XMIN,XMAX,YMIN,YMAX,ZMIN,ZMAX  Cartesian filter, camera frame, metres\n"
             "mask:FILE  8-bit image, non-zero = region\n"
             "rect:U0,V0,U1,V1  nearest connected surface in that rectangle\n"
-            "preset:back  a torso seen from behind")
+            "preset:back  a torso seen from behind\n"
+            "preset:LIMB[@U0,V0,U1,V1]  a limb found by itself (optionally in that box): left-upper-arm,\n"
+            "  right-upper-arm, left-forearm, right-forearm, left-lower-leg, right-lower-leg")
       .required()
-      .words({"preset:back", "rect:", "box:", "mask:"})
+      .words({"preset:back", "preset:left-upper-arm", "preset:right-upper-arm", "preset:left-forearm",
+              "preset:right-forearm", "preset:left-lower-leg", "preset:right-lower-leg", "rect:", "box:", "mask:"})
       .text("path", "NAME", "a library path")
       .required()
       .words(pathWords())

@@ -75,8 +75,10 @@ bath::cli::CommandSpec runSpec() {
       .text("frame-id", "ID", "DDS header frame (default base_link)")
       .text("region", "SPEC",
             "segmentation (overrides the routine's region_spec, default preset:back):\n"
-            "preset:back | rect:U0,V0,U1,V1 | box:XMIN,XMAX,YMIN,YMAX,ZMIN,ZMAX")
-      .words({"preset:back", "rect:", "box:"})
+            "preset:back | preset:LIMB[@U0,V0,U1,V1] (left-upper-arm, right-forearm, left-lower-leg, ...) |\n"
+            "rect:U0,V0,U1,V1 | box:XMIN,XMAX,YMIN,YMAX,ZMIN,ZMAX")
+      .words({"preset:back", "preset:left-upper-arm", "preset:right-upper-arm", "preset:left-forearm",
+              "preset:right-forearm", "preset:left-lower-leg", "preset:right-lower-leg", "rect:", "box:"})
       .text("obstacle", "CX,CY,R[,MARGIN]",
             "a disk the motion goes around, canonical units (added to the routine's obstacles)")
       .repeatable()

@@ -37,3 +37,8 @@ endif()
 # The picture of docs/self-filter.md (run by hand: build-ci/tests/tools/bath_self_filter_picture OUT.png).
 add_executable(bath_self_filter_picture ${CMAKE_CURRENT_SOURCE_DIR}/self_filter_picture.cpp)
 target_link_libraries(bath_self_filter_picture PRIVATE bath::engine bath::devices opencv_core opencv_imgcodecs)
+
+# The picture of the limb section in docs/researcher-guide.md (run by hand:
+# build-ci/tests/tools/bath_limbs_picture CAMERA OUT.png [REGION...]).
+add_executable(bath_limbs_picture ${CMAKE_CURRENT_SOURCE_DIR}/limbs_picture.cpp)
+target_link_libraries(bath_limbs_picture PRIVATE bath::engine bath::devices opencv_core opencv_imgcodecs)
