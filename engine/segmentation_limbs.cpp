@@ -253,19 +253,48 @@ void LimbFinder::growTrunk(const DepthFrame& frame, int trunk, const LimbConfig&
     }
   torso_.assign(n, 0);
   const double limit = 3.0 * config.core_radius_m * frame.intrinsics.fx;
-  int count = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const bool grown = surface_[i] == surface && dist_[i] < kFar && dist_[i] * static_cast<double>(depth[i]) <= limit;
-    if (!grown) {
-      core_[i] = surface_[i] == surface ? 0 : core_[i];  // not within any core's reach: thin
-      continue;
-    }
-    if (core_[i] == trunk) {
-      torso_[i] = 1;
-      ++count;
-    }
+    if (!grown && surface_[i] == surface) core_[i] = 0;  // not within any core's reach: thin
   }
   // core_ of the trunk's surface now: 0 = thin, else the core whose grown outline holds the pixel.
+  // Cores whose grown outlines meet are one trunk (a waist narrowing the core in two, a seat below).
+  std::vector<int>& root = core_root_;
+  root.resize(cores_.size());
+  for (std::size_t c = 0; c < root.size(); ++c) root[c] = static_cast<int>(c);
+  auto find = [&](int c) {
+    while (root[static_cast<std::size_t>(c)] != c) c = root[static_cast<std::size_t>(c)] = root[static_cast<std::size_t>(root[static_cast<std::size_t>(c)])];
+    return c;
+  };
+  for (int v = 0; v < h; ++v)
+    for (int u = 0; u < w; ++u) {
+      const std::size_t i = static_cast<std::size_t>(v) * w + u;
+      if (surface_[i] != surface || core_[i] == 0) continue;
+      for (const std::size_t j : {u + 1 < w ? i + 1 : i, v + 1 < h ? i + static_cast<std::size_t>(w) : i}) {
+        if (j == i || surface_[j] != surface || core_[j] == 0 || core_[j] == core_[i]) continue;
+        const int a = find(core_[i]), b = find(core_[j]);
+        if (a != b) root[static_cast<std::size_t>(std::max(a, b))] = std::min(a, b);
+      }
+    }
+  const int trunk_root = find(trunk);
+  Part merged = cores_[static_cast<std::size_t>(trunk)];
+  for (std::size_t c = 1; c < cores_.size(); ++c) {
+    if (static_cast<int>(c) == trunk || find(static_cast<int>(c)) != trunk_root) continue;
+    const Part& o = cores_[c];
+    merged.size += o.size;
+    merged.depth_sum += o.depth_sum;
+    merged.u_min = std::min(merged.u_min, o.u_min);
+    merged.u_max = std::max(merged.u_max, o.u_max);
+    merged.v_min = std::min(merged.v_min, o.v_min);
+    merged.v_max = std::max(merged.v_max, o.v_max);
+  }
+  cores_[static_cast<std::size_t>(trunk)] = merged;
+  int count = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (surface_[i] != surface || core_[i] == 0 || find(core_[i]) != trunk_root) continue;
+    torso_[i] = 1;
+    ++count;
+  }
   diagnostics_.torso_pixels = count;
 }
 
@@ -401,7 +430,8 @@ int LimbFinder::addShoulder(const DepthFrame& frame, int c, const Eigen::Vector3
         hi_px = {u, v};
       }
     }
-  if (lo_px.x() < 0 || (hi_px - lo_px).norm() < 2.0) return 0;
+  // A line much longer than the arm is thick runs along the trunk's side, not across the shoulder.
+  if (lo_px.x() < 0 || (hi_px - lo_px).norm() < 2.0 || (hi_px - lo_px).norm() > 2.0 * thickness_px) return 0;
   const Eigen::Vector2d chord = (hi_px - lo_px).normalized();
   Eigen::Vector2d normal(-chord.y(), chord.x());
   if ((ahead_px - lo_px).dot(normal) < 0.0) normal = -normal;  // towards the arm
@@ -538,9 +568,13 @@ const char* LimbFinder::find(const DepthFrame& frame, BodyPart part, const LimbS
     reset();
     return kNoKnee;
   }
+  // A cut moves at most kKeepCutFraction * kCutSmoothing of the limb per frame: a frame whose bend
+  // the noise put elsewhere (at the wrist, say) pulls it a little, a real move gets there in frames.
   auto smooth = [&](double now, double* previous) {
-    if (*previous >= 0.0 && std::abs(now - *previous) < kKeepCutFraction * end_px)
-      now = *previous + kCutSmoothing * (now - *previous);
+    if (*previous >= 0.0) {
+      const double limit = kKeepCutFraction * kCutSmoothing * end_px;
+      now = *previous + std::clamp(kCutSmoothing * (now - *previous), -limit, limit);
+    }
     *previous = now;
     return now;
   };

@@ -97,6 +97,7 @@ class LimbFinder {
   std::vector<int> dist_;      // chamfer distance (3 per pixel step) to the surface's outline / to a core
   std::vector<int> core_;      // core of each pixel (0 = none); after growTrunk, the nearest core
   std::vector<Part> cores_;
+  std::vector<int> core_root_;  // cores joined into one trunk (union-find)
   std::vector<std::uint8_t> torso_;
   std::vector<int> thin_;      // thin part of each pixel (0 = none)
   std::vector<Part> thins_;

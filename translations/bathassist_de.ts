@@ -143,6 +143,10 @@
         <translation>Ziehen Sie im Tiefenbild einen Rahmen um den Bereich „%1“.</translation>
     </message>
     <message>
+        <source>That limb was not found: the camera sees no arm or leg apart from the body there (against the body, hidden or out of view). Hold the limb out from the body, or drag a box around it.</source>
+        <translation>Diese Gliedmaße wurde nicht gefunden: Die Kamera sieht dort keinen Arm und kein Bein abseits vom Körper (am Körper anliegend, verdeckt oder außerhalb des Bildes). Halten Sie die Gliedmaße vom Körper weg oder ziehen Sie einen Rahmen darum.</translation>
+    </message>
+    <message>
         <source>No back found: what the camera sees nearest is not shaped like a person&apos;s back (too wide, too small or flat). Seat the person with their back to the camera, or drag a box around the back.</source>
         <translation>Keinen Rücken gefunden: Was die Kamera am nächsten sieht, hat nicht die Form eines menschlichen Rückens (zu breit, zu klein oder flach). Setzen Sie die Person mit dem Rücken zur Kamera oder ziehen Sie einen Rahmen um den Rücken.</translation>
     </message>

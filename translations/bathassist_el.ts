@@ -143,6 +143,10 @@
         <translation>Σύρετε ένα πλαίσιο στην εικόνα βάθους γύρω από την περιοχή «%1».</translation>
     </message>
     <message>
+        <source>That limb was not found: the camera sees no arm or leg apart from the body there (against the body, hidden or out of view). Hold the limb out from the body, or drag a box around it.</source>
+        <translation>Το άκρο δεν βρέθηκε: η κάμερα δεν βλέπει εκεί χέρι ή πόδι χωριστά από το σώμα (ακουμπά στο σώμα, είναι κρυμμένο ή εκτός εικόνας). Κρατήστε το άκρο μακριά από το σώμα ή σύρετε ένα πλαίσιο γύρω του.</translation>
+    </message>
+    <message>
         <source>No back found: what the camera sees nearest is not shaped like a person&apos;s back (too wide, too small or flat). Seat the person with their back to the camera, or drag a box around the back.</source>
         <translation>Δεν βρέθηκε πλάτη: αυτό που βλέπει η κάμερα πιο κοντά δεν έχει το σχήμα ανθρώπινης πλάτης (πολύ φαρδύ, πολύ μικρό ή επίπεδο). Καθίστε το άτομο με την πλάτη προς την κάμερα ή σύρετε ένα πλαίσιο γύρω από την πλάτη.</translation>
     </message>

@@ -143,6 +143,10 @@
         <translation>Trascina un riquadro attorno alla zona «%1» sull&apos;immagine di profondità.</translation>
     </message>
     <message>
+        <source>That limb was not found: the camera sees no arm or leg apart from the body there (against the body, hidden or out of view). Hold the limb out from the body, or drag a box around it.</source>
+        <translation>Arto non trovato: la telecamera non vede lì nessun braccio o gamba staccati dal corpo (appoggiati al corpo, nascosti o fuori dall&apos;immagine). Tenete l&apos;arto lontano dal corpo, oppure tracciate un riquadro intorno ad esso.</translation>
+    </message>
+    <message>
         <source>No back found: what the camera sees nearest is not shaped like a person&apos;s back (too wide, too small or flat). Seat the person with their back to the camera, or drag a box around the back.</source>
         <translation>Nessuna schiena trovata: ciò che la telecamera vede più vicino non ha la forma della schiena di una persona (troppo largo, troppo piccolo o piatto). Fate sedere la persona con la schiena rivolta alla telecamera, oppure tracciate un riquadro intorno alla schiena.</translation>
     </message>
