@@ -7,6 +7,7 @@
 #include "devices/simulated_camera.h"
 
 #include <filesystem>
+#include <utility>
 
 #if BATH_HAVE_OPENNI2
 #include "devices/openni2/openni2_camera.h"
@@ -24,6 +25,7 @@ std::vector<CameraSpecHelp> cameraSpecs() {
       {"sim:back", "simulated Kinect v2, a seated person's back, breathing and swaying (experiment 3)"},
       {"sim:cylinder", "simulated Kinect v2, a limb stand-in: a 4.5 cm-radius cylinder 1 m away, level"},
       {"sim:cylinder-moving", "simulated Kinect v2, the cylinder swinging ±10° and bobbing 2 cm (20 s cycle)"},
+      {"sim:arms", "simulated Kinect v2, the seated person from behind holding both arms out to be washed"},
       {"seq:DIR", "a recorded folder: own recording, PCL ImageGrabber TIFF, PNG + calibration, or PCD files"},
       {"pcd:FILE", "one organized .pcd file (ascii, binary or binary_compressed), repeated"},
   };
@@ -58,14 +60,16 @@ std::unique_ptr<Camera> makeCamera(const std::string& spec, const CameraOptions&
     cylinder.moving = spec == "sim:cylinder-moving";
     return simulated(std::make_unique<CylinderScene>(cylinder));
   }
-  if (spec == "sim:back" || spec.rfind("sim:back:", 0) == 0) {
-    const std::string mesh = spec == "sim:back" ? BackScene::defaultMeshPath() : rest("sim:back:");
-    auto scene = BackScene::load(mesh, error);
+  for (const auto& [name, pose] : {std::pair{"sim:back", SeatedPose::ArmsDown}, std::pair{"sim:arms", SeatedPose::ArmsRaised}}) {
+    const std::string prefix = std::string(name) + ":";
+    if (spec != name && spec.rfind(prefix, 0) != 0) continue;
+    const std::string mesh = spec == name ? BackScene::defaultMeshPath() : rest(prefix);
+    auto scene = BackScene::load(mesh, error, pose);
     if (!scene) {
       // The default mesh comes with the program; say which setting moves it, not only the path.
       std::error_code ec;
-      if (spec == "sim:back" && error && !std::filesystem::exists(mesh, ec))
-        *error = "sim:back: no body mesh at " + mesh + " (it comes with the program; BATH_DATA_DIR overrides its folder)";
+      if (spec == name && error && !std::filesystem::exists(mesh, ec))
+        *error = spec + ": no body mesh at " + mesh + " (it comes with the program; BATH_DATA_DIR overrides its folder)";
       return nullptr;
     }
     return simulated(std::move(scene));
