@@ -66,6 +66,9 @@ struct RobotMount {
   Eigen::Isometry3d base_in_camera = defaultBase();
   // The elbow is lifted towards this direction (camera frame), up and out to the side.
   Eigen::Vector3d elbow_hint = Eigen::Vector3d(0.5, -1.0, -0.3);
+  // Where the tool waits before a routine (camera frame): beside the person below the base, the arm
+  // folded out of the camera's view of the back, so the camera sees the start of the path.
+  Eigen::Vector3d parked_tool = Eigen::Vector3d(0.40, -0.10, 0.80);
 
   static Eigen::Isometry3d defaultBase() {
     // The base's z axis (its shoulder joint's offset) points at the camera: x stays, y and z turn over.

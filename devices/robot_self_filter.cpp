@@ -32,12 +32,110 @@ void RobotSelfFilter::recordPose(Clock::time_point stamp, const Pose& executed) 
 
 std::shared_ptr<DepthFrame> RobotSelfFilter::outputFrame() {
   // The mapper, the engine and a viewer hold a few at most; a bounded pool recycles the buffers
-  // nobody holds any more (no allocation per frame once warm).
-  for (const auto& f : pool_)
-    if (f.use_count() == 1) return f;
+  // nobody holds any more (no allocation per frame once warm). A recycled frame's unobserved marks
+  // are cleared where it had them; fillAcrossBand() sets this frame's.
+  const std::size_t n = static_cast<std::size_t>(intrinsics_.width) * static_cast<std::size_t>(intrinsics_.height);
+  for (Pooled& p : pool_) {
+    if (p.frame.use_count() != 1) continue;
+    if (p.frame->unobserved.size() != n) {
+      p.frame->unobserved.assign(n, 0);
+    } else if (!p.unobserved.empty()) {
+      const std::size_t w = static_cast<std::size_t>(intrinsics_.width);
+      std::fill(p.frame->unobserved.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(p.unobserved.v0) * w),
+                p.frame->unobserved.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(p.unobserved.v1 + 1) * w),
+                std::uint8_t{0});
+    }
+    p.unobserved = PixelRect{};
+    return p.frame;
+  }
   auto f = std::make_shared<DepthFrame>();
-  if (pool_.size() < 6) pool_.push_back(f);
+  f->unobserved.assign(n, 0);
+  if (pool_.size() < 6) pool_.push_back({f, PixelRect{}});
   return f;
+}
+
+PixelRect RobotSelfFilter::fillAcrossBand(DepthFrame* f) {
+  PixelRect marked;
+  const PixelRect& now = raster_->rect();
+  if (now.empty()) return marked;
+  const int w = intrinsics_.width;
+  const std::vector<int>& row_u0 = raster_->rowU0();
+  const std::vector<int>& row_u1 = raster_->rowU1();
+  const auto max_step = static_cast<float>(config_.fill_max_step_m);
+  // The surface beside a run: the first depth within a few pixels (an edge pixel may have none).
+  constexpr int kLook = 3;
+  for (int v = now.v0; v <= now.v1; ++v) {
+    const std::size_t rv = static_cast<std::size_t>(v);
+    const std::size_t row = rv * static_cast<std::size_t>(w);
+    float* depth = f->depth_m.data() + row;
+    std::uint8_t* unseen = f->unobserved.data() + row;
+    const std::uint8_t* label = labels_.data() + row;
+    const std::uint8_t* kept = remembered_.data() + row;
+    for (int u = row_u0[rv]; u <= row_u1[rv];) {
+      if (label[u] == kLabelBody || kept[u]) {
+        ++u;
+        continue;
+      }
+      const int a = u;
+      while (u <= row_u1[rv] && label[u] != kLabelBody && !kept[u]) ++u;
+      const int b = u - 1;  // [a, b]: hidden, no depth
+      if (b - a + 1 > config_.fill_max_px) continue;
+      int l = a - 1, r = b + 1;
+      while (l >= 0 && l > a - 1 - kLook && !std::isfinite(depth[l])) --l;
+      while (r < w && r < b + 1 + kLook && !std::isfinite(depth[r])) ++r;
+      if (l < 0 || r >= w || !std::isfinite(depth[l]) || !std::isfinite(depth[r])) continue;
+      const float zl = depth[l], zr = depth[r];
+      if (!(std::abs(zl - zr) <= max_step)) continue;
+      const float slope = (zr - zl) / static_cast<float>(r - l);
+      for (int x = l + 1; x < r; ++x) {
+        if (std::isfinite(depth[x])) continue;
+        depth[x] = zl + slope * static_cast<float>(x - l);
+        unseen[x] = 1;
+        ++stats_.filled_pixels;
+      }
+      if (marked.empty()) marked = {l + 1, v, r - 1, v};
+      else marked = {std::min(marked.u0, l + 1), marked.v0, std::max(marked.u1, r - 1), v};
+    }
+  }
+  // What a row could not bridge (the band runs along the row, or past the body's outline on one
+  // side of it) is tried down its column: a band across the shoulder has body above and below it.
+  const std::size_t sw = static_cast<std::size_t>(w);
+  const int h = intrinsics_.height;
+  for (int u = now.u0; u <= now.u1; ++u) {
+    const std::size_t cu = static_cast<std::size_t>(u);
+    float* depth = f->depth_m.data() + cu;
+    auto open = [&](int v) {
+      const std::size_t i = static_cast<std::size_t>(v) * sw + cu;
+      return labels_[i] != kLabelBody && !remembered_[i] && !std::isfinite(depth[static_cast<std::size_t>(v) * sw]);
+    };
+    for (int v = now.v0; v <= now.v1;) {
+      if (!open(v)) {
+        ++v;
+        continue;
+      }
+      const int a = v;
+      while (v <= now.v1 && open(v)) ++v;
+      const int b = v - 1;
+      if (b - a + 1 > config_.fill_max_px) continue;
+      int t = a - 1, d = b + 1;
+      while (t >= 0 && t > a - 1 - kLook && !std::isfinite(depth[static_cast<std::size_t>(t) * sw])) --t;
+      while (d < h && d < b + 1 + kLook && !std::isfinite(depth[static_cast<std::size_t>(d) * sw])) ++d;
+      if (t < 0 || d >= h) continue;
+      const float zt = depth[static_cast<std::size_t>(t) * sw], zd = depth[static_cast<std::size_t>(d) * sw];
+      if (!std::isfinite(zt) || !std::isfinite(zd) || !(std::abs(zt - zd) <= max_step)) continue;
+      const float slope = (zd - zt) / static_cast<float>(d - t);
+      for (int y = t + 1; y < d; ++y) {
+        float& z = depth[static_cast<std::size_t>(y) * sw];
+        if (std::isfinite(z)) continue;
+        z = zt + slope * static_cast<float>(y - t);
+        f->unobserved[static_cast<std::size_t>(y) * sw + cu] = 1;
+        ++stats_.filled_pixels;
+      }
+      if (marked.empty()) marked = {u, t + 1, u, d - 1};
+      else marked = {std::min(marked.u0, u), std::min(marked.v0, t + 1), std::max(marked.u1, u), std::max(marked.v1, d - 1)};
+    }
+  }
+  return marked;
 }
 
 SelfFilterResult RobotSelfFilter::filter(const DepthFramePtr& frame) {
@@ -142,6 +240,9 @@ SelfFilterResult RobotSelfFilter::filter(const DepthFramePtr& frame) {
       }
     }
   }
+  const PixelRect filled = fillAcrossBand(f.get());
+  for (Pooled& p : pool_)
+    if (p.frame == f) p.unobserved = filled;
   labelled_ = now;
   previous_ = frame;
   newest_ = f;

@@ -37,6 +37,12 @@ struct RobotSelfFilterConfig {
   double max_expired_fraction = 0.25;
   double max_remembered_fraction = 1.0;
   double window_radius_m = 0.03;  // the fitter's window (engine/surface_pose.h)
+  // A hidden pixel with no young memory is filled in along its row from the surface either side of
+  // the arm's band (marked DepthFrame::unobserved: it joins the region, never is part of it), when
+  // the two sides are within this depth of each other and the gap is at most fill_max_px long;
+  // else it has no return. So the arm's band does not cut the body in two for the segmentation.
+  double fill_max_step_m = 0.08;
+  int fill_max_px = 200;
   Eigen::Isometry3d camera_to_base = Eigen::Isometry3d::Identity();
   RobotMount mount;
 };
@@ -48,6 +54,7 @@ struct SelfFilterFrameStats {
   std::size_t robot_pixels = 0;
   std::size_t shadow_pixels = 0;
   std::size_t remembered_pixels = 0;  // hidden pixels given their remembered depth
+  std::size_t filled_pixels = 0;      // hidden pixels filled in from either side (unobserved)
 };
 
 class RobotSelfFilter final : public SelfFilter {
@@ -66,6 +73,9 @@ class RobotSelfFilter final : public SelfFilter {
 
  private:
   std::shared_ptr<DepthFrame> outputFrame();
+  // Fills the hidden pixels without a young memory along each row of the arm's band (see
+  // fill_max_step_m); returns the rows it marked unobserved.
+  PixelRect fillAcrossBand(DepthFrame* f);
 
   std::shared_ptr<const RobotModel> model_;
   RobotSelfFilterConfig config_;
@@ -80,7 +90,11 @@ class RobotSelfFilter final : public SelfFilter {
   std::vector<int> labelled_u0_, labelled_u1_;  // ... row by row
   DepthFramePtr previous_;                     // the previous raw frame
   std::shared_ptr<const DepthFrame> newest_;   // the newest filtered frame
-  std::vector<std::shared_ptr<DepthFrame>> pool_;
+  struct Pooled {
+    std::shared_ptr<DepthFrame> frame;
+    PixelRect unobserved;  // where its `unobserved` may be non-zero
+  };
+  std::vector<Pooled> pool_;
   SelfFilterFrameStats stats_;
 };
 

@@ -81,6 +81,10 @@ struct DepthFrame {
   // monotonic `stamp` above stays the time of arrival, which is what staleness is judged on.
   std::string frame_id;
   std::int64_t source_stamp_ns = 0;
+  // Per pixel, 1 where this frame did not see the depth it holds: the self-filter's band over the
+  // arm, filled in from the surface around it so that segmentation can join the body across the arm
+  // (devices/robot_self_filter.h). Such a pixel is never part of a region. Empty = every depth seen.
+  std::vector<std::uint8_t> unobserved;
 
   int width() const { return intrinsics.width; }
   int height() const { return intrinsics.height; }

@@ -128,9 +128,28 @@ const Segmentation& Segmenter::run(const DepthFrame& frame) {
       out_.bbox = {};
       return out_;
   }
+  dropUnobserved(frame);
   finish();
   rememberBack();
   return out_;
+}
+
+void Segmenter::dropUnobserved(const DepthFrame& frame) {
+  if (frame.unobserved.size() != out_.mask.size()) return;
+  // Both hold 0 or 1 per byte: eight pixels per step.
+  std::uint8_t* mask = out_.mask.data();
+  const std::uint8_t* unseen = frame.unobserved.data();
+  const std::size_t n = out_.mask.size();
+  std::size_t i = 0;
+  for (; i + 8 <= n; i += 8) {
+    std::uint64_t m, x;
+    std::memcpy(&m, mask + i, sizeof m);
+    std::memcpy(&x, unseen + i, sizeof x);
+    if ((m & x) == 0) continue;
+    m &= ~x;
+    std::memcpy(mask + i, &m, sizeof m);
+  }
+  for (; i < n; ++i) mask[i] = static_cast<std::uint8_t>(mask[i] & ~unseen[i] & 1u);
 }
 
 #if defined(__x86_64__)

@@ -142,6 +142,9 @@ class Segmenter {
   // After finish(): what the next frame's back preset starts from (nothing unless this was a back).
   void rememberBack();
   static bool usableDepth(float z, double near_m, double far_m) { return z >= near_m && z <= far_m; }  // NaN fails
+  // Takes the pixels the frame did not see (DepthFrame::unobserved: the arm's band, filled in so the
+  // region holds together across it) out of the mask: they join a region but are never part of it.
+  void dropUnobserved(const DepthFrame& frame);
   // Fills bbox, count and moments from the mask (one pass), then judges plausibility.
   void finish();
 

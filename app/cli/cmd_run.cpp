@@ -195,7 +195,10 @@ int runCommand(const bath::cli::ParsedArgs& args) {
   ArmOptions arm_options;
   Camera* cam = camera.get();
   arm_options.surface = [cam] { return cam->latest(); };
-  arm_options.initial_pose.position = Eigen::Vector3d(0.0, 0.0, 0.5);
+  // A simulated arm before a simulated camera starts parked (RobotMount::parked_tool), out of
+  // the camera's view of the back, whether it is drawn or not (so runs with and without it compare).
+  arm_options.initial_pose.position =
+      sim_camera && arm_spec == "sim" ? method.camera_to_base * RobotMount{}.parked_tool : Eigen::Vector3d(0.0, 0.0, 0.5);
   arm_options.dds_domain_id = static_cast<int>(domain);
   if (args.has("frame-id")) arm_options.dds_frame_id = args.text("frame-id");
   auto arm = makeArm(arm_spec, arm_options, &error);

@@ -2,8 +2,11 @@
 // of it: every arm pixel is masked, at the pose interpolated at the frame's stamp; hidden pixels
 // keep their last unhidden depth for the memory age and no longer; a frame newer than the newest
 // robot pose by more than 0.1 s is refused with its reason.
+#include "devices/back_scene.h"
 #include "devices/robot_renderer.h"
 #include "devices/robot_self_filter.h"
+#include "devices/simulated_camera.h"
+#include "engine/segmentation.h"
 
 #include <gtest/gtest.h>
 
@@ -124,7 +127,11 @@ TEST(SelfFilter, a_hidden_pixel_keeps_its_last_depth_for_the_memory_age_and_then
   // 1.5 s after it was last seen, past the 1 s memory: no depth, and the window is refused.
   r = filter.filter(rig.frame(rig.t0 + milliseconds(1500), over, &truth));
   ASSERT_TRUE(r.ok) << r.reason;
-  EXPECT_TRUE(std::isnan(r.frame->depth_m[centre]));
+  // It is not the remembered 0.95 m any more: the wall either side of the arm fills it in for the
+  // segmentation, marked unobserved (never part of a region).
+  EXPECT_FALSE(filter.remembered()[centre]);
+  EXPECT_EQ(r.frame->unobserved[centre], 1);
+  EXPECT_NEAR(r.frame->depth_m[centre], 1.0f, 1e-3f);
   w = filter.checkWindow(target, 0.2);
   EXPECT_FALSE(w.ok);
   EXPECT_EQ(w.reason, "hidden by the arm for 1.5 s (the surface memory keeps 1.0 s)");
@@ -144,6 +151,72 @@ TEST(SelfFilter, a_window_mostly_from_memory_is_refused_with_its_reason) {
   const HiddenWindow w = filter.checkWindow(SelfFilterRig::tool(0.0, 0.0), 0.2);
   EXPECT_FALSE(w.ok);
   EXPECT_NE(w.reason.find("of the window would come from memory (at most 50 %)"), std::string::npos) << w.reason;
+}
+
+// sim:back with the arm drawn in and held still over the back (a halt: what it hides has not been
+// seen since it came, or longer than the memory keeps), at twelve places across the back: the
+// forearm's band runs from the tool over the body to the right shoulder. Filled in across the band
+// (marked unobserved), the back preset finds the whole back at every place (95 % of the arm-free
+// back is in the region or hidden by the arm) and never takes a filled pixel; with the fill off
+// (fill_max_px = 0) the band cuts the body's rows and the back is lost or loses a part of itself
+// beyond the band at some places (the check can fail).
+int validBacksWithTheArmOver(int fill_max_px, std::size_t* filled_in_region) {
+  std::string error;
+  auto model = RobotModel::load(RobotModel::defaultPath(), &error);
+  EXPECT_TRUE(model) << error;
+  if (!model) return -1;
+  int valid = 0;
+  *filled_in_region = 0;
+  const Clock::time_point t0{std::chrono::hours(1)};
+  auto free_scene = BackScene::load(BackScene::defaultMeshPath(), &error);
+  EXPECT_TRUE(free_scene) << error;
+  if (!free_scene) return -1;
+  SimulatedCamera free_camera(std::move(free_scene), 30.0, 3);
+  Segmenter free_segmenter(*parseRegionSpec("preset:back", &error));
+  const Segmentation free_back = free_segmenter.run(*free_camera.renderFrame(1, t0));
+  EXPECT_TRUE(free_back.valid()) << free_back.reason;
+  for (double y : {-0.10, 0.02, 0.14})
+    for (double x : {-0.12, -0.04, 0.04, 0.12}) {
+      auto scene = BackScene::load(BackScene::defaultMeshPath(), &error);
+      EXPECT_TRUE(scene) << error;
+      if (!scene) return -1;
+      Pose tool;
+      tool.position = Eigen::Vector3d(x, y, 0.78);
+      SimulatedCamera camera(std::move(scene), 30.0, 3);
+      camera.setRobot(model, RobotMount{}, [&](Clock::time_point, Pose* p) {
+        *p = tool;
+        return true;
+      });
+      RobotSelfFilterConfig config;
+      config.fill_max_px = fill_max_px;
+      RobotSelfFilter filter(model, config);
+      Segmenter segmenter(*parseRegionSpec("preset:back", &error));
+      filter.recordPose(t0, tool);
+      const SelfFilterResult r = filter.filter(camera.renderFrame(1, t0));
+      EXPECT_TRUE(r.ok) << r.reason;
+      if (!r.ok) return -1;
+      const Segmentation& seg = segmenter.run(*r.frame);
+      if (!seg.valid()) continue;
+      // Of the back without the arm, what this region holds or the arm hides.
+      std::size_t back = 0, kept = 0;
+      for (std::size_t j = 0; j < seg.mask.size(); ++j) {
+        *filled_in_region += seg.mask[j] && r.frame->unobserved[j];
+        if (!free_back.mask[j]) continue;
+        ++back;
+        kept += seg.mask[j] || filter.labels()[j] != kLabelBody;
+      }
+      valid += static_cast<double>(kept) / static_cast<double>(back) >= 0.95 ? 1 : 0;
+    }
+  return valid;
+}
+
+TEST(SelfFilter, filled_in_across_the_arms_band_the_back_holds_together_and_without_the_fill_it_comes_apart) {
+  std::size_t filled_in_region = 0;
+  const int with_fill = validBacksWithTheArmOver(200, &filled_in_region);
+  EXPECT_EQ(with_fill, 12) << "places with the whole back, of 12";
+  EXPECT_EQ(filled_in_region, 0u) << "filled-in pixels taken into the region";
+  const int without_fill = validBacksWithTheArmOver(0, &filled_in_region);
+  EXPECT_LE(without_fill, 9) << "without the fill the band should cut the back at a quarter of the places or more";
 }
 
 }  // namespace
