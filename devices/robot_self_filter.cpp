@@ -79,13 +79,19 @@ PixelRect RobotSelfFilter::fillAcrossBand(DepthFrame* f) {
       const int a = u;
       while (u <= row_u1[rv] && label[u] != kLabelBody && !kept[u]) ++u;
       const int b = u - 1;  // [a, b]: hidden, no depth
-      if (b - a + 1 > config_.fill_max_px) continue;
       int l = a - 1, r = b + 1;
       while (l >= 0 && l > a - 1 - kLook && !std::isfinite(depth[l])) --l;
       while (r < w && r < b + 1 + kLook && !std::isfinite(depth[r])) ++r;
-      if (l < 0 || r >= w || !std::isfinite(depth[l]) || !std::isfinite(depth[r])) continue;
+      if (b - a + 1 > config_.fill_max_px || l < 0 || r >= w || !std::isfinite(depth[l]) || !std::isfinite(depth[r]) ||
+          !(std::abs(depth[l] - depth[r]) <= max_step)) {
+        // Left for the columns: only their rows [v0, v1] over [a, b] need looking at.
+        for (int x = a; x <= b; ++x) {
+          column_v0_[static_cast<std::size_t>(x)] = std::min(column_v0_[static_cast<std::size_t>(x)], v);
+          column_v1_[static_cast<std::size_t>(x)] = v;
+        }
+        continue;
+      }
       const float zl = depth[l], zr = depth[r];
-      if (!(std::abs(zl - zr) <= max_step)) continue;
       const float slope = (zr - zl) / static_cast<float>(r - l);
       for (int x = l + 1; x < r; ++x) {
         if (std::isfinite(depth[x])) continue;
@@ -103,12 +109,16 @@ PixelRect RobotSelfFilter::fillAcrossBand(DepthFrame* f) {
   const int h = intrinsics_.height;
   for (int u = now.u0; u <= now.u1; ++u) {
     const std::size_t cu = static_cast<std::size_t>(u);
+    const int col_v0 = column_v0_[cu], col_v1 = column_v1_[cu];
+    column_v0_[cu] = h;
+    column_v1_[cu] = -1;
+    if (col_v1 < col_v0) continue;
     float* depth = f->depth_m.data() + cu;
     auto open = [&](int v) {
       const std::size_t i = static_cast<std::size_t>(v) * sw + cu;
       return labels_[i] != kLabelBody && !remembered_[i] && !std::isfinite(depth[static_cast<std::size_t>(v) * sw]);
     };
-    for (int v = now.v0; v <= now.v1;) {
+    for (int v = col_v0; v <= col_v1;) {
       if (!open(v)) {
         ++v;
         continue;
@@ -179,6 +189,8 @@ SelfFilterResult RobotSelfFilter::filter(const DepthFramePtr& frame) {
     labelled_ = PixelRect{};
     labelled_u0_.assign(static_cast<std::size_t>(k.height), k.width);
     labelled_u1_.assign(static_cast<std::size_t>(k.height), -1);
+    column_v0_.assign(static_cast<std::size_t>(k.width), k.height);
+    column_v1_.assign(static_cast<std::size_t>(k.width), -1);
     previous_.reset();
   }
   Pose tool;

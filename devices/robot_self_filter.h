@@ -88,6 +88,7 @@ class RobotSelfFilter final : public SelfFilter {
   std::vector<Clock::time_point> hidden_since_;  // when it was last seen unhidden
   PixelRect labelled_;                         // where labels_ may be non-zero
   std::vector<int> labelled_u0_, labelled_u1_;  // ... row by row
+  std::vector<int> column_v0_, column_v1_;      // fillAcrossBand(): the rows a column must try
   DepthFramePtr previous_;                     // the previous raw frame
   std::shared_ptr<const DepthFrame> newest_;   // the newest filtered frame
   struct Pooled {
