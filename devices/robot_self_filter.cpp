@@ -192,12 +192,18 @@ SelfFilterResult RobotSelfFilter::filter(const DepthFramePtr& frame) {
     column_v0_.assign(static_cast<std::size_t>(k.width), k.height);
     column_v1_.assign(static_cast<std::size_t>(k.width), -1);
     previous_.reset();
+    have_drawn_ = false;
   }
   Pose tool;
   const Eigen::Isometry3d base_to_camera = config_.camera_to_base.inverse();
   tool.position = base_to_camera * at.pose.position;
   tool.orientation = Eigen::Quaterniond(base_to_camera.linear() * at.pose.rotation());
-  raster_->draw(*model_, solvePosture(*model_, config_.mount, tool), config_.padding_a_per_m, config_.padding_c_m, false);
+  // An arm that has not moved since the last frame (holding) is not drawn again.
+  if (!have_drawn_ || tool.position != drawn_.position || !tool.orientation.coeffs().isApprox(drawn_.orientation.coeffs(), 0.0)) {
+    raster_->draw(*model_, solvePosture(*model_, config_.mount, tool), config_.padding_a_per_m, config_.padding_c_m, false);
+    drawn_ = tool;
+    have_drawn_ = true;
+  }
 
   const std::shared_ptr<DepthFrame> f = outputFrame();
   f->intrinsics = k;
@@ -213,7 +219,8 @@ SelfFilterResult RobotSelfFilter::filter(const DepthFramePtr& frame) {
   const Clock::time_point last_seen = have_previous ? previous_->stamp : frame->stamp;
   const std::vector<float>& model = raster_->depth_m();
   const float band = static_cast<float>(config_.shadow_band_m);
-  const double max_age = config_.memory_max_age_s;
+  // The age limit as a clock duration: one integer comparison per hidden pixel.
+  const auto max_age_d = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(config_.memory_max_age_s));
   stats_ = {};
   const PixelRect& now = raster_->rect();
   const PixelRect pass = unite(labelled_, now);
@@ -243,7 +250,7 @@ SelfFilterResult RobotSelfFilter::filter(const DepthFramePtr& frame) {
         hidden_since_[i] = last_seen;
       }
       const float kept = memory_m_[i];
-      if (std::isfinite(kept) && seconds(frame->stamp - hidden_since_[i]) <= max_age) {
+      if (std::isfinite(kept) && frame->stamp - hidden_since_[i] <= max_age_d) {
         f->depth_m[i] = kept;
         remembered_[i] = 1;
         ++stats_.remembered_pixels;

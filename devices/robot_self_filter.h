@@ -81,6 +81,8 @@ class RobotSelfFilter final : public SelfFilter {
   RobotSelfFilterConfig config_;
   PoseHistory poses_{512};
   std::unique_ptr<RobotRaster> raster_;
+  Pose drawn_;  // the tool pose raster_ holds the arm drawn at
+  bool have_drawn_ = false;
   Intrinsics intrinsics_;
   std::vector<std::uint8_t> labels_;
   std::vector<std::uint8_t> remembered_;
