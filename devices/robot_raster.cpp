@@ -1,5 +1,11 @@
 #include "devices/robot_raster.h"
 
+#include "engine/simd_lanes.h"
+
+#if defined(__x86_64__)
+#include <immintrin.h>
+#endif
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -10,6 +16,35 @@ namespace bath {
 namespace {
 
 constexpr float kNan = std::numeric_limits<float>::quiet_NaN();
+
+// One row span of a triangle into the z-buffer, the nearer depth winning (a NaN there loses). The
+// inverse depth is affine in u along the row: iz(u) = iz_a * u + iz_b, so a pixel costs one
+// multiply-add and one division.
+void spanScalar(float* row, int ua, int ub, float iz_a, float iz_b) {
+  for (int u = ua; u <= ub; ++u) {
+    const float z = 1.0f / (iz_a * static_cast<float>(u) + iz_b);
+    if (!(z >= row[u])) row[u] = z;
+  }
+}
+
+#if defined(__x86_64__)
+// The same, eight pixels per step (the same products and sums, so the same depths).
+__attribute__((target("avx2,fma"))) void spanAvx2(float* row, int ua, int ub, float iz_a, float iz_b) {
+  const __m256 lane = _mm256_setr_ps(0.f, 1.f, 2.f, 3.f, 4.f, 5.f, 6.f, 7.f);
+  const __m256 a = _mm256_set1_ps(iz_a), b = _mm256_set1_ps(iz_b), one = _mm256_set1_ps(1.0f);
+  int u = ua;
+  for (; u + 8 <= ub + 1; u += 8) {
+    const __m256 fu = _mm256_add_ps(_mm256_set1_ps(static_cast<float>(u)), lane);
+    const __m256 z = _mm256_div_ps(one, _mm256_add_ps(_mm256_mul_ps(a, fu), b));
+    const __m256 d = _mm256_loadu_ps(row + u);
+    const __m256 nearer = _mm256_cmp_ps(z, d, _CMP_NGE_UQ);  // !(z >= d): true where d is NaN
+    _mm256_storeu_ps(row + u, _mm256_blendv_ps(d, z, nearer));
+  }
+  spanScalar(row, u, ub, iz_a, iz_b);
+}
+#else
+void spanAvx2(float* row, int ua, int ub, float iz_a, float iz_b) { spanScalar(row, ua, ub, iz_a, iz_b); }
+#endif
 constexpr int kSegments = 16;  // around a cylinder or a sphere
 constexpr int kRings = 8;      // pole to pole on a sphere
 constexpr float kNear_m = 0.05f;
@@ -112,6 +147,11 @@ void RobotRaster::rasterise(bool with_normals) {
   const float fx = static_cast<float>(intrinsics_.fx), fy = static_cast<float>(intrinsics_.fy);
   const float cx = static_cast<float>(intrinsics_.cx), cy = static_cast<float>(intrinsics_.cy);
   constexpr float kEps = 1e-6f;  // keeps shared edges watertight
+#if defined(__x86_64__)
+  const bool wide = simd::cpuHasAvx2Fma();
+#else
+  const bool wide = false;
+#endif
   for (std::size_t t = 0; t + 2 < vertices_.size(); t += 3) {
     const Eigen::Vector3f& p0 = vertices_[t];
     const Eigen::Vector3f& p1 = vertices_[t + 1];
@@ -160,15 +200,21 @@ void RobotRaster::rasterise(bool with_normals) {
       rect_.v0 = std::min(rect_.v0, v);
       rect_.v1 = std::max(rect_.v1, v);
       float* row = depth_m_.data() + static_cast<std::size_t>(v) * width;
-      for (int u = ua; u <= ub; ++u) {
-        const float fu = static_cast<float>(u);
-        const float w0 = a0 * fu + b0, w1 = a1 * fu + b1, w2 = 1.0f - w0 - w1;
-        const float z = 1.0f / (w0 * iz0 + w1 * iz1 + w2 * iz2);
-        float& d = row[u];
-        if (!(z >= d)) {
-          d = z;
-          if (with_normals) normals_[static_cast<std::size_t>(v) * width + u] = normal;
+      // iz = w0 iz0 + w1 iz1 + (1 - w0 - w1) iz2 with w_i = a_i u + b_i.
+      const float iz_a = a0 * (iz0 - iz2) + a1 * (iz1 - iz2);
+      const float iz_b = b0 * (iz0 - iz2) + b1 * (iz1 - iz2) + iz2;
+      if (with_normals) {
+        for (int u = ua; u <= ub; ++u) {
+          const float z = 1.0f / (iz_a * static_cast<float>(u) + iz_b);
+          if (!(z >= row[u])) {
+            row[u] = z;
+            normals_[static_cast<std::size_t>(v) * width + u] = normal;
+          }
         }
+      } else if (wide) {
+        spanAvx2(row, ua, ub, iz_a, iz_b);
+      } else {
+        spanScalar(row, ua, ub, iz_a, iz_b);
       }
     }
   }
