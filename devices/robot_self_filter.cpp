@@ -32,12 +32,120 @@ void RobotSelfFilter::recordPose(Clock::time_point stamp, const Pose& executed) 
 
 std::shared_ptr<DepthFrame> RobotSelfFilter::outputFrame() {
   // The mapper, the engine and a viewer hold a few at most; a bounded pool recycles the buffers
-  // nobody holds any more (no allocation per frame once warm).
-  for (const auto& f : pool_)
-    if (f.use_count() == 1) return f;
+  // nobody holds any more (no allocation per frame once warm). A recycled frame's unobserved marks
+  // are cleared where it had them; fillAcrossBand() sets this frame's.
+  const std::size_t n = static_cast<std::size_t>(intrinsics_.width) * static_cast<std::size_t>(intrinsics_.height);
+  for (Pooled& p : pool_) {
+    if (p.frame.use_count() != 1) continue;
+    if (p.frame->unobserved.size() != n) {
+      p.frame->unobserved.assign(n, 0);
+    } else if (!p.unobserved.empty()) {
+      const std::size_t w = static_cast<std::size_t>(intrinsics_.width);
+      std::fill(p.frame->unobserved.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(p.unobserved.v0) * w),
+                p.frame->unobserved.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(p.unobserved.v1 + 1) * w),
+                std::uint8_t{0});
+    }
+    p.unobserved = PixelRect{};
+    return p.frame;
+  }
   auto f = std::make_shared<DepthFrame>();
-  if (pool_.size() < 6) pool_.push_back(f);
+  f->unobserved.assign(n, 0);
+  if (pool_.size() < 6) pool_.push_back({f, PixelRect{}});
   return f;
+}
+
+PixelRect RobotSelfFilter::fillAcrossBand(DepthFrame* f) {
+  PixelRect marked;
+  const PixelRect& now = raster_->rect();
+  if (now.empty()) return marked;
+  const int w = intrinsics_.width;
+  const std::vector<int>& row_u0 = raster_->rowU0();
+  const std::vector<int>& row_u1 = raster_->rowU1();
+  const auto max_step = static_cast<float>(config_.fill_max_step_m);
+  // The surface beside a run: the first depth within a few pixels (an edge pixel may have none).
+  constexpr int kLook = 3;
+  for (int v = now.v0; v <= now.v1; ++v) {
+    const std::size_t rv = static_cast<std::size_t>(v);
+    const std::size_t row = rv * static_cast<std::size_t>(w);
+    float* depth = f->depth_m.data() + row;
+    std::uint8_t* unseen = f->unobserved.data() + row;
+    const std::uint8_t* label = labels_.data() + row;
+    const std::uint8_t* kept = remembered_.data() + row;
+    for (int u = row_u0[rv]; u <= row_u1[rv];) {
+      if (label[u] == kLabelBody || kept[u]) {
+        ++u;
+        continue;
+      }
+      const int a = u;
+      while (u <= row_u1[rv] && label[u] != kLabelBody && !kept[u]) ++u;
+      const int b = u - 1;  // [a, b]: hidden, no depth
+      int l = a - 1, r = b + 1;
+      while (l >= 0 && l > a - 1 - kLook && !std::isfinite(depth[l])) --l;
+      while (r < w && r < b + 1 + kLook && !std::isfinite(depth[r])) ++r;
+      if (b - a + 1 > config_.fill_max_px || l < 0 || r >= w || !std::isfinite(depth[l]) || !std::isfinite(depth[r]) ||
+          !(std::abs(depth[l] - depth[r]) <= max_step)) {
+        // Left for the columns: only their rows [v0, v1] over [a, b] need looking at.
+        for (int x = a; x <= b; ++x) {
+          column_v0_[static_cast<std::size_t>(x)] = std::min(column_v0_[static_cast<std::size_t>(x)], v);
+          column_v1_[static_cast<std::size_t>(x)] = v;
+        }
+        continue;
+      }
+      const float zl = depth[l], zr = depth[r];
+      const float slope = (zr - zl) / static_cast<float>(r - l);
+      for (int x = l + 1; x < r; ++x) {
+        if (std::isfinite(depth[x])) continue;
+        depth[x] = zl + slope * static_cast<float>(x - l);
+        unseen[x] = 1;
+        ++stats_.filled_pixels;
+      }
+      if (marked.empty()) marked = {l + 1, v, r - 1, v};
+      else marked = {std::min(marked.u0, l + 1), marked.v0, std::max(marked.u1, r - 1), v};
+    }
+  }
+  // What a row could not bridge (the band runs along the row, or past the body's outline on one
+  // side of it) is tried down its column: a band across the shoulder has body above and below it.
+  const std::size_t sw = static_cast<std::size_t>(w);
+  const int h = intrinsics_.height;
+  for (int u = now.u0; u <= now.u1; ++u) {
+    const std::size_t cu = static_cast<std::size_t>(u);
+    const int col_v0 = column_v0_[cu], col_v1 = column_v1_[cu];
+    column_v0_[cu] = h;
+    column_v1_[cu] = -1;
+    if (col_v1 < col_v0) continue;
+    float* depth = f->depth_m.data() + cu;
+    auto open = [&](int v) {
+      const std::size_t i = static_cast<std::size_t>(v) * sw + cu;
+      return labels_[i] != kLabelBody && !remembered_[i] && !std::isfinite(depth[static_cast<std::size_t>(v) * sw]);
+    };
+    for (int v = col_v0; v <= col_v1;) {
+      if (!open(v)) {
+        ++v;
+        continue;
+      }
+      const int a = v;
+      while (v <= now.v1 && open(v)) ++v;
+      const int b = v - 1;
+      if (b - a + 1 > config_.fill_max_px) continue;
+      int t = a - 1, d = b + 1;
+      while (t >= 0 && t > a - 1 - kLook && !std::isfinite(depth[static_cast<std::size_t>(t) * sw])) --t;
+      while (d < h && d < b + 1 + kLook && !std::isfinite(depth[static_cast<std::size_t>(d) * sw])) ++d;
+      if (t < 0 || d >= h) continue;
+      const float zt = depth[static_cast<std::size_t>(t) * sw], zd = depth[static_cast<std::size_t>(d) * sw];
+      if (!std::isfinite(zt) || !std::isfinite(zd) || !(std::abs(zt - zd) <= max_step)) continue;
+      const float slope = (zd - zt) / static_cast<float>(d - t);
+      for (int y = t + 1; y < d; ++y) {
+        float& z = depth[static_cast<std::size_t>(y) * sw];
+        if (std::isfinite(z)) continue;
+        z = zt + slope * static_cast<float>(y - t);
+        f->unobserved[static_cast<std::size_t>(y) * sw + cu] = 1;
+        ++stats_.filled_pixels;
+      }
+      if (marked.empty()) marked = {u, t + 1, u, d - 1};
+      else marked = {std::min(marked.u0, u), std::min(marked.v0, t + 1), std::max(marked.u1, u), std::max(marked.v1, d - 1)};
+    }
+  }
+  return marked;
 }
 
 SelfFilterResult RobotSelfFilter::filter(const DepthFramePtr& frame) {
@@ -81,13 +189,21 @@ SelfFilterResult RobotSelfFilter::filter(const DepthFramePtr& frame) {
     labelled_ = PixelRect{};
     labelled_u0_.assign(static_cast<std::size_t>(k.height), k.width);
     labelled_u1_.assign(static_cast<std::size_t>(k.height), -1);
+    column_v0_.assign(static_cast<std::size_t>(k.width), k.height);
+    column_v1_.assign(static_cast<std::size_t>(k.width), -1);
     previous_.reset();
+    have_drawn_ = false;
   }
   Pose tool;
   const Eigen::Isometry3d base_to_camera = config_.camera_to_base.inverse();
   tool.position = base_to_camera * at.pose.position;
   tool.orientation = Eigen::Quaterniond(base_to_camera.linear() * at.pose.rotation());
-  raster_->draw(*model_, solvePosture(*model_, config_.mount, tool), config_.padding_a_per_m, config_.padding_c_m, false);
+  // An arm that has not moved since the last frame (holding) is not drawn again.
+  if (!have_drawn_ || tool.position != drawn_.position || !tool.orientation.coeffs().isApprox(drawn_.orientation.coeffs(), 0.0)) {
+    raster_->draw(*model_, solvePosture(*model_, config_.mount, tool), config_.padding_a_per_m, config_.padding_c_m, false);
+    drawn_ = tool;
+    have_drawn_ = true;
+  }
 
   const std::shared_ptr<DepthFrame> f = outputFrame();
   f->intrinsics = k;
@@ -103,7 +219,8 @@ SelfFilterResult RobotSelfFilter::filter(const DepthFramePtr& frame) {
   const Clock::time_point last_seen = have_previous ? previous_->stamp : frame->stamp;
   const std::vector<float>& model = raster_->depth_m();
   const float band = static_cast<float>(config_.shadow_band_m);
-  const double max_age = config_.memory_max_age_s;
+  // The age limit as a clock duration: one integer comparison per hidden pixel.
+  const auto max_age_d = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(config_.memory_max_age_s));
   stats_ = {};
   const PixelRect& now = raster_->rect();
   const PixelRect pass = unite(labelled_, now);
@@ -133,7 +250,7 @@ SelfFilterResult RobotSelfFilter::filter(const DepthFramePtr& frame) {
         hidden_since_[i] = last_seen;
       }
       const float kept = memory_m_[i];
-      if (std::isfinite(kept) && seconds(frame->stamp - hidden_since_[i]) <= max_age) {
+      if (std::isfinite(kept) && frame->stamp - hidden_since_[i] <= max_age_d) {
         f->depth_m[i] = kept;
         remembered_[i] = 1;
         ++stats_.remembered_pixels;
@@ -142,6 +259,9 @@ SelfFilterResult RobotSelfFilter::filter(const DepthFramePtr& frame) {
       }
     }
   }
+  const PixelRect filled = fillAcrossBand(f.get());
+  for (Pooled& p : pool_)
+    if (p.frame == f) p.unobserved = filled;
   labelled_ = now;
   previous_ = frame;
   newest_ = f;
