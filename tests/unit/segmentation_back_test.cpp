@@ -8,6 +8,7 @@
 #include "devices/image_grabber_sequence.h"
 #include "devices/pcd_sequence.h"
 #include "devices/simulated_camera.h"
+#include "engine/body_part.h"
 #include "engine/segmentation.h"
 #include "unit/perception_support.h"
 
@@ -48,6 +49,21 @@ double widestRowOverMedian(const Segmentation& s) {
   return static_cast<double>(widths.back()) / widths[widths.size() / 2];
 }
 
+// Share of the mask's pixels the scene's truth labels as an arm (upper arm, forearm or hand).
+double armShareOfMask(const Segmentation& s, const FrameTruth& truth) {
+  if (truth.body_part.size() != s.mask.size() || s.pixel_count == 0) return 1.0;
+  int arm = 0;
+  for (std::size_t i = 0; i < s.mask.size(); ++i) {
+    if (s.mask[i] == 0) continue;
+    const auto part = static_cast<BodyPart>(truth.body_part[i]);
+    arm += part == BodyPart::LeftUpperArm || part == BodyPart::RightUpperArm || part == BodyPart::LeftForearm ||
+                   part == BodyPart::RightForearm || part == BodyPart::LeftHand || part == BodyPart::RightHand
+               ? 1
+               : 0;
+  }
+  return static_cast<double>(arm) / s.pixel_count;
+}
+
 int maskedRowsFrom(const Segmentation& s, int v_from) {
   int count = 0;
   for (int v = std::max(v_from, 0); v < s.height; ++v)
@@ -65,6 +81,7 @@ TEST(BackPreset, SimulatedSeatedPersonLeavesOutTheStoolAndHoldsSteady) {
   constexpr int kFrames = 200;
   std::vector<double> change;
   int previous = 0;
+  double worst_arm_share = 0.0;
   for (int i = 0; i < kFrames; ++i) {
     const DepthFramePtr frame = camera.renderFrame(static_cast<std::uint64_t>(i));
     const Segmentation& s = seg.run(*frame);
@@ -75,12 +92,17 @@ TEST(BackPreset, SimulatedSeatedPersonLeavesOutTheStoolAndHoldsSteady) {
     EXPECT_GT(s.pixel_count, 20000) << "frame " << i;  // the whole back, not a part of it
     // The upper arms stay out where they join the shoulders (and where they touch the flanks).
     EXPECT_LT(widestRowOverMedian(s), 1.25) << "frame " << i;
+    ASSERT_TRUE(frame->truth);
+    worst_arm_share = std::max(worst_arm_share, armShareOfMask(s, *frame->truth));
     if (previous > 0) change.push_back(std::abs(s.pixel_count - previous) / static_cast<double>(previous));
     previous = s.pixel_count;
   }
   std::sort(change.begin(), change.end());
   EXPECT_LT(change.back(), 0.03) << "largest frame-to-frame change of the point count";
   EXPECT_LT(change[change.size() / 2], 0.01) << "median frame-to-frame change";
+  // Against the scene's own labels: hardly an arm pixel in the back (with the upper arms taken in
+  // at the shoulders up to 9.5 % of the mask; now none).
+  EXPECT_LT(worst_arm_share, 0.01) << "largest share of arm pixels in the back";
 }
 
 TEST(BackPreset, RoomWithBoxesIsNoBack) {
