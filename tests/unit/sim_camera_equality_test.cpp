@@ -127,5 +127,6 @@ TEST(SimCameraEquality, back_preset_masks_on_simulated_frames_are_what_they_were
     h ^= static_cast<std::uint64_t>(seg.pixel_count);
   }
   EXPECT_EQ(valid, 6);
-  EXPECT_EQ(h, 0xbf04801aa52a1bddull) << std::hex << h;
+  // Changed on purpose when the back preset began to leave the upper arms out at the shoulders.
+  EXPECT_EQ(h, 0x7cd081a74fb22339ull) << std::hex << h;
 }
