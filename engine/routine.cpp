@@ -668,7 +668,10 @@ std::optional<WashPlan> parseWashPlanJson(const std::string& text, const std::st
   return plan;
 }
 
-std::optional<WashPlan> loadWashPlanFile(const std::string& file_path, std::string* error) {
+namespace {
+
+// The whole text of a routine file; nullopt and a one-line *error when it cannot be opened.
+std::optional<std::string> readRoutineText(const std::string& file_path, std::string* error) {
   std::ifstream in(file_path);
   if (!in) {
     if (error) *error = file_path + ": cannot be opened";
@@ -676,7 +679,15 @@ std::optional<WashPlan> loadWashPlanFile(const std::string& file_path, std::stri
   }
   std::ostringstream text;
   text << in.rdbuf();
-  return parseWashPlanJson(text.str(), file_path, error);
+  return text.str();
+}
+
+}  // namespace
+
+std::optional<WashPlan> loadWashPlanFile(const std::string& file_path, std::string* error) {
+  const auto text = readRoutineText(file_path, error);
+  if (!text) return std::nullopt;
+  return parseWashPlanJson(*text, file_path, error);
 }
 
 std::optional<Routine> parseRoutineJson(const std::string& text, const std::string& what, std::string* error) {
@@ -690,14 +701,9 @@ std::optional<Routine> parseRoutineJson(const std::string& text, const std::stri
 }
 
 std::optional<Routine> loadRoutineFile(const std::string& file_path, std::string* error) {
-  std::ifstream in(file_path);
-  if (!in) {
-    if (error) *error = file_path + ": cannot be opened";
-    return std::nullopt;
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parseRoutineJson(text.str(), file_path, error);
+  const auto text = readRoutineText(file_path, error);
+  if (!text) return std::nullopt;
+  return parseRoutineJson(*text, file_path, error);
 }
 
 }  // namespace bath

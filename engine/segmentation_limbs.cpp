@@ -353,11 +353,7 @@ void LimbFinder::walkLimb(const DepthFrame& frame, int c, double bin_px) {
     for (int u = part.u_min; u <= part.u_max; ++u) {
       const int i = v * w + u;
       if (thin_[static_cast<std::size_t>(i)] != c) continue;
-      const bool touches = (u > 0 && torso_[static_cast<std::size_t>(i - 1)]) ||
-                           (u + 1 < w && torso_[static_cast<std::size_t>(i + 1)]) ||
-                           (v > 0 && torso_[static_cast<std::size_t>(i - w)]) ||
-                           (v + 1 < h && torso_[static_cast<std::size_t>(i + w)]);
-      if (!touches) continue;
+      if (!touchesTrunk(i, u, v, w, h)) continue;
       geodesic_[static_cast<std::size_t>(i)] = 0;
       queue_[static_cast<std::size_t>(tail++)] = i;
     }
@@ -415,11 +411,7 @@ int LimbFinder::addShoulder(const DepthFrame& frame, int c, const Eigen::Vector3
     for (int u = limb.u_min; u <= limb.u_max; ++u) {
       const int i = v * w + u;
       if (thin_[static_cast<std::size_t>(i)] != c) continue;
-      const bool touches = (u > 0 && torso_[static_cast<std::size_t>(i - 1)]) ||
-                           (u + 1 < w && torso_[static_cast<std::size_t>(i + 1)]) ||
-                           (v > 0 && torso_[static_cast<std::size_t>(i - w)]) ||
-                           (v + 1 < h && torso_[static_cast<std::size_t>(i + w)]);
-      if (!touches) continue;
+      if (!touchesTrunk(i, u, v, w, h)) continue;
       const double s = (Eigen::Vector2d(u, v) - start_px).dot(across);
       if (s < lo) {
         lo = s;

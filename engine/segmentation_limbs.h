@@ -84,6 +84,11 @@ class LimbFinder {
   int chooseTrunk(const DepthFrame& frame, const LimbSearchBox& box, const LimbConfig& config, int min_pixels);
   void growTrunk(const DepthFrame& frame, int trunk, const LimbConfig& config);
   void labelThinParts(const DepthFrame& frame, const LimbSearchBox& box, int surface);
+  // Whether pixel i = (u, v) of a w x h image has a 4-neighbour on the trunk.
+  bool touchesTrunk(int i, int u, int v, int w, int h) const {
+    return (u > 0 && torso_[static_cast<std::size_t>(i - 1)]) || (u + 1 < w && torso_[static_cast<std::size_t>(i + 1)]) ||
+           (v > 0 && torso_[static_cast<std::size_t>(i - w)]) || (v + 1 < h && torso_[static_cast<std::size_t>(i + w)]);
+  }
   // Geodesic distance (pixels) from where thin part `c` touches the trunk, and its centre line.
   void walkLimb(const DepthFrame& frame, int c, double bin_px);
   // Adds to `mask` the trunk's pixels that belong to the upper arm (thin part c); returns how many.
