@@ -109,8 +109,10 @@ bool rayPlane(const Intrinsics& k, double u, double v, const Eigen::Vector3d& m,
 // Power iteration on the adjugate, whose eigenvectors are those of C with eigenvalues l2*l3 >= l1*l3
 // >= l1*l2: the normal dominates by l2/l1, in the hundreds for a surface patch, so a few 3x3
 // products converge with no trigonometry (Eigen's closed-form solver spends most of its time in
-// acos/atan2/sincos). A set whose two smallest eigenvalues are close (a line, a thin strip) does not
-// converge quickly and goes to the closed-form solver.
+// acos/atan2/sincos). The iteration runs on the adjugate's square, which the normal dominates by
+// (l2/l1)^2: its largest column is already two steps in, and one or two more settle the direction.
+// A set whose two smallest eigenvalues are close (a line, a thin strip) does not converge quickly
+// and goes to the closed-form solver.
 void smallestEigen(const Eigen::Matrix3d& c, Eigen::Vector3d* normal, double* lambda_min) {
   Eigen::Matrix3d adj;
   adj(0, 0) = c(1, 1) * c(2, 2) - c(1, 2) * c(1, 2);
@@ -122,21 +124,28 @@ void smallestEigen(const Eigen::Matrix3d& c, Eigen::Vector3d* normal, double* la
   adj(1, 0) = adj(0, 1);
   adj(2, 0) = adj(0, 2);
   adj(2, 1) = adj(1, 2);
-  Eigen::Index start = 0;
-  const double start_norm2 = adj.colwise().squaredNorm().maxCoeff(&start);
-  if (start_norm2 > 0.0 && std::isfinite(start_norm2)) {
-    Eigen::Vector3d x = adj.col(start) / std::sqrt(start_norm2);
-    for (int it = 0; it < 8; ++it) {
-      Eigen::Vector3d y = adj * x;
-      const double ny = y.norm();
-      if (!(ny > 0.0) || !std::isfinite(ny)) break;
-      y /= ny;
-      const double change2 = (y - x).squaredNorm();
-      x = y;
-      if (change2 < 1e-16) {  // direction settled to 1e-8 rad
-        *normal = x;
-        *lambda_min = std::max(0.0, x.dot(c * x));
-        return;
+  // Scaled first so that the square of a covariance of centimetre-sized windows (entries ~1e-8)
+  // stays far from underflow.
+  const double scale = adj.cwiseAbs().maxCoeff();
+  if (scale > 0.0 && std::isfinite(scale)) {
+    const Eigen::Matrix3d a = adj / scale;
+    const Eigen::Matrix3d a2 = a * a;  // symmetric, like a
+    Eigen::Index start = 0;
+    const double start_norm2 = a2.colwise().squaredNorm().maxCoeff(&start);
+    if (start_norm2 > 0.0 && std::isfinite(start_norm2)) {
+      Eigen::Vector3d x = a2.col(start) / std::sqrt(start_norm2);
+      for (int it = 0; it < 6; ++it) {
+        Eigen::Vector3d y = a2 * x;
+        const double ny = y.norm();
+        if (!(ny > 0.0) || !std::isfinite(ny)) break;
+        y /= ny;
+        const double change2 = (y - x).squaredNorm();
+        x = y;
+        if (change2 < 1e-12) {  // direction settled to 1e-6 rad (0.00006 deg)
+          *normal = x;
+          *lambda_min = std::max(0.0, x.dot(c * x));
+          return;
+        }
       }
     }
   }
@@ -180,56 +189,74 @@ __attribute__((target("avx2,fma"))) void maskedWindowSumsAvx2(const MaskedWindow
   __m256 n = _mm256_setzero_ps(), sx = n, sy = n, sz = n, sxx = n, sxy = n, sxz = n, syy = n, syz = n, szz = n;
   double tail[10] = {};
   const int v_first = w.v0 + ((w.pv - w.v0) % w.row_step);
-  for (int v = v_first; v <= w.v1; v += w.row_step) {
-    int ua = 0, ub = -1;
-    if (!rowSpanOf(w.span_px, w.pu, w.pv, w.u0, w.u1, v, &ua, &ub)) continue;
-    const float* drow = w.depth + static_cast<std::size_t>(v) * w.width;
-    const std::uint8_t* mrow = w.mask + static_cast<std::size_t>(v) * w.width;
-    const float ray_v = (static_cast<float>(v) - w.cy) * w.inv_fy;
-    const __m256 vrv = _mm256_set1_ps(ray_v);
-    const __m256i end = _mm256_set1_epi32(ub + 1);
-    int u = ua;
-    for (; u <= ub && u + 8 <= w.width; u += 8) {
-      const __m256 z = _mm256_loadu_ps(drow + u);
-      std::int64_t bytes;
-      std::memcpy(&bytes, mrow + u, sizeof bytes);
-      const __m256i m = _mm256_cvtepu8_epi32(_mm_cvtsi64_si128(bytes));
-      const __m256i in = _mm256_and_si256(_mm256_cmpgt_epi32(end, _mm256_add_epi32(_mm256_set1_epi32(u), lane)),
-                                          _mm256_cmpgt_epi32(m, zero_i));
-      const __m256 dx = _mm256_fmsub_ps(_mm256_loadu_ps(w.ray_u + u), z, rx);
-      const __m256 dy = _mm256_fmsub_ps(vrv, z, ry);
-      const __m256 dz = _mm256_sub_ps(z, rz);
-      const __m256 d2 = _mm256_fmadd_ps(dx, dx, _mm256_fmadd_ps(dy, dy, _mm256_mul_ps(dz, dz)));
-      // Lanes off the row span, off the mask or outside the ball are zeroed (NaN included).
-      const __m256 ok = _mm256_and_ps(_mm256_castsi256_ps(in), _mm256_cmp_ps(d2, r2, _CMP_LE_OQ));
-      const __m256 mx = _mm256_and_ps(ok, dx), my = _mm256_and_ps(ok, dy), mz = _mm256_and_ps(ok, dz);
-      n = _mm256_add_ps(n, _mm256_and_ps(ok, one));
-      sx = _mm256_add_ps(sx, mx);
-      sy = _mm256_add_ps(sy, my);
-      sz = _mm256_add_ps(sz, mz);
-      sxx = _mm256_fmadd_ps(mx, mx, sxx);
-      sxy = _mm256_fmadd_ps(mx, my, sxy);
-      sxz = _mm256_fmadd_ps(mx, mz, sxz);
-      syy = _mm256_fmadd_ps(my, my, syy);
-      syz = _mm256_fmadd_ps(my, mz, syz);
-      szz = _mm256_fmadd_ps(mz, mz, szz);
-    }
-    for (; u <= ub; ++u) {
-      if (mrow[u] == 0) continue;
-      const float z = drow[u];
-      const float dx = w.ray_u[u] * z - w.rx, dy = ray_v * z - w.ry, dz = z - w.rz;
-      if (!(dx * dx + dy * dy + dz * dz <= w.r2)) continue;
-      const double p[10] = {1.0, dx, dy, dz, dx * dx, dx * dy, dx * dz, dy * dy, dy * dz, dz * dz};
-      for (int i = 0; i < 10; ++i) tail[i] += p[i];
+  // The rows' half-spans eight rows at a time: one vector square root instead of a scalar one per
+  // row, whose latency each row's loop would otherwise wait for. A half-span in float may come out
+  // one pixel short of the double one at an exact integer; span_px already holds a pixel of margin.
+  const __m256 span2 = _mm256_set1_ps(static_cast<float>(w.span_px * w.span_px));
+  const __m256 row_lane = _mm256_mul_ps(_mm256_setr_ps(0, 1, 2, 3, 4, 5, 6, 7), _mm256_set1_ps(static_cast<float>(w.row_step)));
+  for (int v8 = v_first; v8 <= w.v1; v8 += 8 * w.row_step) {
+    const __m256 dv = _mm256_add_ps(_mm256_set1_ps(static_cast<float>(v8 - w.pv)), row_lane);
+    const __m256 h2 = _mm256_fnmadd_ps(dv, dv, span2);
+    alignas(32) std::int32_t halves[8];
+    _mm256_store_si256(reinterpret_cast<__m256i*>(halves),
+                       _mm256_cvtps_epi32(_mm256_min_ps(_mm256_ceil_ps(_mm256_sqrt_ps(_mm256_max_ps(h2, _mm256_setzero_ps()))),
+                                                         _mm256_set1_ps(1e6f))));  // a fixed window's span is 1e9
+    const unsigned inside = static_cast<unsigned>(_mm256_movemask_ps(_mm256_cmp_ps(h2, _mm256_setzero_ps(), _CMP_GE_OQ)));
+    for (int r = 0; r < 8; ++r) {
+      const int v = v8 + r * w.row_step;
+      if (v > w.v1) break;
+      if (!(inside >> r & 1u)) continue;
+      const int ua = std::max(w.u0, w.pu - halves[r]);
+      const int ub = std::min(w.u1, w.pu + halves[r]);
+      if (ua > ub) continue;
+      const float* drow = w.depth + static_cast<std::size_t>(v) * w.width;
+      const std::uint8_t* mrow = w.mask + static_cast<std::size_t>(v) * w.width;
+      const float ray_v = (static_cast<float>(v) - w.cy) * w.inv_fy;
+      const __m256 vrv = _mm256_set1_ps(ray_v);
+      const __m256i end = _mm256_set1_epi32(ub + 1);
+      int u = ua;
+      for (; u <= ub && u + 8 <= w.width; u += 8) {
+        const __m256 z = _mm256_loadu_ps(drow + u);
+        std::int64_t bytes;
+        std::memcpy(&bytes, mrow + u, sizeof bytes);
+        const __m256i m = _mm256_cvtepu8_epi32(_mm_cvtsi64_si128(bytes));
+        const __m256i in = _mm256_and_si256(_mm256_cmpgt_epi32(end, _mm256_add_epi32(_mm256_set1_epi32(u), lane)),
+                                            _mm256_cmpgt_epi32(m, zero_i));
+        const __m256 dx = _mm256_fmsub_ps(_mm256_loadu_ps(w.ray_u + u), z, rx);
+        const __m256 dy = _mm256_fmsub_ps(vrv, z, ry);
+        const __m256 dz = _mm256_sub_ps(z, rz);
+        const __m256 d2 = _mm256_fmadd_ps(dx, dx, _mm256_fmadd_ps(dy, dy, _mm256_mul_ps(dz, dz)));
+        // Lanes off the row span, off the mask or outside the ball are zeroed (NaN included).
+        const __m256 ok = _mm256_and_ps(_mm256_castsi256_ps(in), _mm256_cmp_ps(d2, r2, _CMP_LE_OQ));
+        const __m256 mx = _mm256_and_ps(ok, dx), my = _mm256_and_ps(ok, dy), mz = _mm256_and_ps(ok, dz);
+        n = _mm256_add_ps(n, _mm256_and_ps(ok, one));
+        sx = _mm256_add_ps(sx, mx);
+        sy = _mm256_add_ps(sy, my);
+        sz = _mm256_add_ps(sz, mz);
+        sxx = _mm256_fmadd_ps(mx, mx, sxx);
+        sxy = _mm256_fmadd_ps(mx, my, sxy);
+        sxz = _mm256_fmadd_ps(mx, mz, sxz);
+        syy = _mm256_fmadd_ps(my, my, syy);
+        syz = _mm256_fmadd_ps(my, mz, syz);
+        szz = _mm256_fmadd_ps(mz, mz, szz);
+      }
+      for (; u <= ub; ++u) {
+        if (mrow[u] == 0) continue;
+        const float z = drow[u];
+        const float dx = w.ray_u[u] * z - w.rx, dy = ray_v * z - w.ry, dz = z - w.rz;
+        if (!(dx * dx + dy * dy + dz * dz <= w.r2)) continue;
+        const double p[10] = {1.0, dx, dy, dz, dx * dx, dx * dy, dx * dz, dy * dy, dy * dz, dz * dz};
+        for (int i = 0; i < 10; ++i) tail[i] += p[i];
+      }
     }
   }
+  // Lanes folded in float to four, then summed in double: ten short chains the core runs side by
+  // side, not ten serial runs of eight additions.
   const __m256 sums[10] = {n, sx, sy, sz, sxx, sxy, sxz, syy, syz, szz};
   for (int i = 0; i < 10; ++i) {
-    alignas(32) float lanes[8];
-    _mm256_store_ps(lanes, sums[i]);
-    double s = tail[i];
-    for (float l : lanes) s += l;
-    out[i] = s;
+    const __m256d d4 = _mm256_cvtps_pd(_mm_add_ps(_mm256_castps256_ps128(sums[i]), _mm256_extractf128_ps(sums[i], 1)));
+    const __m128d d2 = _mm_add_pd(_mm256_castpd256_pd128(d4), _mm256_extractf128_pd(d4, 1));
+    out[i] = tail[i] + _mm_cvtsd_f64(_mm_add_sd(d2, _mm_unpackhi_pd(d2, d2)));
   }
 }
 
@@ -274,6 +301,7 @@ double SurfacePoseEstimator::windowRadius(const DepthFrame& frame, double z_m) c
 
 void SurfacePoseEstimator::setConfig(const SurfacePoseConfig& config) {
   config_ = config;
+  base_rotation_ = Eigen::Quaterniond(config_.camera_to_base.linear());
   config_.max_window_px = std::clamp(config_.max_window_px, 1, 200);
   const auto side = static_cast<std::size_t>(2 * config_.max_window_px + 1);
   xs_.resize(side * side);
@@ -738,11 +766,16 @@ SurfacePose SurfacePoseEstimator::estimate(const DepthFrame& frame, const Segmen
   pose.normal_cam = normal;
   pose.tangent_cam = tangent;
   pose.tool_cam.position = point + config_.standoff_m * normal;
-  pose.tool_cam.orientation = Eigen::Quaterniond(toolFrame(normal, tangent));
-  pose.tool_cam.orientation.normalize();
+  // toolFrame(normal, tangent) without its normalisations: the normal is a unit vector and the tangent
+  // is unit and already in the plane, so the frame is orthonormal to rounding, and so are the
+  // quaternion made from it and its product with the base rotation.
+  Eigen::Matrix3d frame_cam;
+  frame_cam.col(0) = tangent;
+  frame_cam.col(2) = -normal;
+  frame_cam.col(1) = frame_cam.col(2).cross(tangent);
+  pose.tool_cam.orientation = Eigen::Quaterniond(frame_cam);
   pose.tool_base.position = config_.camera_to_base * pose.tool_cam.position;
-  pose.tool_base.orientation = Eigen::Quaterniond(config_.camera_to_base.linear()) * pose.tool_cam.orientation;
-  pose.tool_base.orientation.normalize();
+  pose.tool_base.orientation = base_rotation_ * pose.tool_cam.orientation;
   if (!pose.tool_cam.isFinite() || !pose.tool_base.isFinite())
     return invalid(pose, PoseStatus::NotPlanar, "pose is not finite");
   pose.status = PoseStatus::Valid;

@@ -121,6 +121,7 @@ class SurfacePoseEstimator {
   void robustRestart(int n, Eigen::Vector3d* mean, Eigen::Vector3d* normal, double* lambda_min) const;
 
   SurfacePoseConfig config_;
+  Eigen::Quaterniond base_rotation_ = Eigen::Quaterniond::Identity();  // config_.camera_to_base's rotation
   // Points of the current window relative to its reference point, structure of arrays.
   std::vector<float> xs_, ys_, zs_;
   std::vector<std::uint8_t> quadrant_;
