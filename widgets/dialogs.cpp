@@ -2,7 +2,9 @@
 
 #include <QAbstractButton>
 #include <QDir>
+#include <QEvent>
 #include <QFileDialog>
+#include <QSplitter>
 #include <QFileInfo>
 #include <QSettings>
 #include <QStandardPaths>
@@ -31,9 +33,33 @@ QFileDialog* existing(QWidget* parent, const QString& name) {
   return nullptr;
 }
 
-QFileDialog* makeFileDialog(QWidget* parent, FileKind kind, const QString& name, const QString& title,
-                            const QString& folder, const QString& filter) {
-  auto* dialog = new QFileDialog(parent, title, folder, filter);
+// Retitles its dialog when the language changes (Qt retranslates the dialog's own labels).
+class Retranslator : public QObject {
+ public:
+  Retranslator(QFileDialog* dialog, TranslatedText title, TranslatedText filter)
+      : QObject(dialog), title_(std::move(title)), filter_(std::move(filter)) {
+    dialog->installEventFilter(this);
+  }
+  bool eventFilter(QObject* watched, QEvent* event) override {
+    if (event->type() == QEvent::LanguageChange) {
+      auto* dialog = static_cast<QFileDialog*>(watched);
+      dialog->setWindowTitle(title_());
+      const QString filter = filter_();
+      if (!filter.isEmpty()) dialog->setNameFilter(filter);
+    }
+    return false;
+  }
+
+ private:
+  TranslatedText title_, filter_;
+};
+
+QFileDialog* makeFileDialog(QWidget* parent, FileKind kind, const QString& name, TranslatedText title,
+                            const QString& folder, TranslatedText filter) {
+  auto* dialog = new QFileDialog(parent, title(), folder, filter());
+  new Retranslator(dialog, std::move(title), std::move(filter));
+  // Room in the list of places for a word longer than "Computer" (Greek: "Υπολογιστής").
+  if (auto* splitter = dialog->findChild<QSplitter*>(QStringLiteral("splitter"))) splitter->setSizes({150, 450});
   dialog->setObjectName(name);
   dialog->setAttribute(Qt::WA_DeleteOnClose);
   // Qt's own dialog: a desktop portal's native one could be modal behind Qt's back.
@@ -60,7 +86,7 @@ void rememberFolder(FileKind kind, const QString& path) {
   QSettings().setValue(settingsKey(kind), info.isDir() ? info.absoluteFilePath() : info.absolutePath());
 }
 
-QFileDialog* askOpenPath(QWidget* parent, FileKind kind, const QString& title, const QString& filter,
+QFileDialog* askOpenPath(QWidget* parent, FileKind kind, TranslatedText title, TranslatedText filter,
                          std::function<void(const QString&)> done) {
   const QString name = QStringLiteral("openDialog_") + kindKey(kind);
   if (QFileDialog* d = existing(parent, name)) {
@@ -68,7 +94,7 @@ QFileDialog* askOpenPath(QWidget* parent, FileKind kind, const QString& title, c
     d->activateWindow();
     return d;
   }
-  QFileDialog* dialog = makeFileDialog(parent, kind, name, title, startFolder(kind), filter);
+  QFileDialog* dialog = makeFileDialog(parent, kind, name, std::move(title), startFolder(kind), std::move(filter));
   dialog->setAcceptMode(QFileDialog::AcceptOpen);
   if (kind == FileKind::Recording) {
     dialog->setFileMode(QFileDialog::Directory);
@@ -83,8 +109,8 @@ QFileDialog* askOpenPath(QWidget* parent, FileKind kind, const QString& title, c
   return dialog;
 }
 
-QFileDialog* askSavePath(QWidget* parent, FileKind kind, const QString& title, const QString& suggested,
-                         const QString& filter, std::function<void(const QString&)> done) {
+QFileDialog* askSavePath(QWidget* parent, FileKind kind, TranslatedText title, const QString& suggested,
+                         TranslatedText filter, std::function<void(const QString&)> done) {
   const QString name = QStringLiteral("saveDialog_") + kindKey(kind);
   if (QFileDialog* d = existing(parent, name)) {
     d->raise();
@@ -93,7 +119,7 @@ QFileDialog* askSavePath(QWidget* parent, FileKind kind, const QString& title, c
   }
   const QFileInfo suggestion(suggested);
   const QString folder = suggestion.isAbsolute() && suggestion.dir().exists() ? suggestion.absolutePath() : startFolder(kind);
-  QFileDialog* dialog = makeFileDialog(parent, kind, name, title, folder, filter);
+  QFileDialog* dialog = makeFileDialog(parent, kind, name, std::move(title), folder, std::move(filter));
   dialog->setAcceptMode(QFileDialog::AcceptSave);
   dialog->setFileMode(QFileDialog::AnyFile);
   if (!suggested.isEmpty()) dialog->selectFile(suggestion.fileName());

@@ -22,14 +22,18 @@ QString startFolder(FileKind kind);
 // Remembers the folder of `path` for `kind`.
 void rememberFolder(FileKind kind, const QString& path);
 
+// A text in the language of the moment (a lambda calling tr()): a dialog left open while the
+// language changes asks for its title and file filter again.
+using TranslatedText = std::function<QString()>;
+
 // Asks for a file to open (or a folder, for FileKind::Recording). `done` gets the chosen path; it
 // is not called when the person cancels. One dialog per kind and parent: asking again raises it.
-QFileDialog* askOpenPath(QWidget* parent, FileKind kind, const QString& title, const QString& filter,
+QFileDialog* askOpenPath(QWidget* parent, FileKind kind, TranslatedText title, TranslatedText filter,
                          std::function<void(const QString&)> done);
 // Asks where to save. `suggested` is a file name (or a path, whose folder then wins). The dialog
 // asks before overwriting.
-QFileDialog* askSavePath(QWidget* parent, FileKind kind, const QString& title, const QString& suggested,
-                         const QString& filter, std::function<void(const QString&)> done);
+QFileDialog* askSavePath(QWidget* parent, FileKind kind, TranslatedText title, const QString& suggested,
+                         TranslatedText filter, std::function<void(const QString&)> done);
 
 // A message the person reads and closes; nothing waits for it.
 QMessageBox* showMessage(QWidget* parent, QMessageBox::Icon icon, const QString& title, const QString& text);

@@ -44,8 +44,10 @@ QString applyLanguage(const QString& code, bool remember) {
     QCoreApplication::installTranslator(&appTranslator());
     used = locale.name().left(2);
   }
+  // Qt's own dialogs: Qt's translation where the system has one, else the program's own (Greek).
   if (qtTranslator().load(locale, QStringLiteral("qtbase"), QStringLiteral("_"),
-                          QLibraryInfo::path(QLibraryInfo::TranslationsPath)))
+                          QLibraryInfo::path(QLibraryInfo::TranslationsPath)) ||
+      qtTranslator().load(locale, QStringLiteral("qt_dialogs"), QStringLiteral("_"), QStringLiteral(":/i18n")))
     QCoreApplication::installTranslator(&qtTranslator());
   return used;
 }

@@ -208,7 +208,8 @@ bool MainWindow::openRoutine(const QString& path) {
 
 void MainWindow::openRoutineDialog() {
   maybeSaveThen([this] {
-    askOpenPath(this, FileKind::Routine, tr("Open routine"), tr("Washing routines (*.bathroutine *.json)"),
+    askOpenPath(this, FileKind::Routine, [this] { return tr("Open routine"); },
+                [this] { return tr("Washing routines (*.bathroutine *.json)"); },
                 [this](const QString& path) { openRoutine(path); });
   });
 }
@@ -233,8 +234,9 @@ void MainWindow::saveRoutine() {
 }
 
 void MainWindow::saveRoutineAsDialog(std::function<void()> then) {
-  askSavePath(this, FileKind::Routine, tr("Save routine"), routine_path_.isEmpty() ? tr("routine.bathroutine") : routine_path_,
-              tr("Washing routines (*.bathroutine)"), [this, then = std::move(then)](QString path) {
+  askSavePath(this, FileKind::Routine, [this] { return tr("Save routine"); },
+              routine_path_.isEmpty() ? tr("routine.bathroutine") : routine_path_,
+              [this] { return tr("Washing routines (*.bathroutine)"); }, [this, then = std::move(then)](QString path) {
                 if (QFileInfo(path).suffix().isEmpty()) path += QStringLiteral(".bathroutine");
                 if (saveRoutineAs(path) && then) then();
               });

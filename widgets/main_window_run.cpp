@@ -469,11 +469,11 @@ void MainWindow::buildDevicesMenu(QMenu* menu) {
   }
   cameras->addSeparator();
   cameras->addAction(tr("Open a recorded sequence…"), this, [this] {
-    askOpenPath(this, FileKind::Recording, tr("Recorded sequence"), QString(),
+    askOpenPath(this, FileKind::Recording, [this] { return tr("Recorded sequence"); }, [] { return QString(); },
                 [this](const QString& dir) { chooseCamera(QStringLiteral("seq:") + dir); });
   });
   cameras->addAction(tr("Open a point cloud file…"), this, [this] {
-    askOpenPath(this, FileKind::PointCloud, tr("Point cloud"), tr("Point clouds (*.pcd)"),
+    askOpenPath(this, FileKind::PointCloud, [this] { return tr("Point cloud"); }, [this] { return tr("Point clouds (*.pcd)"); },
                 [this](const QString& file) { chooseCamera(QStringLiteral("pcd:") + file); });
   });
   const QString spec = QString::fromStdString(system_.cameraSpec());

@@ -134,8 +134,8 @@ SessionBrowser::SessionBrowser(const QString& db_path, QWidget* parent) : QDialo
   export_button_ = new QPushButton(tr("Export CSV…"), this);
   export_button_->setObjectName(QStringLiteral("exportButton"));
   connect(export_button_, &QPushButton::clicked, this, [this] {
-    askSavePath(this, FileKind::Csv, tr("Export session as CSV"), tr("session-%1.csv").arg(selectedSession()),
-                tr("CSV files (*.csv)"), [this](const QString& path) { exportCsv(path); });
+    askSavePath(this, FileKind::Csv, [this] { return tr("Export session as CSV"); },
+                tr("session-%1.csv").arg(selectedSession()), [this] { return tr("CSV files (*.csv)"); }, [this](const QString& path) { exportCsv(path); });
   });
   report_button_ = new QPushButton(tr("Report"), this);
   report_button_->setObjectName(QStringLiteral("reportButton"));

@@ -153,7 +153,8 @@ void ViewLayersPanel::savePictureDialog() {
   const QString suggested =
       QStringLiteral("3d-view-") + QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmmss")) +
       QStringLiteral(".png");
-  askSavePath(this, FileKind::Picture, tr("Save picture of the 3-D view"), suggested, tr("PNG pictures (*.png)"),
+  askSavePath(this, FileKind::Picture, [this] { return tr("Save picture of the 3-D view"); }, suggested,
+              [this] { return tr("PNG pictures (*.png)"); },
               [this](const QString& path) {
                 savePictureTo(path.endsWith(QStringLiteral(".png"), Qt::CaseInsensitive) ? path
                                                                                           : path + QStringLiteral(".png"));
