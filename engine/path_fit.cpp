@@ -15,6 +15,10 @@ PathFitter::PathFitter(PathFitterConfig config, CanonicalPath path)
   preview_.resize(static_cast<std::size_t>(n));
   preview_fractions_.resize(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) preview_fractions_[static_cast<std::size_t>(i)] = n > 1 ? static_cast<double>(i) / (n - 1) : 0.0;
+  for (double s : preview_fractions_) {
+    preview_points_.push_back(path_.at(s));
+    preview_tangents_.push_back(path_.tangentAt(s));
+  }
 }
 
 SurfacePose PathFitter::poseAt(const Eigen::Vector2d& canonical, const Eigen::Vector2d& canonical_direction) {
@@ -125,8 +129,7 @@ void PathFitter::update(DepthFramePtr frame, double current_fraction) {
   // The edge test once per pixel here, instead of once per pixel per overlapping window.
   estimator_.maskEdges(*frame_, seg, &fit_region_);
   for (std::size_t i = 0; i < preview_.size(); ++i) {
-    const double s = preview_fractions_[i];
-    preview_[i] = fitAt(path_.at(s), path_.tangentAt(s), config_.preview_row_step);
+    preview_[i] = fitAt(preview_points_[i], preview_tangents_[i], config_.preview_row_step);
     valid_preview_ += preview_[i].valid() ? 1 : 0;
   }
   current_ = poseAtFraction(current_fraction);

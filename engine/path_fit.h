@@ -95,6 +95,8 @@ class PathFitter {
   Segmentation fit_region_;  // the region without its edge pixels: what the windows fit
   std::vector<SurfacePose> preview_;
   std::vector<double> preview_fractions_;
+  // The path's point and tangent at each preview fraction: the path does not change, so once.
+  std::vector<Eigen::Vector2d> preview_points_, preview_tangents_;
   SurfacePose current_;
   int valid_preview_ = 0;
 };

@@ -220,8 +220,10 @@ __attribute__((target("avx2,fma"))) void maskedWindowSumsAvx2(const MaskedWindow
         std::int64_t bytes;
         std::memcpy(&bytes, mrow + u, sizeof bytes);
         const __m256i m = _mm256_cvtepu8_epi32(_mm_cvtsi64_si128(bytes));
-        const __m256i in = _mm256_and_si256(_mm256_cmpgt_epi32(end, _mm256_add_epi32(_mm256_set1_epi32(u), lane)),
-                                            _mm256_cmpgt_epi32(m, zero_i));
+        // Only the row's last step reaches past its span and needs the lanes' columns tested.
+        const __m256i in = u + 7 <= ub ? _mm256_cmpgt_epi32(m, zero_i)
+                                       : _mm256_and_si256(_mm256_cmpgt_epi32(end, _mm256_add_epi32(_mm256_set1_epi32(u), lane)),
+                                                          _mm256_cmpgt_epi32(m, zero_i));
         const __m256 dx = _mm256_fmsub_ps(_mm256_loadu_ps(w.ray_u + u), z, rx);
         const __m256 dy = _mm256_fmsub_ps(vrv, z, ry);
         const __m256 dz = _mm256_sub_ps(z, rz);

@@ -197,15 +197,19 @@ Timing timePipeline(const std::string& name, const PathFitterConfig& config, con
 }
 
 // `kept`: per frame of `frames`, the points the filter kept (filled on the first pass).
+// `preview_row_step` > 1: the preview windows read the rows the pipeline's do (see PclBaseline).
 Timing timePcl(PclVariant variant, PclFilter filter, const PathFitterConfig& config, double radius_m,
                const CanonicalPath& path, const std::vector<DepthFramePtr>& frames, long frames_n,
-               std::vector<int>* kept) {
+               std::vector<int>* kept, int preview_row_step = 1) {
   const int points = config.preview_points + 1;
-  PclBaseline baseline(variant, config.region.box_min, config.region.box_max, radius_m, points, path, filter);
+  PclBaseline baseline(variant, config.region.box_min, config.region.box_max, radius_m, points, path, filter,
+                       preview_row_step);
   for (int i = 0; i < 3; ++i) baseline.run(*frames[static_cast<std::size_t>(i)]);
   kept->assign(frames.size(), -1);
   std::vector<double> wall, cpu;
   Timing t{pclVariantName(variant, filter)};
+  if (preview_row_step > 1)
+    t.name += ", preview 1 row in " + std::to_string(preview_row_step);
   double err = 0.0;
   int err_n = 0;
   for (long i = 0; i < frames_n; ++i) {
@@ -343,7 +347,7 @@ int runBench(const ParsedArgs& args) {
   PathFitterConfig full_config = config;
   full_config.preview_row_step = 1;
   const Timing full =
-      timePipeline("  same job, preview windows using every row (as the PCL side does)", full_config, *path, frames,
+      timePipeline("  same job, preview windows using every row", full_config, *path, frames,
                    frames_n, nullptr);
   const std::vector<Timing> stages = timeStages(config, *path, frames, frames_n);
 
@@ -365,16 +369,28 @@ int runBench(const ParsedArgs& args) {
                           pcl_frames_n, &kept);
   const bool z_alone_suffices = kept == crop_kept;
   if (!z_alone_suffices) pass_z.name += " (keeps other points: not the same job)";
+  // The same pixels as [A]: the preview windows on the pipeline's rows, the current pose on every row.
+  Timing crop_rows = timePcl(PclVariant::BallWindows, PclFilter::CropBox, config, radius_m, *path, frames,
+                             pcl_frames_n, &kept, config.preview_row_step);
+  Timing pass_z_rows = timePcl(PclVariant::BallWindows, PclFilter::PassThroughZ, config, radius_m, *path, frames,
+                               pcl_frames_n, &kept, config.preview_row_step);
+  if (!z_alone_suffices) pass_z_rows.name += " (keeps other points: not the same job)";
   Timing pcl_fixed = timePcl(PclVariant::FixedWindow11, PclFilter::CropBox, config, radius_m, *path, frames,
                              pcl_frames_n, &kept);
   Timing pcl_fixed_z = timePcl(PclVariant::FixedWindow11, PclFilter::PassThroughZ, config, radius_m, *path, frames,
                                pcl_frames_n, &kept);
   // Fastest by CPU time: on a shared machine the wall clock of a few-millisecond job mostly measures
   // the other processes (the two agree on a quiet one).
-  const Timing* best = &pcl.front();
+  // [B] is the fastest of every stock way of [A]'s job: on [A]'s pixels, on every pixel of each
+  // window, or through integral images. best_full: the fastest that reads every row of every window,
+  // for the pipeline at full row density.
+  const Timing* best_full = &pcl.front();
   for (const Timing& t : pcl)
-    if (t.cpu_median_ms < best->cpu_median_ms) best = &t;
-  if (z_alone_suffices && pass_z.cpu_median_ms < best->cpu_median_ms) best = &pass_z;
+    if (t.cpu_median_ms < best_full->cpu_median_ms) best_full = &t;
+  if (z_alone_suffices && pass_z.cpu_median_ms < best_full->cpu_median_ms) best_full = &pass_z;
+  const Timing* best = best_full;
+  if (crop_rows.cpu_median_ms < best->cpu_median_ms) best = &crop_rows;
+  if (z_alone_suffices && pass_z_rows.cpu_median_ms < best->cpu_median_ms) best = &pass_z_rows;
   const Timing* best_fixed =
       z_alone_suffices && pcl_fixed_z.cpu_median_ms < pcl_fixed.cpu_median_ms ? &pcl_fixed_z : &pcl_fixed;
   const SelfFilterBench self_filter = benchSelfFilter(frames_n);
@@ -423,15 +439,15 @@ int runBench(const ParsedArgs& args) {
               "load average %.2f before, %.2f after\n\n",
               radius_m, config.preview_row_step, frames_n, pcl_frames_n, wide ? "AVX2/FMA (8 lanes)" : "portable (4 lanes)",
               load_before, load_after);
-  std::printf("%-4s %-80s %10s %8s %8s %11s %9s\n", "", "job", "median ms", "p99 ms", "cpu ms", "normal err", "valid");
+  std::printf("%-4s %-88s %10s %8s %8s %11s %9s\n", "", "job", "median ms", "p99 ms", "cpu ms", "normal err", "valid");
   auto row = [](const char* tag, const Timing& t) {
     char cpu[32] = "";
     if (std::isfinite(t.cpu_median_ms)) std::snprintf(cpu, sizeof cpu, "%.3f", t.cpu_median_ms);
     if (t.total > 0)
-      std::printf("%-4s %-80s %10.3f %8.3f %8s %10.2f° %5d/%d\n", tag, t.name.c_str(), t.median_ms, t.p99_ms, cpu,
+      std::printf("%-4s %-88s %10.3f %8.3f %8s %10.2f° %5d/%d\n", tag, t.name.c_str(), t.median_ms, t.p99_ms, cpu,
                   t.mean_normal_error_deg, t.valid, t.total);
     else
-      std::printf("%-4s %-80s %10.3f %8.3f %8s\n", tag, t.name.c_str(), t.median_ms, t.p99_ms, cpu);
+      std::printf("%-4s %-88s %10.3f %8.3f %8s\n", tag, t.name.c_str(), t.median_ms, t.p99_ms, cpu);
   };
   row("[A]", pipeline);
   row("", full);
@@ -445,11 +461,13 @@ int runBench(const ParsedArgs& args) {
   std::printf("\n");
   for (const Timing& t : pcl) row(&t == best ? "[B]" : "", t);
   row(&pass_z == best ? "[B]" : "", pass_z);
+  row(&crop_rows == best ? "[B]" : "", crop_rows);
+  row(&pass_z_rows == best ? "[B]" : "", pass_z_rows);
   row("[C]", fixed);
   row(best_fixed == &pcl_fixed ? "[D]" : "", pcl_fixed);
   row(best_fixed == &pcl_fixed_z ? "[D]" : "", pcl_fixed_z);
   if (self_filter.error.empty())
-    std::printf("%-4s %-80s %10.3f %8.3f %8.3f  (arm in view: %.1f %% of the pixels masked, %.0f %% of the tool's window)\n",
+    std::printf("%-4s %-88s %10.3f %8.3f %8.3f  (arm in view: %.1f %% of the pixels masked, %.0f %% of the tool's window)\n",
                 "[E]", "self-filter: arm mask at the frame's stamp + surface memory + window check", self_filter.median_ms,
                 self_filter.p99_ms, self_filter.cpu_median_ms, 100.0 * self_filter.masked_fraction,
                 100.0 * self_filter.hidden_window_fraction);
@@ -464,7 +482,7 @@ int runBench(const ParsedArgs& args) {
   // frames, which inflates the wall-clock ratio; the CPU-time ratio is not inflated that way, so the
   // ratio target counts as met only when both reach it.
   const double ratio_cpu = best->cpu_median_ms / pipeline.cpu_median_ms;
-  const double full_ratio = best->median_ms / full.median_ms;
+  const double full_ratio = best_full->median_ms / full.median_ms;
   const double fixed_ratio = best_fixed->median_ms / fixed.median_ms;
   auto verdict = [](bool ok) { return ok ? "met" : "NOT met"; };
   std::printf("\ntargets (wall clock, one core):\n");
@@ -474,7 +492,8 @@ int runBench(const ParsedArgs& args) {
               verdict(pipeline.p99_ms <= kTargetP99_ms));
   const bool ratio_met = ratio >= kTargetRatio && ratio_cpu >= kTargetRatio;
   std::printf("  ratio [B]/[A] = %.1fx wall clock, %.1fx CPU time, both >= %.0fx: %s  (the fastest stock-PCL\n"
-              "    variant of the same job; with the pipeline's preview at full row density as well: %.1fx)\n",
+              "    variant of the same job on the same pixels; both sides reading every row of every window:\n"
+              "    %.1fx, the fastest such PCL variant over the pipeline's full-density line)\n",
               ratio, ratio_cpu, kTargetRatio, verdict(ratio_met), full_ratio);
   std::printf("  like with like, fixed 11x11 px windows on both sides, every row: [D]/[C] = %.1fx wall clock, "
               "%.1fx CPU time\n",
@@ -493,7 +512,7 @@ int runBench(const ParsedArgs& args) {
               bytes_per_frame, allocs_per_frame);
   std::printf("{\"pipeline_median_ms\": %.4f, \"pipeline_p99_ms\": %.4f, \"pcl_best_median_ms\": %.4f, \"ratio\": %.2f, "
               "\"ratio_cpu\": %.2f, \"pcl_best_variant\": \"%s\", \"pipeline_cpu_median_ms\": %.4f, "
-              "\"full_density_median_ms\": %.4f, "
+              "\"full_density_median_ms\": %.4f, \"full_density_pcl_median_ms\": %.4f, \"full_density_ratio\": %.2f, "
               "\"fixed_window_pipeline_median_ms\": %.4f, \"fixed_window_pcl_median_ms\": %.4f, "
               "\"fixed_window_ratio\": %.2f, \"fixed_window_ratio_cpu\": %.2f, \"floor_median_ms\": %.4f, "
               "\"bytes_allocated_per_frame\": %.1f, "
@@ -502,13 +521,14 @@ int runBench(const ParsedArgs& args) {
               "\"edge_mask\": %.4f, \"preview_256\": %.4f, \"current_pose\": %.4f}, "
               "\"targets\": {\"pipeline_median_ms\": %.2f, \"pipeline_p99_ms\": %.2f, \"ratio\": %.1f, "
               "\"compared\": \"pipeline_median_ms and pipeline_p99_ms (row A, wall clock) with their targets; ratio "
-              "and ratio_cpu (pcl_best over the pipeline, both) with the ratio target; the fixed-window pair is "
+              "and ratio_cpu (pcl_best, on the pipeline's pixels, over the pipeline, both) with the ratio target; the "
+              "full-density and fixed-window pairs are "
               "reported, not judged\"}, "
               "\"targets_met\": %s, \"self_filter_median_ms\": %s, \"self_filter_p99_ms\": %s, "
               "\"limb_cylinder_median_ms\": %.4f, \"limb_rows_median_ms\": %.4f, \"cylinder_fit_median_ms\": %.4f, "
               "\"limb_cylinder_normal_err_deg\": %s, \"limb_rows_normal_err_deg\": %s}\n",
               pipeline.median_ms, pipeline.p99_ms, best->median_ms, ratio, ratio_cpu, best->name.c_str(), pipeline.cpu_median_ms,
-              full.median_ms, fixed.median_ms, best_fixed->median_ms, fixed_ratio,
+              full.median_ms, best_full->median_ms, full_ratio, fixed.median_ms, best_fixed->median_ms, fixed_ratio,
               best_fixed->cpu_median_ms / fixed.cpu_median_ms, stages.front().median_ms,
               bytes_per_frame, allocs_per_frame, frames_n, std::max(load_before, load_after), wide ? "true" : "false",
               stages[0].median_ms, stages[1].median_ms, stages[2].median_ms, stages[3].median_ms, stages[4].median_ms,

@@ -41,6 +41,7 @@ struct PclBaseline::Impl {
   pcl::CropBox<pcl::PointXYZ> crop{true};
   pcl::PassThrough<pcl::PointXYZ> pass{true};
   PclFilter filter = PclFilter::CropBox;
+  int preview_row_step = 1;
   int kept = 0;
   pcl::IntegralImageNormalEstimation<pcl::PointXYZ, pcl::Normal> integral;
   pcl::Indices window;
@@ -53,10 +54,12 @@ struct PclBaseline::Impl {
 };
 
 PclBaseline::PclBaseline(PclVariant variant, const Eigen::Vector3d& box_min, const Eigen::Vector3d& box_max,
-                         double window_radius_m, int points, CanonicalPath path, PclFilter filter)
+                         double window_radius_m, int points, CanonicalPath path, PclFilter filter,
+                         int preview_row_step)
     : impl_(std::make_unique<Impl>()) {
   impl_->variant = variant;
   impl_->filter = filter;
+  impl_->preview_row_step = std::max(1, preview_row_step);
   impl_->pass.setFilterFieldName("z");
   impl_->pass.setFilterLimits(static_cast<float>(box_min.z()), static_cast<float>(box_max.z()));
   impl_->pass.setKeepOrganized(true);
@@ -166,7 +169,9 @@ int PclBaseline::run(const DepthFrame& frame) {
       // The pipeline's pixel reach of the ball (same cap), or the fixed 11 x 11 window.
       const int r = ball ? std::clamp(static_cast<int>(std::ceil(m.radius_m * focal / centre.z)), 1, 40) : 5;
       m.window.clear();
-      for (int v = std::max(0, px.y() - r); v <= std::min(k.height - 1, px.y() + r); ++v) {
+      const int step = i + 1 < m.points ? m.preview_row_step : 1;
+      const int v_first = px.y() - (std::min(r, px.y()) / step) * step;
+      for (int v = v_first; v <= std::min(k.height - 1, px.y() + r); v += step) {
         const pcl::PointXYZ* row = &f[static_cast<std::size_t>(v) * k.width];
         for (int u = std::max(0, px.x() - r); u <= std::min(k.width - 1, px.x() + r); ++u) {
           const pcl::PointXYZ& p = row[u];

@@ -40,8 +40,12 @@ class PclBaseline {
  public:
   // `box_min`/`box_max`: the camera-frame Cartesian filter; `window_radius_m`: the same surface
   // window as the pipeline; `points`: poses along `path` (the pipeline's preview plus one).
+  // `preview_row_step`: the window variants read every n-th row through the centre row in the
+  // first points - 1 windows (the preview) and every row in the last (the current pose), the same
+  // pixels as the pipeline with its preview_row_step; 1 = every row everywhere.
   PclBaseline(PclVariant variant, const Eigen::Vector3d& box_min, const Eigen::Vector3d& box_max,
-              double window_radius_m, int points, CanonicalPath path, PclFilter filter = PclFilter::CropBox);
+              double window_radius_m, int points, CanonicalPath path, PclFilter filter = PclFilter::CropBox,
+              int preview_row_step = 1);
   ~PclBaseline();
   PclBaseline(const PclBaseline&) = delete;
   PclBaseline& operator=(const PclBaseline&) = delete;
