@@ -1,5 +1,7 @@
 #include "devices/robot_self_filter.h"
 
+#include <Eigen/Cholesky>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -9,11 +11,22 @@
 namespace bath {
 namespace {
 
-std::string format(const char* f, double a, double b = 0.0) {
-  char buf[192];
-  std::snprintf(buf, sizeof buf, f, a, b);
+std::string format(const char* f, double a, double b = 0.0, double c = 0.0, double d = 0.0) {
+  char buf[256];
+  std::snprintf(buf, sizeof buf, f, a, b, c, d);
   return buf;
 }
+
+template <class Seconds>
+Clock::duration clockDuration(Seconds s) {
+  return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s));
+}
+
+// The ring rule's keyframes sample every kRingStep-th pixel of every kRingStep-th row.
+constexpr int kRingStep = 4;
+constexpr std::size_t kRingMinSamples = 20;
+constexpr int kEdge = 2;                // a ring sample's neighbours, this many pixels away ...
+constexpr float kEdgeStep_m = 0.02f;  // ... must lie within this depth of it
 
 double seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
 
@@ -148,6 +161,104 @@ PixelRect RobotSelfFilter::fillAcrossBand(DepthFrame* f) {
   return marked;
 }
 
+bool RobotSelfFilter::ringAgrees(const std::vector<float>& a, const std::vector<float>& b, RingMotion* motion) const {
+  const int gw = (intrinsics_.width + kRingStep - 1) / kRingStep, gh = (intrinsics_.height + kRingStep - 1) / kRingStep;
+  const double r = ring_r_px_ / kRingStep, cu = ring_cu_ / kRingStep, cv = ring_cv_ / kRingStep;
+  const int g0 = std::max(0, static_cast<int>(std::floor(cv - r))), g1 = std::min(gh - 1, static_cast<int>(std::ceil(cv + r)));
+  ring_diffs_.clear();
+  ring_samples_.clear();
+  for (int gv = g0; gv <= g1; ++gv) {
+    const double dv = gv - cv;
+    const double half = std::sqrt(std::max(0.0, r * r - dv * dv));
+    const int u0 = std::max(0, static_cast<int>(std::ceil(cu - half))), u1 = std::min(gw - 1, static_cast<int>(std::floor(cu + half)));
+    const float* pa = a.data() + static_cast<std::size_t>(gv) * static_cast<std::size_t>(gw);
+    const float* pb = b.data() + static_cast<std::size_t>(gv) * static_cast<std::size_t>(gw);
+    for (int gu = u0; gu <= u1; ++gu) {
+      const float d = pb[gu] - pa[gu];
+      if (!std::isfinite(d)) continue;  // either is hidden, at an edge or has no return
+      ring_diffs_.push_back(d);
+      ring_samples_.push_back(Eigen::Vector3f(static_cast<float>((gu - cu) * kRingStep), static_cast<float>(dv * kRingStep), d));
+    }
+  }
+  *motion = RingMotion{};
+  const std::size_t n = ring_diffs_.size();
+  if (n < kRingMinSamples) return false;
+  // How the skin moved: a plane through the depth differences (an offset and a tilt: breathing, a
+  // slow sway), fitted to the samples near their median (the sensor's noise is heavy-tailed on a
+  // curved back); then how far the samples stray from it (a part of the ring moving alone).
+  auto mid = ring_diffs_.begin() + static_cast<std::ptrdiff_t>(n / 2);
+  std::nth_element(ring_diffs_.begin(), mid, ring_diffs_.end());
+  const float median = *mid;
+  Eigen::Matrix3d ata = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d atb = Eigen::Vector3d::Zero();
+  for (const Eigen::Vector3f& q : ring_samples_) {
+    if (!(std::abs(q.z() - median) <= static_cast<float>(config_.ring_max_motion_m))) continue;
+    const Eigen::Vector3d x(1.0, q.x(), q.y());
+    ata += x * x.transpose();
+    atb += x * static_cast<double>(q.z());
+  }
+  const Eigen::Vector3d plane = ata(0, 0) >= static_cast<double>(kRingMinSamples) ? Eigen::Vector3d(ata.ldlt().solve(atb))
+                                                                               : Eigen::Vector3d(median, 0.0, 0.0);
+  double spread = 0.0, largest = 0.0;
+  for (const Eigen::Vector3f& q : ring_samples_) spread += std::abs(q.z() - (plane(0) + plane(1) * q.x() + plane(2) * q.y()));
+  spread /= static_cast<double>(n);
+  // The largest correction the plane makes inside the ring (at its rim).
+  largest = std::abs(plane(0)) + ring_r_px_ * std::hypot(plane(1), plane(2));
+  motion->offset_m = plane(0);
+  motion->du_m = plane(1);
+  motion->dv_m = plane(2);
+  motion->moved_m = std::max(largest, spread);
+  return plane.allFinite() && largest <= config_.ring_max_motion_m && spread <= config_.ring_spread_m;
+}
+
+void RobotSelfFilter::updateRing(const DepthFrame& frame, const std::vector<float>& model) {
+  if (!config_.ring_check) return;
+  if (!keys_.empty() && frame.stamp - keys_.back().stamp < clockDuration(config_.ring_keyframe_period_s)) return;
+  const int w = intrinsics_.width, h = intrinsics_.height;
+  const int gw = (w + kRingStep - 1) / kRingStep, gh = (h + kRingStep - 1) / kRingStep;
+  // Keyframes older than ring_max_age_s are dropped (their buffer is reused for the new one).
+  std::vector<float> depth;
+  const Clock::duration max_age = clockDuration(config_.ring_max_age_s);
+  while (!keys_.empty() && (frame.stamp - keys_.front().stamp > max_age || frame.stamp < keys_.front().stamp)) {
+    depth = std::move(keys_.front().depth);
+    keys_.erase(keys_.begin());
+  }
+  depth.resize(static_cast<std::size_t>(gw) * static_cast<std::size_t>(gh));
+  for (int gv = 0; gv < gh; ++gv) {
+    const std::size_t row = static_cast<std::size_t>(gv * kRingStep) * static_cast<std::size_t>(w);
+    float* out = depth.data() + static_cast<std::size_t>(gv) * static_cast<std::size_t>(gw);
+    for (int gu = 0; gu < gw; ++gu) {
+      const int u = gu * kRingStep, v = gv * kRingStep;
+      const std::size_t i = row + static_cast<std::size_t>(u);
+      const float d = frame.depth_m[i], m = model[i];
+      // Not skin: hidden by the arm, or at a depth edge (the body's outline, the arm's edge), where
+      // the sensor's lateral noise flips a pixel between the two sides from frame to frame.
+      bool skin = !(std::isfinite(m) && !(d < m)) && std::isfinite(d) && u >= kEdge && v >= kEdge && u + kEdge < w &&
+                  v + kEdge < h;
+      if (skin)
+        for (const std::size_t j : {i - kEdge, i + kEdge, i - kEdge * static_cast<std::size_t>(w), i + kEdge * static_cast<std::size_t>(w)})
+          skin = skin && std::abs(frame.depth_m[j] - d) <= kEdgeStep_m;
+      out[gu] = skin ? d : std::numeric_limits<float>::quiet_NaN();
+    }
+  }
+  keys_.push_back({frame.stamp, std::move(depth)});
+  // Since when the ring has agreed with the newest keyframe: walking back, every keyframe must. The
+  // chain keeps how the skin moved since each (the correction its memory gets), oldest first.
+  ring_trusted_since_ = keys_.back().stamp;
+  ring_chain_.clear();
+  ring_chain_.push_back({keys_.back().stamp, RingMotion{}});
+  for (std::size_t j = keys_.size() - 1; j-- > 0;) {
+    RingMotion motion;
+    if (!ringAgrees(keys_[j].depth, keys_.back().depth, &motion)) {
+      ring_moved_m_ = motion.moved_m;
+      break;
+    }
+    ring_trusted_since_ = keys_[j].stamp;
+    ring_chain_.push_back({keys_[j].stamp, motion});
+  }
+  std::reverse(ring_chain_.begin(), ring_chain_.end());
+}
+
 SelfFilterResult RobotSelfFilter::filter(const DepthFramePtr& frame) {
   SelfFilterResult out;
   if (!frame || !frame->intrinsics.plausible() ||
@@ -193,6 +304,8 @@ SelfFilterResult RobotSelfFilter::filter(const DepthFramePtr& frame) {
     column_v1_.assign(static_cast<std::size_t>(k.width), -1);
     previous_.reset();
     have_drawn_ = false;
+    keys_.clear();
+    ring_trusted_since_ = Clock::time_point::max();
   }
   Pose tool;
   const Eigen::Isometry3d base_to_camera = config_.camera_to_base.inverse();
@@ -204,6 +317,15 @@ SelfFilterResult RobotSelfFilter::filter(const DepthFramePtr& frame) {
     drawn_ = tool;
     have_drawn_ = true;
   }
+  // The ring rule's disk: round the tool's axis where the camera sees it, at the tool's depth.
+  if (tool.position.z() > 0.05) {
+    ring_cu_ = k.fx * tool.position.x() / tool.position.z() + k.cx;
+    ring_cv_ = k.fy * tool.position.y() / tool.position.z() + k.cy;
+    ring_r_px_ = config_.ring_radius_m * k.fx / tool.position.z();
+  } else {
+    ring_r_px_ = 0.0;
+  }
+  updateRing(*frame, raster_->depth_m());
 
   const std::shared_ptr<DepthFrame> f = outputFrame();
   f->intrinsics = k;
@@ -220,8 +342,14 @@ SelfFilterResult RobotSelfFilter::filter(const DepthFramePtr& frame) {
   const std::vector<float>& model = raster_->depth_m();
   const float band = static_cast<float>(config_.shadow_band_m);
   // The age limit as a clock duration: one integer comparison per hidden pixel.
-  const auto max_age_d = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(config_.memory_max_age_s));
+  const Clock::duration max_age_d = clockDuration(config_.memory_max_age_s);
+  // The ring rule: near the tool, memory stored since the ring last moved is kept up to ring_max_age_s.
+  const bool ring_on = config_.ring_check && ring_trusted_since_ <= frame->stamp;
+  const Clock::duration ring_max_d = clockDuration(config_.ring_max_age_s);
+  const double ring_r2 = ring_r_px_ * ring_r_px_;
+  chain_cached_at_ = Clock::time_point::min();
   stats_ = {};
+  if (ring_on) stats_.ring_still_s = seconds(frame->stamp - ring_trusted_since_);
   const PixelRect& now = raster_->rect();
   const PixelRect pass = unite(labelled_, now);
   const std::vector<int>& row_u0 = raster_->rowU0();
@@ -249,8 +377,27 @@ SelfFilterResult RobotSelfFilter::filter(const DepthFramePtr& frame) {
         memory_m_[i] = have_previous ? previous_->depth_m[i] : std::numeric_limits<float>::quiet_NaN();
         hidden_since_[i] = last_seen;
       }
-      const float kept = memory_m_[i];
-      if (std::isfinite(kept) && frame->stamp - hidden_since_[i] <= max_age_d) {
+      float kept = memory_m_[i];
+      bool young = frame->stamp - hidden_since_[i] <= max_age_d;
+      if (ring_on && std::isfinite(kept) && hidden_since_[i] >= ring_trusted_since_ &&
+          frame->stamp - hidden_since_[i] <= ring_max_d) {
+        // Near the tool, memory stored since the ring last moved: corrected by how the skin round
+        // it moved since then (the keyframe at or just before it was stored), and kept up to
+        // ring_max_age_s.
+        const double du = u - ring_cu_, dv = v - ring_cv_;
+        if (du * du + dv * dv <= ring_r2) {
+          if (hidden_since_[i] != chain_cached_at_) {
+            chain_cached_at_ = hidden_since_[i];
+            auto it = std::upper_bound(ring_chain_.begin(), ring_chain_.end(), chain_cached_at_,
+                                       [](Clock::time_point t, const RingLink& l) { return t < l.stamp; });
+            chain_cached_ = it == ring_chain_.begin() ? ring_chain_.front().motion : std::prev(it)->motion;
+          }
+          kept += static_cast<float>(chain_cached_.offset_m + chain_cached_.du_m * du + chain_cached_.dv_m * dv);
+          stats_.ring_extended_pixels += !young;
+          young = true;
+        }
+      }
+      if (std::isfinite(kept) && young) {
         f->depth_m[i] = kept;
         remembered_[i] = 1;
         ++stats_.remembered_pixels;
@@ -304,7 +451,18 @@ HiddenWindow RobotSelfFilter::checkWindow(const Pose& target, double standoff_m)
   w.oldest_hidden_s = oldest;
   if (static_cast<double>(expired) / t > config_.max_expired_fraction) {
     w.ok = false;
-    w.reason = format("hidden by the arm for %.1f s (the surface memory keeps %.1f s)", oldest, max_age);
+    if (!config_.ring_check) {
+      w.reason = format("hidden by the arm for %.1f s (the surface memory keeps %.1f s)", oldest, max_age);
+    } else if (ring_trusted_since_ > newest_->stamp - clockDuration(oldest) && ring_trusted_since_ <= newest_->stamp &&
+               oldest <= config_.ring_max_age_s) {
+      w.reason = format("hidden by the arm for %.1f s and the skin round it moved %.0f mm since (the surface memory "
+                        "keeps %.1f s, up to %.1f s while the skin keeps still)",
+                        oldest, 1000.0 * ring_moved_m_, max_age, config_.ring_max_age_s);
+    } else {
+      w.reason = format("hidden by the arm for %.1f s (the surface memory keeps %.1f s, up to %.1f s while the skin keeps "
+                        "still)",
+                        oldest, max_age, config_.ring_max_age_s);
+    }
   } else if (w.remembered_fraction > config_.max_remembered_fraction) {
     w.ok = false;
     w.reason = format("hidden by the arm: %.0f %% of the window would come from memory (at most %.0f %%)",

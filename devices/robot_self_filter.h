@@ -6,8 +6,9 @@
 // it has no return), *shadow* when it lies further behind (a background point the model's padded
 // outline covers: a mixed or edge pixel, never trusted as body). Such a pixel is hidden; it keeps
 // the last depth it had before the arm came over it (the surface memory) for at most
-// memory_max_age_s, after which it has no return. A window under a target is refused when too much
-// of it is hidden for longer than that, or too much of it would come from memory.
+// memory_max_age_s, after which it has no return, unless the visible ring of skin round the tool has
+// kept still since it was stored (the ring rule below). A window under a target is refused when too
+// much of it is hidden with no memory left, or too much of it would come from memory.
 #pragma once
 
 #include "devices/robot_model.h"
@@ -30,6 +31,21 @@ struct RobotSelfFilterConfig {
   // The surface memory: how long a hidden pixel keeps its last unhidden depth (breathing moves a
   // back about 5 mm a second).
   double memory_max_age_s = 1.0;
+  // The ring rule: near the tool (within ring_radius_m of its axis, at the tool's depth) a hidden
+  // pixel's memory stays valid past memory_max_age_s, up to ring_max_age_s, while the visible skin
+  // round the hidden patch agrees with the depth it had when the memory was stored: every
+  // ring_keyframe_period_s a coarse copy of the visible skin's depth is kept (depth edges left out);
+  // how the ring moved since each copy is fitted as a plane (an offset and a tilt: breathing, a
+  // slow sway), and the memory stored since the oldest copy from which the ring moved by at most
+  // ring_max_motion_m, its samples straying from that plane by at most ring_spread_m on average,
+  // stays trusted, corrected by that plane. A person who moves under the tool moves the ring further,
+  // and the memory then runs out at the usual age.
+  bool ring_check = true;
+  double ring_max_age_s = 5.0;
+  double ring_radius_m = 0.15;
+  double ring_max_motion_m = 0.010;
+  double ring_spread_m = 0.005;
+  double ring_keyframe_period_s = 0.2;
   // A window is refused when more than this fraction of it is hidden for longer than the memory
   // keeps, or more than max_remembered_fraction of it would come from memory. The latter is 1 (off)
   // by default: with the camera behind the tool, as in sim:back, the window under the tool is
@@ -55,6 +71,10 @@ struct SelfFilterFrameStats {
   std::size_t shadow_pixels = 0;
   std::size_t remembered_pixels = 0;  // hidden pixels given their remembered depth
   std::size_t filled_pixels = 0;      // hidden pixels filled in from either side (unobserved)
+  // The ring rule: how long the skin round the tool has kept still (0 when it moved since the
+  // newest keyframe or the rule is off), and of the remembered pixels those older than the age limit.
+  double ring_still_s = 0.0;
+  std::size_t ring_extended_pixels = 0;
 };
 
 class RobotSelfFilter final : public SelfFilter {
@@ -76,6 +96,16 @@ class RobotSelfFilter final : public SelfFilter {
   // Fills the hidden pixels without a young memory along each row of the arm's band (see
   // fill_max_step_m); returns the rows it marked unobserved.
   PixelRect fillAcrossBand(DepthFrame* f);
+  // The ring rule: keeps a coarse keyframe of `frame`'s visible depth when one is due and finds
+  // since when the ring round the tool (ring_u_, ring_v_, ring_r_) has agreed with the newest one.
+  void updateRing(const DepthFrame& frame, const std::vector<float>& model);
+  // How the ring's skin moved from keyframe a to b (a plane of depth differences in pixels from the
+  // ring's centre), and whether it agrees (moved and strayed little enough to be corrected).
+  struct RingMotion {
+    double offset_m = 0.0, du_m = 0.0, dv_m = 0.0;  // depth change: offset + du * (u - cu) + dv * (v - cv)
+    double moved_m = 0.0;                           // the largest change in the ring, or the stray
+  };
+  bool ringAgrees(const std::vector<float>& a, const std::vector<float>& b, RingMotion* motion) const;
 
   std::shared_ptr<const RobotModel> model_;
   RobotSelfFilterConfig config_;
@@ -99,6 +129,23 @@ class RobotSelfFilter final : public SelfFilter {
   };
   std::vector<Pooled> pool_;
   SelfFilterFrameStats stats_;
+  struct Keyframe {
+    Clock::time_point stamp;
+    std::vector<float> depth;  // every kRingStep-th pixel of every kRingStep-th row; NaN: hidden or no return
+  };
+  std::vector<Keyframe> keys_;  // oldest first, at most ring_max_age_s of them
+  Clock::time_point ring_trusted_since_{Clock::time_point::max()};  // memory stored since then may be kept
+  double ring_moved_m_ = 0.0;    // how far the ring moved when it last disagreed
+  mutable std::vector<float> ring_diffs_;  // ringAgrees()'s scratch
+  mutable std::vector<Eigen::Vector3f> ring_samples_;
+  struct RingLink {
+    Clock::time_point stamp;
+    RingMotion motion;  // how the ring moved from this keyframe to the newest
+  };
+  std::vector<RingLink> ring_chain_;  // the keyframes the newest agrees with, oldest first
+  Clock::time_point chain_cached_at_;
+  RingMotion chain_cached_;
+  double ring_cu_ = 0.0, ring_cv_ = 0.0, ring_r_px_ = 0.0;  // the ring's disk round the tool (pixels)
 };
 
 }  // namespace bath

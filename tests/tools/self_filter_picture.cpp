@@ -5,20 +5,118 @@
 // With --region, the back preset's region of the filtered frame is outlined in yellow; with
 // --tool X,Y,Z the tool stands still there (camera frame, metres) instead of sweeping; --base and
 // --elbow move the arm's base and its elbow hint (RobotMount) for trying other mounts.
+// With --occlusion it draws nothing and measures instead how much of the fitter's window under a
+// tool sweeping at 0.1 m/s is hidden: by the arm itself (the frame's truth) and by the filter with and
+// without its padding, and for how long (docs/self-filter.md, "Is the hiding real?").
 // usage: bath_self_filter_picture OUT.png [--region] [--tool X,Y,Z] [--base X,Y,Z] [--elbow X,Y,Z]
+//        bath_self_filter_picture --occlusion
 #include "devices/back_scene.h"
+#include "devices/robot_renderer.h"
 #include "devices/robot_self_filter.h"
 #include "devices/simulated_camera.h"
 #include "engine/segmentation.h"
 
 #include <opencv2/imgcodecs.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <vector>
+
+namespace {
+
+// The sweep of --occlusion: the tool 0.2 m before the back at 0.1 m/s from right to left across its
+// middle, pointing along the optical axis (the skin's normal there), 30 frames a second for 3 s.
+int measureOcclusion() {
+  using namespace bath;
+  std::string error;
+  auto model = RobotModel::load(RobotModel::defaultPath(), &error);
+  auto scene = BackScene::load(BackScene::defaultMeshPath(), &error);
+  if (!model || !scene) {
+    std::fprintf(stderr, "bath_self_filter_picture: %s\n", error.c_str());
+    return 1;
+  }
+  SimulatedCamera camera(std::move(scene), 30.0, 11);
+  constexpr double kSpeed = 0.1, kStandoff = 0.2, kWindow = 0.03;
+  auto toolAt = [&](double t_s) {
+    Pose p;
+    p.position = Eigen::Vector3d(0.15 - kSpeed * t_s, 0.02, 0.80);
+    return p;
+  };
+  const Clock::time_point t0 = Clock::time_point{} + std::chrono::hours(1);
+  auto stamp = [&](double t_s) { return t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(t_s)); };
+  camera.setRobot(model, RobotMount{}, [&](Clock::time_point t, Pose* p) {
+    *p = toolAt(std::chrono::duration<double>(t - t0).count());
+    return true;
+  });
+  RobotSelfFilterConfig padded;
+  RobotSelfFilterConfig bare = padded;
+  bare.padding_a_per_m = 0.0;
+  bare.padding_c_m = 0.0;
+  RobotSelfFilter with_padding(model, padded), without_padding(model, bare);
+  // Per pixel: since when it has been hidden (truth, filter with padding, filter without); NaN = seen.
+  std::vector<double> since[3];
+  double frac_sum[3] = {0, 0, 0}, oldest_sum[3] = {0, 0, 0}, oldest_max[3] = {0, 0, 0};
+  int judged = 0;
+  constexpr int kFrames = 90;
+  for (int i = 0; i <= kFrames; ++i) {
+    const double t = i / 30.0;
+    with_padding.recordPose(stamp(t), toolAt(t));
+    without_padding.recordPose(stamp(t), toolAt(t));
+    const DepthFramePtr f = camera.renderFrame(static_cast<std::uint64_t>(i), stamp(t));
+    if (!with_padding.filter(f).ok || !without_padding.filter(f).ok || !f->truth) return 1;
+    const Intrinsics& k = f->intrinsics;
+    const std::size_t n = f->depth_m.size();
+    for (auto& s : since)
+      if (s.size() != n) s.assign(n, std::nan(""));
+    for (std::size_t p = 0; p < n; ++p) {
+      const bool hidden[3] = {f->truth->robot[p] != kTruthBody, with_padding.labels()[p] != kLabelBody,
+                              without_padding.labels()[p] != kLabelBody};
+      for (int m = 0; m < 3; ++m) {
+        if (!hidden[m]) since[m][p] = std::nan("");
+        else if (std::isnan(since[m][p])) since[m][p] = t;
+      }
+    }
+    if (t < 0.8 || t > 2.2) continue;  // the tool's whole stack over the back, past its start
+    // The window under the tool: the skin point the tool's axis meets, 3 cm round it.
+    const Eigen::Vector3d s = toolAt(t).position + Eigen::Vector3d(0.0, 0.0, kStandoff);
+    const double uc = k.fx * s.x() / s.z() + k.cx, vc = k.fy * s.y() / s.z() + k.cy;
+    const double r = kWindow * k.fx / s.z();
+    int total = 0, hidden[3] = {0, 0, 0};
+    double oldest[3] = {0, 0, 0};
+    for (int v = static_cast<int>(vc - r); v <= static_cast<int>(vc + r) + 1; ++v)
+      for (int u = static_cast<int>(uc - r); u <= static_cast<int>(uc + r) + 1; ++u) {
+        if ((u - uc) * (u - uc) + (v - vc) * (v - vc) > r * r || u < 0 || v < 0 || u >= k.width || v >= k.height) continue;
+        ++total;
+        const std::size_t p = static_cast<std::size_t>(v) * k.width + u;
+        for (int m = 0; m < 3; ++m)
+          if (!std::isnan(since[m][p])) {
+            ++hidden[m];
+            oldest[m] = std::max(oldest[m], t - since[m][p]);
+          }
+      }
+    ++judged;
+    for (int m = 0; m < 3; ++m) {
+      frac_sum[m] += static_cast<double>(hidden[m]) / std::max(1, total);
+      oldest_sum[m] += oldest[m];
+      oldest_max[m] = std::max(oldest_max[m], oldest[m]);
+    }
+  }
+  const char* names[3] = {"the arm itself (truth: arm + illuminator shadow)", "the filter, padded (default)",
+                          "the filter, no padding"};
+  std::printf("window under a tool sweeping at %.2f m/s, %d frames judged:\n", kSpeed, judged);
+  for (int m = 0; m < 3; ++m)
+    std::printf("  hidden by %-50s %5.1f %% of the window, oldest pixel hidden %.2f s (mean) %.2f s (max)\n", names[m],
+                100.0 * frac_sum[m] / judged, oldest_sum[m] / judged, oldest_max[m]);
+  return 0;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   using namespace bath;
+  if (argc == 2 && std::string(argv[1]) == "--occlusion") return measureOcclusion();
   bool region = false, still = false;
   Eigen::Vector3d still_at = Eigen::Vector3d::Zero();
   RobotMount mount;

@@ -29,10 +29,10 @@ class SelfFilterRig {
     p.position = Eigen::Vector3d(x, y, 0.8);
     return p;
   }
-  // The wall with the arm drawn for `t` (no noise), and the truth labels in *labels.
-  DepthFramePtr frame(Clock::time_point stamp, const Pose& t, std::vector<std::uint8_t>* labels) {
+  // The wall (`wall_m` away) with the arm drawn for `t` (no noise), and the truth labels in *labels.
+  DepthFramePtr frame(Clock::time_point stamp, const Pose& t, std::vector<std::uint8_t>* labels, float wall_m = 1.0f) {
     const std::size_t n = static_cast<std::size_t>(k.width) * k.height;
-    std::vector<float> depth(n, 1.0f);
+    std::vector<float> depth(n, wall_m);
     std::vector<Eigen::Vector3f> normals(n, Eigen::Vector3f(0, 0, -1));
     RobotRenderer renderer(model, RobotMount{}, k);
     renderer.composite(t, &depth, &normals, labels);
@@ -102,6 +102,7 @@ TEST(SelfFilter, a_hidden_pixel_keeps_its_last_depth_for_the_memory_age_and_then
   ASSERT_NE(rig.model, nullptr);
   RobotSelfFilterConfig config;
   config.max_remembered_fraction = 1.0;  // this test is about the age
+  config.ring_check = false;              // ... alone (the ring rule's tests are below)
   RobotSelfFilter filter(rig.model, config);
   std::vector<std::uint8_t> truth;
   // First the arm is off to the side, and the wall under the centre is seen (here 0.95 m away).
@@ -151,6 +152,83 @@ TEST(SelfFilter, a_window_mostly_from_memory_is_refused_with_its_reason) {
   const HiddenWindow w = filter.checkWindow(SelfFilterRig::tool(0.0, 0.0), 0.2);
   EXPECT_FALSE(w.ok);
   EXPECT_NE(w.reason.find("of the window would come from memory (at most 50 %)"), std::string::npos) << w.reason;
+}
+
+// The ring rule: the tool comes over the middle of the wall and holds there for 3 s. While the wall
+// round it keeps still the memory under the tool outlives the 1 s age and the window stays valid;
+// when the wall moves 4 mm nearer at 1.5 s (a breath), the memory follows the ring; when it (the
+// body) moves 2 cm nearer, the ring disagrees with the keyframes from before, the memory older than
+// 1 s is dropped and the window is refused, naming the motion. A ring rule that only raised the age
+// limit would pass the first part and fail the others.
+struct HeldTool {
+  bool window_ok_at_3s = false;
+  bool remembered_at_3s = false;
+  float depth_at_3s = 0.0f;  // what the mapper gets under the tool
+  std::string reason_at_3s;
+};
+
+HeldTool holdTheToolOverTheWall(float moved_to_m) {
+  SelfFilterRig rig;
+  RobotSelfFilterConfig config;
+  RobotSelfFilter filter(rig.model, config);
+  std::vector<std::uint8_t> truth;
+  const Pose aside = SelfFilterRig::tool(0.3, 0.3), over = SelfFilterRig::tool(0.0, 0.0);
+  HeldTool out;
+  float last_depth = 0.0f;
+  for (int ms = 0; ms <= 3000; ms += 66) {
+    const Clock::time_point t = rig.t0 + milliseconds(ms);
+    const Pose& tool = ms < 100 ? aside : over;
+    filter.recordPose(t, tool);
+    const SelfFilterResult r = filter.filter(rig.frame(t, tool, &truth, ms < 1500 ? 1.0f : moved_to_m));
+    EXPECT_TRUE(r.ok) << r.reason;
+    if (!r.ok) return out;
+    last_depth = r.frame->depth_m[212 * 512 + 256];
+  }
+  const HiddenWindow w = filter.checkWindow(over, 0.2);
+  out.window_ok_at_3s = w.ok;
+  out.reason_at_3s = w.reason;
+  out.remembered_at_3s = filter.remembered()[212 * 512 + 256];
+  out.depth_at_3s = last_depth;
+  return out;
+}
+
+TEST(SelfFilter, the_memory_under_a_held_tool_outlives_its_age_only_while_the_skin_round_it_keeps_still) {
+  SelfFilterRig rig;
+  ASSERT_NE(rig.model, nullptr);
+  const HeldTool still = holdTheToolOverTheWall(1.0f);
+  EXPECT_TRUE(still.window_ok_at_3s) << still.reason_at_3s;
+  EXPECT_TRUE(still.remembered_at_3s);
+  EXPECT_FLOAT_EQ(still.depth_at_3s, 1.0f);
+  const HeldTool breath = holdTheToolOverTheWall(0.996f);
+  EXPECT_TRUE(breath.window_ok_at_3s) << breath.reason_at_3s;
+  EXPECT_TRUE(breath.remembered_at_3s);
+  EXPECT_NEAR(breath.depth_at_3s, 0.996f, 1e-4f);
+  const HeldTool moved = holdTheToolOverTheWall(0.98f);
+  EXPECT_FALSE(moved.window_ok_at_3s);
+  EXPECT_FALSE(moved.remembered_at_3s);
+  EXPECT_NE(moved.reason_at_3s.find("and the skin round it moved 20 mm since"), std::string::npos) << moved.reason_at_3s;
+}
+
+TEST(SelfFilter, the_ring_rule_keeps_no_memory_past_its_own_limit) {
+  SelfFilterRig rig;
+  ASSERT_NE(rig.model, nullptr);
+  RobotSelfFilterConfig config;
+  config.ring_max_age_s = 2.0;
+  RobotSelfFilter filter(rig.model, config);
+  std::vector<std::uint8_t> truth;
+  const Pose aside = SelfFilterRig::tool(0.3, 0.3), over = SelfFilterRig::tool(0.0, 0.0);
+  bool ok_at_1_8 = false;
+  for (int ms = 0; ms <= 2500; ms += 33) {
+    const Clock::time_point t = rig.t0 + milliseconds(ms);
+    const Pose& tool = ms < 100 ? aside : over;
+    filter.recordPose(t, tool);
+    ASSERT_TRUE(filter.filter(rig.frame(t, tool, &truth)).ok);
+    if (ms == 1815) ok_at_1_8 = filter.checkWindow(over, 0.2).ok;
+  }
+  EXPECT_TRUE(ok_at_1_8);
+  const HiddenWindow w = filter.checkWindow(over, 0.2);
+  EXPECT_FALSE(w.ok);
+  EXPECT_EQ(w.reason, "hidden by the arm for 2.4 s (the surface memory keeps 1.0 s, up to 2.0 s while the skin keeps still)");
 }
 
 // sim:back with the arm drawn in and held still over the back (a halt: what it hides has not been
