@@ -115,14 +115,14 @@ void RobotRaster::addShape(const RobotShape& shape, const Eigen::Isometry3d& t, 
 }
 
 void RobotRaster::draw(const RobotModel& model, const RobotPosture& posture, double padding_a, double padding_c,
-                       bool normals) {
+                       bool normals, double grow_per_m) {
   vertices_.clear();
   for (int l = 0; l < kRobotLinkCount; ++l) {
     const Eigen::Isometry3d& link = posture.link_in_camera[static_cast<std::size_t>(l)];
     for (const RobotShape& shape : model.links()[static_cast<std::size_t>(l)].shapes) {
       const Eigen::Isometry3d placed = link * shape.origin;
       const double z = std::max(0.0, placed.translation().z());
-      addShape(shape, placed, std::max(0.0, padding_a * z * z + padding_c));
+      addShape(shape, placed, std::max(0.0, padding_a * z * z + padding_c + grow_per_m * z));
     }
   }
   rasterise(normals);

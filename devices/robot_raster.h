@@ -23,10 +23,12 @@ class RobotRaster {
  public:
   explicit RobotRaster(const Intrinsics& intrinsics);
 
-  // Draws every shape of `posture`, each grown by padding_a * z^2 + padding_c metres (z: the depth
-  // of the shape's centre), replacing the previous drawing. With `normals`, the unit normal towards
-  // the camera is kept per pixel as well.
-  void draw(const RobotModel& model, const RobotPosture& posture, double padding_a, double padding_c, bool normals);
+  // Draws every shape of `posture`, each grown by padding_a * z^2 + padding_c + grow_per_m * z metres
+  // (z: the depth of the shape's centre; the last term makes up for a coarser image than the
+  // camera's, a pixel of which spans z / fx), replacing the previous drawing. With `normals`, the
+  // unit normal towards the camera is kept per pixel as well.
+  void draw(const RobotModel& model, const RobotPosture& posture, double padding_a, double padding_c, bool normals,
+            double grow_per_m = 0.0);
 
   const Intrinsics& intrinsics() const { return intrinsics_; }
   // Depth of the nearest link surface per pixel (metres, row-major), NaN where no link is.

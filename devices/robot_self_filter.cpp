@@ -69,11 +69,11 @@ std::shared_ptr<DepthFrame> RobotSelfFilter::outputFrame() {
 
 PixelRect RobotSelfFilter::fillAcrossBand(DepthFrame* f) {
   PixelRect marked;
-  const PixelRect& now = raster_->rect();
+  const PixelRect& now = span_rect_;
   if (now.empty()) return marked;
   const int w = intrinsics_.width;
-  const std::vector<int>& row_u0 = raster_->rowU0();
-  const std::vector<int>& row_u1 = raster_->rowU1();
+  const std::vector<int>& row_u0 = span_u0_;
+  const std::vector<int>& row_u1 = span_u1_;
   const auto max_step = static_cast<float>(config_.fill_max_step_m);
   // The surface beside a run: the first depth within a few pixels (an edge pixel may have none).
   constexpr int kLook = 3;
@@ -199,9 +199,14 @@ bool RobotSelfFilter::ringAgrees(const std::vector<float>& a, const std::vector<
   }
   const Eigen::Vector3d plane = ata(0, 0) >= static_cast<double>(kRingMinSamples) ? Eigen::Vector3d(ata.ldlt().solve(atb))
                                                                                : Eigen::Vector3d(median, 0.0, 0.0);
-  double spread = 0.0, largest = 0.0;
-  for (const Eigen::Vector3f& q : ring_samples_) spread += std::abs(q.z() - (plane(0) + plane(1) * q.x() + plane(2) * q.y()));
-  spread /= static_cast<double>(n);
+  // The stray: the median distance of the samples from the plane (half the ring within it).
+  ring_diffs_.clear();
+  for (const Eigen::Vector3f& q : ring_samples_)
+    ring_diffs_.push_back(std::abs(q.z() - static_cast<float>(plane(0) + plane(1) * q.x() + plane(2) * q.y())));
+  auto half = ring_diffs_.begin() + static_cast<std::ptrdiff_t>(n / 2);
+  std::nth_element(ring_diffs_.begin(), half, ring_diffs_.end());
+  const double spread = *half;
+  double largest = 0.0;
   // The largest correction the plane makes inside the ring (at its rim).
   largest = std::abs(plane(0)) + ring_r_px_ * std::hypot(plane(1), plane(2));
   motion->offset_m = plane(0);
@@ -211,7 +216,28 @@ bool RobotSelfFilter::ringAgrees(const std::vector<float>& a, const std::vector<
   return plane.allFinite() && largest <= config_.ring_max_motion_m && spread <= config_.ring_spread_m;
 }
 
-void RobotSelfFilter::updateRing(const DepthFrame& frame, const std::vector<float>& model) {
+void RobotSelfFilter::spansFromRaster() {
+  const int w = intrinsics_.width, h = intrinsics_.height;
+  if (!span_rect_.empty())
+    for (int v = span_rect_.v0; v <= span_rect_.v1; ++v) {
+      span_u0_[static_cast<std::size_t>(v)] = w;
+      span_u1_[static_cast<std::size_t>(v)] = -1;
+    }
+  const PixelRect& r = raster_->rect();
+  span_rect_ = PixelRect{};
+  if (r.empty()) return;
+  for (int hv = r.v0; hv <= r.v1; ++hv) {
+    const int a = raster_->rowU0()[static_cast<std::size_t>(hv)], b = raster_->rowU1()[static_cast<std::size_t>(hv)];
+    if (b < a) continue;
+    for (int v = 2 * hv; v <= std::min(h - 1, 2 * hv + 1); ++v) {
+      span_u0_[static_cast<std::size_t>(v)] = 2 * a;
+      span_u1_[static_cast<std::size_t>(v)] = std::min(w - 1, 2 * b + 1);
+    }
+  }
+  span_rect_ = {2 * r.u0, 2 * r.v0, std::min(w - 1, 2 * r.u1 + 1), std::min(h - 1, 2 * r.v1 + 1)};
+}
+
+void RobotSelfFilter::updateRing(const DepthFrame& frame) {
   if (!config_.ring_check) return;
   if (!keys_.empty() && frame.stamp - keys_.back().stamp < clockDuration(config_.ring_keyframe_period_s)) return;
   const int w = intrinsics_.width, h = intrinsics_.height;
@@ -230,7 +256,7 @@ void RobotSelfFilter::updateRing(const DepthFrame& frame, const std::vector<floa
     for (int gu = 0; gu < gw; ++gu) {
       const int u = gu * kRingStep, v = gv * kRingStep;
       const std::size_t i = row + static_cast<std::size_t>(u);
-      const float d = frame.depth_m[i], m = model[i];
+      const float d = frame.depth_m[i], m = modelAt(u, v);
       // Not skin: hidden by the arm, or at a depth edge (the body's outline, the arm's edge), where
       // the sensor's lateral noise flips a pixel between the two sides from frame to frame.
       bool skin = !(std::isfinite(m) && !(d < m)) && std::isfinite(d) && u >= kEdge && v >= kEdge && u + kEdge < w &&
@@ -292,7 +318,17 @@ SelfFilterResult RobotSelfFilter::filter(const DepthFramePtr& frame) {
   if (!raster_ || k.width != intrinsics_.width || k.height != intrinsics_.height || k.fx != intrinsics_.fx ||
       k.fy != intrinsics_.fy || k.cx != intrinsics_.cx || k.cy != intrinsics_.cy) {
     intrinsics_ = k;
-    raster_ = std::make_unique<RobotRaster>(k);
+    Intrinsics coarse = k;
+    coarse.width = (k.width + 1) / 2;
+    coarse.height = (k.height + 1) / 2;
+    coarse.fx = k.fx / 2.0;
+    coarse.fy = k.fy / 2.0;
+    coarse.cx = (k.cx - 0.5) / 2.0;  // a coarse pixel's centre lies between its two camera pixels
+    coarse.cy = (k.cy - 0.5) / 2.0;
+    raster_ = std::make_unique<RobotRaster>(coarse);
+    span_u0_.assign(static_cast<std::size_t>(k.height), k.width);
+    span_u1_.assign(static_cast<std::size_t>(k.height), -1);
+    span_rect_ = PixelRect{};
     labels_.assign(n, kLabelBody);
     remembered_.assign(n, 0);
     memory_m_.assign(n, std::numeric_limits<float>::quiet_NaN());
@@ -313,7 +349,9 @@ SelfFilterResult RobotSelfFilter::filter(const DepthFramePtr& frame) {
   tool.orientation = Eigen::Quaterniond(base_to_camera.linear() * at.pose.rotation());
   // An arm that has not moved since the last frame (holding) is not drawn again.
   if (!have_drawn_ || tool.position != drawn_.position || !tool.orientation.coeffs().isApprox(drawn_.orientation.coeffs(), 0.0)) {
-    raster_->draw(*model_, solvePosture(*model_, config_.mount, tool), config_.padding_a_per_m, config_.padding_c_m, false);
+    raster_->draw(*model_, solvePosture(*model_, config_.mount, tool), config_.padding_a_per_m, config_.padding_c_m, false,
+                  1.0 / std::min(k.fx, k.fy));
+    spansFromRaster();
     drawn_ = tool;
     have_drawn_ = true;
   }
@@ -325,7 +363,7 @@ SelfFilterResult RobotSelfFilter::filter(const DepthFramePtr& frame) {
   } else {
     ring_r_px_ = 0.0;
   }
-  updateRing(*frame, raster_->depth_m());
+  updateRing(*frame);
 
   const std::shared_ptr<DepthFrame> f = outputFrame();
   f->intrinsics = k;
@@ -339,7 +377,6 @@ SelfFilterResult RobotSelfFilter::filter(const DepthFramePtr& frame) {
 
   const bool have_previous = previous_ && previous_->depth_m.size() == n;
   const Clock::time_point last_seen = have_previous ? previous_->stamp : frame->stamp;
-  const std::vector<float>& model = raster_->depth_m();
   const float band = static_cast<float>(config_.shadow_band_m);
   // The age limit as a clock duration: one integer comparison per hidden pixel.
   const Clock::duration max_age_d = clockDuration(config_.memory_max_age_s);
@@ -350,10 +387,10 @@ SelfFilterResult RobotSelfFilter::filter(const DepthFramePtr& frame) {
   chain_cached_at_ = Clock::time_point::min();
   stats_ = {};
   if (ring_on) stats_.ring_still_s = seconds(frame->stamp - ring_trusted_since_);
-  const PixelRect& now = raster_->rect();
+  const PixelRect& now = span_rect_;
   const PixelRect pass = unite(labelled_, now);
-  const std::vector<int>& row_u0 = raster_->rowU0();
-  const std::vector<int>& row_u1 = raster_->rowU1();
+  const std::vector<int>& row_u0 = span_u0_;
+  const std::vector<int>& row_u1 = span_u1_;
   for (int v = pass.v0; v <= pass.v1 && !pass.empty(); ++v) {
     // This row's pixels under the model now, and those labelled in the previous frame (to unlabel).
     const std::size_t rv = static_cast<std::size_t>(v);
@@ -362,7 +399,7 @@ SelfFilterResult RobotSelfFilter::filter(const DepthFramePtr& frame) {
     labelled_u1_[rv] = row_u1[rv];
     for (int u = a; u <= b; ++u) {
       const std::size_t i = rv * static_cast<std::size_t>(k.width) + static_cast<std::size_t>(u);
-      const float m = model[i];
+      const float m = modelAt(u, v);
       const float d = frame->depth_m[i];
       std::uint8_t label = kLabelBody;
       if (std::isfinite(m) && !(d < m)) label = d > m + band ? kLabelShadow : kLabelRobot;  // no return: robot

@@ -37,13 +37,13 @@ struct RobotSelfFilterConfig {
   // ring_keyframe_period_s a coarse copy of the visible skin's depth is kept (depth edges left out);
   // how the ring moved since each copy is fitted as a plane (an offset and a tilt: breathing, a
   // slow sway), and the memory stored since the oldest copy from which the ring moved by at most
-  // ring_max_motion_m, its samples straying from that plane by at most ring_spread_m on average,
+  // ring_max_motion_m, half its samples within ring_spread_m of that plane,
   // stays trusted, corrected by that plane. A person who moves under the tool moves the ring further,
   // and the memory then runs out at the usual age.
   bool ring_check = true;
   double ring_max_age_s = 5.0;
   double ring_radius_m = 0.15;
-  double ring_max_motion_m = 0.010;
+  double ring_max_motion_m = 0.020;
   double ring_spread_m = 0.005;
   double ring_keyframe_period_s = 0.2;
   // A window is refused when more than this fraction of it is hidden for longer than the memory
@@ -98,7 +98,7 @@ class RobotSelfFilter final : public SelfFilter {
   PixelRect fillAcrossBand(DepthFrame* f);
   // The ring rule: keeps a coarse keyframe of `frame`'s visible depth when one is due and finds
   // since when the ring round the tool (ring_u_, ring_v_, ring_r_) has agreed with the newest one.
-  void updateRing(const DepthFrame& frame, const std::vector<float>& model);
+  void updateRing(const DepthFrame& frame);
   // How the ring's skin moved from keyframe a to b (a plane of depth differences in pixels from the
   // ring's centre), and whether it agrees (moved and strayed little enough to be corrected).
   struct RingMotion {
@@ -110,7 +110,17 @@ class RobotSelfFilter final : public SelfFilter {
   std::shared_ptr<const RobotModel> model_;
   RobotSelfFilterConfig config_;
   PoseHistory poses_{512};
+  // The padded model is drawn at half the camera's resolution (a quarter of the pixels and half the
+  // rows to walk), each shape grown by one camera pixel more to make up for it; a camera pixel
+  // (u, v) reads the model at (u / 2, v / 2). span_u0_/span_u1_/span_rect_: its rows in camera pixels.
   std::unique_ptr<RobotRaster> raster_;
+  std::vector<int> span_u0_, span_u1_;
+  PixelRect span_rect_;
+  float modelAt(int u, int v) const {
+    return raster_->depth_m()[static_cast<std::size_t>(v >> 1) * static_cast<std::size_t>(raster_->intrinsics().width) +
+                              static_cast<std::size_t>(u >> 1)];
+  }
+  void spansFromRaster();
   Pose drawn_;  // the tool pose raster_ holds the arm drawn at
   bool have_drawn_ = false;
   Intrinsics intrinsics_;

@@ -42,3 +42,9 @@ target_link_libraries(bath_self_filter_picture PRIVATE bath::engine bath::device
 # build-ci/tests/tools/bath_limbs_picture CAMERA OUT.png [REGION...]).
 add_executable(bath_limbs_picture ${CMAKE_CURRENT_SOURCE_DIR}/limbs_picture.cpp)
 target_link_libraries(bath_limbs_picture PRIVATE bath::engine bath::devices opencv_core opencv_imgcodecs)
+
+# Row [E] of the bench alone, for profiling the self-filter (run by hand).
+add_executable(bath_self_filter_bench ${CMAKE_CURRENT_SOURCE_DIR}/self_filter_bench.cpp
+               ${PROJECT_SOURCE_DIR}/app/cli/bench_self_filter.cpp)
+target_include_directories(bath_self_filter_bench PRIVATE ${PROJECT_SOURCE_DIR}/app)
+target_link_libraries(bath_self_filter_bench PRIVATE bath::engine bath::devices)

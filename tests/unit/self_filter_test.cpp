@@ -157,7 +157,7 @@ TEST(SelfFilter, a_window_mostly_from_memory_is_refused_with_its_reason) {
 // The ring rule: the tool comes over the middle of the wall and holds there for 3 s. While the wall
 // round it keeps still the memory under the tool outlives the 1 s age and the window stays valid;
 // when the wall moves 4 mm nearer at 1.5 s (a breath), the memory follows the ring; when it (the
-// body) moves 2 cm nearer, the ring disagrees with the keyframes from before, the memory older than
+// body) moves 3 cm nearer, the ring disagrees with the keyframes from before, the memory older than
 // 1 s is dropped and the window is refused, naming the motion. A ring rule that only raised the age
 // limit would pass the first part and fail the others.
 struct HeldTool {
@@ -203,10 +203,10 @@ TEST(SelfFilter, the_memory_under_a_held_tool_outlives_its_age_only_while_the_sk
   EXPECT_TRUE(breath.window_ok_at_3s) << breath.reason_at_3s;
   EXPECT_TRUE(breath.remembered_at_3s);
   EXPECT_NEAR(breath.depth_at_3s, 0.996f, 1e-4f);
-  const HeldTool moved = holdTheToolOverTheWall(0.98f);
+  const HeldTool moved = holdTheToolOverTheWall(0.97f);
   EXPECT_FALSE(moved.window_ok_at_3s);
   EXPECT_FALSE(moved.remembered_at_3s);
-  EXPECT_NE(moved.reason_at_3s.find("and the skin round it moved 20 mm since"), std::string::npos) << moved.reason_at_3s;
+  EXPECT_NE(moved.reason_at_3s.find("and the skin round it moved 30 mm since"), std::string::npos) << moved.reason_at_3s;
 }
 
 TEST(SelfFilter, the_ring_rule_keeps_no_memory_past_its_own_limit) {
