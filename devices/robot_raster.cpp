@@ -7,6 +7,7 @@
 #endif
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -49,6 +50,32 @@ constexpr int kSegments = 16;  // around a cylinder or a sphere
 constexpr int kRings = 8;      // pole to pole on a sphere
 constexpr float kNear_m = 0.05f;
 
+// The unit circle and sphere the shapes are tessellated from, computed once.
+struct UnitTables {
+  std::array<double, kSegments + 1> cos_az{}, sin_az{};
+  std::array<std::array<Eigen::Vector3d, kSegments + 1>, kRings + 1> sphere;
+};
+
+const UnitTables& unitTables() {
+  static const UnitTables tables = [] {
+    UnitTables u;
+    for (int seg = 0; seg <= kSegments; ++seg) {
+      const double az = 2.0 * std::numbers::pi * seg / kSegments;
+      u.cos_az[static_cast<std::size_t>(seg)] = std::cos(az);
+      u.sin_az[static_cast<std::size_t>(seg)] = std::sin(az);
+    }
+    for (int ring = 0; ring <= kRings; ++ring) {
+      const double polar = std::numbers::pi * ring / kRings;
+      for (int seg = 0; seg <= kSegments; ++seg)
+        u.sphere[static_cast<std::size_t>(ring)][static_cast<std::size_t>(seg)] =
+            Eigen::Vector3d(std::sin(polar) * u.cos_az[static_cast<std::size_t>(seg)],
+                            std::sin(polar) * u.sin_az[static_cast<std::size_t>(seg)], std::cos(polar));
+    }
+    return u;
+  }();
+  return tables;
+}
+
 }  // namespace
 
 RobotRaster::RobotRaster(const Intrinsics& intrinsics)
@@ -61,8 +88,8 @@ void RobotRaster::addShape(const RobotShape& shape, const Eigen::Isometry3d& t, 
   // Every shape is convex, closed and centred on its origin, so the nearest surface along a ray is
   // always a face turned towards the camera: the others are dropped here (half the raster's work).
   const Eigen::Vector3d centre = t.translation();
-  auto tri = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
-    const Eigen::Vector3d pa = t * a, pb = t * b, pc = t * c;
+  // A triangle of points already in the camera frame.
+  auto triPlaced = [&](const Eigen::Vector3d& pa, const Eigen::Vector3d& pb, const Eigen::Vector3d& pc) {
     Eigen::Vector3d outward = (pb - pa).cross(pc - pa);
     if (outward.dot(pa - centre) < 0.0) outward = -outward;
     if (outward.dot(pa) >= 0.0) return;  // faces away from the camera at the origin
@@ -70,7 +97,7 @@ void RobotRaster::addShape(const RobotShape& shape, const Eigen::Isometry3d& t, 
     vertices_.push_back(pb.cast<float>());
     vertices_.push_back(pc.cast<float>());
   };
-  const double two_pi = 2.0 * std::numbers::pi;
+  auto tri = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) { triPlaced(t * a, t * b, t * c); };
   switch (shape.kind) {
     case RobotShape::Kind::Box: {
       const Eigen::Vector3d h = 0.5 * shape.size + Eigen::Vector3d::Constant(pad);
@@ -87,27 +114,32 @@ void RobotRaster::addShape(const RobotShape& shape, const Eigen::Isometry3d& t, 
     }
     case RobotShape::Kind::Cylinder: {
       const double r = shape.size.x() + pad, hz = 0.5 * shape.size.y() + pad;
-      for (int i = 0; i < kSegments; ++i) {
-        const double a0 = two_pi * i / kSegments, a1 = two_pi * (i + 1) / kSegments;
-        const Eigen::Vector3d p0(r * std::cos(a0), r * std::sin(a0), 0.0), p1(r * std::cos(a1), r * std::sin(a1), 0.0);
-        const Eigen::Vector3d up(0.0, 0.0, hz);
-        tri(p0 - up, p1 - up, p1 + up);
-        tri(p0 - up, p1 + up, p0 + up);
-        tri(-up, p0 - up, p1 - up);
-        tri(up, p0 + up, p1 + up);
+      const UnitTables& u = unitTables();
+      // The rims' points placed once (each is shared by four triangles).
+      std::array<Eigen::Vector3d, kSegments + 1> lo, hi;
+      for (int i = 0; i <= kSegments; ++i) {
+        lo[static_cast<std::size_t>(i)] = t * Eigen::Vector3d(r * u.cos_az[static_cast<std::size_t>(i)], r * u.sin_az[static_cast<std::size_t>(i)], -hz);
+        hi[static_cast<std::size_t>(i)] = t * Eigen::Vector3d(r * u.cos_az[static_cast<std::size_t>(i)], r * u.sin_az[static_cast<std::size_t>(i)], hz);
+      }
+      const Eigen::Vector3d bottom = t * Eigen::Vector3d(0.0, 0.0, -hz), top = t * Eigen::Vector3d(0.0, 0.0, hz);
+      for (std::size_t i = 0; i < kSegments; ++i) {
+        triPlaced(lo[i], lo[i + 1], hi[i + 1]);
+        triPlaced(lo[i], hi[i + 1], hi[i]);
+        triPlaced(bottom, lo[i], lo[i + 1]);
+        triPlaced(top, hi[i], hi[i + 1]);
       }
       break;
     }
     case RobotShape::Kind::Sphere: {
       const double r = shape.size.x() + pad;
-      auto at = [&](int ring, int seg) {
-        const double polar = std::numbers::pi * ring / kRings, az = two_pi * seg / kSegments;
-        return Eigen::Vector3d(r * std::sin(polar) * std::cos(az), r * std::sin(polar) * std::sin(az), r * std::cos(polar));
-      };
-      for (int ring = 0; ring < kRings; ++ring)
-        for (int seg = 0; seg < kSegments; ++seg) {
-          if (ring > 0) tri(at(ring, seg), at(ring, seg + 1), at(ring + 1, seg + 1));
-          if (ring < kRings - 1) tri(at(ring, seg), at(ring + 1, seg + 1), at(ring + 1, seg));
+      const UnitTables& u = unitTables();
+      std::array<std::array<Eigen::Vector3d, kSegments + 1>, kRings + 1> at;
+      for (std::size_t ring = 0; ring <= kRings; ++ring)
+        for (std::size_t seg = 0; seg <= kSegments; ++seg) at[ring][seg] = t * (r * u.sphere[ring][seg]);
+      for (std::size_t ring = 0; ring < kRings; ++ring)
+        for (std::size_t seg = 0; seg < kSegments; ++seg) {
+          if (ring > 0) triPlaced(at[ring][seg], at[ring][seg + 1], at[ring + 1][seg + 1]);
+          if (ring < kRings - 1) triPlaced(at[ring][seg], at[ring + 1][seg + 1], at[ring + 1][seg]);
         }
       break;
     }

@@ -23,7 +23,7 @@ Clock::duration clockDuration(Seconds s) {
 }
 
 // The ring rule's keyframes sample every kRingStep-th pixel of every kRingStep-th row.
-constexpr int kRingStep = 4;
+constexpr int kRingStep = 6;
 constexpr std::size_t kRingMinSamples = 20;
 constexpr int kEdge = 2;                // a ring sample's neighbours, this many pixels away ...
 constexpr float kEdgeStep_m = 0.02f;  // ... must lie within this depth of it
