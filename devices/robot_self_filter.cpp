@@ -391,58 +391,77 @@ SelfFilterResult RobotSelfFilter::filter(const DepthFramePtr& frame) {
   const PixelRect pass = unite(labelled_, now);
   const std::vector<int>& row_u0 = span_u0_;
   const std::vector<int>& row_u1 = span_u1_;
+  // Raw pointers and local counts: the stores through the label bytes could alias anything, and
+  // the compiler would reload every vector's data pointer per pixel.
+  const float* in = frame->depth_m.data();
+  const float* seen_before = have_previous ? previous_->depth_m.data() : nullptr;
+  float* out_depth = f->depth_m.data();
+  std::uint8_t* lab = labels_.data();
+  std::uint8_t* rem = remembered_.data();
+  float* mem = memory_m_.data();
+  Clock::time_point* since = hidden_since_.data();
+  const float* coarse = raster_->depth_m().data();
+  const std::size_t coarse_w = static_cast<std::size_t>(raster_->intrinsics().width);
+  const Clock::time_point stamp = frame->stamp;
+  std::size_t robot_n = 0, shadow_n = 0, remembered_n = 0, extended_n = 0;
   for (int v = pass.v0; v <= pass.v1 && !pass.empty(); ++v) {
     // This row's pixels under the model now, and those labelled in the previous frame (to unlabel).
     const std::size_t rv = static_cast<std::size_t>(v);
     const int a = std::min(row_u0[rv], labelled_u0_[rv]), b = std::max(row_u1[rv], labelled_u1_[rv]);
     labelled_u0_[rv] = row_u0[rv];
     labelled_u1_[rv] = row_u1[rv];
+    const float* model_row = coarse + (rv >> 1) * coarse_w;
+    const std::size_t row = rv * static_cast<std::size_t>(k.width);
     for (int u = a; u <= b; ++u) {
-      const std::size_t i = rv * static_cast<std::size_t>(k.width) + static_cast<std::size_t>(u);
-      const float m = modelAt(u, v);
-      const float d = frame->depth_m[i];
+      const std::size_t i = row + static_cast<std::size_t>(u);
+      const float m = model_row[u >> 1];
+      const float d = in[i];
       std::uint8_t label = kLabelBody;
       if (std::isfinite(m) && !(d < m)) label = d > m + band ? kLabelShadow : kLabelRobot;  // no return: robot
-      const std::uint8_t before = labels_[i];
-      labels_[i] = label;
-      remembered_[i] = 0;
+      const std::uint8_t before = lab[i];
+      lab[i] = label;
+      rem[i] = 0;
       if (label == kLabelBody) continue;
-      if (label == kLabelRobot) ++stats_.robot_pixels;
-      else ++stats_.shadow_pixels;
+      if (label == kLabelRobot) ++robot_n;
+      else ++shadow_n;
       if (before == kLabelBody) {
         // Hidden from now on: it keeps what the previous frame saw there.
-        memory_m_[i] = have_previous ? previous_->depth_m[i] : std::numeric_limits<float>::quiet_NaN();
-        hidden_since_[i] = last_seen;
+        mem[i] = seen_before ? seen_before[i] : std::numeric_limits<float>::quiet_NaN();
+        since[i] = last_seen;
       }
-      float kept = memory_m_[i];
-      bool young = frame->stamp - hidden_since_[i] <= max_age_d;
-      if (ring_on && std::isfinite(kept) && hidden_since_[i] >= ring_trusted_since_ &&
-          frame->stamp - hidden_since_[i] <= ring_max_d) {
+      float kept = mem[i];
+      const Clock::time_point hidden_at = since[i];
+      bool young = stamp - hidden_at <= max_age_d;
+      if (ring_on && std::isfinite(kept) && hidden_at >= ring_trusted_since_ && stamp - hidden_at <= ring_max_d) {
         // Near the tool, memory stored since the ring last moved: corrected by how the skin round
         // it moved since then (the keyframe at or just before it was stored), and kept up to
         // ring_max_age_s.
         const double du = u - ring_cu_, dv = v - ring_cv_;
         if (du * du + dv * dv <= ring_r2) {
-          if (hidden_since_[i] != chain_cached_at_) {
-            chain_cached_at_ = hidden_since_[i];
-            auto it = std::upper_bound(ring_chain_.begin(), ring_chain_.end(), chain_cached_at_,
+          if (hidden_at != chain_cached_at_) {
+            chain_cached_at_ = hidden_at;
+            auto it = std::upper_bound(ring_chain_.begin(), ring_chain_.end(), hidden_at,
                                        [](Clock::time_point t, const RingLink& l) { return t < l.stamp; });
             chain_cached_ = it == ring_chain_.begin() ? ring_chain_.front().motion : std::prev(it)->motion;
           }
           kept += static_cast<float>(chain_cached_.offset_m + chain_cached_.du_m * du + chain_cached_.dv_m * dv);
-          stats_.ring_extended_pixels += !young;
+          extended_n += !young;
           young = true;
         }
       }
       if (std::isfinite(kept) && young) {
-        f->depth_m[i] = kept;
-        remembered_[i] = 1;
-        ++stats_.remembered_pixels;
+        out_depth[i] = kept;
+        rem[i] = 1;
+        ++remembered_n;
       } else {
-        f->depth_m[i] = DepthFrame::kNoReturn;
+        out_depth[i] = DepthFrame::kNoReturn;
       }
     }
   }
+  stats_.robot_pixels = robot_n;
+  stats_.shadow_pixels = shadow_n;
+  stats_.remembered_pixels = remembered_n;
+  stats_.ring_extended_pixels = extended_n;
   const PixelRect filled = fillAcrossBand(f.get());
   for (Pooled& p : pool_)
     if (p.frame == f) p.unobserved = filled;
