@@ -41,7 +41,9 @@ PixelRect unite(const PixelRect& a, const PixelRect& b) {
 RobotSelfFilter::RobotSelfFilter(std::shared_ptr<const RobotModel> model, RobotSelfFilterConfig config)
     : model_(std::move(model)), config_(std::move(config)) {}
 
-void RobotSelfFilter::recordPose(Clock::time_point stamp, const Pose& executed) { poses_.push(stamp, executed); }
+void RobotSelfFilter::recordPose(Clock::time_point stamp, const Pose& executed) {
+  if (poses_.push(stamp, executed) && first_pose_ == Clock::time_point::max()) first_pose_ = stamp;
+}
 
 std::shared_ptr<DepthFrame> RobotSelfFilter::outputFrame() {
   // The mapper, the engine and a viewer hold a few at most; a bounded pool recycles the buffers
@@ -301,6 +303,9 @@ SelfFilterResult RobotSelfFilter::filter(const DepthFramePtr& frame) {
       if (at.lag_s > config_.max_pose_lag_s) {
         out.reason = format("self-filter: the oldest robot pose kept is %.2f s newer than the frame (at most %.2f s)",
                             at.lag_s, config_.max_pose_lag_s);
+        // Taken before the first pose the filter was ever given (the engine had not started): a
+        // frame from before the stream, not a late pose; it is not used and is no fault.
+        out.skip = frame->stamp < first_pose_;
         return out;
       }
       break;

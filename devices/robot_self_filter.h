@@ -110,6 +110,7 @@ class RobotSelfFilter final : public SelfFilter {
   std::shared_ptr<const RobotModel> model_;
   RobotSelfFilterConfig config_;
   PoseHistory poses_{512};
+  Clock::time_point first_pose_ = Clock::time_point::max();  // the stamp of the first pose recorded
   // The padded model is drawn at half the camera's resolution (a quarter of the pixels and half the
   // rows to walk), each shape grown by one camera pixel more to make up for it; a camera pixel
   // (u, v) reads the model at (u / 2, v / 2). span_u0_/span_u1_/span_rect_: its rows in camera pixels.

@@ -347,6 +347,8 @@ void Engine::runCycleScheduled(Clock::time_point now, Clock::time_point schedule
       if (filtered.ok) {
         mapped_frame = std::move(filtered.frame);
         self_filter_fault_.clear();
+      } else if (filtered.skip) {
+        mapped_frame.reset();  // from before the engine started: not used, no fault
       } else {
         // Never an unfiltered frame: the mapper keeps the last one and no target is trusted.
         if (self_filter_fault_.empty()) ++arm_view_.filter_faults;

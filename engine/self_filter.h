@@ -19,6 +19,9 @@ struct SelfFilterResult {
   // one line for a person and the engine halts with it.
   bool ok = false;
   std::string reason;
+  // With ok false: the frame was taken before the first robot pose was recorded (before the engine
+  // started), so it is dropped unused rather than a fault; a later frame is filtered as usual.
+  bool skip = false;
 };
 
 // How the arm hides the window under a target.

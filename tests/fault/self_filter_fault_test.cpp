@@ -131,6 +131,7 @@ TEST(ArmInView, AnArmThatStopsReportingItsPoseHaltsTheEngineWithTheReason) {
 TEST(ArmInView, ATargetHiddenLongerThanTheMemoryKeepsIsRefusedWithTheReasonAndNoPoseLandsOnTheArm) {
   RobotSelfFilterConfig config;
   config.memory_max_age_s = 0.2;  // shorter than the sponge takes to pass over a window
+  config.ring_max_age_s = 0.3;    // and so is what the ring rule keeps (the box keeps still)
   config.max_remembered_fraction = 1.0;
   ArmViewRig rig(true, config);
   rig.run(8.0);

@@ -104,7 +104,7 @@ int measureOcclusion() {
     }
   }
   const char* names[3] = {"the arm itself (truth: arm + illuminator shadow)", "the filter, padded (default)",
-                          "the filter, no padding"};
+                          "the filter, without the padding (a = c = 0)"};
   std::printf("window under a tool sweeping at %.2f m/s, %d frames judged:\n", kSpeed, judged);
   for (int m = 0; m < 3; ++m)
     std::printf("  hidden by %-50s %5.1f %% of the window, oldest pixel hidden %.2f s (mean) %.2f s (max)\n", names[m],

@@ -93,8 +93,30 @@ TEST(SelfFilter, a_frame_newer_than_the_newest_robot_pose_by_over_a_tenth_of_a_s
   EXPECT_TRUE(r.ok) << r.reason;
   r = filter.filter(rig.frame(rig.t0 + milliseconds(200), SelfFilterRig::tool(0.0, 0.0), &truth));
   EXPECT_FALSE(r.ok);
+  EXPECT_FALSE(r.skip);
   EXPECT_EQ(r.frame, nullptr);
   EXPECT_EQ(r.reason, "self-filter: the newest robot pose is 0.20 s older than the frame (at most 0.10 s)");
+}
+
+TEST(SelfFilter, a_frame_from_before_the_first_robot_pose_is_dropped_and_no_fault_but_a_gap_later_is_one) {
+  SelfFilterRig rig;
+  ASSERT_NE(rig.model, nullptr);
+  RobotSelfFilterConfig config;
+  RobotSelfFilter filter(rig.model, config);
+  std::vector<std::uint8_t> truth;
+  // The camera's first frame was taken 0.13 s before the engine's first cycle recorded a pose.
+  for (int ms = 0; ms <= 300; ms += 10) filter.recordPose(rig.t0 + milliseconds(ms), SelfFilterRig::tool(0.0, 0.0));
+  SelfFilterResult r = filter.filter(rig.frame(rig.t0 - milliseconds(130), SelfFilterRig::tool(0.0, 0.0), &truth));
+  EXPECT_FALSE(r.ok);
+  EXPECT_TRUE(r.skip) << r.reason;
+  EXPECT_TRUE(filter.filter(rig.frame(rig.t0 + milliseconds(50), SelfFilterRig::tool(0.0, 0.0), &truth)).ok);
+  // Once the history has moved on (5 s at 100 Hz), a frame older than all it keeps is a fault: the
+  // camera is late, not early.
+  for (int ms = 310; ms <= 6000; ms += 10) filter.recordPose(rig.t0 + milliseconds(ms), SelfFilterRig::tool(0.0, 0.0));
+  r = filter.filter(rig.frame(rig.t0 + milliseconds(200), SelfFilterRig::tool(0.0, 0.0), &truth));
+  EXPECT_FALSE(r.ok);
+  EXPECT_FALSE(r.skip);
+  EXPECT_NE(r.reason.find("the oldest robot pose kept is"), std::string::npos) << r.reason;
 }
 
 TEST(SelfFilter, a_hidden_pixel_keeps_its_last_depth_for_the_memory_age_and_then_the_window_is_refused) {
