@@ -1,7 +1,8 @@
 // The self-filter (devices/robot_self_filter.h) on a flat wall 1 m away with the arm drawn in front
 // of it: every arm pixel is masked, at the pose interpolated at the frame's stamp; hidden pixels
-// keep their last unhidden depth for the memory age and no longer; a frame newer than the newest
-// robot pose by more than 0.1 s is refused with its reason.
+// keep their last unhidden depth for the memory age and no longer, or near the tool while the wall
+// round them keeps still (the ring rule); a frame newer than the newest robot pose by more than
+// 0.1 s is refused with its reason, one from before the first pose is dropped without a fault.
 #include "devices/back_scene.h"
 #include "devices/robot_renderer.h"
 #include "devices/robot_self_filter.h"
