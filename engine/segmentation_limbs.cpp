@@ -22,6 +22,8 @@
 //      inside the box; a box holding none is refused with the reason.
 #include "engine/segmentation_limbs.h"
 
+#include <Eigen/Eigenvalues>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -34,7 +36,9 @@ constexpr int kFar = std::numeric_limits<int>::max() / 4;
 constexpr double kBinM = 0.015;          // centre line resolution along the limb
 constexpr double kKeepCutFraction = 0.15;  // a cut moving less than this share of the limb is smoothed
 constexpr double kCutSmoothing = 0.3;      // share of the new cut taken per frame
-constexpr double kAgainstBodyShare = 0.6;  // an arm touching the trunk along this share of its length lies on it
+constexpr double kAgainstBodyShare = 0.6;
+constexpr double kSliverM = 0.012;         // a thin part's pixels this far inside the outline hold it together
+constexpr double kBendSearch = 0.15;       // an elbow or knee lies at least this share of the limb from its ends  // an arm touching the trunk along this share of its length lies on it
 
 const char* const kNoTrunk = "no limb found: nothing near the camera is shaped like a person's trunk";
 const char* const kNoTrunkNearBox = "no limb in the box: what the box holds joins no person's trunk";
@@ -67,6 +71,91 @@ void grow(int u, int v, double z, auto* part) {
   part->u_max = std::max(part->u_max, u);
   part->v_min = part->size == 1 ? v : std::min(part->v_min, v);
   part->v_max = std::max(part->v_max, v);
+}
+
+
+// A limb's centre line as two straight pieces meeting at a bend (an elbow, a knee).
+struct Bend {
+  bool found = false;
+  double at_px = 0.0;  // geodesic distance of the centre-line point nearest the two lines' meeting
+  double deg = 0.0;    // angle between the pieces
+  Eigen::Vector3d meet = Eigen::Vector3d::Zero();  // where the two lines pass nearest each other
+  Eigen::Vector3d in = Eigen::Vector3d::UnitX(), out = Eigen::Vector3d::UnitX();  // both pointing away from the trunk
+};
+
+// Points 0..k on one line, k..m-1 on another, each line the principal axis of its points (weighted
+// by how many pixels each centre-line point stands for); the break k with the least sum of squared
+// distances to the lines wins, k within kBendSearch of the limb's length from either end.
+Bend fitTwoLines(const std::vector<Eigen::Vector3d>& line, const std::vector<int>& count,
+                 const std::vector<double>& at_px, std::size_t m, double thickness_px) {
+  Bend best;
+  if (m < 7) return best;
+  // Prefix sums of weight, weighted point and weighted outer product.
+  std::vector<double> sw(m + 1, 0.0);
+  std::vector<Eigen::Vector3d> sp(m + 1, Eigen::Vector3d::Zero());
+  std::vector<Eigen::Matrix3d> spp(m + 1, Eigen::Matrix3d::Zero());
+  for (std::size_t i = 0; i < m; ++i) {
+    const double wt = count[i];
+    sw[i + 1] = sw[i] + wt;
+    sp[i + 1] = sp[i] + wt * line[i];
+    spp[i + 1] = spp[i] + wt * line[i] * line[i].transpose();
+  }
+  struct Piece {
+    double residual;
+    Eigen::Vector3d mean, dir;
+  };
+  auto piece = [&](std::size_t a, std::size_t b) {  // points a..b-1
+    const double wt = sw[b] - sw[a];
+    const Eigen::Vector3d mean = (sp[b] - sp[a]) / wt;
+    const Eigen::Matrix3d cov = (spp[b] - spp[a]) / wt - mean * mean.transpose();
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
+    eig.computeDirect(cov);
+    Eigen::Vector3d dir = eig.eigenvectors().col(2);
+    if (dir.dot(line[b - 1] - line[a]) < 0.0) dir = -dir;
+    return Piece{wt * (cov.trace() - eig.eigenvalues()(2)), mean, dir};
+  };
+  const double end = at_px[m - 1];
+  double least = std::numeric_limits<double>::infinity();
+  std::size_t at = 0;
+  Piece in{0.0, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX()}, out = in;
+  // Left out of the fits: the points within a thickness of the trunk, where the geodesic front
+  // still runs along the trunk's outline rather than across the limb, and those within half a
+  // thickness of the break, where the front turns round the bend's inside.
+  std::size_t first = 0;
+  while (first < m && at_px[first] < thickness_px) ++first;
+  for (std::size_t k = first + 3; k + 3 < m; ++k) {
+    if (at_px[k] < kBendSearch * end || at_px[k] > (1.0 - kBendSearch) * end) continue;
+    std::size_t a_end = k + 1, b_begin = k;
+    while (a_end > first + 3 && at_px[a_end - 1] > at_px[k] - 0.5 * thickness_px) --a_end;
+    while (b_begin + 3 < m && at_px[b_begin] < at_px[k] + 0.5 * thickness_px) ++b_begin;
+    const Piece a = piece(first, a_end), b = piece(b_begin, m);
+    if (a.residual + b.residual < least) {
+      least = a.residual + b.residual;
+      at = k;
+      in = a;
+      out = b;
+    }
+  }
+  if (at == 0) return best;
+  // Where the two lines pass nearest each other: the bend's point.
+  const Eigen::Vector3d w0 = in.mean - out.mean;
+  const double bb = in.dir.dot(out.dir), d = in.dir.dot(w0), e = out.dir.dot(w0);
+  const double denom = 1.0 - bb * bb;
+  Eigen::Vector3d meet = line[at];
+  if (denom > 1e-6) {
+    const double s = (bb * e - d) / denom, t = (e - bb * d) / denom;
+    meet = 0.5 * ((in.mean + s * in.dir) + (out.mean + t * out.dir));
+  }
+  std::size_t nearest = at;
+  for (std::size_t i = 0; i < m; ++i)
+    if ((line[i] - meet).squaredNorm() < (line[nearest] - meet).squaredNorm()) nearest = i;
+  best.found = true;
+  best.at_px = at_px[nearest];
+  best.deg = std::acos(std::clamp(bb, -1.0, 1.0)) * 180.0 / std::numbers::pi;
+  best.meet = meet;
+  best.in = in.dir;
+  best.out = out.dir;
+  return best;
 }
 
 }  // namespace
@@ -253,8 +342,14 @@ void LimbFinder::growTrunk(const DepthFrame& frame, int trunk, const LimbConfig&
     }
   torso_.assign(n, 0);
   const double limit = 3.0 * config.core_radius_m * frame.intrinsics.fx;
+  // A pixel between the grown cores and the outline where the two are nearer than kSliverM (over a
+  // shoulder's top, where the discs' union falls a pixel or two short of the outline) is the trunk's
+  // too: such a strip would otherwise join an arm to the neck.
+  const double sliver = 3.0 * kSliverM * frame.intrinsics.fx;
   for (std::size_t i = 0; i < n; ++i) {
-    const bool grown = surface_[i] == surface && dist_[i] < kFar && dist_[i] * static_cast<double>(depth[i]) <= limit;
+    const double zi = static_cast<double>(depth[i]);
+    const bool grown = surface_[i] == surface && dist_[i] < kFar &&
+                       (dist_[i] * zi <= limit || (dist_[i] * zi - limit) + outline_dist_[i] * zi <= sliver);
     if (!grown && surface_[i] == surface) core_[i] = 0;  // not within any core's reach: thin
   }
   // core_ of the trunk's surface now: 0 = thin, else the core whose grown outline holds the pixel.
@@ -458,6 +553,7 @@ const char* LimbFinder::find(const DepthFrame& frame, BodyPart part, const LimbS
     surfaces_[0].in_box = 0;
   }
   distanceToOutline(w, h);
+  outline_dist_ = dist_;
   const int trunk = chooseTrunk(frame, box, config, min_pixels);
   trunk_ = trunk;
   if (trunk == 0) {
@@ -517,6 +613,7 @@ const char* LimbFinder::find(const DepthFrame& frame, BodyPart part, const LimbS
   for (std::size_t b = 0; b < line.size(); ++b) {
     if (line_count_[b] < 3) continue;
     line[m] = line[b] / line_count_[b];
+    line_count_[m] = line_count_[b];
     at_px.push_back((static_cast<double>(b) + 0.5) * bin_px);
     ++m;
   }
@@ -531,28 +628,17 @@ const char* LimbFinder::find(const DepthFrame& frame, BodyPart part, const LimbS
     reset();
     return kArmOnBody;
   }
-  const Eigen::Vector3d a = line[0], b = line[m - 1];
-  const Eigen::Vector3d chord = (b - a).normalized();
-  std::size_t bend_at = 0;
-  double farthest = -1.0;
-  for (std::size_t i = 1; i + 1 < m; ++i) {
-    const Eigen::Vector3d d = line[i] - a;
-    const double off = (d - d.dot(chord) * chord).norm();
-    if (off > farthest) {
-      farthest = off;
-      bend_at = i;
-    }
-  }
-  const Eigen::Vector3d in = line[bend_at] - a, out = b - line[bend_at];
-  const double bend_deg =
-      in.norm() > 0.0 && out.norm() > 0.0
-          ? std::acos(std::clamp(in.dot(out) / (in.norm() * out.norm()), -1.0, 1.0)) * 180.0 / std::numbers::pi
-          : 0.0;
+  // The elbow (knee): the centre line as two straight pieces, the break where they fit it best
+  // (least squared distance of the points to their piece's line), looked for in the middle of the
+  // limb only, so a fingertip's noise or a hand's tilt cannot win over the elbow.
+  const double thickness_px = static_cast<double>(limb.size) / std::max(at_px[m - 1], 1.0);
+  const Bend bend = fitTwoLines(line, line_count_, at_px, m, thickness_px);
+  const double bend_deg = bend.deg;
   diagnostics_.bend_deg = bend_deg;
   const double end_px = at_px[m - 1];
   double split_px;
-  if (bend_deg >= config.min_bend_deg) {
-    split_px = at_px[bend_at];
+  if (bend.found && bend_deg >= config.min_bend_deg) {
+    split_px = bend.at_px;
     diagnostics_.split_by_bend = true;
   } else if (want_arm) {
     split_px = config.straight_upper_arm_share * end_px;
@@ -572,6 +658,9 @@ const char* LimbFinder::find(const DepthFrame& frame, BodyPart part, const LimbS
   };
   split_px = smooth(split_px, &previous_split_px_);
   const double smooth_end_px = smooth(end_px, &previous_end_px_);
+  diagnostics_.chosen_pixels = limb.size;
+  diagnostics_.split_px = split_px;
+  diagnostics_.end_px = smooth_end_px;
   // Each cut is a plane across the limb through its centre-line point: at the elbow (knee) the plane
   // halves the bend, at the wrist it is square to the forearm. The geodesic distance decides
   // outright away from a cut (more than the limb's thickness), the plane near it, where the
@@ -587,13 +676,29 @@ const char* LimbFinder::find(const DepthFrame& frame, BodyPart part, const LimbS
     double at_px;
     Eigen::Vector3d point, normal;  // distal side: (p - point) . normal > 0
   };
-  const Eigen::Vector3d elbow = pointAt(split_px);
-  const Eigen::Vector3d along_in = (elbow - line[0]).normalized(), along_out = (line[m - 1] - elbow).normalized();
+  // By the bend, the cut passes through the two lines' meeting point, held over frames: it moves at
+  // most a pixel's width per frame (the back preset's armpit row moves a row).
+  Eigen::Vector3d elbow = pointAt(split_px);
+  if (diagnostics_.split_by_bend) {
+    elbow = bend.meet;
+    if (has_previous_elbow_) {
+      const Eigen::Vector3d step = kCutSmoothing * (elbow - previous_elbow_);
+      const double limit = z_limb / fx;
+      elbow = previous_elbow_ + (step.norm() > limit ? Eigen::Vector3d(step * (limit / step.norm())) : step);
+    }
+    previous_elbow_ = elbow;
+    has_previous_elbow_ = true;
+  }
+  const bool fitted = diagnostics_.split_by_bend;
+  const Eigen::Vector3d along_in = fitted ? bend.in : Eigen::Vector3d((elbow - line[0]).normalized());
+  const Eigen::Vector3d along_out = fitted ? bend.out : Eigen::Vector3d((line[m - 1] - elbow).normalized());
   const Cut first{split_px, elbow, (along_in + along_out).normalized()};
+  diagnostics_.elbow = first.point;
+  diagnostics_.elbow_normal = first.normal;
   const double far_px = split_px + (isForearm(part) ? config.forearm_share : config.lower_leg_share) *
                                        (smooth_end_px - split_px);
   const Cut second{far_px, pointAt(far_px), along_out};
-  const double band_px = static_cast<double>(limb.size) / std::max(end_px, 1.0);  // about the thickness
+  const double band_px = thickness_px;
   const Intrinsics& k = frame.intrinsics;
   auto beyond = [&](const Cut& cut, int u, int v, int g) {
     if (g < cut.at_px - band_px) return false;

@@ -54,6 +54,11 @@ struct LimbDiagnostics {
   double length_m = 0.0;   // of the chosen limb, along its centre line
   double bend_deg = 0.0;   // at its elbow or knee
   bool split_by_bend = false;
+  int chosen_pixels = 0;     // of the thin part taken for the limb
+  double split_px = 0.0;     // the elbow or knee cut after smoothing, geodesic pixels from the trunk
+  double end_px = 0.0;       // the limb's tip, the same way
+  Eigen::Vector3d elbow = Eigen::Vector3d::Zero();  // the elbow (knee) cut's point, camera frame
+  Eigen::Vector3d elbow_normal = Eigen::Vector3d::Zero();  // its plane's normal, pointing away from the trunk
 };
 
 class LimbFinder {
@@ -64,7 +69,10 @@ class LimbFinder {
   const char* find(const DepthFrame& frame, BodyPart part, const LimbSearchBox& box, const LimbConfig& config,
                    double near_m, double far_m, double connect_step_per_m, int min_pixels, std::uint8_t* mask);
   // Forgets the previous frame (a new region or image size).
-  void reset() { previous_split_px_ = previous_end_px_ = -1.0; }
+  void reset() {
+    previous_split_px_ = previous_end_px_ = -1.0;
+    has_previous_elbow_ = false;
+  }
   const LimbDiagnostics& diagnostics() const { return diagnostics_; }
   // Per pixel of the last frame: 1 = the trunk (grown back from its core), 0 otherwise.
   const std::vector<std::uint8_t>& torso() const { return torso_; }
@@ -100,6 +108,7 @@ class LimbFinder {
   std::vector<int> surface_;   // depth surface of each pixel (0 = none)
   std::vector<Part> surfaces_;
   std::vector<int> dist_;      // chamfer distance (3 per pixel step) to the surface's outline / to a core
+  std::vector<int> outline_dist_;  // the first of those, kept
   std::vector<int> core_;      // core of each pixel (0 = none); after growTrunk, the nearest core
   std::vector<Part> cores_;
   std::vector<int> core_root_;  // cores joined into one trunk (union-find)
@@ -112,6 +121,8 @@ class LimbFinder {
   std::vector<int> line_count_;
   double previous_split_px_ = -1.0;  // the elbow or knee of the last frame (geodesic pixels)
   double previous_end_px_ = -1.0;    // the limb's tip of the last frame
+  Eigen::Vector3d previous_elbow_ = Eigen::Vector3d::Zero();  // the elbow or knee cut's point (camera frame)
+  bool has_previous_elbow_ = false;
 };
 
 }  // namespace bath

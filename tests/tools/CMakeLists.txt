@@ -41,4 +41,9 @@ target_link_libraries(bath_self_filter_picture PRIVATE bath::engine bath::device
 # The picture of the limb section in docs/researcher-guide.md (run by hand:
 # build-ci/tests/tools/bath_limbs_picture CAMERA OUT.png [REGION...]).
 add_executable(bath_limbs_picture ${CMAKE_CURRENT_SOURCE_DIR}/limbs_picture.cpp)
-target_link_libraries(bath_limbs_picture PRIVATE bath::engine bath::devices opencv_core opencv_imgcodecs)
+target_link_libraries(bath_limbs_picture PRIVATE bath::engine bath::devices opencv_core opencv_imgproc opencv_imgcodecs)
+
+# The limb presets' figures over a run of simulated frames (run by hand:
+# build-ci/tests/tools/bath_limbs_figures CAMERA FRAMES [--detail] [PRESET...]).
+add_executable(bath_limbs_figures ${CMAKE_CURRENT_SOURCE_DIR}/limbs_figures.cpp)
+target_link_libraries(bath_limbs_figures PRIVATE bath::engine bath::devices)

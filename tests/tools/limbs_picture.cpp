@@ -1,7 +1,8 @@
 // Draws one frame of a camera with the body parts the scene labels (its truth, in colour, where the
 // scene has one) and the outlines of the regions the given specs find (white), so a reader sees what
 // the limb presets take against what is true. Prints each region's status and reason.
-// usage: bath_limbs_picture CAMERA[#FRAME] OUT.png [REGION...]   (e.g. sim:arms out.png preset:left-upper-arm)
+// usage: bath_limbs_picture CAMERA[#FRAME] OUT.png [--crop U0,V0,U1,V1] [REGION...]
+//   (e.g. sim:arms out.png preset:left-upper-arm); --crop draws only that rectangle, 4 times larger.
 // With a scene's truth, a limb preset's region is also scored (IoU against the part's true pixels) and
 // drawn: found and true green, found only blue, true only red.
 #include "devices/camera.h"
@@ -10,6 +11,7 @@
 #include "engine/segmentation.h"
 
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include <chrono>
 #include <cmath>
@@ -40,8 +42,27 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "bath_limbs_picture: %s\n", error.c_str());
     return 1;
   }
+  // The regions, each with its own segmenter: a simulated frame N comes after frames 0..N-1 were
+  // rendered and segmented, so its noise and the presets' memory of earlier frames are a run's.
+  std::vector<Segmenter> segmenters;
+  for (int a = 3; a < argc; ++a) {
+    if (std::string(argv[a]) == "--crop") {
+      ++a;
+      continue;
+    }
+    auto spec = parseRegionSpec(argv[a], &error);
+    if (!spec) {
+      std::fprintf(stderr, "bath_limbs_picture: %s\n", error.c_str());
+      return 1;
+    }
+    segmenters.emplace_back(*spec);
+  }
   DepthFramePtr frame;
   if (auto* sim = dynamic_cast<SimulatedCamera*>(camera.get())) {
+    for (std::uint64_t f = 0; f < frame_number; ++f) {
+      const DepthFramePtr earlier = sim->renderFrame(f);
+      for (Segmenter& seg : segmenters) seg.run(*earlier);
+    }
     frame = sim->renderFrame(frame_number);
   } else {
     camera->start();
@@ -78,13 +99,21 @@ int main(int argc, char** argv) {
       }
       image.at<cv::Vec3b>(v, u) = c;
     }
+  cv::Rect crop(0, 0, k.width, k.height);
+  std::size_t next_segmenter = 0;
   for (int a = 3; a < argc; ++a) {
-    auto spec = parseRegionSpec(argv[a], &error);
-    if (!spec) {
-      std::fprintf(stderr, "bath_limbs_picture: %s\n", error.c_str());
-      return 1;
+    if (std::string(argv[a]) == "--crop" && a + 1 < argc) {
+      int u0 = 0, v0 = 0, u1 = 0, v1 = 0;
+      if (std::sscanf(argv[++a], "%d,%d,%d,%d", &u0, &v0, &u1, &v1) != 4 || u0 < 0 || v0 < 0 || u1 >= k.width ||
+          v1 >= k.height || u1 <= u0 || v1 <= v0) {
+        std::fprintf(stderr, "bath_limbs_picture: --crop wants U0,V0,U1,V1 inside the image\n");
+        return 1;
+      }
+      crop = cv::Rect(u0, v0, u1 - u0 + 1, v1 - v0 + 1);
+      continue;
     }
-    Segmenter seg(*spec);
+    Segmenter& seg = segmenters[next_segmenter++];
+    const RegionSpec* spec = &seg.spec();
     const Segmentation& s = seg.run(*frame);
     const LimbDiagnostics& d = seg.limbFinder().diagnostics();
     std::printf("%s: %s, %d points%s%s", argv[a], s.valid() ? "found" : "refused", s.pixel_count,
@@ -113,6 +142,8 @@ int main(int argc, char** argv) {
         if (s.inside(u, v) && (!s.inside(u - 1, v) || !s.inside(u + 1, v) || !s.inside(u, v - 1) || !s.inside(u, v + 1)))
           image.at<cv::Vec3b>(v, u) = cv::Vec3b(255, 255, 255);
   }
+  if (crop.width != k.width || crop.height != k.height)
+    cv::resize(image(crop).clone(), image, cv::Size(), 4.0, 4.0, cv::INTER_NEAREST);
   if (!cv::imwrite(argv[2], image)) {
     std::fprintf(stderr, "bath_limbs_picture: %s cannot be written\n", argv[2]);
     return 1;
