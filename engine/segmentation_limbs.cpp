@@ -486,10 +486,12 @@ void LimbFinder::walkLimb(const DepthFrame& frame, int c, double bin_px) {
 // The upper arm begins on the line from the armpit to the top of the shoulder, not where the trunk's
 // grown core happens to end: that core's outline bulges towards the arm (it is a union of discs), so
 // the trunk's pixels between the bulge and the straight line joining its two ends, where the arm
-// leaves the trunk, are the arm's.
-int LimbFinder::addShoulder(const DepthFrame& frame, int c, const Eigen::Vector3d& start,
-                            const Eigen::Vector3d& axis, double thickness_px, const LimbSearchBox& box,
-                            std::uint8_t* mask) {
+// leaves the trunk, are the arm's, and the thin pixels behind the line the trunk's. The line's ends
+// are held over frames (each moves at most a pixel per frame), so the shoulder's cut holds steady
+// while the noise reshapes the grown core from frame to frame.
+bool LimbFinder::shoulderChord(const DepthFrame& frame, int c, const Eigen::Vector3d& start,
+                               const Eigen::Vector3d& axis, double thickness_px, Eigen::Vector2d* lo_end,
+                               Eigen::Vector2d* hi_end, Eigen::Vector2d* towards_arm) {
   const int w = frame.width(), h = frame.height();
   const Intrinsics& k = frame.intrinsics;
   const Part& limb = thins_[static_cast<std::size_t>(c)];
@@ -518,25 +520,28 @@ int LimbFinder::addShoulder(const DepthFrame& frame, int c, const Eigen::Vector3
       }
     }
   // A line much longer than the arm is thick runs along the trunk's side, not across the shoulder.
-  if (lo_px.x() < 0 || (hi_px - lo_px).norm() < 2.0 || (hi_px - lo_px).norm() > 2.0 * thickness_px) return 0;
+  if (lo_px.x() < 0 || (hi_px - lo_px).norm() < 2.0 || (hi_px - lo_px).norm() > 2.0 * thickness_px) {
+    has_previous_shoulder_ = false;
+    return false;
+  }
+  auto hold = [&](const Eigen::Vector2d& now, const Eigen::Vector2d& before) {
+    const Eigen::Vector2d step = kCutSmoothing * (now - before);
+    return Eigen::Vector2d(before + (step.norm() > 1.0 ? Eigen::Vector2d(step / step.norm()) : step));
+  };
+  if (has_previous_shoulder_) {
+    lo_px = hold(lo_px, previous_shoulder_lo_);
+    hi_px = hold(hi_px, previous_shoulder_hi_);
+  }
+  previous_shoulder_lo_ = lo_px;
+  previous_shoulder_hi_ = hi_px;
+  has_previous_shoulder_ = true;
   const Eigen::Vector2d chord = (hi_px - lo_px).normalized();
   Eigen::Vector2d normal(-chord.y(), chord.x());
-  if ((ahead_px - lo_px).dot(normal) < 0.0) normal = -normal;  // towards the arm
-  const double length = (hi_px - lo_px).norm();
-  const int reach = static_cast<int>(std::ceil(std::max(length, thickness_px)));
-  const int su = static_cast<int>(std::lround(start_px.x())), sv = static_cast<int>(std::lround(start_px.y()));
-  int added = 0;
-  for (int v = std::max(0, sv - reach); v <= std::min(h - 1, sv + reach); ++v)
-    for (int u = std::max(0, su - reach); u <= std::min(w - 1, su + reach); ++u) {
-      const std::size_t i = static_cast<std::size_t>(v) * w + u;
-      if (!torso_[i] || mask[i] || (box.given && !inBox(box, u, v))) continue;
-      const Eigen::Vector2d d = Eigen::Vector2d(u, v) - lo_px;
-      const double along = d.dot(chord);
-      if (d.dot(normal) <= 0.0 || along < 0.0 || along > length) continue;
-      mask[i] = 1;
-      ++added;
-    }
-  return added;
+  if ((ahead_px - lo_px).dot(normal) < 0.0) normal = -normal;
+  *lo_end = lo_px;
+  *hi_end = hi_px;
+  *towards_arm = normal;
+  return true;
 }
 
 const char* LimbFinder::find(const DepthFrame& frame, BodyPart part, const LimbSearchBox& box,
@@ -708,11 +713,16 @@ const char* LimbFinder::find(const DepthFrame& frame, BodyPart part, const LimbS
   };
   const bool proximal = part == BodyPart::LeftUpperArm || part == BodyPart::RightUpperArm;
   if (!proximal && (end_px - split_px) * z_limb / fx < 0.05) return want_arm ? kNoForearm : kNoShin;
+  // The upper arm: what lies on the arm's side of the shoulder's line.
+  Eigen::Vector2d lo_px, hi_px, towards_arm;
+  const bool shoulder =
+      proximal && shoulderChord(frame, chosen, line[0], along_in, band_px, &lo_px, &hi_px, &towards_arm);
+  auto lateral = [&](int u, int v) { return !shoulder || (Eigen::Vector2d(u, v) - lo_px).dot(towards_arm) > 0.0; };
   int kept = 0;
   for (int v = limb.v_min; v <= limb.v_max; ++v)
     for (int u = limb.u_min; u <= limb.u_max; ++u) {
       const std::size_t i = static_cast<std::size_t>(v) * w + u;
-      if (thin_[i] != chosen || (box.given && !inBox(box, u, v))) continue;
+      if (thin_[i] != chosen || (box.given && !inBox(box, u, v)) || !lateral(u, v)) continue;
       const int g = geodesic_[i];
       if (g < 0) continue;
       const bool past_first = beyond(first, u, v, g);
@@ -720,7 +730,22 @@ const char* LimbFinder::find(const DepthFrame& frame, BodyPart part, const LimbS
       mask[i] = 1;
       ++kept;
     }
-  if (proximal) kept += addShoulder(frame, chosen, line[0], along_in, band_px, box, mask);
+  if (shoulder) {  // the trunk's pixels between the line and the grown core's bulge
+    const Eigen::Vector2d chord = (hi_px - lo_px).normalized();
+    const double length = (hi_px - lo_px).norm();
+    const int reach = static_cast<int>(std::ceil(std::max(length, band_px)));
+    const Eigen::Vector2d mid = 0.5 * (lo_px + hi_px);
+    const int su = static_cast<int>(std::lround(mid.x())), sv = static_cast<int>(std::lround(mid.y()));
+    for (int v = std::max(0, sv - reach); v <= std::min(h - 1, sv + reach); ++v)
+      for (int u = std::max(0, su - reach); u <= std::min(w - 1, su + reach); ++u) {
+        const std::size_t i = static_cast<std::size_t>(v) * w + u;
+        if (!torso_[i] || mask[i] || !lateral(u, v) || (box.given && !inBox(box, u, v))) continue;
+        const double along = (Eigen::Vector2d(u, v) - lo_px).dot(chord);
+        if (along < 0.0 || along > length) continue;
+        mask[i] = 1;
+        ++kept;
+      }
+  }
   if (box.given && kept < min_pixels) return kNotInBox;
   return nullptr;
 }

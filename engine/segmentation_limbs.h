@@ -7,6 +7,7 @@
 #include "engine/depth_frame.h"
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include <cstdint>
 #include <vector>
@@ -72,6 +73,7 @@ class LimbFinder {
   void reset() {
     previous_split_px_ = previous_end_px_ = -1.0;
     has_previous_elbow_ = false;
+    has_previous_shoulder_ = false;
   }
   const LimbDiagnostics& diagnostics() const { return diagnostics_; }
   // Per pixel of the last frame: 1 = the trunk (grown back from its core), 0 otherwise.
@@ -99,9 +101,10 @@ class LimbFinder {
   }
   // Geodesic distance (pixels) from where thin part `c` touches the trunk, and its centre line.
   void walkLimb(const DepthFrame& frame, int c, double bin_px);
-  // Adds to `mask` the trunk's pixels that belong to the upper arm (thin part c); returns how many.
-  int addShoulder(const DepthFrame& frame, int c, const Eigen::Vector3d& start, const Eigen::Vector3d& axis,
-                  double thickness_px, const LimbSearchBox& box, std::uint8_t* mask);
+  // The line where the upper arm (thin part c) leaves the trunk, from the armpit to the shoulder's
+  // top, its ends held over frames, and its normal towards the arm; false when not found.
+  bool shoulderChord(const DepthFrame& frame, int c, const Eigen::Vector3d& start, const Eigen::Vector3d& axis,
+                     double thickness_px, Eigen::Vector2d* lo_end, Eigen::Vector2d* hi_end, Eigen::Vector2d* towards_arm);
 
   LimbDiagnostics diagnostics_;
   int trunk_ = 0;              // the chosen core
@@ -123,6 +126,8 @@ class LimbFinder {
   double previous_end_px_ = -1.0;    // the limb's tip of the last frame
   Eigen::Vector3d previous_elbow_ = Eigen::Vector3d::Zero();  // the elbow or knee cut's point (camera frame)
   bool has_previous_elbow_ = false;
+  Eigen::Vector2d previous_shoulder_lo_ = Eigen::Vector2d::Zero(), previous_shoulder_hi_ = Eigen::Vector2d::Zero();
+  bool has_previous_shoulder_ = false;  // the shoulder's line of the last frame (image pixels)
 };
 
 }  // namespace bath
