@@ -209,18 +209,29 @@ void BackScene::render(double t_s, DepthRenderer& renderer, FrameTruth* truth) c
     }
     posed_.vertices[i] = p;
   }
-  // Camera behind the person at mid-back height, looking the way they face:
-  // camera x = -body x, camera y = -body y (down), camera z = body z.
-  const float back_z = -0.12f;  // the back's surface in the body frame
-  const auto distance = static_cast<float>(pose_ == SeatedPose::ArmsDown ? kBackDistance_m : kArmsBackDistance_m);
-  const Eigen::Vector3f eye(0.0f, 1.20f, back_z - distance);
   Eigen::Isometry3f body_to_camera = Eigen::Isometry3f::Identity();
-  body_to_camera.linear() = Eigen::Vector3f(-1.0f, -1.0f, 1.0f).asDiagonal();
+  Eigen::Vector3f eye, wall_at;
+  if (pose_ == SeatedPose::LegsFromFront) {
+    // In front of the person, looking back at them and down: camera x = body x (the person's left
+    // on the image's right), camera z along (0, -sin a, -cos a).
+    const auto a = static_cast<float>(kLegsCameraPitch_deg) * kDeg;
+    eye = Eigen::Vector3f(0.0f, static_cast<float>(kLegsCameraHeight_m), static_cast<float>(kLegsCameraAhead_m));
+    body_to_camera.linear() << 1.0f, 0.0f, 0.0f, 0.0f, -std::cos(a), std::sin(a), 0.0f, -std::sin(a), -std::cos(a);
+    wall_at = Eigen::Vector3f(0.0f, 1.0f, -0.8f);  // behind the person
+  } else {
+    // Behind the person at mid-back height, looking the way they face:
+    // camera x = -body x, camera y = -body y (down), camera z = body z.
+    const float back_z = -0.12f;  // the back's surface in the body frame
+    const auto distance = static_cast<float>(pose_ == SeatedPose::ArmsDown ? kBackDistance_m : kArmsBackDistance_m);
+    eye = Eigen::Vector3f(0.0f, 1.20f, back_z - distance);
+    body_to_camera.linear() = Eigen::Vector3f(-1.0f, -1.0f, 1.0f).asDiagonal();
+    wall_at = Eigen::Vector3f(0.0f, 1.0f, 1.4f);  // beyond the person
+  }
   body_to_camera.translation() = -(body_to_camera.linear() * eye);
   renderer.draw(posed_, body_to_camera, &triangle_parts_);
   renderer.draw(stool_, body_to_camera);
   Eigen::Isometry3f wall = body_to_camera;
-  wall.translation() += body_to_camera.linear() * Eigen::Vector3f(0.0f, 1.0f, 1.4f);
+  wall.translation() = body_to_camera * wall_at;
   renderer.draw(wall_, wall);
   if (truth) {
     truth->object_pose.reset();

@@ -15,6 +15,9 @@ namespace bath {
 enum class SeatedPose {
   ArmsDown,    // beside the body (sim:back, experiment 3)
   ArmsRaised,  // raised sideways 70° and 25° forward, elbows bent 40°, apart from the torso (sim:arms)
+  // Arms down as sim:back, seen from in front and above (a carer's eye) so the lower legs show
+  // (sim:legs): the person's left is the image's right.
+  LegsFromFront,
 };
 
 class BackScene final : public SimScene {
@@ -31,8 +34,12 @@ class BackScene final : public SimScene {
   static constexpr const char* kDefaultMeshFile = "odedstein_human_man.obj";
 
   std::string description() const override {
-    return pose_ == SeatedPose::ArmsDown ? "simulated seated person, back to the camera"
-                                         : "simulated seated person, back to the camera, arms held out";
+    switch (pose_) {
+      case SeatedPose::ArmsDown: return "simulated seated person, back to the camera";
+      case SeatedPose::ArmsRaised: return "simulated seated person, back to the camera, arms held out";
+      case SeatedPose::LegsFromFront: return "simulated seated person seen from in front and above, lower legs in view";
+    }
+    return "simulated seated person";
   }
   void render(double t_s, DepthRenderer& renderer, FrameTruth* truth) const override;
 
@@ -44,6 +51,8 @@ class BackScene final : public SimScene {
   static constexpr double kBackDistance_m = 1.0;  // camera to the middle of the back
   // With the arms held out the camera stands farther back, so both hands stay in the picture.
   static constexpr double kArmsBackDistance_m = 1.35;
+  // sim:legs: the camera 1.6 m in front of the person at 1.5 m height, looking 28° down.
+  static constexpr double kLegsCameraAhead_m = 1.6, kLegsCameraHeight_m = 1.5, kLegsCameraPitch_deg = 28.0;
 
   // The BodyPart (engine/body_part.h) of each triangle of the posed body.
   const std::vector<std::uint8_t>& triangleParts() const { return triangle_parts_; }

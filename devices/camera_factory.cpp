@@ -26,6 +26,7 @@ std::vector<CameraSpecHelp> cameraSpecs() {
       {"sim:cylinder", "simulated Kinect v2, a limb stand-in: a 4.5 cm-radius cylinder 1 m away, level"},
       {"sim:cylinder-moving", "simulated Kinect v2, the cylinder swinging ±10° and bobbing 2 cm (20 s cycle)"},
       {"sim:arms", "simulated Kinect v2, the seated person from behind holding both arms out to be washed"},
+      {"sim:legs", "simulated Kinect v2, the seated person from in front and above, the lower legs in view"},
       {"seq:DIR", "a recorded folder: own recording, PCL ImageGrabber TIFF, PNG + calibration, or PCD files"},
       {"pcd:FILE", "one organized .pcd file (ascii, binary or binary_compressed), repeated"},
   };
@@ -60,7 +61,8 @@ std::unique_ptr<Camera> makeCamera(const std::string& spec, const CameraOptions&
     cylinder.moving = spec == "sim:cylinder-moving";
     return simulated(std::make_unique<CylinderScene>(cylinder));
   }
-  for (const auto& [name, pose] : {std::pair{"sim:back", SeatedPose::ArmsDown}, std::pair{"sim:arms", SeatedPose::ArmsRaised}}) {
+  for (const auto& [name, pose] : {std::pair{"sim:back", SeatedPose::ArmsDown}, std::pair{"sim:arms", SeatedPose::ArmsRaised},
+                                   std::pair{"sim:legs", SeatedPose::LegsFromFront}}) {
     const std::string prefix = std::string(name) + ":";
     if (spec != name && spec.rfind(prefix, 0) != 0) continue;
     const std::string mesh = spec == name ? BackScene::defaultMeshPath() : rest(prefix);

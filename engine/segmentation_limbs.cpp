@@ -711,12 +711,26 @@ const char* LimbFinder::find(const DepthFrame& frame, BodyPart part, const LimbS
     const std::size_t i = static_cast<std::size_t>(v) * w + u;
     return (k.backProject(u, v, frame.depth_m[i]) - cut.point).dot(cut.normal) > 0.0;
   };
-  const bool proximal = part == BodyPart::LeftUpperArm || part == BodyPart::RightUpperArm;
+  // A leg whose thigh the trunk took in (seen from in front, the thighs come towards the camera and
+  // are as thick as the trunk's core) leaves the trunk at the knee: its bend is the ankle, and the
+  // lower leg is the piece before it, the one that hangs down the image.
+  const bool arm_root = part == BodyPart::LeftUpperArm || part == BodyPart::RightUpperArm;
+  bool shin_first = false;
+  if (!want_arm && fitted) {
+    const Intrinsics& kk = frame.intrinsics;
+    auto downImage = [&](const Eigen::Vector3d& dir) {
+      const Eigen::Vector3d a = elbow, b = elbow + 0.1 * dir;
+      const double du = kk.fx * (b.x() / b.z() - a.x() / a.z()), dv = kk.fy * (b.y() / b.z() - a.y() / a.z());
+      return dv / std::max(std::hypot(du, dv), 1e-9);
+    };
+    shin_first = downImage(along_in) > downImage(along_out);
+  }
+  const bool proximal = arm_root || shin_first;
   if (!proximal && (end_px - split_px) * z_limb / fx < 0.05) return want_arm ? kNoForearm : kNoShin;
   // The upper arm: what lies on the arm's side of the shoulder's line.
   Eigen::Vector2d lo_px, hi_px, towards_arm;
   const bool shoulder =
-      proximal && shoulderChord(frame, chosen, line[0], along_in, band_px, &lo_px, &hi_px, &towards_arm);
+      arm_root && shoulderChord(frame, chosen, line[0], along_in, band_px, &lo_px, &hi_px, &towards_arm);
   auto lateral = [&](int u, int v) { return !shoulder || (Eigen::Vector2d(u, v) - lo_px).dot(towards_arm) > 0.0; };
   int kept = 0;
   for (int v = limb.v_min; v <= limb.v_max; ++v)

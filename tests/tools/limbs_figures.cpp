@@ -3,7 +3,8 @@
 // percentile frame-to-frame change of the point count, and the cost per frame; with --detail, per
 // frame where the pixels are lost (found pixels by their true part; missed pixels by what took them:
 // the trunk, the neighbouring preset, nothing).
-// usage: bath_limbs_figures CAMERA FRAMES [--detail] [PRESET...]   (default: the four arm presets)
+// usage: bath_limbs_figures CAMERA FRAMES [--detail] [--from-front] [PRESET...]   (default: the four
+// arm presets; --from-front: the camera faces the person, as sim:legs)
 // A true pixel of a part counts where the sensor measured the part (within 5 cm of its true depth),
 // as in tests/unit/segmentation_limbs_test.cpp.
 #include "devices/camera.h"
@@ -35,7 +36,7 @@ double percentile(std::vector<double> v, double q) {
 int main(int argc, char** argv) {
   using namespace bath;
   if (argc < 3) {
-    std::fprintf(stderr, "usage: bath_limbs_figures CAMERA FRAMES [--detail] [PRESET...]\n");
+    std::fprintf(stderr, "usage: bath_limbs_figures CAMERA FRAMES [--detail] [--from-front] [PRESET...]\n");
     return 2;
   }
   std::string error;
@@ -46,11 +47,15 @@ int main(int argc, char** argv) {
     return 1;
   }
   const int frames = std::max(1, std::atoi(argv[2]));
-  bool detail = false;
+  bool detail = false, from_front = false;
   std::vector<BodyPart> parts;
   for (int a = 3; a < argc; ++a) {
     if (std::strcmp(argv[a], "--detail") == 0) {
       detail = true;
+      continue;
+    }
+    if (std::strcmp(argv[a], "--from-front") == 0) {
+      from_front = true;
       continue;
     }
     const auto part = bodyPartFromName(argv[a]);
@@ -67,7 +72,9 @@ int main(int argc, char** argv) {
     RegionSpec spec;
     spec.kind = RegionKind::LimbPreset;
     spec.limb = p;
-    segs.emplace_back(spec);
+    SegmenterConfig config;
+    config.limbs.seen_from_front = from_front;
+    segs.emplace_back(spec, config);
   }
   const std::size_t np = parts.size();
   std::vector<std::vector<double>> iou(np), change(np);

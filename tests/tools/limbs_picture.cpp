@@ -1,8 +1,9 @@
 // Draws one frame of a camera with the body parts the scene labels (its truth, in colour, where the
 // scene has one) and the outlines of the regions the given specs find (white), so a reader sees what
 // the limb presets take against what is true. Prints each region's status and reason.
-// usage: bath_limbs_picture CAMERA[#FRAME] OUT.png [--crop U0,V0,U1,V1] [REGION...]
-//   (e.g. sim:arms out.png preset:left-upper-arm); --crop draws only that rectangle, 4 times larger.
+// usage: bath_limbs_picture CAMERA[#FRAME] OUT.png [--crop U0,V0,U1,V1] [--from-front] [REGION...]
+//   (e.g. sim:arms out.png preset:left-upper-arm); --crop draws only that rectangle, 4 times larger;
+//   --from-front: the camera faces the person (sim:legs), whose left is the image's right.
 // With a scene's truth, a limb preset's region is also scored (IoU against the part's true pixels) and
 // drawn: found and true green, found only blue, true only red.
 #include "devices/camera.h"
@@ -45,9 +46,14 @@ int main(int argc, char** argv) {
   // The regions, each with its own segmenter: a simulated frame N comes after frames 0..N-1 were
   // rendered and segmented, so its noise and the presets' memory of earlier frames are a run's.
   std::vector<Segmenter> segmenters;
+  bool from_front = false;  // --from-front (before the regions): the camera faces the person
   for (int a = 3; a < argc; ++a) {
     if (std::string(argv[a]) == "--crop") {
       ++a;
+      continue;
+    }
+    if (std::string(argv[a]) == "--from-front") {
+      from_front = true;
       continue;
     }
     auto spec = parseRegionSpec(argv[a], &error);
@@ -55,7 +61,9 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "bath_limbs_picture: %s\n", error.c_str());
       return 1;
     }
-    segmenters.emplace_back(*spec);
+    SegmenterConfig config;
+    config.limbs.seen_from_front = from_front;
+    segmenters.emplace_back(*spec, config);
   }
   DepthFramePtr frame;
   if (auto* sim = dynamic_cast<SimulatedCamera*>(camera.get())) {
@@ -102,6 +110,7 @@ int main(int argc, char** argv) {
   cv::Rect crop(0, 0, k.width, k.height);
   std::size_t next_segmenter = 0;
   for (int a = 3; a < argc; ++a) {
+    if (std::string(argv[a]) == "--from-front") continue;
     if (std::string(argv[a]) == "--crop" && a + 1 < argc) {
       int u0 = 0, v0 = 0, u1 = 0, v1 = 0;
       if (std::sscanf(argv[++a], "%d,%d,%d,%d", &u0, &v0, &u1, &v1) != 4 || u0 < 0 || v0 < 0 || u1 >= k.width ||
@@ -119,8 +128,10 @@ int main(int argc, char** argv) {
     std::printf("%s: %s, %d points%s%s", argv[a], s.valid() ? "found" : "refused", s.pixel_count,
                 s.valid() ? "" : ": ", s.valid() ? "" : s.reason);
     if (spec->kind == RegionKind::LimbPreset)
-      std::printf(" (trunk %d points, %d thin parts, limb %.2f m, bend %.0f deg%s)", d.torso_pixels, d.candidates,
-                  d.length_m, d.bend_deg, d.split_by_bend ? "" : ", split by length");
+      std::printf(" (trunk %d points, %d thin parts, limb %.2f m, bend %.0f deg%s, elbow cut at pixel %.1f, %.1f)",
+                  d.torso_pixels, d.candidates, d.length_m, d.bend_deg, d.split_by_bend ? "" : ", split by length",
+                  d.elbow.z() > 0.0 ? k.fx * d.elbow.x() / d.elbow.z() + k.cx : -1.0,
+                  d.elbow.z() > 0.0 ? k.fy * d.elbow.y() / d.elbow.z() + k.cy : -1.0);
     if (parts && spec->kind == RegionKind::LimbPreset) {
       std::size_t both = 0, either = 0;
       for (int v = 0; v < k.height; ++v)
