@@ -28,6 +28,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
 
 namespace bath {
 namespace {
@@ -418,6 +419,7 @@ void LimbFinder::labelThinParts(const DepthFrame& frame, const LimbSearchBox& bo
       auto visit = [&](int j) {
         if (torso_[static_cast<std::size_t>(j)] != 0) touches = true;
         if (thin_[static_cast<std::size_t>(j)] != 0 || !isThin(static_cast<std::size_t>(j))) return;
+        if (v > split_below_v_ && ((u < split_u_) != (j % w < split_u_))) return;  // across the midline
         thin_[static_cast<std::size_t>(j)] = label;
         queue_[static_cast<std::size_t>(tail++)] = j;
       };
@@ -567,14 +569,19 @@ const char* LimbFinder::find(const DepthFrame& frame, BodyPart part, const LimbS
   }
   growTrunk(frame, trunk, config);
   const Part& core = cores_[static_cast<std::size_t>(trunk)];
-  labelThinParts(frame, box, core.surface);
-
-  // What each thin part touching the trunk is, from where it leaves the trunk.
   const double z_trunk = core.depth_sum / core.size;
   const double r_px = config.core_radius_m * fx / z_trunk;
   const double top_v = core.v_min - config.core_radius_m * fy / z_trunk;
   const double centre_u = 0.5 * (core.u_min + core.u_max);
   const bool want_arm = isArm(part);
+  // Below the trunk's middle the body's midline parts the thin pixels: seen from in front the two
+  // thighs come towards the camera as thin as limbs and join at the crotch, so one part would hold
+  // both legs.
+  split_u_ = want_arm ? -1 : static_cast<int>(std::lround(centre_u));
+  split_below_v_ = want_arm ? h : (core.v_min + core.v_max) / 2;
+  labelThinParts(frame, box, core.surface);
+
+  // What each thin part touching the trunk is, from where it leaves the trunk.
   const bool want_left = isLeftBodyPart(part);
   int chosen = 0;
   for (std::size_t c = 1; c < thins_.size(); ++c) {
@@ -713,20 +720,32 @@ const char* LimbFinder::find(const DepthFrame& frame, BodyPart part, const LimbS
   };
   // A leg whose thigh the trunk took in (seen from in front, the thighs come towards the camera and
   // are as thick as the trunk's core) leaves the trunk at the knee: its bend is the ankle, and the
-  // lower leg is the piece before it, the one that hangs down the image.
+  // lower leg is the piece before it, the one that hangs down.
   const bool arm_root = part == BodyPart::LeftUpperArm || part == BodyPart::RightUpperArm;
-  bool shin_first = false;
-  if (!want_arm && fitted) {
-    const Intrinsics& kk = frame.intrinsics;
-    auto downImage = [&](const Eigen::Vector3d& dir) {
-      const Eigen::Vector3d a = elbow, b = elbow + 0.1 * dir;
-      const double du = kk.fx * (b.x() / b.z() - a.x() / a.z()), dv = kk.fy * (b.y() / b.z() - a.y() / a.z());
-      return dv / std::max(std::hypot(du, dv), 1e-9);
-    };
-    shin_first = downImage(along_in) > downImage(along_out);
-  }
+  // "Down" is the camera's y axis (an upright camera, however it is pitched): a shin hangs along it,
+  // a foot seen from in front points much more towards the camera.
+  const bool shin_first = !want_arm && fitted && along_in.y() > along_out.y();
   const bool proximal = arm_root || shin_first;
   if (!proximal && (end_px - split_px) * z_limb / fx < 0.05) return want_arm ? kNoForearm : kNoShin;
+  // Before the ankle, the knee: the same two-piece fit on the centre line short of the ankle (the
+  // thigh seen end-on is short; without a bend there the leg begins at the knee).
+  std::optional<Cut> knee;
+  if (shin_first) {
+    std::size_t before = 0;
+    while (before < m && at_px[before] < split_px - 0.5 * thickness_px) ++before;
+    const Bend k2 = fitTwoLines(line, line_count_, at_px, before, 0.5 * thickness_px);
+    if (k2.found && k2.deg >= config.min_bend_deg) {
+      Eigen::Vector3d point = k2.meet;
+      if (has_previous_knee_) {
+        const Eigen::Vector3d step = kCutSmoothing * (point - previous_knee_);
+        const double limit = z_limb / fx;
+        point = previous_knee_ + (step.norm() > limit ? Eigen::Vector3d(step * (limit / step.norm())) : step);
+      }
+      previous_knee_ = point;
+      has_previous_knee_ = true;
+      knee = Cut{k2.at_px, point, (k2.in + k2.out).normalized()};
+    }
+  }
   // The upper arm: what lies on the arm's side of the shoulder's line.
   Eigen::Vector2d lo_px, hi_px, towards_arm;
   const bool shoulder =
@@ -741,6 +760,7 @@ const char* LimbFinder::find(const DepthFrame& frame, BodyPart part, const LimbS
       if (g < 0) continue;
       const bool past_first = beyond(first, u, v, g);
       if (proximal ? past_first : (!past_first || beyond(second, u, v, g))) continue;
+      if (knee && !beyond(*knee, u, v, g)) continue;
       mask[i] = 1;
       ++kept;
     }

@@ -73,6 +73,7 @@ class LimbFinder {
   void reset() {
     previous_split_px_ = previous_end_px_ = -1.0;
     has_previous_elbow_ = false;
+    has_previous_knee_ = false;
     has_previous_shoulder_ = false;
   }
   const LimbDiagnostics& diagnostics() const { return diagnostics_; }
@@ -122,10 +123,13 @@ class LimbFinder {
   std::vector<int> queue_;
   std::vector<Eigen::Vector3d> line_sum_;  // centre line: per distance bin, the sum of its 3-D points
   std::vector<int> line_count_;
+  int split_u_ = -1, split_below_v_ = 0;  // leg presets: thin parts do not cross this column below this row
   double previous_split_px_ = -1.0;  // the elbow or knee of the last frame (geodesic pixels)
   double previous_end_px_ = -1.0;    // the limb's tip of the last frame
   Eigen::Vector3d previous_elbow_ = Eigen::Vector3d::Zero();  // the elbow or knee cut's point (camera frame)
   bool has_previous_elbow_ = false;
+  Eigen::Vector3d previous_knee_ = Eigen::Vector3d::Zero();  // a lower leg's knee cut, seen from in front
+  bool has_previous_knee_ = false;
   Eigen::Vector2d previous_shoulder_lo_ = Eigen::Vector2d::Zero(), previous_shoulder_hi_ = Eigen::Vector2d::Zero();
   bool has_previous_shoulder_ = false;  // the shoulder's line of the last frame (image pixels)
 };
