@@ -83,39 +83,107 @@ TEST(LimbPresets, ParseTheLimbNamesAndAnOptionalBox) {
   EXPECT_FALSE(parseRegionSpec("preset:left-forearm@1,2,3,-4", &error));
 }
 
-TEST(LimbPresets, SimulatedArmsMatchTheTruthAndHoldSteady) {
-  auto camera = armsCamera();
-  ASSERT_TRUE(camera);
+// Per preset over a run of frames: the IoU with the truth (mean, worst, 5th percentile) and the
+// frame-to-frame change of the point count (largest, 95th percentile).
+struct RunFigures {
+  double mean = 0.0, worst = 1.0, p5 = 0.0, change_p95 = 0.0, change_max = 0.0;
+};
+
+double quantile(std::vector<double> v, double q) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0.0 : v[static_cast<std::size_t>(std::lround(q * static_cast<double>(v.size() - 1)))];
+}
+
+std::vector<RunFigures> runPresets(SimulatedCamera& camera, const std::vector<BodyPart>& parts, int frames,
+                                   SegmenterConfig config = {}) {
   std::vector<Segmenter> segs;
-  for (BodyPart part : kArmParts) segs.emplace_back(limbPreset(part));
-  // 150 frames = 5 s: more than a breath (4 s) and half a sway.
-  constexpr int kFrames = 150;
-  std::vector<double> worst_iou(4, 1.0), sum_iou(4, 0.0), worst_change(4, 0.0);
-  std::vector<int> previous(4, 0);
-  for (int f = 0; f < kFrames; ++f) {
-    const DepthFramePtr frame = camera->renderFrame(static_cast<std::uint64_t>(f));
-    ASSERT_TRUE(frame->truth && !frame->truth->body_part.empty());
-    for (std::size_t p = 0; p < 4; ++p) {
+  for (BodyPart part : parts) segs.emplace_back(limbPreset(part), config);
+  std::vector<std::vector<double>> iou(parts.size()), change(parts.size());
+  std::vector<int> previous(parts.size(), 0);
+  for (int f = 0; f < frames; ++f) {
+    const DepthFramePtr frame = camera.renderFrame(static_cast<std::uint64_t>(f));
+    EXPECT_TRUE(frame->truth && !frame->truth->body_part.empty());
+    for (std::size_t p = 0; p < parts.size(); ++p) {
       const Segmentation& s = segs[p].run(*frame);
-      ASSERT_TRUE(s.valid()) << bodyPartName(kArmParts[p]) << ", frame " << f << ": " << s.reason << " (trunk "
-                             << segs[p].limbFinder().diagnostics().torso_pixels << " points, "
-                             << segs[p].limbFinder().diagnostics().candidates << " thin parts)";
-      const double iou = iouWithTruth(s.mask, *frame, kArmParts[p]);
-      worst_iou[p] = std::min(worst_iou[p], iou);
-      sum_iou[p] += iou;
-      if (previous[p] > 0)
-        worst_change[p] = std::max(worst_change[p], std::abs(s.pixel_count - previous[p]) / double(previous[p]));
+      EXPECT_TRUE(s.valid()) << bodyPartName(parts[p]) << ", frame " << f << ": " << s.reason;
+      iou[p].push_back(s.valid() ? iouWithTruth(s.mask, *frame, parts[p]) : 0.0);
+      if (previous[p] > 0) change[p].push_back(std::abs(s.pixel_count - previous[p]) / double(previous[p]));
       previous[p] = s.pixel_count;
     }
   }
-  for (std::size_t p = 0; p < 4; ++p) {
-    std::printf("[ figures ] %s: IoU mean %.3f, worst %.3f; largest frame-to-frame change %.1f %%\n",
-                bodyPartName(kArmParts[p]), sum_iou[p] / kFrames, worst_iou[p], 100.0 * worst_change[p]);
-    // Short of issue 18's 0.8 (and of a < 3 % frame-to-frame change): a few frames in 150 take the
-    // bend at the wrist or a piece of the arm, and the elbow cut falls ~1 cm short of the truth's.
-    // Held at what the method reaches today, so a change for the worse fails here.
-    EXPECT_GE(sum_iou[p] / kFrames, p < 2 ? 0.74 : 0.70) << bodyPartName(kArmParts[p]);
+  std::vector<RunFigures> out(parts.size());
+  for (std::size_t p = 0; p < parts.size(); ++p) {
+    for (double v : iou[p]) out[p].mean += v / frames;
+    out[p].worst = quantile(iou[p], 0.0);
+    out[p].p5 = quantile(iou[p], 0.05);
+    out[p].change_p95 = quantile(change[p], 0.95);
+    out[p].change_max = quantile(change[p], 1.0);
+    std::printf("[ figures ] %s: IoU mean %.3f, worst %.3f, 5th percentile %.3f; frame-to-frame change 95th "
+                "percentile %.1f %%, largest %.1f %%\n",
+                bodyPartName(parts[p]), out[p].mean, out[p].worst, out[p].p5, 100.0 * out[p].change_p95,
+                100.0 * out[p].change_max);
   }
+  return out;
+}
+
+TEST(LimbPresets, SimulatedArmsMatchTheTruthAndHoldSteady) {
+  auto camera = armsCamera();
+  ASSERT_TRUE(camera);
+  // 150 frames = 5 s: more than a breath (4 s) and half a sway.
+  const std::vector<BodyPart> parts(std::begin(kArmParts), std::end(kArmParts));
+  const std::vector<RunFigures> run = runPresets(*camera, parts, 150);
+  for (std::size_t p = 0; p < parts.size(); ++p) {
+    // Short of issue 18's 0.8: the elbow cut lies 1.5-2 cm short of where the scene labels the
+    // elbow, the wrist cut short of the truth's wrist (the fingertips' noise shortens the arm).
+    // Held at what the method reaches today, so a change for the worse fails here: the worst frame
+    // (a strip over the shoulder joining the arm to the neck took 0.07) and the steadiness (a
+    // shoulder line not held over frames changes the upper arm by 31 % at the 95th percentile).
+    const bool upper = p < 2;
+    EXPECT_GE(run[p].mean, upper ? 0.77 : 0.69) << bodyPartName(parts[p]);
+    EXPECT_GE(run[p].worst, upper ? 0.70 : 0.62) << bodyPartName(parts[p]);
+    EXPECT_LE(run[p].change_p95, 0.10) << bodyPartName(parts[p]);
+  }
+}
+
+std::unique_ptr<SimulatedCamera> legsCamera() {
+  std::string error;
+  auto scene = BackScene::load(BackScene::defaultMeshPath(), &error, SeatedPose::LegsFromFront);
+  EXPECT_TRUE(scene) << error;
+  if (!scene) return nullptr;
+  return std::make_unique<SimulatedCamera>(std::move(scene), 30.0, 1);
+}
+
+// sim:legs (the seated person from in front and above): each lower leg, every frame, at issue 18's
+// bound, steady; the person's left is the image's right there.
+TEST(LimbPresets, SimulatedLowerLegsMatchTheTruthOnEveryFrame) {
+  auto camera = legsCamera();
+  ASSERT_TRUE(camera);
+  const DepthFramePtr first = camera->renderFrame(0);
+  // The truth shows both lower legs, the left one on the image's right.
+  double left_u = 0.0, right_u = 0.0;
+  int left_n = 0, right_n = 0;
+  for (std::size_t i = 0; i < first->truth->body_part.size(); ++i) {
+    const auto u = static_cast<double>(i % static_cast<std::size_t>(first->width()));
+    if (first->truth->body_part[i] == static_cast<std::uint8_t>(BodyPart::LeftLowerLeg)) left_u += u, ++left_n;
+    if (first->truth->body_part[i] == static_cast<std::uint8_t>(BodyPart::RightLowerLeg)) right_u += u, ++right_n;
+  }
+  ASSERT_GT(left_n, 1000);
+  ASSERT_GT(right_n, 1000);
+  EXPECT_GT(left_u / left_n, right_u / right_n);
+  SegmenterConfig config;
+  config.limbs.seen_from_front = true;
+  const std::vector<BodyPart> parts = {BodyPart::LeftLowerLeg, BodyPart::RightLowerLeg};
+  const std::vector<RunFigures> run = runPresets(*camera, parts, 90, config);
+  for (std::size_t p = 0; p < parts.size(); ++p) {
+    EXPECT_GE(run[p].worst, 0.8) << bodyPartName(parts[p]);
+    EXPECT_LE(run[p].change_p95, 0.05) << bodyPartName(parts[p]);
+  }
+  // Judged as the other leg, and with the sides taken as from behind, the same presets score low.
+  Segmenter left(limbPreset(BodyPart::LeftLowerLeg), config);
+  const DepthFramePtr frame = camera->renderFrame(90);
+  EXPECT_LT(iouWithTruth(left.run(*frame).mask, *frame, BodyPart::RightLowerLeg), 0.05);
+  Segmenter behind(limbPreset(BodyPart::LeftLowerLeg));
+  EXPECT_LT(iouWithTruth(behind.run(*frame).mask, *frame, BodyPart::LeftLowerLeg), 0.05);
 }
 
 TEST(LimbPresets, AWrongRegionScoresLowOnTheSameMeasure) {
