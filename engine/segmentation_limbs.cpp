@@ -688,11 +688,49 @@ const char* LimbFinder::find(const DepthFrame& frame, BodyPart part, const LimbS
     double at_px;
     Eigen::Vector3d point, normal;  // distal side: (p - point) . normal > 0
   };
-  // By the bend, the cut passes through the two lines' meeting point, held over frames: it moves at
-  // most a pixel's width per frame (the back preset's armpit row moves a row).
+  // By the bend, the cut passes through the crease (arms) or the two lines' meeting point (legs),
+  // held over frames: it moves at most a pixel's width per frame (the back preset's armpit row
+  // moves a row).
   Eigen::Vector3d elbow = pointAt(split_px);
+  // An arm's elbow cut starts at the crease (the inside of the bend, where the outline turns in),
+  // square to the forearm: the forearm begins there. The crease: the mean of the few outline pixels
+  // on the bend's inside nearest the pieces' meeting point.
+  bool at_crease = false;
+  if (diagnostics_.split_by_bend && want_arm) {
+    const Intrinsics& kk = frame.intrinsics;
+    auto project = [&](const Eigen::Vector3d& p) { return Eigen::Vector2d(kk.fx * p.x() / p.z() + kk.cx, kk.fy * p.y() / p.z() + kk.cy); };
+    const Eigen::Vector2d meet_px = project(bend.meet);
+    // Towards the bend's inside: the way the centre line turns there.
+    const Eigen::Vector2d turn = (project(bend.meet + 0.05 * bend.out) - meet_px).normalized() -
+                                 (meet_px - project(bend.meet - 0.05 * bend.in)).normalized();
+    const double reach = 1.5 * thickness_px;
+    std::vector<std::pair<double, int>> near;
+    for (int v = std::max(0, static_cast<int>(meet_px.y() - reach)); v <= std::min(h - 1, static_cast<int>(meet_px.y() + reach)); ++v)
+      for (int u = std::max(0, static_cast<int>(meet_px.x() - reach)); u <= std::min(w - 1, static_cast<int>(meet_px.x() + reach)); ++u) {
+        const int i = v * w + u;
+        if (thin_[static_cast<std::size_t>(i)] != chosen) continue;
+        const bool edge = u == 0 || u + 1 == w || v == 0 || v + 1 == h || thin_[static_cast<std::size_t>(i - 1)] != chosen ||
+                          thin_[static_cast<std::size_t>(i + 1)] != chosen || thin_[static_cast<std::size_t>(i - w)] != chosen ||
+                          thin_[static_cast<std::size_t>(i + w)] != chosen;
+        if (!edge) continue;
+        const Eigen::Vector2d d = Eigen::Vector2d(u, v) - meet_px;
+        if (d.dot(turn) <= 0.0 || d.norm() > reach) continue;
+        near.emplace_back(d.norm(), i);
+      }
+    if (near.size() >= 3) {
+      const std::size_t keep = std::min<std::size_t>(5, near.size());
+      std::partial_sort(near.begin(), near.begin() + static_cast<std::ptrdiff_t>(keep), near.end());
+      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+      for (std::size_t q = 0; q < keep; ++q) {
+        const int i = near[q].second, v = i / w, u = i - v * w;
+        sum += kk.backProject(u, v, frame.depth_m[static_cast<std::size_t>(i)]);
+      }
+      elbow = sum / static_cast<double>(keep);
+      at_crease = true;
+    }
+  }
   if (diagnostics_.split_by_bend) {
-    elbow = bend.meet;
+    if (!at_crease) elbow = bend.meet;
     if (has_previous_elbow_) {
       const Eigen::Vector3d step = kCutSmoothing * (elbow - previous_elbow_);
       const double limit = z_limb / fx;
@@ -704,7 +742,7 @@ const char* LimbFinder::find(const DepthFrame& frame, BodyPart part, const LimbS
   const bool fitted = diagnostics_.split_by_bend;
   const Eigen::Vector3d along_in = fitted ? bend.in : Eigen::Vector3d((elbow - line[0]).normalized());
   const Eigen::Vector3d along_out = fitted ? bend.out : Eigen::Vector3d((line[m - 1] - elbow).normalized());
-  const Cut first{split_px, elbow, (along_in + along_out).normalized()};
+  const Cut first{split_px, elbow, at_crease ? along_out : Eigen::Vector3d((along_in + along_out).normalized())};
   diagnostics_.elbow = first.point;
   diagnostics_.elbow_normal = first.normal;
   const double far_px = split_px + (isForearm(part) ? config.forearm_share : config.lower_leg_share) *

@@ -133,14 +133,15 @@ TEST(LimbPresets, SimulatedArmsMatchTheTruthAndHoldSteady) {
   const std::vector<BodyPart> parts(std::begin(kArmParts), std::end(kArmParts));
   const std::vector<RunFigures> run = runPresets(*camera, parts, 150);
   for (std::size_t p = 0; p < parts.size(); ++p) {
-    // Short of issue 18's 0.8: the elbow cut lies 1.5-2 cm short of where the scene labels the
-    // elbow, the wrist cut short of the truth's wrist (the fingertips' noise shortens the arm).
-    // Held at what the method reaches today, so a change for the worse fails here: the worst frame
-    // (a strip over the shoulder joining the arm to the neck took 0.07) and the steadiness (a
-    // shoulder line not held over frames changes the upper arm by 31 % at the 95th percentile).
+    // The upper arms at issue 18's 0.8 on average and on 95 % of the frames; the forearms short of
+    // it (their wrist cut falls short of the truth's wrist: the fingertips' noise shortens the arm),
+    // held at what they reach, as are the worst frames (a strip over the shoulder joining the arm to
+    // the neck took 0.07) and the steadiness (a shoulder line not held over frames changes the upper
+    // arm by 30 % at the 95th percentile).
     const bool upper = p < 2;
-    EXPECT_GE(run[p].mean, upper ? 0.77 : 0.69) << bodyPartName(parts[p]);
-    EXPECT_GE(run[p].worst, upper ? 0.70 : 0.62) << bodyPartName(parts[p]);
+    EXPECT_GE(run[p].mean, upper ? 0.8 : 0.74) << bodyPartName(parts[p]);
+    EXPECT_GE(run[p].p5, upper ? 0.8 : 0.69) << bodyPartName(parts[p]);
+    EXPECT_GE(run[p].worst, upper ? 0.73 : 0.64) << bodyPartName(parts[p]);
     EXPECT_LE(run[p].change_p95, 0.10) << bodyPartName(parts[p]);
   }
 }
