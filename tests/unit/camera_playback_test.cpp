@@ -187,14 +187,15 @@ TEST(CameraPlayback, recording_a_simulated_camera_through_its_listener_keeps_its
 TEST(CameraPlayback, every_spec_string_is_listed_and_unknown_ones_are_explained) {
   std::vector<std::string> specs;
   for (const auto& s : cameraSpecs()) specs.push_back(s.spec);
-  for (const char* expected : {"sim:box-static", "sim:box-moving", "sim:back", "sim:cylinder", "sim:cylinder-moving", "seq:DIR", "pcd:FILE"})
+  for (const char* expected : {"sim:box-static", "sim:box-moving", "sim:back", "sim:arms", "sim:legs", "sim:cylinder",
+                               "sim:cylinder-moving", "seq:DIR", "pcd:FILE"})
     EXPECT_NE(std::find(specs.begin(), specs.end(), expected), specs.end()) << expected;
   std::string error;
   EXPECT_FALSE(makeCamera("webcam:0", &error));
   EXPECT_NE(error.find("sim:box-static"), std::string::npos) << error;
   EXPECT_FALSE(makeCamera("seq:", &error));
   EXPECT_FALSE(error.empty());
-  for (const char* good : {"sim:box-static", "sim:box-moving", "sim:back", "sim:cylinder", "sim:cylinder-moving"}) {
+  for (const char* good : {"sim:box-static", "sim:box-moving", "sim:back", "sim:legs", "sim:cylinder", "sim:cylinder-moving"}) {
     auto cam = makeCamera(good, &error);
     ASSERT_TRUE(cam) << good << ": " << error;
     EXPECT_EQ(cam->intrinsics().width, 512);
