@@ -22,10 +22,13 @@
 //      inside the box; a box holding none is refused with the reason.
 #include "engine/segmentation_limbs.h"
 
+#include "engine/limb_bend.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
 
 namespace bath {
 namespace {
@@ -35,6 +38,8 @@ constexpr double kBinM = 0.015;          // centre line resolution along the lim
 constexpr double kKeepCutFraction = 0.15;  // a cut moving less than this share of the limb is smoothed
 constexpr double kCutSmoothing = 0.3;      // share of the new cut taken per frame
 constexpr double kAgainstBodyShare = 0.6;  // an arm touching the trunk along this share of its length lies on it
+// A strip between the trunk's grown core and the outline narrower than this (metres) is the trunk's.
+constexpr double kSliverM = 0.012;
 
 const char* const kNoTrunk = "no limb found: nothing near the camera is shaped like a person's trunk";
 const char* const kNoTrunkNearBox = "no limb in the box: what the box holds joins no person's trunk";
@@ -68,6 +73,7 @@ void grow(int u, int v, double z, auto* part) {
   part->v_min = part->size == 1 ? v : std::min(part->v_min, v);
   part->v_max = std::max(part->v_max, v);
 }
+
 
 }  // namespace
 
@@ -253,8 +259,14 @@ void LimbFinder::growTrunk(const DepthFrame& frame, int trunk, const LimbConfig&
     }
   torso_.assign(n, 0);
   const double limit = 3.0 * config.core_radius_m * frame.intrinsics.fx;
+  // A pixel between the grown cores and the outline where the two are nearer than kSliverM (over a
+  // shoulder's top, where the discs' union falls a pixel or two short of the outline) is the trunk's
+  // too: such a strip would otherwise join an arm to the neck.
+  const double sliver = 3.0 * kSliverM * frame.intrinsics.fx;
   for (std::size_t i = 0; i < n; ++i) {
-    const bool grown = surface_[i] == surface && dist_[i] < kFar && dist_[i] * static_cast<double>(depth[i]) <= limit;
+    const double zi = static_cast<double>(depth[i]);
+    const bool grown = surface_[i] == surface && dist_[i] < kFar &&
+                       (dist_[i] * zi <= limit || (dist_[i] * zi - limit) + outline_dist_[i] * zi <= sliver);
     if (!grown && surface_[i] == surface) core_[i] = 0;  // not within any core's reach: thin
   }
   // core_ of the trunk's surface now: 0 = thin, else the core whose grown outline holds the pixel.
@@ -323,6 +335,7 @@ void LimbFinder::labelThinParts(const DepthFrame& frame, const LimbSearchBox& bo
       auto visit = [&](int j) {
         if (torso_[static_cast<std::size_t>(j)] != 0) touches = true;
         if (thin_[static_cast<std::size_t>(j)] != 0 || !isThin(static_cast<std::size_t>(j))) return;
+        if (v > split_below_v_ && ((u < split_u_) != (j % w < split_u_))) return;  // across the midline
         thin_[static_cast<std::size_t>(j)] = label;
         queue_[static_cast<std::size_t>(tail++)] = j;
       };
@@ -391,10 +404,12 @@ void LimbFinder::walkLimb(const DepthFrame& frame, int c, double bin_px) {
 // The upper arm begins on the line from the armpit to the top of the shoulder, not where the trunk's
 // grown core happens to end: that core's outline bulges towards the arm (it is a union of discs), so
 // the trunk's pixels between the bulge and the straight line joining its two ends, where the arm
-// leaves the trunk, are the arm's.
-int LimbFinder::addShoulder(const DepthFrame& frame, int c, const Eigen::Vector3d& start,
-                            const Eigen::Vector3d& axis, double thickness_px, const LimbSearchBox& box,
-                            std::uint8_t* mask) {
+// leaves the trunk, are the arm's, and the thin pixels behind the line the trunk's. The line's ends
+// are held over frames (each moves at most a pixel per frame), so the shoulder's cut holds steady
+// while the noise reshapes the grown core from frame to frame.
+bool LimbFinder::shoulderChord(const DepthFrame& frame, int c, const Eigen::Vector3d& start,
+                               const Eigen::Vector3d& axis, double thickness_px, Eigen::Vector2d* lo_end,
+                               Eigen::Vector2d* hi_end, Eigen::Vector2d* towards_arm) {
   const int w = frame.width(), h = frame.height();
   const Intrinsics& k = frame.intrinsics;
   const Part& limb = thins_[static_cast<std::size_t>(c)];
@@ -423,25 +438,28 @@ int LimbFinder::addShoulder(const DepthFrame& frame, int c, const Eigen::Vector3
       }
     }
   // A line much longer than the arm is thick runs along the trunk's side, not across the shoulder.
-  if (lo_px.x() < 0 || (hi_px - lo_px).norm() < 2.0 || (hi_px - lo_px).norm() > 2.0 * thickness_px) return 0;
+  if (lo_px.x() < 0 || (hi_px - lo_px).norm() < 2.0 || (hi_px - lo_px).norm() > 2.0 * thickness_px) {
+    has_previous_shoulder_ = false;
+    return false;
+  }
+  auto hold = [&](const Eigen::Vector2d& now, const Eigen::Vector2d& before) {
+    const Eigen::Vector2d step = kCutSmoothing * (now - before);
+    return Eigen::Vector2d(before + (step.norm() > 1.0 ? Eigen::Vector2d(step / step.norm()) : step));
+  };
+  if (has_previous_shoulder_) {
+    lo_px = hold(lo_px, previous_shoulder_lo_);
+    hi_px = hold(hi_px, previous_shoulder_hi_);
+  }
+  previous_shoulder_lo_ = lo_px;
+  previous_shoulder_hi_ = hi_px;
+  has_previous_shoulder_ = true;
   const Eigen::Vector2d chord = (hi_px - lo_px).normalized();
   Eigen::Vector2d normal(-chord.y(), chord.x());
-  if ((ahead_px - lo_px).dot(normal) < 0.0) normal = -normal;  // towards the arm
-  const double length = (hi_px - lo_px).norm();
-  const int reach = static_cast<int>(std::ceil(std::max(length, thickness_px)));
-  const int su = static_cast<int>(std::lround(start_px.x())), sv = static_cast<int>(std::lround(start_px.y()));
-  int added = 0;
-  for (int v = std::max(0, sv - reach); v <= std::min(h - 1, sv + reach); ++v)
-    for (int u = std::max(0, su - reach); u <= std::min(w - 1, su + reach); ++u) {
-      const std::size_t i = static_cast<std::size_t>(v) * w + u;
-      if (!torso_[i] || mask[i] || (box.given && !inBox(box, u, v))) continue;
-      const Eigen::Vector2d d = Eigen::Vector2d(u, v) - lo_px;
-      const double along = d.dot(chord);
-      if (d.dot(normal) <= 0.0 || along < 0.0 || along > length) continue;
-      mask[i] = 1;
-      ++added;
-    }
-  return added;
+  if ((ahead_px - lo_px).dot(normal) < 0.0) normal = -normal;
+  *lo_end = lo_px;
+  *hi_end = hi_px;
+  *towards_arm = normal;
+  return true;
 }
 
 const char* LimbFinder::find(const DepthFrame& frame, BodyPart part, const LimbSearchBox& box,
@@ -458,6 +476,7 @@ const char* LimbFinder::find(const DepthFrame& frame, BodyPart part, const LimbS
     surfaces_[0].in_box = 0;
   }
   distanceToOutline(w, h);
+  outline_dist_ = dist_;
   const int trunk = chooseTrunk(frame, box, config, min_pixels);
   trunk_ = trunk;
   if (trunk == 0) {
@@ -466,14 +485,19 @@ const char* LimbFinder::find(const DepthFrame& frame, BodyPart part, const LimbS
   }
   growTrunk(frame, trunk, config);
   const Part& core = cores_[static_cast<std::size_t>(trunk)];
-  labelThinParts(frame, box, core.surface);
-
-  // What each thin part touching the trunk is, from where it leaves the trunk.
   const double z_trunk = core.depth_sum / core.size;
   const double r_px = config.core_radius_m * fx / z_trunk;
   const double top_v = core.v_min - config.core_radius_m * fy / z_trunk;
   const double centre_u = 0.5 * (core.u_min + core.u_max);
   const bool want_arm = isArm(part);
+  // Below the trunk's middle the body's midline parts the thin pixels: seen from in front the two
+  // thighs come towards the camera as thin as limbs and join at the crotch, so one part would hold
+  // both legs.
+  split_u_ = want_arm ? -1 : static_cast<int>(std::lround(centre_u));
+  split_below_v_ = want_arm ? h : (core.v_min + core.v_max) / 2;
+  labelThinParts(frame, box, core.surface);
+
+  // What each thin part touching the trunk is, from where it leaves the trunk.
   const bool want_left = isLeftBodyPart(part);
   int chosen = 0;
   for (std::size_t c = 1; c < thins_.size(); ++c) {
@@ -517,6 +541,7 @@ const char* LimbFinder::find(const DepthFrame& frame, BodyPart part, const LimbS
   for (std::size_t b = 0; b < line.size(); ++b) {
     if (line_count_[b] < 3) continue;
     line[m] = line[b] / line_count_[b];
+    line_count_[m] = line_count_[b];
     at_px.push_back((static_cast<double>(b) + 0.5) * bin_px);
     ++m;
   }
@@ -531,28 +556,17 @@ const char* LimbFinder::find(const DepthFrame& frame, BodyPart part, const LimbS
     reset();
     return kArmOnBody;
   }
-  const Eigen::Vector3d a = line[0], b = line[m - 1];
-  const Eigen::Vector3d chord = (b - a).normalized();
-  std::size_t bend_at = 0;
-  double farthest = -1.0;
-  for (std::size_t i = 1; i + 1 < m; ++i) {
-    const Eigen::Vector3d d = line[i] - a;
-    const double off = (d - d.dot(chord) * chord).norm();
-    if (off > farthest) {
-      farthest = off;
-      bend_at = i;
-    }
-  }
-  const Eigen::Vector3d in = line[bend_at] - a, out = b - line[bend_at];
-  const double bend_deg =
-      in.norm() > 0.0 && out.norm() > 0.0
-          ? std::acos(std::clamp(in.dot(out) / (in.norm() * out.norm()), -1.0, 1.0)) * 180.0 / std::numbers::pi
-          : 0.0;
+  // The elbow (knee): the centre line as two straight pieces, the break where they fit it best
+  // (least squared distance of the points to their piece's line), looked for in the middle of the
+  // limb only, so a fingertip's noise or a hand's tilt cannot win over the elbow.
+  const double thickness_px = static_cast<double>(limb.size) / std::max(at_px[m - 1], 1.0);
+  const Bend bend = fitTwoLines(line, line_count_, at_px, m, thickness_px);
+  const double bend_deg = bend.deg;
   diagnostics_.bend_deg = bend_deg;
   const double end_px = at_px[m - 1];
   double split_px;
-  if (bend_deg >= config.min_bend_deg) {
-    split_px = at_px[bend_at];
+  if (bend.found && bend_deg >= config.min_bend_deg) {
+    split_px = bend.at_px;
     diagnostics_.split_by_bend = true;
   } else if (want_arm) {
     split_px = config.straight_upper_arm_share * end_px;
@@ -572,6 +586,9 @@ const char* LimbFinder::find(const DepthFrame& frame, BodyPart part, const LimbS
   };
   split_px = smooth(split_px, &previous_split_px_);
   const double smooth_end_px = smooth(end_px, &previous_end_px_);
+  diagnostics_.chosen_pixels = limb.size;
+  diagnostics_.split_px = split_px;
+  diagnostics_.end_px = smooth_end_px;
   // Each cut is a plane across the limb through its centre-line point: at the elbow (knee) the plane
   // halves the bend, at the wrist it is square to the forearm. The geodesic distance decides
   // outright away from a cut (more than the limb's thickness), the plane near it, where the
@@ -587,13 +604,67 @@ const char* LimbFinder::find(const DepthFrame& frame, BodyPart part, const LimbS
     double at_px;
     Eigen::Vector3d point, normal;  // distal side: (p - point) . normal > 0
   };
-  const Eigen::Vector3d elbow = pointAt(split_px);
-  const Eigen::Vector3d along_in = (elbow - line[0]).normalized(), along_out = (line[m - 1] - elbow).normalized();
-  const Cut first{split_px, elbow, (along_in + along_out).normalized()};
+  // By the bend, the cut passes through the crease (arms) or the two lines' meeting point (legs),
+  // held over frames: it moves at most a pixel's width per frame (the back preset's armpit row
+  // moves a row).
+  Eigen::Vector3d elbow = pointAt(split_px);
+  // An arm's elbow cut starts at the crease (the inside of the bend, where the outline turns in),
+  // square to the forearm: the forearm begins there. The crease: the mean of the few outline pixels
+  // on the bend's inside nearest the pieces' meeting point.
+  bool at_crease = false;
+  if (diagnostics_.split_by_bend && want_arm) {
+    const Intrinsics& kk = frame.intrinsics;
+    auto project = [&](const Eigen::Vector3d& p) { return Eigen::Vector2d(kk.fx * p.x() / p.z() + kk.cx, kk.fy * p.y() / p.z() + kk.cy); };
+    const Eigen::Vector2d meet_px = project(bend.meet);
+    // Towards the bend's inside: the way the centre line turns there.
+    const Eigen::Vector2d turn = (project(bend.meet + 0.05 * bend.out) - meet_px).normalized() -
+                                 (meet_px - project(bend.meet - 0.05 * bend.in)).normalized();
+    const double reach = 1.5 * thickness_px;
+    std::vector<std::pair<double, int>> near;
+    for (int v = std::max(0, static_cast<int>(meet_px.y() - reach)); v <= std::min(h - 1, static_cast<int>(meet_px.y() + reach)); ++v)
+      for (int u = std::max(0, static_cast<int>(meet_px.x() - reach)); u <= std::min(w - 1, static_cast<int>(meet_px.x() + reach)); ++u) {
+        const int i = v * w + u;
+        if (thin_[static_cast<std::size_t>(i)] != chosen) continue;
+        const bool edge = u == 0 || u + 1 == w || v == 0 || v + 1 == h || thin_[static_cast<std::size_t>(i - 1)] != chosen ||
+                          thin_[static_cast<std::size_t>(i + 1)] != chosen || thin_[static_cast<std::size_t>(i - w)] != chosen ||
+                          thin_[static_cast<std::size_t>(i + w)] != chosen;
+        if (!edge) continue;
+        const Eigen::Vector2d d = Eigen::Vector2d(u, v) - meet_px;
+        if (d.dot(turn) <= 0.0 || d.norm() > reach) continue;
+        near.emplace_back(d.norm(), i);
+      }
+    if (near.size() >= 3) {
+      const std::size_t keep = std::min<std::size_t>(5, near.size());
+      std::partial_sort(near.begin(), near.begin() + static_cast<std::ptrdiff_t>(keep), near.end());
+      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+      for (std::size_t q = 0; q < keep; ++q) {
+        const int i = near[q].second, v = i / w, u = i - v * w;
+        sum += kk.backProject(u, v, frame.depth_m[static_cast<std::size_t>(i)]);
+      }
+      elbow = sum / static_cast<double>(keep);
+      at_crease = true;
+    }
+  }
+  if (diagnostics_.split_by_bend) {
+    if (!at_crease) elbow = bend.meet;
+    if (has_previous_elbow_) {
+      const Eigen::Vector3d step = kCutSmoothing * (elbow - previous_elbow_);
+      const double limit = z_limb / fx;
+      elbow = previous_elbow_ + (step.norm() > limit ? Eigen::Vector3d(step * (limit / step.norm())) : step);
+    }
+    previous_elbow_ = elbow;
+    has_previous_elbow_ = true;
+  }
+  const bool fitted = diagnostics_.split_by_bend;
+  const Eigen::Vector3d along_in = fitted ? bend.in : Eigen::Vector3d((elbow - line[0]).normalized());
+  const Eigen::Vector3d along_out = fitted ? bend.out : Eigen::Vector3d((line[m - 1] - elbow).normalized());
+  const Cut first{split_px, elbow, at_crease ? along_out : Eigen::Vector3d((along_in + along_out).normalized())};
+  diagnostics_.elbow = first.point;
+  diagnostics_.elbow_normal = first.normal;
   const double far_px = split_px + (isForearm(part) ? config.forearm_share : config.lower_leg_share) *
                                        (smooth_end_px - split_px);
   const Cut second{far_px, pointAt(far_px), along_out};
-  const double band_px = static_cast<double>(limb.size) / std::max(end_px, 1.0);  // about the thickness
+  const double band_px = thickness_px;
   const Intrinsics& k = frame.intrinsics;
   auto beyond = [&](const Cut& cut, int u, int v, int g) {
     if (g < cut.at_px - band_px) return false;
@@ -601,21 +672,68 @@ const char* LimbFinder::find(const DepthFrame& frame, BodyPart part, const LimbS
     const std::size_t i = static_cast<std::size_t>(v) * w + u;
     return (k.backProject(u, v, frame.depth_m[i]) - cut.point).dot(cut.normal) > 0.0;
   };
-  const bool proximal = part == BodyPart::LeftUpperArm || part == BodyPart::RightUpperArm;
+  // A leg whose thigh the trunk took in (seen from in front, the thighs come towards the camera and
+  // are as thick as the trunk's core) leaves the trunk at the knee: its bend is the ankle, and the
+  // lower leg is the piece before it, the one that hangs down.
+  const bool arm_root = part == BodyPart::LeftUpperArm || part == BodyPart::RightUpperArm;
+  // "Down" is the camera's y axis (an upright camera, however it is pitched): a shin hangs along it,
+  // a foot seen from in front points much more towards the camera.
+  const bool shin_first = !want_arm && fitted && along_in.y() > along_out.y();
+  const bool proximal = arm_root || shin_first;
   if (!proximal && (end_px - split_px) * z_limb / fx < 0.05) return want_arm ? kNoForearm : kNoShin;
+  // Before the ankle, the knee: the same two-piece fit on the centre line short of the ankle (the
+  // thigh seen end-on is short; without a bend there the leg begins at the knee).
+  std::optional<Cut> knee;
+  if (shin_first) {
+    std::size_t before = 0;
+    while (before < m && at_px[before] < split_px - 0.5 * thickness_px) ++before;
+    const Bend k2 = fitTwoLines(line, line_count_, at_px, before, 0.5 * thickness_px);
+    if (k2.found && k2.deg >= config.min_bend_deg) {
+      Eigen::Vector3d point = k2.meet;
+      if (has_previous_knee_) {
+        const Eigen::Vector3d step = kCutSmoothing * (point - previous_knee_);
+        const double limit = z_limb / fx;
+        point = previous_knee_ + (step.norm() > limit ? Eigen::Vector3d(step * (limit / step.norm())) : step);
+      }
+      previous_knee_ = point;
+      has_previous_knee_ = true;
+      knee = Cut{k2.at_px, point, (k2.in + k2.out).normalized()};
+    }
+  }
+  // The upper arm: what lies on the arm's side of the shoulder's line.
+  Eigen::Vector2d lo_px, hi_px, towards_arm;
+  const bool shoulder =
+      arm_root && shoulderChord(frame, chosen, line[0], along_in, band_px, &lo_px, &hi_px, &towards_arm);
+  auto lateral = [&](int u, int v) { return !shoulder || (Eigen::Vector2d(u, v) - lo_px).dot(towards_arm) > 0.0; };
   int kept = 0;
   for (int v = limb.v_min; v <= limb.v_max; ++v)
     for (int u = limb.u_min; u <= limb.u_max; ++u) {
       const std::size_t i = static_cast<std::size_t>(v) * w + u;
-      if (thin_[i] != chosen || (box.given && !inBox(box, u, v))) continue;
+      if (thin_[i] != chosen || (box.given && !inBox(box, u, v)) || !lateral(u, v)) continue;
       const int g = geodesic_[i];
       if (g < 0) continue;
       const bool past_first = beyond(first, u, v, g);
       if (proximal ? past_first : (!past_first || beyond(second, u, v, g))) continue;
+      if (knee && !beyond(*knee, u, v, g)) continue;
       mask[i] = 1;
       ++kept;
     }
-  if (proximal) kept += addShoulder(frame, chosen, line[0], along_in, band_px, box, mask);
+  if (shoulder) {  // the trunk's pixels between the line and the grown core's bulge
+    const Eigen::Vector2d chord = (hi_px - lo_px).normalized();
+    const double length = (hi_px - lo_px).norm();
+    const int reach = static_cast<int>(std::ceil(std::max(length, band_px)));
+    const Eigen::Vector2d mid = 0.5 * (lo_px + hi_px);
+    const int su = static_cast<int>(std::lround(mid.x())), sv = static_cast<int>(std::lround(mid.y()));
+    for (int v = std::max(0, sv - reach); v <= std::min(h - 1, sv + reach); ++v)
+      for (int u = std::max(0, su - reach); u <= std::min(w - 1, su + reach); ++u) {
+        const std::size_t i = static_cast<std::size_t>(v) * w + u;
+        if (!torso_[i] || mask[i] || !lateral(u, v) || (box.given && !inBox(box, u, v))) continue;
+        const double along = (Eigen::Vector2d(u, v) - lo_px).dot(chord);
+        if (along < 0.0 || along > length) continue;
+        mask[i] = 1;
+        ++kept;
+      }
+  }
   if (box.given && kept < min_pixels) return kNotInBox;
   return nullptr;
 }
