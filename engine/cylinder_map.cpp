@@ -92,6 +92,11 @@ void CylinderMap::fit(const DepthFrame& frame, const Segmentation& region, doubl
   mean /= n;
   Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
   for (const auto& p : points_) cov += (p - mean) * (p - mean).transpose();
+  // A depth camera's noise grows with the square of the distance: the inlier band and the RMS limit
+  // are the configured ones at 1 m, scaled by (distance / 1 m)^2 beyond it (at most 4x). On sim:arms
+  // (the upper arms 1.45 m away) the RMS about a good fit is 4.2-5.1 mm against 5 mm at 1 m.
+  const double noise_scale = std::clamp(mean.squaredNorm(), 1.0, 4.0);
+  const double inlier_m = config_.inlier_m * noise_scale, max_rms_m = config_.max_rms_m * noise_scale;
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov / n);
   if (eig.info() != Eigen::Success) return refuse("cylinder fit failed (principal axes)");
   Eigen::Vector3d d = eig.eigenvectors().col(2);
@@ -133,7 +138,7 @@ void CylinderMap::fit(const DepthFrame& frame, const Segmentation& region, doubl
     if (c3.norm() < mean.norm()) continue;
     int count = 0;
     for (int i = 0; i < n; i += sub)
-      if (std::abs((q[static_cast<std::size_t>(i)] - c).norm() - r) <= config_.inlier_m) ++count;
+      if (std::abs((q[static_cast<std::size_t>(i)] - c).norm() - r) <= inlier_m) ++count;
     if (count > best) {
       best = count;
       centre = c;
@@ -146,7 +151,7 @@ void CylinderMap::fit(const DepthFrame& frame, const Segmentation& region, doubl
   // The radius r + k t at t along the axis from a (k = 0: a cylinder; a limb tapers).
   Eigen::Vector3d a = mean + centre.x() * e1 + centre.y() * e2;
   double r = radius, k = 0.0;
-  double threshold = config_.inlier_m;
+  double threshold = inlier_m;
   for (int it = 0; it < 8; ++it) {
     const Eigen::Vector3d u1 = d.unitOrthogonal(), u2 = d.cross(u1);
     Eigen::Matrix<double, 6, 6> jtj = Eigen::Matrix<double, 6, 6>::Zero();
@@ -183,7 +188,7 @@ void CylinderMap::fit(const DepthFrame& frame, const Segmentation& region, doubl
     r += step[4];
     k += step[5];
     const double rms = std::sqrt(sq / used);
-    threshold = std::max(config_.inlier_m, 3.0 * rms);
+    threshold = std::max(inlier_m, 3.0 * rms);
     if (it >= 2 && step.head<2>().norm() < 1e-6 && step.segment<2>(2).norm() < 1e-6 && std::abs(step[4]) < 1e-6) break;
   }
   // The inliers of the final cylinder and their RMS.
@@ -202,7 +207,7 @@ void CylinderMap::fit(const DepthFrame& frame, const Segmentation& region, doubl
   if (!std::isfinite(k) || std::abs(k) > config_.max_taper) return refuse("not cylinder-like: the region tapers more than a limb");
   slope_ = k;
   if (inliers_ < config_.min_inlier_fraction * n) return refuse("not cylinder-like: too few of the region's points lie on the fitted cylinder");
-  if (rms_m_ > config_.max_rms_m) return refuse("not cylinder-like: the region's surface is too far from the fitted cylinder");
+  if (rms_m_ > max_rms_m) return refuse("not cylinder-like: the region's surface is too far from the fitted cylinder");
 
   // 4. The extent along the axis, a window inside each end.
   const auto pct = [&](double f) {

@@ -58,7 +58,7 @@ struct CylinderMapConfig {
   double min_radius_m = 0.02;   // a finger, a tap: thinner
   double max_radius_m = 0.12;   // a thigh is thinner; a back (r ~ 0.15-0.3 m), a wall, a box: larger
   double inlier_m = 0.006;      // on the cylinder: noise of a Kinect at 1 m plus skin's relief
-  double max_rms_m = 0.005;     // the inliers' RMS distance to the cylinder
+  double max_rms_m = 0.005;     // the inliers' RMS distance to the cylinder (both at 1 m: scaled by distance^2 beyond)
   double min_inlier_fraction = 0.6;
   int min_points = 150;
   int max_points = 4000;        // the fit's subsample of the region

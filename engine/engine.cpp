@@ -100,7 +100,7 @@ void Engine::enterStep(std::size_t index) {
   preview_q_.clear();
   preview_next_ = 0;
   preview_pending_ = true;
-  approached_ = seeking_ = target_unseen_ = false;
+  approached_ = seeking_ = target_unseen_ = next_start_unseen_ = false;
 }
 
 void Engine::rewindPlan() {
@@ -155,6 +155,15 @@ void Engine::washFigures(const MotionSample& sample, WashTally* tally, double* p
   *progress = std::min(1.0, (static_cast<double>(step_) + (current_done ? 1.0 : sample.progress)) / n);
 }
 
+MotionStepInput Engine::stepInput(double dt_s, bool arm_following) const {
+  MotionStepInput in;
+  in.dt_s = dt_s;
+  in.metres_per_unit = mapper_->metresPerUnit();
+  in.arm_following = arm_following;
+  in.tool_metres_per_unit = mapper_->toolMetresPerUnit(routine_ ? routine_->standoff_m : 0.0);
+  return in;
+}
+
 MappedPose Engine::transferTarget(const DepthFramePtr& clearance_frame, double dt_s) {
   if (clearance_frame && clearance_frame != clearance_frame_) {
     clearance_.build(clearance_frame->depth_m, clearance_frame->intrinsics, config_.camera_to_base);
@@ -166,6 +175,8 @@ MappedPose Engine::transferTarget(const DepthFramePtr& clearance_frame, double d
     far = mapper_->map(first.point, first.tangent, plan_->transfer_distance_m);
     near = mapper_->map(first.point, first.tangent, routine_->standoff_m);
   }
+  next_start_unseen_ = far.status == MapStatus::TooFewPixels || far.status == MapStatus::Invalid;
+  next_start_reason_ = far.ok() ? (near.ok() ? std::string() : near.reason) : far.reason;
   MappedPose t = transfer_.target(far, near, clearance_, config_.camera_to_base.translation(), safety_.commanded().position, dt_s);
   if (!t.ok()) ++transfer_figures_.halts;
   const double c = transfer_.clearance_m();
@@ -241,7 +252,7 @@ void Engine::handleCommands(Clock::time_point now, const ArmFeedback& feedback) 
         preview_q_.clear();
         preview_next_ = 0;
         preview_pending_ = true;
-        run_requested_ = paused_ = finished_ = approached_ = seeking_ = target_unseen_ = false;
+        run_requested_ = paused_ = finished_ = approached_ = seeking_ = target_unseen_ = next_start_unseen_ = false;
         if (feedback.executed_valid) safety_.resetTo(feedback.executed);
         emitEvent(EngineEventKind::Info, HaltReason::None, now, "reset");
         break;
@@ -289,7 +300,10 @@ void Engine::advancePreview(Clock::time_point now, bool new_frame) {
   }
   if (preview_next_ < preview_q_.size()) return;
   preview_ = std::move(preview_building_);
-  if (preview_frame_failed_ || !map_result_.ok()) return;
+  // Nor while a transfer is under way: the next step's map has only just been fitted (one or two
+  // frames into its median) and the plan has not started; its unseen stretches are judged once the
+  // tool is there.
+  if (preview_frame_failed_ || !map_result_.ok() || transfer_.active()) return;
   const std::string change = motion_->avoidUnmappable(preview_q_, preview_ok_, mapper_->metresPerUnit());
   if (!change.empty()) {
     ++unmappable_avoided_;
@@ -365,14 +379,22 @@ void Engine::runCycleScheduled(Clock::time_point now, Clock::time_point schedule
   // Motion advances only while the arm is actually tracking it, so a halt also holds the plan.
   MotionSample sample;
   if (motion_ && transfer_.active()) {
-    sample = motion_->current();  // the plan waits for the transfer
+    // The plan waits for the transfer; but a next start the camera cannot see (its window has too
+    // little depth: a limb's side at its end) moves on along the plan, unwashed, as a spot passed
+    // unseen does, while the tool waits above the last step, until a point of the plan maps (once it
+    // has, a start that flickers out of view holds the move instead).
+    if (run_requested_ && transfer_.waiting() && !transfer_.nextStartSeen() && next_start_unseen_ && !safety_.stopLatched() &&
+        prev_mode_ == SafetyMode::Tracking)
+      sample = motion_->step(stepInput(dt_s, false));
+    else
+      sample = motion_->current();
   } else if (motion_) {
     // The plan waits until the arm has reached its start (the approach), then runs.
     if (!approached_ && safety_.hasValidTarget() &&
         (safety_.commanded().position - safety_.lastValidTarget().position).norm() < config_.approach_tolerance_m)
       approached_ = true;
     if (run_requested_ && prev_mode_ == SafetyMode::Tracking && approached_) {
-      sample = motion_->step({dt_s, mapper_->metresPerUnit(), true});
+      sample = motion_->step(stepInput(dt_s, true));
     } else {
       if (prev_mode_ == SafetyMode::Tracking) motion_->hold();
       if (run_requested_ && approached_ && target_unseen_ && !safety_.stopLatched()) {
@@ -383,7 +405,7 @@ void Engine::runCycleScheduled(Clock::time_point now, Clock::time_point schedule
           emitEvent(EngineEventKind::Info, HaltReason::InvalidPose, now,
                     "moving on past a spot the camera cannot see; the arm waits until the path is visible again");
         seeking_ = true;
-        sample = motion_->step({dt_s, mapper_->metresPerUnit(), false});
+        sample = motion_->step(stepInput(dt_s, false));
       } else {
         sample = motion_->current();
       }
@@ -400,10 +422,14 @@ void Engine::runCycleScheduled(Clock::time_point now, Clock::time_point schedule
   in.camera_period_s = 1.0 / config_.camera_rate_hz;
   if (routine_ && motion_ && transfer_.active()) {
     in.target = transferTarget(last_mapped_frame_, dt_s);
-    if (transfer_.waiting() && !transfer_waiting_said_) {
+    if (transfer_.waiting() && (!transfer_waiting_said_ || now - transfer_waiting_since_ >= std::chrono::seconds(10))) {
+      // Said when the wait begins and every 10 s while it lasts, with why the start is not mapped.
       transfer_waiting_said_ = true;
+      transfer_waiting_since_ = now;
       emitEvent(EngineEventKind::Info, HaltReason::None, now,
-                "transfer: waiting above the last step until the camera finds " + describeStep(*plan_, step_) + "'s start");
+                "transfer: waiting " + std::string(transfer_.nextStartSeen() ? "on the approach" : "above the last step") +
+                    " until the camera finds " + describeStep(*plan_, step_) + "'s start" +
+                    (next_start_reason_.empty() ? std::string() : " (" + next_start_reason_ + ")"));
     }
   } else if (routine_ && motion_) {
     // The target is mapped from a frame picked up frame_age_s ago: the smoother predicts it that far

@@ -175,6 +175,8 @@ class Engine {
   void endStep(Clock::time_point now, const MotionSample& sample);
   // The transfer's target this cycle (the live depth is `clearance_frame`).
   MappedPose transferTarget(const DepthFramePtr& clearance_frame, double dt_s);
+  // The motion's step input: dt, the map's metres per unit for the skin and the tool.
+  MotionStepInput stepInput(double dt_s, bool arm_following) const;
   // The whole wash's tally and progress from the finished steps and the current one.
   void washFigures(const MotionSample& sample, WashTally* tally, double* progress) const;
 
@@ -212,6 +214,8 @@ class Engine {
   std::shared_ptr<const std::vector<WashTally>> step_tallies_shared_;
   TransferFigures transfer_figures_;
   bool transfer_waiting_said_ = false;
+  Clock::time_point transfer_waiting_since_{};
+  std::string next_start_reason_;  // why the next step's start did not map in the last cycle
   bool run_requested_ = false;
   bool paused_ = false;
   bool finished_ = false;
@@ -242,6 +246,7 @@ class Engine {
   EngineRecordSink* record_sink_ = nullptr;
   bool target_unseen_ = false;  // last cycle's target fell on a window without enough depth
   bool seeking_ = false;        // the plan moves on alone past such a spot (arm held)
+  bool next_start_unseen_ = false;  // a waiting transfer's next start fell on such a window
   std::unique_ptr<SelfFilter> self_filter_;
   std::string self_filter_fault_;  // why the newest frame could not be filtered; empty = filtered
   ArmViewFigures arm_view_;

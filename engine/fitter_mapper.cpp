@@ -76,6 +76,7 @@ void FitterMapper::rebuild(const RegionSpec& region, const CanonicalPath& path, 
   stable_ = CanonicalMap();
   cylinder_history_.clear();
   stable_cylinder_ = CylinderMap(c.cylinder);
+  cylinder_misses_ = 0;
 }
 
 void FitterMapper::stabiliseMap(const CanonicalMap& fitted) {
@@ -121,17 +122,19 @@ bool FitterMapper::configure(const Routine& routine, std::string* error) {
     if (error) *error = "region spec \"" + routine.region_spec + "\": " + why;
     return false;
   }
-  // A limb is wrapped round its axis; every other region keeps the configured map. A limb is the
-  // routine's body region ("arm", "leg") or a limb preset of the region spec ("preset:left-upper-arm").
+  // A limb is wrapped round its axis; every other region keeps the configured map.
+  rebuild(*region, routine.path, isLimbRoutine(routine) ? config_.limb_shape : config_.fitter.shape);
+  return true;
+}
+
+bool isLimbRoutine(const Routine& routine) {
   const auto endsWith = [](const std::string& text, const char* tail) {
     const std::string t(tail);
     return text.size() >= t.size() && text.compare(text.size() - t.size(), t.size(), t) == 0;
   };
-  const std::string& spec = routine.region_spec;
+  const std::string spec = routine.region_spec.substr(0, routine.region_spec.find('@'));  // a preset's box aside
   const bool limb_preset = spec.rfind("preset:", 0) == 0 && (endsWith(spec, "arm") || endsWith(spec, "leg"));
-  const bool limb = routine.region == "arm" || routine.region == "leg" || limb_preset;
-  rebuild(*region, routine.path, limb ? config_.limb_shape : config_.fitter.shape);
-  return true;
+  return routine.region == "arm" || routine.region == "leg" || limb_preset;
 }
 
 MapResult FitterMapper::update(const DepthFramePtr& frame) {
@@ -224,10 +227,15 @@ MapResult FitterMapper::segment(const DepthFramePtr& frame) {
 MapResult FitterMapper::segmentCylinder(const DepthFrame& frame) {
   const CylinderMap& fitted = fitter_->cylinderMap();
   if (!fitted.valid()) {
+    // A fit refused now and then (the taper of a short, noisy limb is barely determined: on sim:arms
+    // it ranges -0.14..0.17 from frame to frame) keeps the stabilised map of the frames before for a
+    // few frames; the pose under the tool is still measured in this frame's depth.
+    if (have_map_ && stable_cylinder_.valid() && ++cylinder_misses_ <= config_.cylinder_hold_frames) return {status_, reason_};
     status_ = MapStatus::RegionLost;
     reason_ = std::string("no limb for the cylinder map: ") + fitted.reason();
     return {status_, reason_};
   }
+  cylinder_misses_ = 0;
   stabiliseCylinder(fitted, frame.intrinsics);
   if (!stable_cylinder_.valid()) {
     status_ = MapStatus::RegionLost;
@@ -242,6 +250,13 @@ MapResult FitterMapper::segmentCylinder(const DepthFrame& frame) {
   status_ = MapStatus::Ok;
   reason_.clear();
   return {status_, reason_};
+}
+
+Eigen::Vector2d FitterMapper::toolMetresPerUnit(double standoff_m) const {
+  if (!cylinder() || status_ != MapStatus::Ok || !stable_cylinder_.valid()) return SurfaceMapper::toolMetresPerUnit(standoff_m);
+  // Across: the arc over the visible half at the tool's radius from the axis; along: the mapped length.
+  const double s = std::isfinite(standoff_m) ? std::max(0.0, standoff_m) : 0.0;
+  return {2.0 * stable_cylinder_.halfAngle_rad() * (stable_cylinder_.radius_m() + s), 2.0 * stable_cylinder_.halfLength_m()};
 }
 
 SurfacePose FitterMapper::poseAtPixel(const Eigen::Vector2d& pixel, const Eigen::Vector2d& image_direction) const {

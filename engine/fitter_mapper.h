@@ -35,6 +35,9 @@ struct FitterMapperConfig {
   // under a fixed canonical point never jumps by more than the safety filter's step rule allows.
   // The cylinder map's axis, radius and length move by the metres this is at the limb's depth.
   double map_max_step_px = 2.0;
+  // A limb's fit refused in a frame keeps the stabilised cylinder for up to this many frames in a row
+  // (0.17 s at 30 frames/s) before the region counts as lost.
+  int cylinder_hold_frames = 5;
   // The map for a routine whose region is a limb (Routine::region "arm" or "leg"): wrapped round
   // the limb's axis (engine/cylinder_map.h). Other regions keep fitter.shape.
   MapShape limb_shape = MapShape::Cylinder;
@@ -60,6 +63,7 @@ class FitterMapper final : public SurfaceMapper {
   std::optional<MapResult> finishFrame() override;
   MappedPose map(const Eigen::Vector2d& point, const Eigen::Vector2d& tangent, double standoff_m) const override;
   double metresPerUnit() const override { return metres_per_unit_; }
+  Eigen::Vector2d toolMetresPerUnit(double standoff_m) const override;
   // The image pixel map() looks at for a canonical point (the stabilised map), so a viewer can draw a
   // point that has no pose where it lies; NaN before the first map.
   Eigen::Vector2d pixelOf(const Eigen::Vector2d& canonical) const;
@@ -104,6 +108,7 @@ class FitterMapper final : public SurfaceMapper {
   std::vector<CylinderMap::Params> cylinder_history_;
   CylinderMap::Params cylinder_params_ = CylinderMap::Params::Zero();
   CylinderMap stable_cylinder_;
+  int cylinder_misses_ = 0;  // frames in a row whose fit was refused
   std::vector<double> scratch_;
   // The newest frame, and whether the fitter has segmented it yet (finishFrame()).
   DepthFramePtr frame_;
@@ -113,5 +118,10 @@ class FitterMapper final : public SurfaceMapper {
   Segmentation fresh_region_;
   mutable std::optional<SurfacePoseEstimator> estimator_;
 };
+
+// A routine whose region is a limb: its body region is "arm" or "leg", or its region spec a limb
+// preset ("preset:left-upper-arm", also with a box "@U0,V0,U1,V1"). Such a routine gets the
+// cylinder map (FitterMapperConfig::limb_shape) in the engine and in `fit --routine`.
+bool isLimbRoutine(const Routine& routine);
 
 }  // namespace bath

@@ -22,6 +22,10 @@ struct MotionStepInput {
   // True when the arm follows the plan (it was tracking the last target); false when the plan moves
   // on alone while the arm holds (past a spot the camera cannot see): that stretch is not washed.
   bool arm_following = true;
+  // How far the tool travels per canonical unit along x and along y (SurfaceMapper::toolMetresPerUnit):
+  // a speed-paced plan keeps the tool, not only the skin point under it, within its speed. Zero =
+  // metres_per_unit both ways.
+  Eigen::Vector2d tool_metres_per_unit = Eigen::Vector2d::Zero();
 };
 
 struct MotionSample {

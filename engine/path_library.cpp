@@ -25,6 +25,10 @@ std::vector<PathInfo> catalogue() {
        "zig-zag rows, left-right then right-left (rows, margin)",
        {{"rows", 5, 1, 50, true, "number of horizontal rows"},
         {"margin", 0.1, 0.0, 0.45, false, "gap to every edge"}}},
+      {"columns",
+       "zig-zag columns, top-bottom then bottom-top; on a limb, strokes along it (columns, margin)",
+       {{"columns", 4, 1, 50, true, "number of vertical columns"},
+        {"margin", 0.1, 0.0, 0.45, false, "gap to every edge"}}},
       {"spiral",
        "spiral from the centre outwards (turns, margin)",
        {{"turns", 4, 0.5, 30, false, "revolutions"}, {"margin", 0.1, 0.0, 0.45, false, "gap to every edge"}}},
@@ -83,6 +87,20 @@ CanonicalPath makeRaster(const RasterParams& p) {
     pts.emplace_back(left_to_right ? hi : lo, y);
   }
   return CanonicalPath("raster", pts, kResampledPoints);
+}
+
+CanonicalPath makeColumns(const RasterParams& p) {
+  std::vector<Eigen::Vector2d> pts;
+  const double lo = p.margin;
+  const double hi = 1.0 - p.margin;
+  const int columns = std::max(1, p.rows);
+  for (int c = 0; c < columns; ++c) {
+    const double x = columns == 1 ? 0.5 : lo + (hi - lo) * c / (columns - 1);
+    const bool top_to_bottom = c % 2 == 0;
+    pts.emplace_back(x, top_to_bottom ? lo : hi);
+    pts.emplace_back(x, top_to_bottom ? hi : lo);
+  }
+  return CanonicalPath("columns", pts, kResampledPoints);
 }
 
 CanonicalPath makeSpiral(const SpiralParams& p) {
@@ -244,6 +262,7 @@ std::optional<CanonicalPath> makeLibraryPath(const std::string& name, const std:
     return makeSinusoid({static_cast<int>(v["periods"]), v["amplitude"], v["margin"]});
   }
   if (name == "raster") return makeRaster({static_cast<int>(v["rows"]), v["margin"]});
+  if (name == "columns") return makeColumns({static_cast<int>(v["columns"]), v["margin"]});
   if (name == "spiral") return makeSpiral({v["turns"], v["margin"]});
   if (name == "circles") {
     if (v["margin"] + v["radius"] > 0.5 + 1e-12) {

@@ -74,6 +74,10 @@ struct HelixParams {
 
 CanonicalPath makeSinusoid(const SinusoidParams& p);
 CanonicalPath makeRaster(const RasterParams& p);
+// The raster turned a quarter: `rows` columns top to bottom, then bottom to top. On the cylinder map
+// of a limb (y along its axis) the strokes run along the limb, where the tool travels no farther
+// than the skin; rows run round it, where the tool at its stand-off swings (r + stand-off) / r farther.
+CanonicalPath makeColumns(const RasterParams& p);
 CanonicalPath makeSpiral(const SpiralParams& p);
 CanonicalPath makeScrubCircles(const ScrubCirclesParams& p);
 CanonicalPath makeStroke(const StrokeParams& p);

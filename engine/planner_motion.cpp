@@ -77,6 +77,7 @@ void PlannerMotion::reset() {
   planner_->setSpeedFactor(1.0);
   const PlanSample s = planner_->start();
   heading_rad_ = angleOf(chord(s.along));
+  direction_ = Eigen::Vector2d(std::cos(heading_rad_), std::sin(heading_rad_));
 }
 
 MotionSample PlannerMotion::step(const MotionStepInput& input) {
@@ -85,7 +86,12 @@ MotionSample PlannerMotion::step(const MotionStepInput& input) {
   double pace = 1.0;
   if (speed_paced_) {
     if (!(input.metres_per_unit > 0.0)) return current();  // region size unknown: cannot time it
-    pace = config_.nominal_metres_per_unit / input.metres_per_unit;
+    // The tool's metres per unit in the direction the point moves: round a limb the tool, at its
+    // stand-off, travels farther than the skin point (SurfaceMapper::toolMetresPerUnit).
+    double metres = input.metres_per_unit;
+    const Eigen::Vector2d& tool = input.tool_metres_per_unit;
+    if (tool.allFinite() && tool.minCoeff() > 0.0) metres = std::max(metres, tool.cwiseProduct(direction_).norm());
+    pace = config_.nominal_metres_per_unit / metres;
   }
   // After a hold the target resumes smoothly (smoothstep) rather than at full speed at once.
   resume_elapsed_s_ += input.dt_s;
@@ -97,6 +103,8 @@ MotionSample PlannerMotion::step(const MotionStepInput& input) {
   const double clock_before = planner_->routineClock_s();
   const double covered_before = pathFraction(clock_before);
   const PlanSample s = planner_->step(input.dt_s);
+  if (s.u.norm() > 1e-9) direction_ = s.u.normalized();
+  else if (s.target_velocity_per_s.norm() > 1e-9) direction_ = s.target_velocity_per_s.normalized();
   tallyStep(covered_before, pathFraction(planner_->routineClock_s()), input.arm_following, s.target, s.q,
             input.metres_per_unit);
   // A whole pass gone by with the arm never able to follow: the passes repeat the same ground, so

@@ -79,6 +79,7 @@ class PlannerMotion final : public MotionSource {
   bool speed_paced_ = false;      // true: the routine gives m/s, rescaled by metres-per-unit
   double resume_elapsed_s_ = 0.0;  // since the last hold; >= ramp_s means full pace
   double heading_rad_ = 0.0;       // tool heading in canonical space, rate-limited
+  Eigen::Vector2d direction_ = Eigen::Vector2d::UnitX();  // unit direction the commanded point last moved
   mutable std::vector<double> preview_times_s_;  // routine clock of each point of the last preview()
   std::vector<Unseen> unseen_;                   // around stretches the camera cannot see
   struct Skip {

@@ -48,14 +48,21 @@ void StepTransfer::begin(const Pose& from, double from_standoff_m, double to_sta
   phase_ = TransferPhase::Retreat;
   u_ = 0.0;
   rate_ = 0.0;
-  retreat_done_ = waiting_ = leg_known_ = clamped_ = false;
+  retreat_done_ = waiting_ = leg_known_ = clamped_ = next_seen_ = false;
   clearance_m_ = std::numeric_limits<double>::quiet_NaN();
+  retreat_start_clearance_m_ = approach_end_clearance_m_ = std::numeric_limits<double>::quiet_NaN();
 }
 
 double StepTransfer::limit_m() const {
   switch (phase_) {
-    case TransferPhase::Retreat: return from_standoff_m_ - config_.end_tolerance_m;
-    case TransferPhase::Approach: return to_standoff_m_ - config_.end_tolerance_m;
+    case TransferPhase::Retreat:
+      // Backing away comes no nearer than the stand-off, or than where the step left the tool.
+      return (std::isfinite(retreat_start_clearance_m_) ? std::min(from_standoff_m_, retreat_start_clearance_m_) : from_standoff_m_) -
+             config_.end_tolerance_m;
+    case TransferPhase::Approach:
+      // Coming in comes no nearer than the stand-off, or than the next step's start is itself.
+      return (std::isfinite(approach_end_clearance_m_) ? std::min(to_standoff_m_, approach_end_clearance_m_) : to_standoff_m_) -
+             config_.end_tolerance_m;
     case TransferPhase::Traverse: return std::max(from_standoff_m_, to_standoff_m_);
     case TransferPhase::None: break;
   }
@@ -68,6 +75,10 @@ MappedPose StepTransfer::target(const MappedPose& next_far, const MappedPose& ne
   if (phase_ == TransferPhase::None) return refuse("no transfer under way");
   char text[240];
   if (live.empty()) return refuse("transfer halted: no depth to check the way against");
+  // Where the retreat begins, the finished step left the tool: something other than the skin under
+  // it (a stool's edge below a back's lowest row) may be nearer than the stand-off there already.
+  if (phase_ == TransferPhase::Retreat && !std::isfinite(retreat_start_clearance_m_))
+    retreat_start_clearance_m_ = live.distance(from_.position);
   const double limit = limit_m();
   clearance_m_ = live.distance(commanded);
   if (clearance_m_ < limit) {
@@ -93,7 +104,7 @@ MappedPose StepTransfer::target(const MappedPose& next_far, const MappedPose& ne
     } else {
       leg_end_ = next_far.pose;
       leg_end_.orientation.normalize();
-      leg_known_ = true;
+      leg_known_ = next_seen_ = true;
       const double length = (leg_end_.position - retreat_end_.position).norm();
       const double turn = retreat_end_.orientation.angularDistance(leg_end_.orientation);
       rate_ = std::min(length > 1e-6 ? config_.speed_m_s / length : 1e6,
@@ -108,8 +119,15 @@ MappedPose StepTransfer::target(const MappedPose& next_far, const MappedPose& ne
         target.position += (distance_m_ - c) * up.normalized();
       }
     }
+  } else if (!next_far.ok() || !next_near.ok()) {
+    // The next start is not mapped in this frame (its window flickers): hold where the approach is.
+    waiting_ = true;
+    rate_ = 0.0;
+    target = last_target_;
   } else {
-    if (!next_far.ok() || !next_near.ok()) return refuse("transfer halted: the next step's start cannot be mapped");
+    // The approach ends at the next step's start, which the step itself would take the tool to:
+    // something beside it (the torso beside an upper arm) may be nearer than the stand-off there.
+    approach_end_clearance_m_ = live.distance(next_near.pose.position);
     const double length = (next_near.pose.position - next_far.pose.position).norm();
     rate_ = length > 1e-6 ? config_.speed_m_s / length : 1e6;
     leg_end_ = next_near.pose;

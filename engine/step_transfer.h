@@ -2,7 +2,9 @@
 // axis from the finished step's last pose to the transfer distance, move across at that distance
 // from the skin to above the next step's start, and approach it along its normal to the stand-off.
 // Every cycle the commanded tool and the target are checked against the live depth: nearer the
-// body than the stand-off (the ends of the retreat and the approach allow the fit's own error) and
+// body than the stand-off (the ends of the retreat and the approach allow the fit's own error; the
+// retreat no nearer than where the step left the tool, the approach than the next start, if those
+// are nearer already; a next start not mapped in a frame holds the approach where it is) and
 // the target is refused with a one-line reason, which halts the arm. Across the move, a point of
 // the straight line nearer the surface than the transfer distance is lifted towards the camera.
 #pragma once
@@ -52,6 +54,8 @@ class StepTransfer {
   }
   // True when the tool waits above the retreat point for the next step's region to be seen.
   bool waiting() const { return waiting_; }
+  // True once the next step's start was mapped in this transfer (the move across has begun).
+  bool nextStartSeen() const { return next_seen_; }
 
   // This cycle's target. `next_far` and `next_near`: the next step's first point mapped at the
   // transfer distance and at its stand-off (ignored while retreating; not ok = not seen yet, the
@@ -82,7 +86,10 @@ class StepTransfer {
   bool retreat_done_ = false;
   bool waiting_ = false;
   bool leg_known_ = false;
+  bool next_seen_ = false;
   double clearance_m_ = 0.0;
+  double retreat_start_clearance_m_ = 0.0;  // the live depth's distance from `from_` (NaN: not yet seen)
+  double approach_end_clearance_m_ = 0.0;   // ... from the next step's start at its stand-off
 };
 
 }  // namespace bath

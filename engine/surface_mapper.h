@@ -57,6 +57,13 @@ class SurfaceMapper {
   virtual MappedPose map(const Eigen::Vector2d& point, const Eigen::Vector2d& tangent, double standoff_m) const = 0;
   // Approximate metres per canonical unit on the current region (mean of its two extents); 0 if unknown.
   virtual double metresPerUnit() const = 0;
+  // How far the TOOL travels, `standoff_m` off the skin, per canonical unit along x and along y. On a
+  // flat region that is metresPerUnit() both ways; round a limb the tool swings (r + stand-off) / r
+  // times farther than the skin under it (the cylinder map overrides this).
+  virtual Eigen::Vector2d toolMetresPerUnit(double standoff_m) const {
+    (void)standoff_m;
+    return Eigen::Vector2d::Constant(metresPerUnit());
+  }
 };
 
 }  // namespace bath

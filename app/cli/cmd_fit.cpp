@@ -2,6 +2,7 @@
 // pose as CSV, for researchers and the command-line tests.
 #include "cli/command.h"
 #include "devices/camera.h"
+#include "engine/fitter_mapper.h"
 #include "engine/path_fit.h"
 #include "engine/path_library.h"
 #include "engine/routine.h"
@@ -66,7 +67,8 @@ CommandSpec fitSpec() {
               "rows (default, as the engine): each row of the square spans the region's own extent on\n"
               "it, a window inside its edge; box: the paper's map onto the bounding box; cylinder: the\n"
               "square wrapped round a limb's fitted axis (x round it, y along it), as the engine does\n"
-              "for arm and leg routines")
+              "for arm and leg routines; with --routine each step gets its own (cylinder for a limb step,\n"
+              "else rows) unless this is given")
       .footnote(
           "CSV columns: frame,index,u,v,x,y,z,nx,ny,nz,tx,ty,tz,qx,qy,qz,qw,valid (camera frame, metres;\n"
           "n the unit normal towards the camera, t the unit tangent, q the tool frame z = -n, x = t).");
@@ -142,6 +144,8 @@ int runFit(const ParsedArgs& args) {
     auto region = parseRegionSpec(steps[step].region_spec, &error);
     if (!region) return fail("fit", "--routine step " + std::to_string(step + 1) + ": " + error);
     config.region = *region;
+    // Each step's own map, as the engine picks it (a limb: the cylinder), unless --map-shape says.
+    if (!args.has("map-shape")) config.shape = isLimbRoutine(steps[step]) ? MapShape::Cylinder : MapShape::Rows;
   }
   PathFitter fitter(config, steps[step].path);
   for (std::size_t f = 0; f < frames.size(); ++f) {

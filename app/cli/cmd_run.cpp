@@ -479,7 +479,8 @@ int runCommand(const bath::cli::ParsedArgs& args) {
                                       : nullptr;
     out << "  " << (multi_step ? describeStep(*wash, i) : std::string("step 1")) << ": " << wash->steps[i].path_name
         << " on " << wash->steps[i].region_spec << ", "
-        << (std::isfinite(c) ? fmt("%.1f %% of the region's visible surface within 3 cm of the tool", 100.0 * c)
+        << (std::isfinite(c) ? fmt("%.1f %% of the region's visible surface within 3 cm of the tool", 100.0 * c) +
+                                   (coverage.regionFromTruth(i) ? " (the scene's own part)" : " (as segmented)")
                              : std::string("never washed (no coverage)"))
         << (step_tally ? "; " + describeTally(*step_tally) : std::string("; not finished")) << "\n";
   }

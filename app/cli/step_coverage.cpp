@@ -1,5 +1,6 @@
 #include "cli/step_coverage.h"
 
+#include "engine/body_part.h"
 #include "engine/segmentation.h"
 
 #include <algorithm>
@@ -15,6 +16,31 @@ bool StepCoverage::setRegion(std::size_t step, const DepthFrame& frame, const st
   if (step >= steps_.size() || hasRegion(step)) return true;
   auto spec = parseRegionSpec(region_spec, error);
   if (!spec) return false;
+  // The region's visible surface as the scene knows it: a preset that names a part of the body is
+  // judged against the pixels the scene labels with that part (the back: the torso), not against
+  // what the segmentation found (a region segmented short would flatter the figure).
+  const bool labels = frame.truth && frame.truth->body_part.size() == frame.depth_m.size() &&
+                      frame.truth->depth_m.size() == frame.depth_m.size();
+  const BodyPart part = spec->kind == RegionKind::LimbPreset  ? spec->limb
+                        : spec->kind == RegionKind::BackPreset ? BodyPart::Torso
+                                                               : BodyPart::None;
+  if (labels && part != BodyPart::None) {
+    std::vector<Eigen::Vector3f>& points = steps_[step].region;
+    const auto label = static_cast<std::uint8_t>(part);
+    for (int v = 0; v < frame.height(); v += 2)
+      for (int u = 0; u < frame.width(); u += 2) {
+        const std::size_t i = static_cast<std::size_t>(v) * frame.width() + u;
+        const float z = frame.truth->depth_m[i];
+        if (frame.truth->body_part[i] != label || !std::isfinite(z) || z <= 0.0f) continue;
+        points.push_back((camera_to_base_ * frame.intrinsics.backProject(u, v, z)).cast<float>());
+      }
+    if (points.empty()) {
+      *error = std::string("the scene shows no ") + bodyPartName(part);
+      return false;
+    }
+    steps_[step].truth_region = true;
+    return true;
+  }
   SegmenterConfig config;
   config.camera_to_base = camera_to_base_;
   Segmenter segmenter(*spec, config);

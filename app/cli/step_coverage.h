@@ -21,11 +21,15 @@ class StepCoverage {
 
   StepCoverage(std::size_t steps, const Eigen::Isometry3d& camera_to_base);
 
-  // The step's region from `frame` (segmented with `region_spec`; the truth depth at its pixels
-  // where the frame has it, else the measured depth). Only the first call per step counts; false
-  // with *error when the region could not be segmented (the next frame is tried then).
+  // The step's region from `frame`: a preset naming a part of the body (preset:back = the torso,
+  // preset:left-upper-arm, ...) on a frame whose truth labels the parts is the part's true visible
+  // pixels; otherwise segmented with `region_spec` (the truth depth at its pixels where the frame has
+  // it, else the measured depth). Only the first call per step counts; false with *error when the
+  // region could not be found (the next frame is tried then).
   bool setRegion(std::size_t step, const DepthFrame& frame, const std::string& region_spec, std::string* error);
   bool hasRegion(std::size_t step) const { return step < steps_.size() && !steps_[step].region.empty(); }
+  // True when the step's region is the scene's own labelled part (see setRegion()).
+  bool regionFromTruth(std::size_t step) const { return step < steps_.size() && steps_[step].truth_region; }
   // The tool at `tool` (executed pose, `standoff_m` off the skin along its z axis) during `step`.
   void addTool(std::size_t step, const Pose& tool, double standoff_m);
   // Share of the step's region points within kReach_m of a tool surface point; NaN without a region.
@@ -41,6 +45,7 @@ class StepCoverage {
   struct Step {
     std::vector<Eigen::Vector3f> region;
     std::vector<Eigen::Vector3f> tool;
+    bool truth_region = false;
   };
   std::vector<Step> steps_;
   Eigen::Isometry3d camera_to_base_;

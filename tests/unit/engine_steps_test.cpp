@@ -176,6 +176,78 @@ TEST(SurfaceClearance, NearestPointOfAPlane) {
   EXPECT_NEAR(c.distance({1.1, 0.0, 1.0}), 0.35, 1e-6);
 }
 
+// A plane facing the camera at z = `z` m, as the live depth a transfer is checked against.
+SurfaceClearance planeAt(double z) {
+  SurfaceClearance c;
+  c.build(std::vector<float>(64 * 64, static_cast<float>(z)), {64, 64, 40.0, 40.0, 32.0, 32.0}, Eigen::Isometry3d::Identity(), 2);
+  return c;
+}
+
+Pose facingThePlane(double x, double z) {
+  Pose p;
+  p.position = {x, 0.0, z};
+  p.orientation = Eigen::Quaterniond(toolFrame(Eigen::Vector3d(0, 0, -1), Eigen::Vector3d::UnitX()));
+  return p;
+}
+
+TEST(StepTransfer, ARetreatThatBeginsNearerThanTheStandOffBacksAwayAndOnlyComingNearerHalts) {
+  // The finished step left the tool 0.15 m from the nearest surface (a stool's edge below a back's
+  // last row), nearer than its 0.20 m stand-off: backing away from there is allowed.
+  const SurfaceClearance plane = planeAt(1.0);
+  const Pose from = facingThePlane(0.0, 0.85);
+  StepTransfer t;
+  t.begin(from, 0.20, 0.20, 0.30);
+  Eigen::Vector3d commanded = from.position;
+  for (int i = 0; i < 500 && t.phase() == TransferPhase::Retreat; ++i) {
+    const MappedPose m = t.target({}, {}, plane, Eigen::Vector3d::Zero(), commanded, 0.01);
+    ASSERT_TRUE(m.ok()) << m.reason;
+    commanded = m.pose.position;
+    t.advance(0.01, commanded);
+  }
+  EXPECT_EQ(t.phase(), TransferPhase::Traverse);
+  EXPECT_NEAR(commanded.z(), 0.75, 1e-3) << "backed away to the transfer distance from the skin it left";
+  // Something coming nearer than where the retreat began halts it.
+  StepTransfer u;
+  u.begin(from, 0.20, 0.20, 0.30);
+  ASSERT_TRUE(u.target({}, {}, plane, Eigen::Vector3d::Zero(), from.position, 0.01).ok());
+  const MappedPose nearer = u.target({}, {}, planeAt(0.97), Eigen::Vector3d::Zero(), from.position, 0.01);
+  EXPECT_FALSE(nearer.ok());
+  EXPECT_NE(nearer.reason.find("transfer halted (retreat)"), std::string::npos) << nearer.reason;
+}
+
+TEST(StepTransfer, ANextStartThatFlickersOutOfViewHoldsTheApproachAndItGoesOnOnceSeen) {
+  const SurfaceClearance plane = planeAt(1.0);
+  StepTransfer t;
+  t.begin(facingThePlane(-0.1, 0.8), 0.20, 0.20, 0.30);
+  MappedPose far, near;
+  far.status = near.status = MapStatus::Ok;
+  far.pose = facingThePlane(0.1, 0.7);
+  near.pose = facingThePlane(0.1, 0.8);
+  Eigen::Vector3d commanded(-0.1, 0.0, 0.8);
+  auto run = [&](const MappedPose& f, const MappedPose& n, int cycles) {
+    for (int i = 0; i < cycles && t.active(); ++i) {
+      const MappedPose m = t.target(f, n, plane, Eigen::Vector3d::Zero(), commanded, 0.01);
+      if (!m.ok()) return m;
+      commanded = m.pose.position;
+      t.advance(0.01, commanded);
+    }
+    return MappedPose{};
+  };
+  for (int i = 0; i < 2000 && t.phase() != TransferPhase::Approach; ++i) run(far, near, 1);
+  ASSERT_EQ(t.phase(), TransferPhase::Approach);
+  EXPECT_TRUE(t.nextStartSeen());
+  run(far, near, 20);  // part of the way in
+  const Eigen::Vector3d before = commanded;
+  const MappedPose lost = run({}, {}, 50);
+  EXPECT_TRUE(lost.reason.empty()) << "a start not mapped for half a second holds, not halts: " << lost.reason;
+  EXPECT_TRUE(t.waiting());
+  EXPECT_LT((commanded - before).norm(), 1e-9) << "the approach held where it was";
+  EXPECT_EQ(t.phase(), TransferPhase::Approach);
+  run(far, near, 500);
+  EXPECT_FALSE(t.active()) << "seen again, the approach ended at the next start";
+  EXPECT_NEAR(commanded.z(), 0.8, 0.011);
+}
+
 TEST(EngineSteps, TwoStepsRunInOrderWithATransferAtTheTransferDistance) {
   StepsRig rig;
   ASSERT_TRUE(rig.engine().loadPlan(twoHalves()));

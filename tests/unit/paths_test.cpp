@@ -68,6 +68,20 @@ TEST(PathLibrary, raster_visits_the_requested_number_of_rows_alternating_directi
   EXPECT_NEAR(p.length(), 4 * 0.6 + 0.6, 1e-9);  // four rows plus three connecting steps of 0.2
 }
 
+TEST(PathLibrary, columns_run_top_to_bottom_then_back_up_stepping_across) {
+  // On a limb's cylinder map (y along the limb) the strokes run along it.
+  const CanonicalPath p = libraryPath("columns", {{"columns", 4}, {"margin", 0.2}});
+  std::set<long> columns;
+  for (const auto& q : p.points()) {
+    if (q.y() > 0.2 + 1e-6 && q.y() < 0.8 - 1e-6) columns.insert(std::lround(q.x() * 1000));
+  }
+  EXPECT_EQ(columns.size(), 4u);
+  EXPECT_NEAR(p.points().front().y(), 0.2, 1e-9);  // the first column goes down
+  EXPECT_NEAR(p.points().back().y(), 0.2, 1e-9);   // an even number of columns ends at the top
+  EXPECT_NEAR(p.points().back().x(), 0.8, 1e-9);
+  EXPECT_NEAR(p.length(), 4 * 0.6 + 0.6, 1e-9);
+}
+
 TEST(PathLibrary, spiral_starts_at_the_centre_and_ends_at_the_margin) {
   const CanonicalPath p = libraryPath("spiral", {{"turns", 3}, {"margin", 0.1}});
   EXPECT_NEAR((p.points().front() - Eigen::Vector2d(0.5, 0.5)).norm(), 0.0, 1e-9);

@@ -158,5 +158,25 @@ TEST(RoutineJson, BadObstaclesAndRegionSpecsGiveOneLineNamingTheFile) {
   }
 }
 
+TEST(PlannerMotion, ASpeedIsTheToolsWhereTheToolTravelsFartherThanTheSkin) {
+  // Round a limb the tool, at its stand-off, travels (r + stand-off) / r farther across (canonical x)
+  // than the skin under it, and as far along (y): a plan across slows by that, one along does not.
+  MotionStepInput skin_in{0.01, 0.4};
+  MotionStepInput limb_in = skin_in;
+  limb_in.tool_metres_per_unit = {1.6, 0.4};
+  PlannerMotion skin(straightRoutine()), limb(straightRoutine());
+  Routine along = straightRoutine();
+  along.path = CanonicalPath("along", {{0.5, 0.1}, {0.5, 0.9}});
+  PlannerMotion down(along);
+  for (int i = 0; i < 400; ++i) {
+    skin.step(skin_in);
+    limb.step(limb_in);
+    down.step(limb_in);
+  }
+  EXPECT_NEAR(skin.planSample()->target_velocity_per_s.norm(), 0.05 / 0.4, 1e-6);
+  EXPECT_NEAR(limb.planSample()->target_velocity_per_s.norm(), 0.05 / 1.6, 1e-6) << "0.05 m/s of the tool across the limb";
+  EXPECT_NEAR(down.planSample()->target_velocity_per_s.norm(), 0.05 / 0.4, 1e-6) << "along the limb the tool goes as the skin";
+}
+
 }  // namespace
 }  // namespace bath
