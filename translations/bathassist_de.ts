@@ -1207,14 +1207,20 @@ Plant Waschbahnen für einen Bade-Assistenzroboter anhand aktueller Tiefenbilder
         <translation>Diesen Schritt später waschen</translation>
     </message>
     <message>
-        <source>%1. %2 — %3</source>
-        <translation>%1. %2 — %3</translation>
         <source>Bands round</source>
         <translation>Bänder rundum</translation>
     </message>
     <message>
         <source>Helix</source>
         <translation>Wendel</translation>
+    </message>
+    <message>
+        <source>Strokes along</source>
+        <translation>Striche entlang</translation>
+    </message>
+    <message>
+        <source>%1. %2 — %3</source>
+        <translation>%1. %2 — %3</translation>
     </message>
 </context>
 <context>

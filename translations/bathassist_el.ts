@@ -1207,14 +1207,20 @@ Plans washing paths on live depth data for an assistive bath robot.</source>
         <translation>Πλύσιμο αυτού του βήματος αργότερα</translation>
     </message>
     <message>
-        <source>%1. %2 — %3</source>
-        <translation>%1. %2 — %3</translation>
         <source>Bands round</source>
         <translation>Ζώνες γύρω</translation>
     </message>
     <message>
         <source>Helix</source>
         <translation>Έλικα</translation>
+    </message>
+    <message>
+        <source>Strokes along</source>
+        <translation>Κινήσεις κατά μήκος</translation>
+    </message>
+    <message>
+        <source>%1. %2 — %3</source>
+        <translation>%1. %2 — %3</translation>
     </message>
 </context>
 <context>

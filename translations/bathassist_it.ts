@@ -927,7 +927,7 @@ Pianifica i percorsi di lavaggio per un robot di assistenza al bagno, usando le 
     </message>
     <message>
         <source>Step %1 of %2: moving to the start of the path…</source>
-        <translation>Passo %1 di %2: spostamento all'inizio del percorso…</translation>
+        <translation>Passo %1 di %2: spostamento all&apos;inizio del percorso…</translation>
     </message>
     <message>
         <source>Washing step %1 of %2 — %L3 % of its path washed so far.</source>
@@ -1207,14 +1207,20 @@ Pianifica i percorsi di lavaggio per un robot di assistenza al bagno, usando le 
         <translation>Lava questo passo dopo</translation>
     </message>
     <message>
-        <source>%1. %2 — %3</source>
-        <translation>%1. %2 — %3</translation>
         <source>Bands round</source>
         <translation>Fasce intorno</translation>
     </message>
     <message>
         <source>Helix</source>
         <translation>Elica</translation>
+    </message>
+    <message>
+        <source>Strokes along</source>
+        <translation>Passate per il lungo</translation>
+    </message>
+    <message>
+        <source>%1. %2 — %3</source>
+        <translation>%1. %2 — %3</translation>
     </message>
 </context>
 <context>

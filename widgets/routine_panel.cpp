@@ -52,6 +52,7 @@ QString RoutinePanel::pathLabel(const QString& name) {
   static const QHash<QString, const char*> labels = {
       {QStringLiteral("sinusoid"), QT_TRANSLATE_NOOP("bath::RoutinePanel", "Waves")},
       {QStringLiteral("raster"), QT_TRANSLATE_NOOP("bath::RoutinePanel", "Rows")},
+      {QStringLiteral("columns"), QT_TRANSLATE_NOOP("bath::RoutinePanel", "Strokes along")},
       {QStringLiteral("spiral"), QT_TRANSLATE_NOOP("bath::RoutinePanel", "Spiral")},
       {QStringLiteral("circles"), QT_TRANSLATE_NOOP("bath::RoutinePanel", "Circles")},
       {QStringLiteral("stroke-vertical"), QT_TRANSLATE_NOOP("bath::RoutinePanel", "Up and down")},
