@@ -47,6 +47,22 @@ msg=$("$BATH_CLI" fit --camera "seq:$boxes" --region rect:165,175,355,290 --path
   --frames 1 --out "$cyl" 2>&1)
 [[ "$msg" == *"not cylinder-like"* && "$msg" == *"0 of 256 valid"* ]] || { echo "box face not refused by the cylinder map: $msg"; exit 1; }
 
+# fit --routine gives each step its own map, as the engine does: a step whose body region is an arm
+# gets the cylinder map (the box face is refused by it), the other step the rows map (valid poses);
+# --map-shape given applies to every step.
+cat > "$BATH_WORK_DIR/fit_two_maps.json" <<'JSON'
+{"format": "bathassist-routine", "schema_version": 3, "steps": [
+  {"name": "face", "region": {"spec": "rect:165,175,355,290"}, "path": {"name": "sinusoid"}},
+  {"name": "as an arm", "region": {"spec": "rect:165,175,355,290", "body": "arm"}, "path": {"name": "helix"}}]}
+JSON
+msg=$("$BATH_CLI" fit --camera "seq:$boxes" --routine "$BATH_WORK_DIR/fit_two_maps.json" --points 40 --out "$cyl" 2>&1)
+[[ "$msg" == *"step 2, frame 0: not cylinder-like"* ]] || { echo "fit --routine: the arm step did not get the cylinder map: $msg"; exit 1; }
+[ "$(awk -F, 'NR > 1 && $NF == 1 { n[$1]++ } END { print n[1] + 0, n[2] + 0 }' "$cyl")" = "40 0" ] ||
+  { echo "fit --routine: valid poses per step not 40 (rows) and 0 (cylinder): $(awk -F, 'NR > 1 && $NF == 1 { n[$1]++ } END { print n[1] + 0, n[2] + 0 }' "$cyl")"; exit 1; }
+"$BATH_CLI" fit --camera "seq:$boxes" --routine "$BATH_WORK_DIR/fit_two_maps.json" --points 40 --map-shape rows --out "$cyl" >/dev/null 2>&1
+[ "$(awk -F, 'NR > 1 && $NF == 1 { n[$1]++ } END { print n[1] + 0, n[2] + 0 }' "$cyl")" = "40 40" ] ||
+  { echo "fit --routine --map-shape rows: not every step on the rows map"; exit 1; }
+
 # Bad input: exit code 2 and a single line naming the argument.
 check_error() {
   local expect="$1"; shift
