@@ -214,6 +214,14 @@
         <source>not a washing step.</source>
         <translation>kein Waschschritt.</translation>
     </message>
+    <message>
+        <source>The washing path&apos;s setting &quot;%1&quot; is not a number.</source>
+        <translation>Die Einstellung &quot;%1&quot; der Waschbahn ist keine Zahl.</translation>
+    </message>
+    <message>
+        <source>The washing path&apos;s settings do not fit it: %1</source>
+        <translation>Die Einstellungen passen nicht zur Waschbahn: %1</translation>
+    </message>
 </context>
 <context>
     <name>bath::CloudView</name>

@@ -214,6 +214,14 @@
         <source>not a washing step.</source>
         <translation>δεν είναι βήμα πλυσίματος.</translation>
     </message>
+    <message>
+        <source>The washing path&apos;s setting &quot;%1&quot; is not a number.</source>
+        <translation>Η ρύθμιση &quot;%1&quot; της διαδρομής πλυσίματος δεν είναι αριθμός.</translation>
+    </message>
+    <message>
+        <source>The washing path&apos;s settings do not fit it: %1</source>
+        <translation>Οι ρυθμίσεις δεν ταιριάζουν στη διαδρομή πλυσίματος: %1</translation>
+    </message>
 </context>
 <context>
     <name>bath::CloudView</name>

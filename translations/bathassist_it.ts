@@ -214,6 +214,14 @@
         <source>not a washing step.</source>
         <translation>non è un passo di lavaggio.</translation>
     </message>
+    <message>
+        <source>The washing path&apos;s setting &quot;%1&quot; is not a number.</source>
+        <translation>L&apos;impostazione &quot;%1&quot; del percorso di lavaggio non è un numero.</translation>
+    </message>
+    <message>
+        <source>The washing path&apos;s settings do not fit it: %1</source>
+        <translation>Le impostazioni non si adattano al percorso di lavaggio: %1</translation>
+    </message>
 </context>
 <context>
     <name>bath::CloudView</name>

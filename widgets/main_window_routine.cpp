@@ -117,6 +117,7 @@ void MainWindow::onDrawingFinished(const QVector<QPointF>& points, const QVector
   }
   RoutineDocument r = routine_;
   r.path_name = QStringLiteral("custom");
+  r.path_params.clear();
   r.drawn_points = points;
   r.drawn_times_s = times_s;
   onRoutineEdited(r, tr("draw own path"));

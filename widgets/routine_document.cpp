@@ -40,6 +40,11 @@ QJsonObject routineToJson(const RoutineDocument& routine) {
   json[QStringLiteral("region")] = region;
   QJsonObject path;
   path[QStringLiteral("name")] = routine.path_name;
+  if (!routine.path_params.isEmpty()) {
+    QJsonObject params;
+    for (auto it = routine.path_params.cbegin(); it != routine.path_params.cend(); ++it) params[it.key()] = it.value();
+    path[QStringLiteral("params")] = params;
+  }
   if (!routine.drawn_points.isEmpty()) {
     path[QStringLiteral("drawn_points")] = pointsToJson(routine.drawn_points);
     QJsonArray times;
@@ -83,6 +88,12 @@ std::optional<RoutineDocument> routineBody(const QJsonObject& json, int version,
       r.region_rect = QRect(QPoint(rect[0].toInt(), rect[1].toInt()), QPoint(rect[2].toInt(), rect[3].toInt()));
     const QJsonObject path = json.value(QStringLiteral("path")).toObject();
     r.path_name = path.value(QStringLiteral("name")).toString(r.path_name);
+    const QJsonObject params = path.value(QStringLiteral("params")).toObject();
+    for (auto it = params.constBegin(); it != params.constEnd(); ++it) {
+      if (!it.value().isDouble() || !std::isfinite(it.value().toDouble()))
+        return fail(tr("The washing path's setting \"%1\" is not a number.").arg(it.key()));
+      r.path_params.insert(it.key(), it.value().toDouble());
+    }
     for (const QJsonValue& v : path.value(QStringLiteral("drawn_points")).toArray()) {
       const QJsonArray p = v.toArray();
       const QPointF point(p.at(0).toDouble(NAN), p.at(1).toDouble(NAN));

@@ -4,6 +4,7 @@
 
 #include <QJsonObject>
 #include <QPointF>
+#include <QMap>
 #include <QRect>
 #include <QString>
 #include <QVector>
@@ -32,6 +33,9 @@ struct RoutineDocument {
   QString region_preset = QStringLiteral("back");  // back, left-upper-arm, …, custom
   QRect region_rect;                               // image rectangle chosen by the carer; empty = automatic
   QString path_name = QStringLiteral("sinusoid");  // a library path, or "custom" for a drawing
+  // The library path's parameters from the file ("rows", "margin", ...; `plan --help` lists them):
+  // kept and saved as read, cleared when the carer chooses another path. Empty = the defaults.
+  QMap<QString, double> path_params;
   QVector<QPointF> drawn_points;                   // canonical points of a carer's drawing
   QVector<double> drawn_times_s;                   // when each drawn point was made
   QVector<SensitiveArea> sensitive_areas;

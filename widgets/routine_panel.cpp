@@ -200,6 +200,7 @@ RoutinePanel::RoutinePanel(QWidget* parent) : QWidget(parent) {
   connect(path_group_, &QButtonGroup::buttonClicked, this, [this](QAbstractButton* b) {
     RoutineDocument r = routine_;
     r.path_name = b->property("path").toString();
+    r.path_params.clear();  // a file's settings were the old path's
     emitEdit(r, tr("choose washing path"));
   });
 

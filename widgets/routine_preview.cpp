@@ -7,6 +7,9 @@
 
 #include <QCoreApplication>
 
+#include <map>
+#include <string>
+
 namespace bath {
 namespace {
 
@@ -58,6 +61,13 @@ std::optional<CanonicalPath> routinePath(const RoutineDocument& routine, QString
     return learnDrawnPath(routine.drawn_points, routine.drawn_times_s, error);
   }
   std::string why;
+  if (!routine.path_params.isEmpty()) {
+    std::map<std::string, double> values;
+    for (auto it = routine.path_params.cbegin(); it != routine.path_params.cend(); ++it) values[it.key().toStdString()] = it.value();
+    auto path = makeLibraryPath(routine.path_name.toStdString(), values, &why);
+    if (!path && error) *error = tr("The washing path's settings do not fit it: %1").arg(QString::fromStdString(why));
+    return path;
+  }
   auto path = makeLibraryPath(routine.path_name.toStdString(), &why);
   if (!path && error) *error = tr("Unknown washing path: %1").arg(routine.path_name);
   return path;

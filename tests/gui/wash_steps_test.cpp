@@ -4,8 +4,10 @@
 // while the arm moves between steps.
 #include "devices/arm.h"
 #include "engine/engine.h"
+#include "engine/path_library.h"
 #include "widgets/main_window.h"
 #include "widgets/robot_system.h"
+#include "widgets/routine_preview.h"
 #include "widgets/routine_panel.h"
 
 #include <QFile>
@@ -19,6 +21,8 @@
 #include <QToolButton>
 #include <QUndoStack>
 #include <QtTest>
+
+#include <cmath>
 
 namespace {
 
@@ -133,6 +137,35 @@ class WashStepsTest : public QObject {
     QVERIFY(!bath::loadWashFile(broken.fileName(), &error));
     QVERIFY2(error.contains(QStringLiteral("Step 2: ")), qPrintable(error));
     QCOMPARE(window_->wash().steps.size(), 2);
+  }
+
+  void a_files_path_settings_are_kept_saved_and_dropped_with_another_path() {
+    // docs/examples/whole-body.bathroutine: the raster's 10 rows and the columns' 25 % margins.
+    QVERIFY(window_->openRoutine(QStringLiteral(BATH_TEST_DATA_DIR "/../../docs/examples/whole-body.bathroutine")));
+    QCOMPARE(window_->wash().steps.size(), 3);
+    QCOMPARE(window_->wash().steps[0].path_params.value(QStringLiteral("rows")), 10.0);
+    QCOMPARE(window_->wash().steps[1].path_name, QStringLiteral("columns"));
+    QCOMPARE(window_->wash().steps[1].path_params.value(QStringLiteral("margin")), 0.25);
+    QString why;
+    const auto rows = bath::routinePath(window_->wash().steps[0], &why);
+    QVERIFY2(rows, qPrintable(why));
+    QVERIFY2(std::abs(rows->length() - bath::makeRaster({10, 0.03}).length()) < 1e-9, "the path is not the file's 10 rows");
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("again.bathroutine"));
+    QVERIFY(window_->saveRoutineAs(path));
+    QFile file(path);
+    QVERIFY(file.open(QIODevice::ReadOnly));
+    const QJsonObject json = QJsonDocument::fromJson(file.readAll()).object();
+    const QJsonObject saved = json.value(QStringLiteral("steps")).toArray().at(0).toObject().value(QStringLiteral("path")).toObject();
+    QCOMPARE(saved.value(QStringLiteral("params")).toObject().value(QStringLiteral("rows")).toDouble(), 10.0);
+    // Settings out of the path's range say so.
+    bath::RoutineDocument bad = window_->wash().steps[0];
+    bad.path_params[QStringLiteral("rows")] = 500.0;
+    QVERIFY(!bath::routinePath(bad, &why));
+    QVERIFY2(why.contains(QStringLiteral("rows")), qPrintable(why));
+    // Choosing another path drops the old one's settings.
+    QTest::mouseClick(window_->routinePanel()->findChild<QToolButton*>(QStringLiteral("path_sinusoid")), Qt::LeftButton);
+    QVERIFY(window_->routine().path_params.isEmpty());
   }
 
   void a_two_step_wash_runs_to_the_end_and_stop_works_between_the_steps() {
