@@ -7,6 +7,7 @@
 #include "engine/depth_frame.h"
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include <cstdint>
 #include <vector>
@@ -54,6 +55,11 @@ struct LimbDiagnostics {
   double length_m = 0.0;   // of the chosen limb, along its centre line
   double bend_deg = 0.0;   // at its elbow or knee
   bool split_by_bend = false;
+  int chosen_pixels = 0;     // of the thin part taken for the limb
+  double split_px = 0.0;     // the elbow or knee cut after smoothing, geodesic pixels from the trunk
+  double end_px = 0.0;       // the limb's tip, the same way
+  Eigen::Vector3d elbow = Eigen::Vector3d::Zero();  // the elbow (knee) cut's point, camera frame
+  Eigen::Vector3d elbow_normal = Eigen::Vector3d::Zero();  // its plane's normal, pointing away from the trunk
 };
 
 class LimbFinder {
@@ -64,7 +70,12 @@ class LimbFinder {
   const char* find(const DepthFrame& frame, BodyPart part, const LimbSearchBox& box, const LimbConfig& config,
                    double near_m, double far_m, double connect_step_per_m, int min_pixels, std::uint8_t* mask);
   // Forgets the previous frame (a new region or image size).
-  void reset() { previous_split_px_ = previous_end_px_ = -1.0; }
+  void reset() {
+    previous_split_px_ = previous_end_px_ = -1.0;
+    has_previous_elbow_ = false;
+    has_previous_knee_ = false;
+    has_previous_shoulder_ = false;
+  }
   const LimbDiagnostics& diagnostics() const { return diagnostics_; }
   // Per pixel of the last frame: 1 = the trunk (grown back from its core), 0 otherwise.
   const std::vector<std::uint8_t>& torso() const { return torso_; }
@@ -91,15 +102,17 @@ class LimbFinder {
   }
   // Geodesic distance (pixels) from where thin part `c` touches the trunk, and its centre line.
   void walkLimb(const DepthFrame& frame, int c, double bin_px);
-  // Adds to `mask` the trunk's pixels that belong to the upper arm (thin part c); returns how many.
-  int addShoulder(const DepthFrame& frame, int c, const Eigen::Vector3d& start, const Eigen::Vector3d& axis,
-                  double thickness_px, const LimbSearchBox& box, std::uint8_t* mask);
+  // The line where the upper arm (thin part c) leaves the trunk, from the armpit to the shoulder's
+  // top, its ends held over frames, and its normal towards the arm; false when not found.
+  bool shoulderChord(const DepthFrame& frame, int c, const Eigen::Vector3d& start, const Eigen::Vector3d& axis,
+                     double thickness_px, Eigen::Vector2d* lo_end, Eigen::Vector2d* hi_end, Eigen::Vector2d* towards_arm);
 
   LimbDiagnostics diagnostics_;
   int trunk_ = 0;              // the chosen core
   std::vector<int> surface_;   // depth surface of each pixel (0 = none)
   std::vector<Part> surfaces_;
   std::vector<int> dist_;      // chamfer distance (3 per pixel step) to the surface's outline / to a core
+  std::vector<int> outline_dist_;  // the first of those, kept
   std::vector<int> core_;      // core of each pixel (0 = none); after growTrunk, the nearest core
   std::vector<Part> cores_;
   std::vector<int> core_root_;  // cores joined into one trunk (union-find)
@@ -110,8 +123,15 @@ class LimbFinder {
   std::vector<int> queue_;
   std::vector<Eigen::Vector3d> line_sum_;  // centre line: per distance bin, the sum of its 3-D points
   std::vector<int> line_count_;
+  int split_u_ = -1, split_below_v_ = 0;  // leg presets: thin parts do not cross this column below this row
   double previous_split_px_ = -1.0;  // the elbow or knee of the last frame (geodesic pixels)
   double previous_end_px_ = -1.0;    // the limb's tip of the last frame
+  Eigen::Vector3d previous_elbow_ = Eigen::Vector3d::Zero();  // the elbow or knee cut's point (camera frame)
+  bool has_previous_elbow_ = false;
+  Eigen::Vector3d previous_knee_ = Eigen::Vector3d::Zero();  // a lower leg's knee cut, seen from in front
+  bool has_previous_knee_ = false;
+  Eigen::Vector2d previous_shoulder_lo_ = Eigen::Vector2d::Zero(), previous_shoulder_hi_ = Eigen::Vector2d::Zero();
+  bool has_previous_shoulder_ = false;  // the shoulder's line of the last frame (image pixels)
 };
 
 }  // namespace bath

@@ -1223,12 +1223,12 @@ Plant Waschbahnen für einen Bade-Assistenzroboter anhand aktueller Tiefenbilder
         <translation>Wendel</translation>
     </message>
     <message>
-        <source>Strokes along</source>
-        <translation>Striche entlang</translation>
-    </message>
-    <message>
         <source>%1. %2 — %3</source>
         <translation>%1. %2 — %3</translation>
+    </message>
+    <message>
+        <source>Strokes along</source>
+        <translation>Striche entlang</translation>
     </message>
 </context>
 <context>

@@ -1223,12 +1223,12 @@ Plans washing paths on live depth data for an assistive bath robot.</source>
         <translation>Έλικα</translation>
     </message>
     <message>
-        <source>Strokes along</source>
-        <translation>Κινήσεις κατά μήκος</translation>
-    </message>
-    <message>
         <source>%1. %2 — %3</source>
         <translation>%1. %2 — %3</translation>
+    </message>
+    <message>
+        <source>Strokes along</source>
+        <translation>Κινήσεις κατά μήκος</translation>
     </message>
 </context>
 <context>

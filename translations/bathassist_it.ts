@@ -1223,12 +1223,12 @@ Pianifica i percorsi di lavaggio per un robot di assistenza al bagno, usando le 
         <translation>Elica</translation>
     </message>
     <message>
-        <source>Strokes along</source>
-        <translation>Passate per il lungo</translation>
-    </message>
-    <message>
         <source>%1. %2 — %3</source>
         <translation>%1. %2 — %3</translation>
+    </message>
+    <message>
+        <source>Strokes along</source>
+        <translation>Passate per il lungo</translation>
     </message>
 </context>
 <context>
