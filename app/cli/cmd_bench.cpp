@@ -439,15 +439,15 @@ int runBench(const ParsedArgs& args) {
               "load average %.2f before, %.2f after\n\n",
               radius_m, config.preview_row_step, frames_n, pcl_frames_n, wide ? "AVX2/FMA (8 lanes)" : "portable (4 lanes)",
               load_before, load_after);
-  std::printf("%-4s %-88s %10s %8s %8s %11s %9s\n", "", "job", "median ms", "p99 ms", "cpu ms", "normal err", "valid");
+  std::printf("%-4s %-96s %10s %8s %8s %11s %9s\n", "", "job", "median ms", "p99 ms", "cpu ms", "normal err", "valid");
   auto row = [](const char* tag, const Timing& t) {
     char cpu[32] = "";
     if (std::isfinite(t.cpu_median_ms)) std::snprintf(cpu, sizeof cpu, "%.3f", t.cpu_median_ms);
     if (t.total > 0)
-      std::printf("%-4s %-88s %10.3f %8.3f %8s %10.2f° %5d/%d\n", tag, t.name.c_str(), t.median_ms, t.p99_ms, cpu,
+      std::printf("%-4s %-96s %10.3f %8.3f %8s %10.2f° %5d/%d\n", tag, t.name.c_str(), t.median_ms, t.p99_ms, cpu,
                   t.mean_normal_error_deg, t.valid, t.total);
     else
-      std::printf("%-4s %-88s %10.3f %8.3f %8s\n", tag, t.name.c_str(), t.median_ms, t.p99_ms, cpu);
+      std::printf("%-4s %-96s %10.3f %8.3f %8s\n", tag, t.name.c_str(), t.median_ms, t.p99_ms, cpu);
   };
   row("[A]", pipeline);
   row("", full);
@@ -467,7 +467,7 @@ int runBench(const ParsedArgs& args) {
   row(best_fixed == &pcl_fixed ? "[D]" : "", pcl_fixed);
   row(best_fixed == &pcl_fixed_z ? "[D]" : "", pcl_fixed_z);
   if (self_filter.error.empty())
-    std::printf("%-4s %-88s %10.3f %8.3f %8.3f  (arm in view: %.1f %% of the pixels masked, %.0f %% of the tool's window)\n",
+    std::printf("%-4s %-96s %10.3f %8.3f %8.3f  (arm in view: %.1f %% of the pixels masked, %.0f %% of the tool's window)\n",
                 "[E]", "self-filter: arm mask at the frame's stamp + surface memory + window check", self_filter.median_ms,
                 self_filter.p99_ms, self_filter.cpu_median_ms, 100.0 * self_filter.masked_fraction,
                 100.0 * self_filter.hidden_window_fraction);
