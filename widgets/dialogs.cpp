@@ -58,8 +58,10 @@ QFileDialog* makeFileDialog(QWidget* parent, FileKind kind, const QString& name,
                             const QString& folder, TranslatedText filter) {
   auto* dialog = new QFileDialog(parent, title(), folder, filter());
   new Retranslator(dialog, std::move(title), std::move(filter));
-  // Room in the list of places for a word longer than "Computer" (Greek: "Υπολογιστής").
-  if (auto* splitter = dialog->findChild<QSplitter*>(QStringLiteral("splitter"))) splitter->setSizes({150, 450});
+  // Room in the list of places for a word longer than "Computer" (Greek: "Υπολογιστής"), and for
+  // the list's column titles in every language.
+  dialog->resize(840, 480);
+  if (auto* splitter = dialog->findChild<QSplitter*>(QStringLiteral("splitter"))) splitter->setSizes({140, 700});
   dialog->setObjectName(name);
   dialog->setAttribute(Qt::WA_DeleteOnClose);
   // Qt's own dialog: a desktop portal's native one could be modal behind Qt's back.
