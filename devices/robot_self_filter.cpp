@@ -208,9 +208,8 @@ bool RobotSelfFilter::ringAgrees(const std::vector<float>& a, const std::vector<
   auto half = ring_diffs_.begin() + static_cast<std::ptrdiff_t>(n / 2);
   std::nth_element(ring_diffs_.begin(), half, ring_diffs_.end());
   const double spread = *half;
-  double largest = 0.0;
   // The largest correction the plane makes inside the ring (at its rim).
-  largest = std::abs(plane(0)) + ring_r_px_ * std::hypot(plane(1), plane(2));
+  const double largest = std::abs(plane(0)) + ring_r_px_ * std::hypot(plane(1), plane(2));
   motion->offset_m = plane(0);
   motion->du_m = plane(1);
   motion->dv_m = plane(2);

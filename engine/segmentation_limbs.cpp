@@ -41,6 +41,20 @@ constexpr double kAgainstBodyShare = 0.6;  // an arm touching the trunk along th
 // A strip between the trunk's grown core and the outline narrower than this (metres) is the trunk's.
 constexpr double kSliverM = 0.012;
 
+// A cut's point held over frames: it moves kCutSmoothing of the way to where this frame puts it, at
+// most `limit` a frame (the first frame takes it as it is), and is remembered for the next frame.
+template <class Vector>
+Vector holdCut(const Vector& now, std::optional<Vector>* previous, double limit) {
+  Vector held = now;
+  if (*previous) {
+    const Vector step = kCutSmoothing * (now - **previous);
+    const double n = step.norm();
+    held = **previous + (n > limit ? Vector(step * (limit / n)) : step);
+  }
+  *previous = held;
+  return held;
+}
+
 const char* const kNoTrunk = "no limb found: nothing near the camera is shaped like a person's trunk";
 const char* const kNoTrunkNearBox = "no limb in the box: what the box holds joins no person's trunk";
 const char* const kNoArm =
@@ -439,20 +453,12 @@ bool LimbFinder::shoulderChord(const DepthFrame& frame, int c, const Eigen::Vect
     }
   // A line much longer than the arm is thick runs along the trunk's side, not across the shoulder.
   if (lo_px.x() < 0 || (hi_px - lo_px).norm() < 2.0 || (hi_px - lo_px).norm() > 2.0 * thickness_px) {
-    has_previous_shoulder_ = false;
+    previous_shoulder_lo_.reset();
+    previous_shoulder_hi_.reset();
     return false;
   }
-  auto hold = [&](const Eigen::Vector2d& now, const Eigen::Vector2d& before) {
-    const Eigen::Vector2d step = kCutSmoothing * (now - before);
-    return Eigen::Vector2d(before + (step.norm() > 1.0 ? Eigen::Vector2d(step / step.norm()) : step));
-  };
-  if (has_previous_shoulder_) {
-    lo_px = hold(lo_px, previous_shoulder_lo_);
-    hi_px = hold(hi_px, previous_shoulder_hi_);
-  }
-  previous_shoulder_lo_ = lo_px;
-  previous_shoulder_hi_ = hi_px;
-  has_previous_shoulder_ = true;
+  lo_px = holdCut(lo_px, &previous_shoulder_lo_, 1.0);
+  hi_px = holdCut(hi_px, &previous_shoulder_hi_, 1.0);
   const Eigen::Vector2d chord = (hi_px - lo_px).normalized();
   Eigen::Vector2d normal(-chord.y(), chord.x());
   if ((ahead_px - lo_px).dot(normal) < 0.0) normal = -normal;
@@ -647,13 +653,7 @@ const char* LimbFinder::find(const DepthFrame& frame, BodyPart part, const LimbS
   }
   if (diagnostics_.split_by_bend) {
     if (!at_crease) elbow = bend.meet;
-    if (has_previous_elbow_) {
-      const Eigen::Vector3d step = kCutSmoothing * (elbow - previous_elbow_);
-      const double limit = z_limb / fx;
-      elbow = previous_elbow_ + (step.norm() > limit ? Eigen::Vector3d(step * (limit / step.norm())) : step);
-    }
-    previous_elbow_ = elbow;
-    has_previous_elbow_ = true;
+    elbow = holdCut(elbow, &previous_elbow_, z_limb / fx);
   }
   const bool fitted = diagnostics_.split_by_bend;
   const Eigen::Vector3d along_in = fitted ? bend.in : Eigen::Vector3d((elbow - line[0]).normalized());
@@ -689,14 +689,7 @@ const char* LimbFinder::find(const DepthFrame& frame, BodyPart part, const LimbS
     while (before < m && at_px[before] < split_px - 0.5 * thickness_px) ++before;
     const Bend k2 = fitTwoLines(line, line_count_, at_px, before, 0.5 * thickness_px);
     if (k2.found && k2.deg >= config.min_bend_deg) {
-      Eigen::Vector3d point = k2.meet;
-      if (has_previous_knee_) {
-        const Eigen::Vector3d step = kCutSmoothing * (point - previous_knee_);
-        const double limit = z_limb / fx;
-        point = previous_knee_ + (step.norm() > limit ? Eigen::Vector3d(step * (limit / step.norm())) : step);
-      }
-      previous_knee_ = point;
-      has_previous_knee_ = true;
+      const Eigen::Vector3d point = holdCut(Eigen::Vector3d(k2.meet), &previous_knee_, z_limb / fx);
       knee = Cut{k2.at_px, point, (k2.in + k2.out).normalized()};
     }
   }

@@ -10,6 +10,7 @@
 #include <Eigen/Geometry>
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 namespace bath {
@@ -72,9 +73,10 @@ class LimbFinder {
   // Forgets the previous frame (a new region or image size).
   void reset() {
     previous_split_px_ = previous_end_px_ = -1.0;
-    has_previous_elbow_ = false;
-    has_previous_knee_ = false;
-    has_previous_shoulder_ = false;
+    previous_elbow_.reset();
+    previous_knee_.reset();
+    previous_shoulder_lo_.reset();
+    previous_shoulder_hi_.reset();
   }
   const LimbDiagnostics& diagnostics() const { return diagnostics_; }
   // Per pixel of the last frame: 1 = the trunk (grown back from its core), 0 otherwise.
@@ -126,12 +128,9 @@ class LimbFinder {
   int split_u_ = -1, split_below_v_ = 0;  // leg presets: thin parts do not cross this column below this row
   double previous_split_px_ = -1.0;  // the elbow or knee of the last frame (geodesic pixels)
   double previous_end_px_ = -1.0;    // the limb's tip of the last frame
-  Eigen::Vector3d previous_elbow_ = Eigen::Vector3d::Zero();  // the elbow or knee cut's point (camera frame)
-  bool has_previous_elbow_ = false;
-  Eigen::Vector3d previous_knee_ = Eigen::Vector3d::Zero();  // a lower leg's knee cut, seen from in front
-  bool has_previous_knee_ = false;
-  Eigen::Vector2d previous_shoulder_lo_ = Eigen::Vector2d::Zero(), previous_shoulder_hi_ = Eigen::Vector2d::Zero();
-  bool has_previous_shoulder_ = false;  // the shoulder's line of the last frame (image pixels)
+  std::optional<Eigen::Vector3d> previous_elbow_;  // the elbow or knee cut's point (camera frame)
+  std::optional<Eigen::Vector3d> previous_knee_;   // a lower leg's knee cut, seen from in front
+  std::optional<Eigen::Vector2d> previous_shoulder_lo_, previous_shoulder_hi_;  // the shoulder's line (image pixels)
 };
 
 }  // namespace bath

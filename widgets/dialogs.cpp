@@ -4,9 +4,9 @@
 #include <QDir>
 #include <QEvent>
 #include <QFileDialog>
-#include <QSplitter>
 #include <QFileInfo>
 #include <QSettings>
+#include <QSplitter>
 #include <QStandardPaths>
 #include <QWidget>
 
